@@ -1,0 +1,370 @@
+//! Static airfoil tables: CL, CD and CM against angle of attack over −180…180° and,
+//! where the data give several, Mach number.
+//!
+//! Two file forms are read (see [`parse`]):
+//! * the CSV form of `shared/data/`: `#` comment lines, a header with `alpha_deg,CL,CD,CM`
+//!   (and optionally `mach`), one row per angle; a blank cell means "not tabulated at that angle";
+//! * the standard C81 fixed-width format (one sub-table per coefficient, Mach numbers in columns).
+//!
+//! The lift slope, zero-lift angle and static stall angles are derived from the table
+//! ([`Derived`]), never typed in. Interpolation is linear in α (periodic over ±180°) and linear in
+//! Mach, held constant outside the tabulated Mach range (documented in `docs/model.md`).
+//! A look-up does no search: every curve carries a uniform bucket index built at load time
+//! ([`Curve::eval`] is O(1) and exact).
+
+mod parse;
+
+pub use parse::{parse_c81, parse_csv, TableError};
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::path::Path;
+
+/// Number of uniform buckets over [−π, π] in the look-up index (0.5° each).
+const BUCKETS: usize = 720;
+
+/// One tabulated coefficient against α (rad), strictly increasing, spanning [−π, π].
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Curve {
+    alpha: Vec<f64>,
+    value: Vec<f64>,
+    /// bucket[c] = index of the last breakpoint at or below the start of bucket c.
+    bucket: Vec<u32>,
+}
+
+impl Curve {
+    /// Builds a curve; `alpha` (rad) must be strictly increasing and span [−π, π] (checked by
+    /// the parser, which can name the line).
+    pub fn new(alpha: Vec<f64>, value: Vec<f64>) -> Curve {
+        assert!(alpha.len() >= 2 && alpha.len() == value.len());
+        let width = 2.0 * PI / BUCKETS as f64;
+        let mut bucket = Vec::with_capacity(BUCKETS + 1);
+        let mut i = 0usize;
+        for c in 0..=BUCKETS {
+            let start = -PI + c as f64 * width;
+            while i + 2 < alpha.len() && alpha[i + 1] <= start {
+                i += 1;
+            }
+            bucket.push(i as u32);
+        }
+        Curve {
+            alpha,
+            value,
+            bucket,
+        }
+    }
+
+    pub fn alphas(&self) -> &[f64] {
+        &self.alpha
+    }
+
+    pub fn values(&self) -> &[f64] {
+        &self.value
+    }
+
+    /// Linear interpolation at α (rad, any value: wrapped into [−π, π]).
+    #[inline]
+    pub fn eval(&self, alpha: f64) -> f64 {
+        let a = wrap_angle(alpha);
+        let width = 2.0 * PI / BUCKETS as f64;
+        let c = (((a + PI) / width) as usize).min(BUCKETS);
+        let mut i = self.bucket[c] as usize;
+        let n = self.alpha.len();
+        while i + 2 < n && self.alpha[i + 1] < a {
+            i += 1;
+        }
+        let (a0, a1) = (self.alpha[i], self.alpha[i + 1]);
+        let t = ((a - a0) / (a1 - a0)).clamp(0.0, 1.0);
+        self.value[i] + t * (self.value[i + 1] - self.value[i])
+    }
+}
+
+/// Wraps an angle into [−π, π].
+#[inline]
+pub fn wrap_angle(a: f64) -> f64 {
+    if (-PI..=PI).contains(&a) {
+        a
+    } else {
+        let w = (a + PI).rem_euclid(2.0 * PI) - PI;
+        if w < -PI {
+            w + 2.0 * PI
+        } else {
+            w
+        }
+    }
+}
+
+/// CL, CD, CM at one Mach number.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct MachTable {
+    pub mach: f64,
+    pub cl: Curve,
+    pub cd: Curve,
+    pub cm: Curve,
+    pub derived: Derived,
+}
+
+/// Quantities derived from a table (per Mach number).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct Derived {
+    /// Zero-lift angle α_0 (rad).
+    pub alpha0: f64,
+    /// Lift-curve slope C_lα (1/rad), least squares over the tabulated points within ±6° of α_0.
+    pub lift_slope: f64,
+    /// Static stall angle α_ss (rad): the angle of the first CL maximum above α_0.
+    pub alpha_stall: f64,
+    /// CL at α_ss.
+    pub cl_max: f64,
+    /// Negative static stall angle (first CL minimum below α_0), rad.
+    pub alpha_stall_neg: f64,
+    /// CL at the negative stall angle.
+    pub cl_min: f64,
+    /// Zero-lift moment C_M0.
+    pub cm0: f64,
+}
+
+/// Section coefficients from a table look-up.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Coeffs {
+    pub cl: f64,
+    pub cd: f64,
+    pub cm: f64,
+}
+
+/// A static airfoil table, possibly with a Mach dimension (tables sorted by Mach).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct AirfoilTable {
+    pub name: String,
+    pub tables: Vec<MachTable>,
+}
+
+impl AirfoilTable {
+    /// Reads a table file; the form is chosen from the content (C81 when the first
+    /// non-comment line is not a CSV header). Errors name the file and the line.
+    pub fn from_file(path: &Path) -> Result<AirfoilTable, TableError> {
+        let text = std::fs::read_to_string(path).map_err(|e| TableError {
+            file: path.display().to_string(),
+            line: 0,
+            message: format!("cannot read the airfoil table: {e}"),
+        })?;
+        Self::from_str(&path.display().to_string(), &text)
+    }
+
+    /// Parses a table from text; `file` is only used in error messages.
+    pub fn from_str(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
+        let first = text
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with('#'))
+            .unwrap_or("");
+        if first.to_ascii_lowercase().contains("alpha_deg") {
+            parse_csv(file, text)
+        } else {
+            parse_c81(file, text)
+        }
+    }
+
+    /// Builds a table from per-Mach curves (α in rad), deriving the characteristic angles.
+    pub fn from_curves(name: &str, mut rows: Vec<(f64, Curve, Curve, Curve)>) -> AirfoilTable {
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let tables = rows
+            .into_iter()
+            .map(|(mach, cl, cd, cm)| {
+                let derived = derive(&cl, &cm);
+                MachTable {
+                    mach,
+                    cl,
+                    cd,
+                    cm,
+                    derived,
+                }
+            })
+            .collect();
+        AirfoilTable {
+            name: name.to_string(),
+            tables,
+        }
+    }
+
+    /// Bracketing tables and weight for Mach `m` (constant outside the tabulated range).
+    #[inline]
+    fn bracket(&self, mach: f64) -> (usize, usize, f64) {
+        let t = &self.tables;
+        let n = t.len();
+        if n == 1 || mach <= t[0].mach {
+            return (0, 0, 0.0);
+        }
+        if mach >= t[n - 1].mach {
+            return (n - 1, n - 1, 0.0);
+        }
+        let mut i = 0;
+        while t[i + 1].mach < mach {
+            i += 1;
+        }
+        let w = (mach - t[i].mach) / (t[i + 1].mach - t[i].mach);
+        (i, i + 1, w)
+    }
+
+    /// CL, CD, CM at α (rad, any value) and Mach number.
+    #[inline]
+    pub fn coeffs(&self, alpha: f64, mach: f64) -> Coeffs {
+        let (i, j, w) = self.bracket(mach);
+        let a = &self.tables[i];
+        let ca = Coeffs {
+            cl: a.cl.eval(alpha),
+            cd: a.cd.eval(alpha),
+            cm: a.cm.eval(alpha),
+        };
+        if i == j {
+            return ca;
+        }
+        let b = &self.tables[j];
+        Coeffs {
+            cl: ca.cl + w * (b.cl.eval(alpha) - ca.cl),
+            cd: ca.cd + w * (b.cd.eval(alpha) - ca.cd),
+            cm: ca.cm + w * (b.cm.eval(alpha) - ca.cm),
+        }
+    }
+
+    /// Derived quantities interpolated in Mach.
+    pub fn derived(&self, mach: f64) -> Derived {
+        let (i, j, w) = self.bracket(mach);
+        let a = self.tables[i].derived;
+        if i == j {
+            return a;
+        }
+        let b = self.tables[j].derived;
+        let l = |x: f64, y: f64| x + w * (y - x);
+        Derived {
+            alpha0: l(a.alpha0, b.alpha0),
+            lift_slope: l(a.lift_slope, b.lift_slope),
+            alpha_stall: l(a.alpha_stall, b.alpha_stall),
+            cl_max: l(a.cl_max, b.cl_max),
+            alpha_stall_neg: l(a.alpha_stall_neg, b.alpha_stall_neg),
+            cl_min: l(a.cl_min, b.cl_min),
+            cm0: l(a.cm0, b.cm0),
+        }
+    }
+}
+
+/// Derives α_0, C_lα, α_ss, CL_max and C_M0 from one Mach table.
+fn derive(cl: &Curve, cm: &Curve) -> Derived {
+    let (al, v) = (cl.alphas(), cl.values());
+    let lim = 20f64.to_radians();
+    // Zero-lift angle: the sign change of CL (rising) nearest to α = 0 within ±20°.
+    let mut alpha0 = 0.0;
+    let mut best = f64::INFINITY;
+    for i in 0..al.len() - 1 {
+        if al[i] < -lim || al[i + 1] > lim {
+            continue;
+        }
+        if v[i] <= 0.0 && v[i + 1] >= 0.0 && v[i + 1] > v[i] {
+            let a = al[i] - v[i] * (al[i + 1] - al[i]) / (v[i + 1] - v[i]);
+            if a.abs() < best {
+                best = a.abs();
+                alpha0 = a;
+            }
+        }
+    }
+    // Lift slope: least squares through (α_0, 0) over the tabulated points within ±6° of α_0.
+    let win = 6f64.to_radians() + 1e-9;
+    let (mut sxx, mut sxy) = (0.0, 0.0);
+    for (a, c) in al.iter().zip(v) {
+        let x = a - alpha0;
+        if x.abs() <= win {
+            sxx += x * x;
+            sxy += x * c;
+        }
+    }
+    let lift_slope = if sxx > 0.0 {
+        sxy / sxx
+    } else {
+        // Too coarse near α_0: secant through the neighbours.
+        (cl.eval(alpha0 + win) - cl.eval(alpha0 - win)) / (2.0 * win)
+    };
+    // Static stall: first local maximum of CL above α_0 (the tabulated point), and the first
+    // local minimum below.
+    let i0 = al.iter().position(|&a| a > alpha0).unwrap_or(0);
+    let mut ip = i0;
+    while ip + 1 < al.len() && v[ip + 1] >= v[ip] {
+        ip += 1;
+    }
+    let mut im = i0.saturating_sub(1);
+    while im >= 1 && v[im - 1] <= v[im] {
+        im -= 1;
+    }
+    Derived {
+        alpha0,
+        lift_slope,
+        alpha_stall: al[ip],
+        cl_max: v[ip],
+        alpha_stall_neg: al[im],
+        cl_min: v[im],
+        cm0: cm.eval(alpha0),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table() -> AirfoilTable {
+        let text = include_str!("../../resources/naca0012.csv");
+        AirfoilTable::from_str("naca0012.csv", text).unwrap()
+    }
+
+    #[test]
+    fn wrap_is_periodic() {
+        for a in [-7.0, -3.2, -PI, 0.3, PI, 3.5, 10.0] {
+            let w = wrap_angle(a);
+            assert!((-PI..=PI).contains(&w), "{a} -> {w}");
+            assert!(((a - w) / (2.0 * PI)).fract().abs() < 1e-12 || ((a - w) / (2.0 * PI)).fract().abs() > 1.0 - 1e-12);
+        }
+    }
+
+    #[test]
+    fn bucket_lookup_equals_brute_force_interpolation() {
+        // Oracle: a direct linear scan. The bucket index must give the same value everywhere,
+        // including exactly at breakpoints and at ±180°.
+        let t = table();
+        for mt in &t.tables {
+            for c in [&mt.cl, &mt.cd, &mt.cm] {
+                let (x, y) = (c.alphas(), c.values());
+                for k in 0..=20_000 {
+                    let a = -PI + 2.0 * PI * k as f64 / 20_000.0;
+                    let i = (0..x.len() - 1).find(|&i| x[i + 1] >= a).unwrap();
+                    let want = y[i] + (a - x[i]) / (x[i + 1] - x[i]) * (y[i + 1] - y[i]);
+                    assert!((c.eval(a) - want).abs() < 1e-12, "a={a}");
+                }
+                for (xa, ya) in x.iter().zip(y) {
+                    assert!((c.eval(*xa) - ya).abs() < 1e-12);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn derived_naca0012_m03() {
+        // The shipped C81 deck at M 0.3: CL = 0.11/deg in the linear range (0.22 per 2°),
+        // CLmax 1.28 at 13° (shared/data/naca0012-static/README.md), symmetric so α_0 = 0.
+        let t = table();
+        let d = t.derived(0.3);
+        assert!(d.alpha0.abs() < 1e-9);
+        assert!((d.lift_slope - 0.11 * 180.0 / PI).abs() < 1e-9, "{}", d.lift_slope);
+        assert!((d.alpha_stall.to_degrees() - 13.0).abs() < 1e-9);
+        assert!((d.cl_max - 1.28).abs() < 1e-12);
+        assert!((d.alpha_stall_neg.to_degrees() + 13.0).abs() < 1e-9);
+        assert_eq!(d.cm0, 0.0);
+    }
+
+    #[test]
+    fn mach_interpolation_is_linear_and_held_outside() {
+        let t = table();
+        let a = 12f64.to_radians();
+        let c2 = t.coeffs(a, 0.2).cl;
+        let c3 = t.coeffs(a, 0.3).cl;
+        assert!((t.coeffs(a, 0.25).cl - 0.5 * (c2 + c3)).abs() < 1e-12);
+        assert_eq!(t.coeffs(a, 0.0).cl, c2);
+        assert_eq!(t.coeffs(a, 0.99).cl, t.coeffs(a, 0.9).cl);
+    }
+}

@@ -1,0 +1,148 @@
+//! Blade-element kinematics (rotor-inflow.md §2): pitch, velocities, inflow angle, angle of
+//! attack, sweep and Mach number at one blade section, rigid blade, no flap.
+
+use crate::airfoil::wrap_angle;
+use serde::{Deserialize, Serialize};
+
+/// Rotor control and flight inputs (the FMU inputs), SI and rad.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RotorInputs {
+    /// Collective θ_0 at 0.75 R (rad).
+    pub collective: f64,
+    /// Lateral/longitudinal cyclic: θ = θ_0 + θ_tw + θ_1c cos ψ + θ_1s sin ψ (rad).
+    pub cyclic_cos: f64,
+    pub cyclic_sin: f64,
+    /// Rotor speed Ω (rad/s), counter-clockwise seen from above.
+    pub omega: f64,
+    /// Free-stream speed V∞ (m/s).
+    pub v_inf: f64,
+    /// Shaft angle α_s (rad), positive nose-up / aft tilt (rotor-inflow.md §1).
+    pub shaft_angle: f64,
+}
+
+impl Default for RotorInputs {
+    /// Hover of the NASA Langley rotor at 2113 rpm with θ_0.75 = 8°.
+    fn default() -> Self {
+        RotorInputs {
+            collective: 8f64.to_radians(),
+            cyclic_cos: 0.0,
+            cyclic_sin: 0.0,
+            omega: 221.27,
+            v_inf: 0.0,
+            shaft_angle: 0.0,
+        }
+    }
+}
+
+impl RotorInputs {
+    /// In-plane free-stream component V∞ cos α_s (m/s), towards ψ = 0.
+    #[inline]
+    pub fn v_inplane(&self) -> f64 {
+        self.v_inf * self.shaft_angle.cos()
+    }
+
+    /// Free-stream component down through the disk, −V∞ sin α_s (m/s): λ_f ΩR.
+    #[inline]
+    pub fn v_through(&self) -> f64 {
+        -self.v_inf * self.shaft_angle.sin()
+    }
+}
+
+/// Kinematic state of one blade section (dimensional, SI).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SectionKinematics {
+    /// Tangential velocity U_T (m/s), positive from leading to trailing edge (normal flow).
+    pub ut: f64,
+    /// Normal velocity U_P (m/s), positive down through the disk.
+    pub up: f64,
+    /// Radial velocity U_R (m/s), positive outboard.
+    pub ur: f64,
+    /// Resultant in the blade-normal plane, √(U_T² + U_P²) (m/s).
+    pub speed: f64,
+    /// Inflow angle φ = atan2(U_P, U_T) (rad), in (−π, π].
+    pub phi: f64,
+    /// Blade pitch θ (rad) and its rate θ̇ (rad/s).
+    pub theta: f64,
+    pub theta_dot: f64,
+    /// Angle of attack α = θ − φ wrapped into [−π, π] (rad).
+    pub alpha: f64,
+    /// Sweep angle Λ = atan2(U_R, |U_T|) (rad).
+    pub sweep: f64,
+    /// Section Mach number √(U_T² + U_P² + U_R²)/a∞.
+    pub mach: f64,
+}
+
+/// Kinematics at blade azimuth ψ (rad), station r (m, with twist θ_tw at that station) and local
+/// induced velocity v_i (m/s, positive down). Rigid blade, zero flap (rotor-inflow.md §2.2).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub fn section(
+    inp: &RotorInputs,
+    v_inplane: f64,
+    v_through: f64,
+    psi: f64,
+    r: f64,
+    twist: f64,
+    v_induced: f64,
+    speed_of_sound: f64,
+) -> SectionKinematics {
+    let (s, c) = psi.sin_cos();
+    let ut = inp.omega * r + v_inplane * s;
+    let up = v_through + v_induced;
+    let ur = v_inplane * c;
+    let theta = inp.collective + twist + inp.cyclic_cos * c + inp.cyclic_sin * s;
+    // §2.1: θ* = −θ_1c sin ψ + θ_1s cos ψ with inputs held over the step; θ̇ = Ω θ*.
+    let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c);
+    let speed = ut.hypot(up);
+    let phi = up.atan2(ut);
+    SectionKinematics {
+        ut,
+        up,
+        ur,
+        speed,
+        phi,
+        theta,
+        theta_dot,
+        alpha: wrap_angle(theta - phi),
+        sweep: ur.atan2(ut.abs()),
+        mach: (speed * speed + ur * ur).sqrt() / speed_of_sound,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn advancing_and_retreating_side() {
+        let inp = RotorInputs {
+            v_inf: 40.0,
+            cyclic_sin: -0.05,
+            ..RotorInputs::default()
+        };
+        let (vx, vz) = (inp.v_inplane(), inp.v_through());
+        let r = 0.5;
+        let adv = section(&inp, vx, vz, PI / 2.0, r, 0.0, 2.0, 340.0);
+        let ret = section(&inp, vx, vz, 1.5 * PI, r, 0.0, 2.0, 340.0);
+        assert!((adv.ut - (inp.omega * r + 40.0)).abs() < 1e-9);
+        assert!((ret.ut - (inp.omega * r - 40.0)).abs() < 1e-9);
+        // θ_1s < 0 lowers pitch on the advancing side.
+        assert!(adv.theta < ret.theta);
+        assert!(ret.alpha > adv.alpha);
+        // At ψ = 0 the radial flow is outboard (free stream blows towards the tail).
+        let tail = section(&inp, vx, vz, 0.0, r, 0.0, 0.0, 340.0);
+        assert!((tail.ur - 40.0).abs() < 1e-12 && tail.sweep > 0.0);
+    }
+
+    #[test]
+    fn reverse_flow_gives_alpha_near_180() {
+        let inp = RotorInputs {
+            v_inf: 80.0,
+            ..RotorInputs::default()
+        };
+        let k = section(&inp, 80.0, 0.0, 1.5 * PI, 0.1, 0.0, 1.0, 340.0);
+        assert!(k.ut < 0.0);
+        assert!(k.alpha.abs() > PI / 2.0, "{}", k.alpha);
+    }
+}

@@ -1,0 +1,397 @@
+//! The rotating environment (rotor-inflow.md): Q rigid blades of K segments each, blade-element
+//! kinematics, section loads from the section model, an inflow model driven by the blade loads,
+//! and the blade/hub integrals.
+//!
+//! State is a plain value ([`RotorState`]): time and a flat vector `x` laid out by
+//! [`StateLayout`] — `x[0]` the azimuth ψ of blade 1 (∫Ω dt), then the inflow states (m/s).
+//! [`Rotor::advance`] takes the state in and gives it out, sub-stepping with RK4 so that no
+//! internal step exceeds `max_azimuth_step` of azimuth.
+
+pub mod geometry;
+pub mod inflow;
+pub mod kinematics;
+pub mod loads;
+
+pub use geometry::{GeometryParams, Segments};
+pub use kinematics::{RotorInputs, SectionKinematics};
+pub use loads::{RotorTotals, SectionLoad};
+
+use crate::airfoil::{AirfoilTable, Coeffs};
+use crate::integrate::{rk4_step, Rk4Buffers};
+use crate::section;
+use inflow::UniformInflow;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Rotor parameters: geometry, air and numerics.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RotorParams {
+    pub geometry: GeometryParams,
+    /// Air density ρ (kg/m³).
+    pub rho: f64,
+    /// Speed of sound a∞ (m/s).
+    pub speed_of_sound: f64,
+    /// Largest internal step in azimuth, Ω Δt (rad).
+    pub max_azimuth_step: f64,
+    pub inflow: UniformInflow,
+}
+
+impl RotorParams {
+    /// The NASA Langley rotor of rotor-inflow.md §6.2 at sea level.
+    pub fn nasa_langley(n_blades: usize, n_segments: usize) -> Self {
+        RotorParams {
+            geometry: GeometryParams::nasa_langley(n_blades, n_segments),
+            rho: 1.225,
+            speed_of_sound: 340.3,
+            max_azimuth_step: 2f64.to_radians(),
+            inflow: UniformInflow::default(),
+        }
+    }
+}
+
+/// Where each state lives in the flat state vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StateLayout {
+    pub azimuth: usize,
+    pub inflow: usize,
+    pub n_inflow: usize,
+    pub len: usize,
+}
+
+impl StateLayout {
+    pub fn new() -> Self {
+        StateLayout {
+            azimuth: 0,
+            inflow: 1,
+            n_inflow: 1,
+            len: 2,
+        }
+    }
+}
+
+impl Default for StateLayout {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The whole continuous state of the rotor model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RotorState {
+    /// Simulation time (s).
+    pub time: f64,
+    /// Flat state vector, see [`StateLayout`].
+    pub x: Vec<f64>,
+}
+
+/// Everything evaluated at one section.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SectionResult {
+    pub kin: SectionKinematics,
+    pub coeffs: Coeffs,
+    pub load: SectionLoad,
+}
+
+/// Outputs of the rotor at one instant. Per-section arrays are indexed q·K + j (blade-major).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RotorOutputs {
+    pub totals: RotorTotals,
+    /// C_T = T/(ρπR²(ΩR)²).
+    pub ct: f64,
+    /// Power Ω·torque (W).
+    pub power: f64,
+    /// Mean induced inflow ratio λ_m (positive down).
+    pub inflow_mean: f64,
+    pub sections: Vec<SectionResult>,
+}
+
+/// Why a step failed; the state is left at the last good value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    NonFinite { time: f64, what: String },
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::NonFinite { time, what } => {
+                write!(f, "the solution became non-finite near t = {time} s ({what})")
+            }
+        }
+    }
+}
+
+/// Scratch space for a rotor: RK4 stages and the per-section results of the last evaluation.
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    rk: Rk4Buffers,
+    sections: Vec<SectionResult>,
+    x: Vec<f64>,
+    /// Number of right-hand-side evaluations at which the momentum closure hit its floor.
+    pub clamp_events: u64,
+}
+
+/// The rotor model: parameters, precomputed segments and the airfoil table.
+#[derive(Debug, Clone)]
+pub struct Rotor {
+    pub params: RotorParams,
+    pub segments: Segments,
+    pub airfoil: AirfoilTable,
+    pub layout: StateLayout,
+}
+
+impl Rotor {
+    pub fn new(params: RotorParams, airfoil: AirfoilTable) -> Rotor {
+        Rotor {
+            segments: Segments::new(&params.geometry),
+            params,
+            airfoil,
+            layout: StateLayout::new(),
+        }
+    }
+
+    pub fn workspace(&self) -> Workspace {
+        let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
+        Workspace {
+            rk: Rk4Buffers::new(self.layout.len),
+            sections: vec![SectionResult::default(); n],
+            x: vec![0.0; self.layout.len],
+            clamp_events: 0,
+        }
+    }
+
+    fn tip_speed(&self, inp: &RotorInputs) -> f64 {
+        inp.omega * self.params.geometry.radius
+    }
+
+    /// Evaluates every section at state `x` (kinematics, coefficients, loads) into `sections`,
+    /// and returns the rotor totals.
+    fn eval_sections(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        sections: &mut [SectionResult],
+    ) -> RotorTotals {
+        let g = &self.params.geometry;
+        let (nq, nk) = (g.n_blades, g.n_segments);
+        let v_mean = x[self.layout.inflow];
+        let (vx, vz) = (inp.v_inplane(), inp.v_through());
+        let mut totals = RotorTotals::default();
+        for q in 0..nq {
+            let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
+            for j in 0..nk {
+                let s = &mut sections[q * nk + j];
+                s.kin = kinematics::section(
+                    inp,
+                    vx,
+                    vz,
+                    psi,
+                    self.segments.r[j],
+                    self.segments.twist[j],
+                    v_mean,
+                    self.params.speed_of_sound,
+                );
+                s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
+                s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
+                totals.add(&s.load, self.segments.r[j], self.segments.dr[j], psi);
+            }
+        }
+        totals
+    }
+
+    /// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped.
+    fn rhs(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        dx: &mut [f64],
+        sections: &mut [SectionResult],
+    ) -> bool {
+        let totals = self.eval_sections(inp, x, sections);
+        let l = &self.layout;
+        dx[l.azimuth] = inp.omega;
+        let (dv, clamped) = self.params.inflow.rhs(
+            totals.thrust,
+            self.params.rho,
+            self.params.geometry.radius,
+            inp.v_inplane(),
+            inp.v_through(),
+            x[l.inflow],
+            self.tip_speed(inp),
+        );
+        dx[l.inflow] = dv;
+        clamped
+    }
+
+    /// Revolution-averaged thrust at a frozen mean inflow `v` (m/s), starting azimuth `psi0`.
+    fn mean_thrust(&self, inp: &RotorInputs, v: f64, psi0: f64, ws: &mut Workspace) -> f64 {
+        const N_PSI: usize = 24;
+        let q = self.params.geometry.n_blades as f64;
+        let mut x = vec![0.0; self.layout.len];
+        let mut sum = 0.0;
+        for i in 0..N_PSI {
+            x[self.layout.azimuth] = psi0 + 2.0 * PI / q * i as f64 / N_PSI as f64;
+            x[self.layout.inflow] = v;
+            sum += self.eval_sections(inp, &x, &mut ws.sections).thrust;
+        }
+        sum / N_PSI as f64
+    }
+
+    /// The initial state: azimuth 0 and the steady inflow of the revolution-averaged loads
+    /// (rotor-inflow.md §4.2), found by bisection on the momentum balance
+    /// T̄(v)/(ρπR³) = 2 V_T(v) v / R.
+    pub fn initial_state(&self, inp: &RotorInputs, time: f64, ws: &mut Workspace) -> RotorState {
+        let mut x = vec![0.0; self.layout.len];
+        let tip = self.tip_speed(inp);
+        let p = &self.params;
+        let r = p.geometry.radius;
+        let mut g = |v: f64, ws: &mut Workspace| {
+            let t = self.mean_thrust(inp, v, 0.0, ws);
+            let (vt, _) =
+                inflow::uniform::mass_flow_total(inp.v_inplane(), inp.v_through(), v, tip);
+            t / (p.rho * PI * r.powi(3)) - 2.0 * vt * v / r
+        };
+        // Bracket the root, widening symmetrically about 0 up to the tip speed.
+        let mut a = 0.02 * tip.max(1e-6);
+        let (mut lo, mut hi) = (-a, a);
+        let (mut glo, mut ghi) = (g(lo, ws), g(hi, ws));
+        while glo.signum() == ghi.signum() && a < 2.0 * tip {
+            a *= 2.0;
+            lo = -a;
+            hi = a;
+            glo = g(lo, ws);
+            ghi = g(hi, ws);
+        }
+        let v = if glo.signum() == ghi.signum() || !glo.is_finite() || !ghi.is_finite() {
+            0.0
+        } else {
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if hi - lo <= 1e-13 * tip.max(1.0) {
+                    break;
+                }
+                let gm = g(mid, ws);
+                if gm.signum() == glo.signum() {
+                    lo = mid;
+                    glo = gm;
+                } else {
+                    hi = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        x[self.layout.inflow] = v;
+        RotorState { time, x }
+    }
+
+    /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
+    /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ 1).
+    pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
+        let by_azimuth = inp.omega.abs() * h / self.params.max_azimuth_step;
+        let rate = self.params.inflow.rate(
+            self.params.geometry.radius,
+            inp.v_inplane(),
+            inp.v_through(),
+            state.x[self.layout.inflow],
+            self.tip_speed(inp),
+        );
+        let n = by_azimuth.max(rate * h).ceil();
+        if n.is_finite() {
+            (n as usize).max(1)
+        } else {
+            1
+        }
+    }
+
+    /// Advances `state` by `h` seconds with inputs held constant (zero-order hold). On failure the
+    /// state is unchanged.
+    pub fn advance(
+        &self,
+        inp: &RotorInputs,
+        state: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+    ) -> Result<(), StepError> {
+        let n = self.substeps(inp, state, h);
+        let dt = h / n as f64;
+        let mut x = std::mem::take(&mut ws.x);
+        x.copy_from_slice(&state.x);
+        let mut clamps = 0u64;
+        for i in 0..n {
+            let t = state.time + i as f64 * dt;
+            let sections = &mut ws.sections;
+            rk4_step(&mut x, t, dt, &mut ws.rk, |_, xs, dx| {
+                if self.rhs(inp, xs, dx, sections) {
+                    clamps += 1;
+                }
+            });
+            if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+                ws.x = x;
+                return Err(StepError::NonFinite {
+                    time: t + dt,
+                    what: format!("state {k}"),
+                });
+            }
+        }
+        // Keep the azimuth in [0, 2π) so that long runs keep full precision.
+        x[self.layout.azimuth] = x[self.layout.azimuth].rem_euclid(2.0 * PI);
+        state.x.copy_from_slice(&x);
+        state.time += h;
+        ws.x = x;
+        ws.clamp_events += clamps;
+        Ok(())
+    }
+
+    /// Outputs at `state` (same evaluation as the right-hand side).
+    pub fn outputs(&self, inp: &RotorInputs, state: &RotorState, ws: &mut Workspace, out: &mut RotorOutputs) {
+        let totals = self.eval_sections(inp, &state.x, &mut ws.sections);
+        let g = &self.params.geometry;
+        let tip = self.tip_speed(inp);
+        let area = PI * g.radius * g.radius;
+        out.totals = totals;
+        out.ct = totals.thrust / (self.params.rho * area * tip * tip);
+        out.power = inp.omega * totals.torque;
+        out.inflow_mean = state.x[self.layout.inflow] / tip;
+        out.sections.clear();
+        out.sections.extend_from_slice(&ws.sections);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub(crate) fn default_rotor() -> Rotor {
+        let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv")).unwrap();
+        Rotor::new(RotorParams::nasa_langley(4, 10), t)
+    }
+
+    /// Hover, uniform momentum inflow: the steady state is λ = √(C_T/2) (momentum theory) —
+    /// exactly, since the dynamic uniform model's equilibrium is that balance.
+    #[test]
+    fn hover_initial_state_is_momentum_theory() {
+        let rotor = default_rotor();
+        let inp = RotorInputs::default();
+        let mut ws = rotor.workspace();
+        let s = rotor.initial_state(&inp, 0.0, &mut ws);
+        let mut out = RotorOutputs::default();
+        rotor.outputs(&inp, &s, &mut ws, &mut out);
+        let ideal = (out.ct / 2.0).sqrt();
+        assert!((out.inflow_mean / ideal - 1.0).abs() < 1e-9, "{} {}", out.inflow_mean, ideal);
+        // Hover is axisymmetric: no hub moments.
+        assert!(out.totals.hub_roll.abs() < 1e-9 * out.totals.thrust);
+    }
+
+    /// Stepping from the steady state stays there (hover, all blades identical).
+    #[test]
+    fn hover_is_an_equilibrium_of_the_dynamics() {
+        let rotor = default_rotor();
+        let inp = RotorInputs::default();
+        let mut ws = rotor.workspace();
+        let mut s = rotor.initial_state(&inp, 0.0, &mut ws);
+        let v0 = s.x[1];
+        rotor.advance(&inp, &mut s, 0.1, &mut ws).unwrap();
+        assert!((s.x[1] / v0 - 1.0).abs() < 1e-9);
+        assert!((s.time - 0.1).abs() < 1e-15);
+    }
+}
