@@ -318,7 +318,10 @@ mod tests {
         for a in [-7.0, -3.2, -PI, 0.3, PI, 3.5, 10.0] {
             let w = wrap_angle(a);
             assert!((-PI..=PI).contains(&w), "{a} -> {w}");
-            assert!(((a - w) / (2.0 * PI)).fract().abs() < 1e-12 || ((a - w) / (2.0 * PI)).fract().abs() > 1.0 - 1e-12);
+            assert!(
+                ((a - w) / (2.0 * PI)).fract().abs() < 1e-12
+                    || ((a - w) / (2.0 * PI)).fract().abs() > 1.0 - 1e-12
+            );
         }
     }
 
@@ -350,7 +353,11 @@ mod tests {
         let t = table();
         let d = t.derived(0.3);
         assert!(d.alpha0.abs() < 1e-9);
-        assert!((d.lift_slope - 0.11 * 180.0 / PI).abs() < 1e-9, "{}", d.lift_slope);
+        assert!(
+            (d.lift_slope - 0.11 * 180.0 / PI).abs() < 1e-9,
+            "{}",
+            d.lift_slope
+        );
         assert!((d.alpha_stall.to_degrees() - 13.0).abs() < 1e-9);
         assert!((d.cl_max - 1.28).abs() < 1e-12);
         assert!((d.alpha_stall_neg.to_degrees() + 13.0).abs() < 1e-9);

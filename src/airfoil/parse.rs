@@ -42,7 +42,10 @@ fn build_curve(file: &str, what: &str, pts: &[(f64, f64, usize)]) -> Result<Curv
         return Err(err(
             file,
             line,
-            format!("{what}: too few rows ({}; at least 2 are needed)", pts.len()),
+            format!(
+                "{what}: too few rows ({}; at least 2 are needed)",
+                pts.len()
+            ),
         ));
     }
     for w in pts.windows(2) {
@@ -82,10 +85,13 @@ fn build_curve(file: &str, what: &str, pts: &[(f64, f64, usize)]) -> Result<Curv
 }
 
 fn parse_number(file: &str, line: usize, col: &str, s: &str) -> Result<f64, TableError> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| err(file, line, format!("column '{col}': '{}' is not a number", s.trim())))?;
+    let v: f64 = s.trim().parse().map_err(|_| {
+        err(
+            file,
+            line,
+            format!("column '{col}': '{}' is not a number", s.trim()),
+        )
+    })?;
     if !v.is_finite() {
         return Err(err(
             file,
@@ -118,13 +124,19 @@ pub fn parse_csv(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         }
         let cells: Vec<&str> = line.split(',').collect();
         let Some((_, cols)) = &header else {
-            let cols: Vec<String> = cells.iter().map(|c| c.trim().to_ascii_lowercase()).collect();
+            let cols: Vec<String> = cells
+                .iter()
+                .map(|c| c.trim().to_ascii_lowercase())
+                .collect();
             for need in ["alpha_deg", "cl", "cd", "cm"] {
                 if !cols.iter().any(|c| c == need) {
                     return Err(err(
                         file,
                         ln,
-                        format!("header lacks the column '{need}' (found: {})", cols.join(",")),
+                        format!(
+                            "header lacks the column '{need}' (found: {})",
+                            cols.join(",")
+                        ),
                     ));
                 }
             }
@@ -144,7 +156,11 @@ pub fn parse_csv(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
             Some(i) => {
                 let m = parse_number(file, ln, "mach", cells[i])?;
                 if !(0.0..5.0).contains(&m) {
-                    return Err(err(file, ln, format!("column 'mach': {m} is out of range 0..5")));
+                    return Err(err(
+                        file,
+                        ln,
+                        format!("column 'mach': {m} is out of range 0..5"),
+                    ));
                 }
                 m
             }
@@ -214,7 +230,11 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         k += 1;
     }
     if k >= lines.len() {
-        return Err(err(file, 0, "empty file (neither a CSV header nor a C81 title line)"));
+        return Err(err(
+            file,
+            0,
+            "empty file (neither a CSV header nor a C81 title line)",
+        ));
     }
     let title = lines[k];
     let tl = k + 1;
@@ -229,13 +249,23 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
     let counts: Result<Vec<usize>, _> = (0..6)
         .map(|i| title[30 + 2 * i..32 + 2 * i].trim().parse::<usize>())
         .collect();
-    let counts = counts.map_err(|_| err(file, tl, "C81 title: the six I2 counts after column 30 are not integers"))?;
+    let counts = counts.map_err(|_| {
+        err(
+            file,
+            tl,
+            "C81 title: the six I2 counts after column 30 are not integers",
+        )
+    })?;
     k += 1;
     let mut subs: Vec<(Vec<f64>, Vec<Vec<(f64, f64, usize)>>)> = Vec::new();
     for (s, what) in ["CL", "CD", "CM"].iter().enumerate() {
         let (nm, na) = (counts[2 * s], counts[2 * s + 1]);
         if nm == 0 || na < 2 {
-            return Err(err(file, tl, format!("C81 {what}: {nm} Mach numbers and {na} angles")));
+            return Err(err(
+                file,
+                tl,
+                format!("C81 {what}: {nm} Mach numbers and {na} angles"),
+            ));
         }
         // Mach line(s).
         let mut mach = Vec::new();
@@ -274,7 +304,11 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
             while vals.len() < nm {
                 let ln2 = k + 1;
                 let cont = lines.get(k).ok_or_else(|| {
-                    err(file, ln2, format!("C81 {what}: file ends inside a continued row"))
+                    err(
+                        file,
+                        ln2,
+                        format!("C81 {what}: file ends inside a continued row"),
+                    )
                 })?;
                 let f = fields7(cont);
                 // Continuation lines start with a blank 7-character angle field.
@@ -282,7 +316,11 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
                     vals.push(parse_number(file, ln2, what, c)?);
                 }
                 if f.len() <= 1 {
-                    return Err(err(file, ln2, format!("C81 {what}: empty continuation row")));
+                    return Err(err(
+                        file,
+                        ln2,
+                        format!("C81 {what}: empty continuation row"),
+                    ));
                 }
                 k += 1;
             }
@@ -290,7 +328,10 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
                 return Err(err(
                     file,
                     ln,
-                    format!("C81 {what}: {} values where {nm} Mach numbers are declared", vals.len()),
+                    format!(
+                        "C81 {what}: {} values where {nm} Mach numbers are declared",
+                        vals.len()
+                    ),
                 ));
             }
             for (m, v) in vals.into_iter().enumerate() {
@@ -313,7 +354,11 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         }
     }
     if rows.is_empty() {
-        return Err(err(file, tl, "C81: no Mach number is tabulated for all of CL, CD and CM"));
+        return Err(err(
+            file,
+            tl,
+            "C81: no Mach number is tabulated for all of CL, CD and CM",
+        ));
     }
     Ok(AirfoilTable::from_curves(&name, rows))
 }
@@ -322,7 +367,8 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
 mod tests {
     use super::*;
 
-    const GOOD: &str = "# test\nalpha_deg,CL,CD,CM\n-180,0,0.02,0\n0,0,0.01,\n10,1.0,,0\n180,0,0.02,0\n";
+    const GOOD: &str =
+        "# test\nalpha_deg,CL,CD,CM\n-180,0,0.02,0\n0,0,0.01,\n10,1.0,,0\n180,0,0.02,0\n";
 
     #[test]
     fn reads_blank_cells_as_untabulated() {
@@ -372,10 +418,17 @@ mod tests {
     #[test]
     fn reads_c81() {
         let f = |x: f64| format!("{x:>7.3}");
-        let mut s = format!("{:<30}{:>2}{:>2}{:>2}{:>2}{:>2}{:>2}\n", "TEST 0012", 2, 3, 2, 3, 1, 3);
+        let mut s = format!(
+            "{:<30}{:>2}{:>2}{:>2}{:>2}{:>2}{:>2}\n",
+            "TEST 0012", 2, 3, 2, 3, 1, 3
+        );
         for sub in 0..3 {
             let machs: &[f64] = if sub == 2 { &[0.3] } else { &[0.3, 0.5] };
-            s += &format!("{:7}{}\n", "", machs.iter().map(|m| f(*m)).collect::<String>());
+            s += &format!(
+                "{:7}{}\n",
+                "",
+                machs.iter().map(|m| f(*m)).collect::<String>()
+            );
             for a in [-180.0, 0.0, 180.0] {
                 let v: Vec<f64> = machs.iter().map(|m| m + a / 1000.0 + sub as f64).collect();
                 // The second Mach value goes on a continuation line (blank angle field), the
@@ -390,7 +443,9 @@ mod tests {
         assert_eq!(t.name, "TEST 0012");
         assert_eq!(t.tables.len(), 1, "only M 0.3 has all three");
         let c = t.coeffs(0.0, 0.3);
-        assert!((c.cl - 0.3).abs() < 1e-12 && (c.cd - 1.3).abs() < 1e-12 && (c.cm - 2.3).abs() < 1e-12);
+        assert!(
+            (c.cl - 0.3).abs() < 1e-12 && (c.cd - 1.3).abs() < 1e-12 && (c.cm - 2.3).abs() < 1e-12
+        );
         let e = AirfoilTable::from_str("t.c81", &s[..s.len() - 10]).unwrap_err();
         assert!(e.line > 0, "{e}");
     }

@@ -1,1 +1,15 @@
+//! The FMI 2.0 Co-Simulation shell — the only `unsafe` code of the crate (in `exports.rs` and
+//! the logger call of `instance.rs`).
+//!
+//! * [`variables`]: the one variable table (names, VRs, causality, bounds, slots);
+//! * [`model_description`]: modelDescription.xml, GUID and documentation, generated from it;
+//! * [`model`]: the FMU parameters and the model adapter (safe, FMI-free logic);
+//! * [`instance`]: the state machine, logging, sub-stepping and FMU state;
+//! * [`exports`]: the 34 C functions, each a call into one guard.
 
+pub mod exports;
+pub mod ffi;
+pub mod instance;
+pub mod model;
+pub mod model_description;
+pub mod variables;

@@ -57,7 +57,9 @@ impl Segments {
     pub fn new(g: &GeometryParams) -> Segments {
         let n = g.n_segments;
         let w = (1.0 - g.root_cutout) / n as f64;
-        let rbar: Vec<f64> = (0..n).map(|j| g.root_cutout + (j as f64 + 0.5) * w).collect();
+        let rbar: Vec<f64> = (0..n)
+            .map(|j| g.root_cutout + (j as f64 + 0.5) * w)
+            .collect();
         Segments {
             r: rbar.iter().map(|x| x * g.radius).collect(),
             dr: vec![w * g.radius; n],

@@ -115,7 +115,10 @@ impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             StepError::NonFinite { time, what } => {
-                write!(f, "the solution became non-finite near t = {time} s ({what})")
+                write!(
+                    f,
+                    "the solution became non-finite near t = {time} s ({what})"
+                )
             }
         }
     }
@@ -245,7 +248,7 @@ impl Rotor {
         let tip = self.tip_speed(inp);
         let p = &self.params;
         let r = p.geometry.radius;
-        let mut g = |v: f64, ws: &mut Workspace| {
+        let g = |v: f64, ws: &mut Workspace| {
             let t = self.mean_thrust(inp, v, 0.0, ws);
             let (vt, _) =
                 inflow::uniform::mass_flow_total(inp.v_inplane(), inp.v_through(), v, tip);
@@ -343,7 +346,13 @@ impl Rotor {
     }
 
     /// Outputs at `state` (same evaluation as the right-hand side).
-    pub fn outputs(&self, inp: &RotorInputs, state: &RotorState, ws: &mut Workspace, out: &mut RotorOutputs) {
+    pub fn outputs(
+        &self,
+        inp: &RotorInputs,
+        state: &RotorState,
+        ws: &mut Workspace,
+        out: &mut RotorOutputs,
+    ) {
         let totals = self.eval_sections(inp, &state.x, &mut ws.sections);
         let g = &self.params.geometry;
         let tip = self.tip_speed(inp);
@@ -362,7 +371,9 @@ mod tests {
     use super::*;
 
     pub(crate) fn default_rotor() -> Rotor {
-        let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv")).unwrap();
+        let t =
+            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+                .unwrap();
         Rotor::new(RotorParams::nasa_langley(4, 10), t)
     }
 
@@ -377,7 +388,12 @@ mod tests {
         let mut out = RotorOutputs::default();
         rotor.outputs(&inp, &s, &mut ws, &mut out);
         let ideal = (out.ct / 2.0).sqrt();
-        assert!((out.inflow_mean / ideal - 1.0).abs() < 1e-9, "{} {}", out.inflow_mean, ideal);
+        assert!(
+            (out.inflow_mean / ideal - 1.0).abs() < 1e-9,
+            "{} {}",
+            out.inflow_mean,
+            ideal
+        );
         // Hover is axisymmetric: no hub moments.
         assert!(out.totals.hub_roll.abs() < 1e-9 * out.totals.thrust);
     }

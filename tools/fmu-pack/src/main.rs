@@ -1,1 +1,287 @@
-fn main(){}
+//! fmu-pack: builds the release cdylib of rotor-airloads for a blade/segment configuration,
+//! writes modelDescription.xml and documentation/index.html from the variable table, copies
+//! resources/ and zips everything into an FMI 2.0 .fmu (fmi-conventions.md §8).
+//!
+//! `cargo run --release -p fmu-pack [-- --blades N --segments M --out PATH]`
+//! Same inputs give a byte-identical FMU: entries are sorted, timestamps and permissions fixed,
+//! and generationDateAndTime comes from SOURCE_DATE_EPOCH or the version's fixed date.
+
+use rotor_airloads::fmi2::model_description::{
+    documentation_html, model_description_xml, GENERATION_DATE, MODEL_IDENTIFIER,
+};
+use rotor_airloads::fmi2::variables::Config;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+const USAGE: &str =
+    "usage: fmu-pack [--blades N] [--segments M] [--out PATH] [--xml-only] [--no-build]
+  --blades N      number of blades (default 4)
+  --segments M    segments per blade (default 10)
+  --out PATH      output .fmu (default target/fmu/RotorAirloads.fmu)
+  --xml-only      only (re)write modelDescription/modelDescription.xml of the default build
+  --extra DIR     also copy the files of DIR into the FMU's documentation/ (regression files)";
+
+struct Args {
+    config: Config,
+    out: Option<PathBuf>,
+    xml_only: bool,
+    extra: Vec<PathBuf>,
+}
+
+fn parse_args() -> Result<Args, String> {
+    let mut a = Args {
+        config: Config::DEFAULT,
+        out: None,
+        xml_only: false,
+        extra: Vec::new(),
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = |name: &str| it.next().ok_or_else(|| format!("{name} needs a value"));
+        match flag.as_str() {
+            "--blades" | "--segments" => {
+                let v = value(&flag)?;
+                let n: usize = v
+                    .parse()
+                    .ok()
+                    .filter(|&n| (1..=64).contains(&n))
+                    .ok_or_else(|| format!("{flag} {v}: expected an integer 1..64"))?;
+                if flag == "--blades" {
+                    a.config.n_blades = n;
+                } else {
+                    a.config.n_segments = n;
+                }
+            }
+            "--out" => a.out = Some(PathBuf::from(value("--out")?)),
+            "--extra" => a.extra.push(PathBuf::from(value("--extra")?)),
+            "--xml-only" => a.xml_only = true,
+            "-h" | "--help" => return Err(USAGE.to_string()),
+            other => return Err(format!("unknown argument '{other}'\n{USAGE}")),
+        }
+    }
+    Ok(a)
+}
+
+/// YYYY-MM-DDThh:mm:ssZ from Unix seconds (civil-from-days, proleptic Gregorian).
+fn iso_date(secs: i64) -> String {
+    let days = secs.div_euclid(86_400);
+    let rem = secs.rem_euclid(86_400);
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + if m <= 2 { 1 } else { 0 };
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
+}
+
+fn generation_date() -> String {
+    std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse::<i64>().ok())
+        .map(iso_date)
+        .unwrap_or_else(|| GENERATION_DATE.to_string())
+}
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("workspace root")
+}
+
+/// Builds the cdylib for `config` in its own target directory (the counts are compile-time
+/// constants of the library), returns the path of the shared library.
+fn build_library(root: &Path, config: Config) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let target = root.join("target").join("fmu-build");
+    eprintln!(
+        "fmu-pack: building the release library for {} blades x {} segments",
+        config.n_blades, config.n_segments
+    );
+    let status = Command::new(cargo)
+        .current_dir(root)
+        .args([
+            "build",
+            "--release",
+            "--lib",
+            "-p",
+            "rotor-airloads",
+            "--target-dir",
+        ])
+        .arg(&target)
+        .env("ROTOR_AIRLOADS_BLADES", config.n_blades.to_string())
+        .env("ROTOR_AIRLOADS_SEGMENTS", config.n_segments.to_string())
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err("cargo build of the library failed".into());
+    }
+    let (prefix, ext) = platform_lib();
+    let lib = target
+        .join("release")
+        .join(format!("{prefix}rotor_airloads.{ext}"));
+    if !lib.exists() {
+        return Err(format!("built library not found at {}", lib.display()));
+    }
+    Ok(lib)
+}
+
+/// (library prefix, extension) and the FMI platform folder of this host.
+fn platform_lib() -> (&'static str, &'static str) {
+    if cfg!(target_os = "windows") {
+        ("", "dll")
+    } else if cfg!(target_os = "macos") {
+        ("lib", "dylib")
+    } else {
+        ("lib", "so")
+    }
+}
+
+fn platform_dir() -> &'static str {
+    if cfg!(target_os = "windows") {
+        "win64"
+    } else if cfg!(target_os = "macos") {
+        "darwin64"
+    } else {
+        // The fmi crate and fmpy look in linux64 also on aarch64 Linux (conventions §8).
+        "linux64"
+    }
+}
+
+/// Every file under `dir`, relative, sorted, skipping hidden files.
+fn files_under(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let entries = std::fs::read_dir(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+        for e in entries {
+            let e = e.map_err(|e| e.to_string())?;
+            let p = e.path();
+            let name = e.file_name();
+            if name.to_string_lossy().starts_with('.') {
+                continue;
+            }
+            let ft = e.file_type().map_err(|e| e.to_string())?;
+            if ft.is_dir() {
+                stack.push(p);
+            } else if ft.is_file() {
+                out.push(p.strip_prefix(dir).unwrap().to_path_buf());
+            }
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+fn zip_path(p: &Path) -> String {
+    p.components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+fn pack(args: &Args) -> Result<PathBuf, String> {
+    let root = workspace_root();
+    let date = generation_date();
+    let xml = model_description_xml(args.config, &date);
+    if args.xml_only {
+        let p = root.join("modelDescription/modelDescription.xml");
+        std::fs::write(&p, model_description_xml(Config::DEFAULT, GENERATION_DATE))
+            .map_err(|e| format!("{}: {e}", p.display()))?;
+        eprintln!("fmu-pack: wrote {}", p.display());
+        return Ok(p);
+    }
+    let lib = build_library(&root, args.config)?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        root.join("target/fmu")
+            .join(format!("{MODEL_IDENTIFIER}.fmu"))
+    });
+    if let Some(parent) = out.parent() {
+        std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+    }
+    // (name in the zip, contents, unix mode)
+    let mut entries: Vec<(String, Vec<u8>, u32)> = Vec::new();
+    entries.push(("modelDescription.xml".into(), xml.into_bytes(), 0o644));
+    let (_, ext) = platform_lib();
+    let bin = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    entries.push((
+        format!("binaries/{}/{MODEL_IDENTIFIER}.{ext}", platform_dir()),
+        bin,
+        0o755,
+    ));
+    entries.push((
+        "documentation/index.html".into(),
+        documentation_html(args.config).into_bytes(),
+        0o644,
+    ));
+    let res = root.join("resources");
+    for f in files_under(&res)? {
+        let data = std::fs::read(res.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
+        entries.push((format!("resources/{}", zip_path(&f)), data, 0o644));
+    }
+    for dir in &args.extra {
+        for f in files_under(dir)? {
+            let data = std::fs::read(dir.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
+            entries.push((format!("documentation/{}", zip_path(&f)), data, 0o644));
+        }
+    }
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = ZipWriter::new(file);
+    for (name, data, mode) in entries {
+        let opts = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .large_file(false)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(mode);
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| e.to_string())?;
+        zip.write_all(&data).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+fn main() -> ExitCode {
+    let args = match parse_args() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match pack(&args) {
+        Ok(p) => {
+            println!("{}", p.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::iso_date;
+
+    #[test]
+    fn dates() {
+        assert_eq!(iso_date(0), "1970-01-01T00:00:00Z");
+        assert_eq!(iso_date(1_765_584_000), "2025-12-13T00:00:00Z");
+        assert_eq!(iso_date(951_782_400), "2000-02-29T00:00:00Z");
+    }
+}

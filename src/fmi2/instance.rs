@@ -1,0 +1,714 @@
+//! One FMU instance: the FMI state machine, the logger, held inputs and parameters, sub-stepping
+//! through the model, and the FMU state (save, restore, serialise). Safe Rust; the C exports in
+//! `exports.rs` only convert pointers into slices and call in here.
+
+use super::ffi::*;
+use super::model::{resolve_resource, FmuParams, Model};
+use super::variables::{Causality, Config, Slot, VarType, Variable, VariableTable};
+use crate::rotor::{RotorInputs, RotorState};
+use serde::{Deserialize, Serialize};
+use std::ffi::CString;
+use std::path::PathBuf;
+
+/// FMI 2.0 Co-Simulation states (spec 4.2.4); we are synchronous, so StepInProgress, StepFailed
+/// and StepCanceled never occur.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FmiState {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+}
+
+impl FmiState {
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiState::Instantiated => "Instantiated",
+            FmiState::InitializationMode => "InitializationMode",
+            FmiState::StepComplete => "StepComplete",
+            FmiState::Terminated => "Terminated",
+            FmiState::Error => "Error",
+        }
+    }
+}
+
+/// The importer's logger (fmi-conventions.md §6).
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    instance_name: CString,
+    /// Info messages go out only when debug logging is on; warnings and errors always do.
+    pub on: bool,
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        name: &str,
+        on: bool,
+    ) -> Logger {
+        Logger {
+            callback,
+            env,
+            instance_name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
+            on,
+        }
+    }
+
+    /// Logs `msg`. `#` is doubled (the spec reserves `#r<vr>#`), the text is passed as a "%s"
+    /// argument so a `%` in it is never read as a format.
+    pub fn log(&self, status: fmi2Status, category: &str, msg: &str) {
+        if status == fmi2OK && !self.on {
+            return;
+        }
+        let Some(cb) = self.callback else { return };
+        let text = CString::new(msg.replace('#', "##").replace('\0', " ")).unwrap_or_default();
+        let cat = CString::new(category).unwrap_or_default();
+        // SAFETY: `cb` is the importer's logger from fmi2CallbackFunctions, called as the
+        // standard prescribes; every pointer passed is a NUL-terminated string that lives for the
+        // duration of the call, and "%s" consumes exactly the one variadic argument we pass.
+        unsafe {
+            cb(
+                self.env,
+                self.instance_name.as_ptr(),
+                status,
+                cat.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            );
+        }
+    }
+}
+
+/// The saved FMU state: everything needed to continue bitwise the same.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    pub fmi_state: FmiState,
+    pub params: FmuParams,
+    pub inputs: RotorInputs,
+    pub state: RotorState,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub needs_init: bool,
+    pub clamp_events: u64,
+}
+
+/// Magic, version and layout of serialised FMU states.
+const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
+pub const STATE_VERSION: u32 = 1;
+
+/// An FMU instance.
+pub struct Instance {
+    pub name: String,
+    pub logger: Logger,
+    pub state: FmiState,
+    pub table: VariableTable,
+    pub resources: Option<PathBuf>,
+    pub resource_error: Option<String>,
+    pub model: Model,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// Set when parameters or inputs changed before the initial state was computed.
+    needs_init: bool,
+    /// Strings returned by fmi2GetString stay valid until the next call on this instance.
+    strings: Vec<CString>,
+}
+
+/// Tolerance when comparing a communication point with the FMU time (relative, with a floor).
+fn time_tolerance(t: f64, h: f64) -> f64 {
+    1e-9 * t.abs().max(h.abs()).max(1e-3)
+}
+
+impl Instance {
+    pub fn new(name: &str, logger: Logger, resources: Result<PathBuf, String>) -> Instance {
+        let config = Config::built_in();
+        let (resources, resource_error) = match resources {
+            Ok(p) => (Some(p), None),
+            Err(e) => (None, Some(e)),
+        };
+        Instance {
+            name: name.to_string(),
+            logger,
+            state: FmiState::Instantiated,
+            table: VariableTable::new(config),
+            resources,
+            resource_error,
+            model: Model::new(config),
+            start_time: 0.0,
+            stop_time: None,
+            needs_init: true,
+            strings: Vec::new(),
+        }
+    }
+
+    /// Logs an error for `func`, moves to the Error state, returns fmi2Error.
+    pub fn fail(&mut self, func: &str, msg: &str) -> fmi2Status {
+        self.logger
+            .log(fmi2Error, "logStatusError", &format!("{func}: {msg}"));
+        self.state = FmiState::Error;
+        fmi2Error
+    }
+
+    pub fn info(&self, msg: &str) {
+        self.logger.log(fmi2OK, "logEvents", msg);
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
+        const F: &str = "fmi2SetupExperiment";
+        if !start.is_finite() {
+            return self.fail(F, &format!("startTime {start} is not finite"));
+        }
+        if let Some(s) = stop {
+            if !s.is_finite() || s < start {
+                return self.fail(
+                    F,
+                    &format!("stopTime {s} is not finite or before startTime {start}"),
+                );
+            }
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        self.model.state.time = start;
+        fmi2OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.state = FmiState::InitializationMode;
+        self.needs_init = true;
+        fmi2OK
+    }
+
+    /// Builds the rotor (loading and checking the airfoil table) and computes the initial state
+    /// if anything changed since the last time.
+    fn ensure_initialized(&mut self, func: &str) -> Result<(), fmi2Status> {
+        if !self.needs_init && self.model.rotor.is_some() {
+            return Ok(());
+        }
+        let res = self.resources.clone();
+        if let Err(e) = self.model.build(res.as_deref()) {
+            let extra = self
+                .resource_error
+                .as_ref()
+                .map(|r| format!(" ({r})"))
+                .unwrap_or_default();
+            return Err(self.fail(func, &format!("{e}{extra}")));
+        }
+        self.model.initialize(self.start_time);
+        self.needs_init = false;
+        self.info(&format!(
+            "{func}: initial state computed at t = {} s (airfoil table '{}')",
+            self.start_time, self.model.params.airfoil_file
+        ));
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        if let Err(s) = self.ensure_initialized("fmi2ExitInitializationMode") {
+            return s;
+        }
+        self.state = FmiState::StepComplete;
+        fmi2OK
+    }
+
+    pub fn terminate(&mut self) -> fmi2Status {
+        self.state = FmiState::Terminated;
+        fmi2OK
+    }
+
+    /// Back to the post-instantiate state with the start values of the XML.
+    pub fn reset(&mut self) -> fmi2Status {
+        self.model = Model::new(self.table.config);
+        self.state = FmiState::Instantiated;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.needs_init = true;
+        self.strings.clear();
+        fmi2OK
+    }
+
+    fn lookup(&self, func: &str, ty: VarType, vr: u32) -> Result<&Variable, String> {
+        self.table.lookup(ty, vr).ok_or_else(|| {
+            let others: Vec<String> = self
+                .table
+                .any_with_vr(vr)
+                .iter()
+                .map(|v| format!("{} '{}'", v.ty.name(), v.name))
+                .collect();
+            if others.is_empty() {
+                format!("{func}: unknown value reference {vr}")
+            } else {
+                format!(
+                    "{func}: value reference {vr} is not a {} variable (it is {})",
+                    ty.name(),
+                    others.join(", ")
+                )
+            }
+        })
+    }
+
+    /// Makes the outputs current before a Get (initial state in InitializationMode).
+    fn prepare_get(&mut self, func: &str, vrs: &[u32], ty: VarType) -> Result<(), fmi2Status> {
+        for &vr in vrs {
+            if let Err(e) = self.lookup(func, ty, vr) {
+                let e = e.clone();
+                return Err(self.fail(func, e.split_once(": ").map(|x| x.1).unwrap_or(&e)));
+            }
+        }
+        let needs_model = vrs.iter().any(|&vr| {
+            matches!(
+                self.table.lookup(ty, vr).map(|v| v.slot),
+                Some(Slot::Out(_) | Slot::Section(..))
+            )
+        });
+        if needs_model && self.state == FmiState::InitializationMode {
+            self.ensure_initialized(func)?;
+        }
+        if needs_model {
+            self.model.refresh_outputs();
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetReal", vrs, VarType::Real) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = self.table.lookup(VarType::Real, vr).expect("checked");
+            out[k] = self.real_value(v.slot);
+        }
+        fmi2OK
+    }
+
+    fn real_value(&self, slot: Slot) -> f64 {
+        let m = &self.model;
+        let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
+        match slot {
+            Slot::Time => m.state.time,
+            Slot::Input(id) => id.get(&m.inputs),
+            Slot::RealParam(id) => m.params.real(id),
+            Slot::SegmentRadius(j) => {
+                let w = (1.0 - m.params.root_cutout) / m.params.n_segments as f64;
+                m.params.radius * (m.params.root_cutout + (j as f64 + 0.5) * w)
+            }
+            Slot::SegmentWidth(_) => {
+                m.params.radius * (1.0 - m.params.root_cutout) / m.params.n_segments as f64
+            }
+            Slot::Out(id) if have_out => id.get(&m.outputs),
+            Slot::Section(q, i) if have_out => q.get(&m.outputs, i),
+            // Only reachable in Error/Terminated before any evaluation (debug reads).
+            _ => 0.0,
+        }
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetInteger", vrs, VarType::Integer) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            out[k] = match self
+                .table
+                .lookup(VarType::Integer, vr)
+                .expect("checked")
+                .slot
+            {
+                Slot::IntParam(id) => self.model.params.int(id),
+                _ => 0,
+            };
+        }
+        fmi2OK
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetBoolean", vrs, VarType::Boolean) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            out[k] = match self
+                .table
+                .lookup(VarType::Boolean, vr)
+                .expect("checked")
+                .slot
+            {
+                Slot::BoolParam(id) => self.model.params.boolean(id) as i32,
+                _ => 0,
+            };
+        }
+        fmi2OK
+    }
+
+    /// Returns pointers into strings owned by the instance, valid until the next call.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const i8]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetString", vrs, VarType::String) {
+            return s;
+        }
+        self.strings.clear();
+        for &vr in vrs {
+            let s = match self
+                .table
+                .lookup(VarType::String, vr)
+                .expect("checked")
+                .slot
+            {
+                Slot::StrParam(id) => self.model.params.string(id).to_string(),
+                _ => String::new(),
+            };
+            self.strings
+                .push(CString::new(s.replace('\0', " ")).unwrap_or_default());
+        }
+        for (k, s) in self.strings.iter().enumerate() {
+            out[k] = s.as_ptr();
+        }
+        fmi2OK
+    }
+
+    /// Checks that `v` may be set now; the message names the variable.
+    fn check_settable(&self, func: &str, v: &Variable) -> Result<(), String> {
+        if v.settable_in(self.state) {
+            return Ok(());
+        }
+        let what = match v.causality {
+            Causality::Output => "an output".to_string(),
+            Causality::Independent => "the independent variable".to_string(),
+            Causality::CalculatedParameter => "a calculated parameter".to_string(),
+            Causality::Parameter => format!("a {} parameter", v.variability.xml()),
+            Causality::Input => "an input".to_string(),
+        };
+        Err(format!(
+            "{func}: variable '{}' (vr {}) is {what} and cannot be set in state {}",
+            v.name,
+            v.vr,
+            self.state.name()
+        ))
+    }
+
+    fn check_bounds(func: &str, v: &Variable, x: f64) -> Result<(), String> {
+        if !x.is_finite() {
+            return Err(format!(
+                "{func}: value {x} for '{}' (vr {}) is not finite",
+                v.name, v.vr
+            ));
+        }
+        let lo = v.min.unwrap_or(f64::NEG_INFINITY);
+        let hi = v.max.unwrap_or(f64::INFINITY);
+        if x < lo || x > hi {
+            let unit = v.unit.unwrap_or("");
+            return Err(format!(
+                "{func}: value {x} {unit} for '{}' (vr {}) is outside its declared range [{lo}, {hi}]",
+                v.name, v.vr
+            ));
+        }
+        Ok(())
+    }
+
+    /// Validates a whole Set batch before applying any of it.
+    fn validate_set<T: Copy>(
+        &self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        vals: &[T],
+        check: impl Fn(&Variable, T) -> Result<(), String>,
+    ) -> Result<Vec<Slot>, String> {
+        let mut slots = Vec::with_capacity(vrs.len());
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let v = self.lookup(func, ty, vr)?;
+            self.check_settable(func, v)?;
+            check(v, x)?;
+            slots.push(v.slot);
+        }
+        Ok(slots)
+    }
+
+    fn after_set(&mut self, slots: &[Slot]) {
+        let changes_state = slots.iter().any(|s| {
+            matches!(
+                s,
+                Slot::RealParam(_) | Slot::IntParam(_) | Slot::BoolParam(_) | Slot::StrParam(_)
+            )
+        });
+        match self.state {
+            FmiState::StepComplete => {
+                if changes_state {
+                    self.model.apply_tunables();
+                }
+            }
+            _ => self.needs_init = true,
+        }
+        self.model.outputs_valid = false;
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        const F: &str = "fmi2SetReal";
+        let slots = match self.validate_set(F, VarType::Real, vrs, vals, |v, x| {
+            Self::check_bounds(F, v, x)
+        }) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetReal: ")),
+        };
+        for (slot, &x) in slots.iter().zip(vals) {
+            match *slot {
+                Slot::Input(id) => id.set(&mut self.model.inputs, x),
+                Slot::RealParam(id) => self.model.params.set_real(id, x),
+                _ => unreachable!("validated settable"),
+            }
+        }
+        self.after_set(&slots);
+        fmi2OK
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        const F: &str = "fmi2SetInteger";
+        let config = self.table.config;
+        let check = |v: &Variable, x: i32| {
+            Self::check_bounds(F, v, x as f64).map_err(|e| match v.slot {
+                Slot::IntParam(super::model::IntParamId::NBlades) => format!(
+                    "{e}: this FMU was packaged for {} blades (fmu-pack --blades N chooses another)",
+                    config.n_blades
+                ),
+                Slot::IntParam(super::model::IntParamId::NSegments) => format!(
+                    "{e}: this FMU was packaged for {} segments per blade (fmu-pack --segments M chooses another)",
+                    config.n_segments
+                ),
+                _ => e,
+            })
+        };
+        let slots = match self.validate_set(F, VarType::Integer, vrs, vals, check) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetInteger: ")),
+        };
+        for (slot, &x) in slots.iter().zip(vals) {
+            if let Slot::IntParam(id) = *slot {
+                self.model.params.set_int(id, x);
+            }
+        }
+        self.after_set(&slots);
+        fmi2OK
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        const F: &str = "fmi2SetBoolean";
+        let slots = match self.validate_set(F, VarType::Boolean, vrs, vals, |_, _| Ok(())) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetBoolean: ")),
+        };
+        for (slot, &x) in slots.iter().zip(vals) {
+            if let Slot::BoolParam(id) = *slot {
+                self.model.params.set_boolean(id, x != fmi2False);
+            }
+        }
+        self.after_set(&slots);
+        fmi2OK
+    }
+
+    /// `vals` are the already-converted strings (None = NULL or not UTF-8).
+    pub fn set_string(&mut self, vrs: &[u32], vals: &[Option<String>]) -> fmi2Status {
+        const F: &str = "fmi2SetString";
+        let idx: Vec<usize> = (0..vals.len()).collect();
+        let check = |v: &Variable, k: usize| match &vals[k] {
+            None => Err(format!(
+                "{F}: the value for '{}' (vr {}) is NULL or not UTF-8",
+                v.name, v.vr
+            )),
+            Some(s) if matches!(v.slot, Slot::StrParam(_)) => {
+                resolve_resource(Some(std::path::Path::new(".")), s)
+                    .map(|_| ())
+                    .map_err(|e| format!("{F}: {e}"))
+            }
+            Some(_) => Ok(()),
+        };
+        let slots = match self.validate_set(F, VarType::String, vrs, &idx, check) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetString: ")),
+        };
+        for (slot, v) in slots.iter().zip(vals) {
+            if let (Slot::StrParam(id), Some(s)) = (*slot, v) {
+                self.model.params.set_string(id, s.clone());
+            }
+        }
+        self.after_set(&slots);
+        fmi2OK
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
+        let now = self.model.state.time;
+        if !h.is_finite() || h <= 0.0 {
+            return self.fail(
+                F,
+                &format!("communicationStepSize {h} must be finite and > 0"),
+            );
+        }
+        if !t.is_finite() || (t - now).abs() > time_tolerance(now, h) {
+            return self.fail(
+                F,
+                &format!("currentCommunicationPoint {t} does not match the FMU time {now}"),
+            );
+        }
+        if let Some(stop) = self.stop_time {
+            if now + h > stop + time_tolerance(stop, h) {
+                return self.fail(
+                    F,
+                    &format!("a step to t = {} goes past the stop time {stop}", now + h),
+                );
+            }
+        }
+        let (Some(rotor), Some(ws)) = (&self.model.rotor, &mut self.model.ws) else {
+            return self.fail(F, "the model is not initialised");
+        };
+        let mut state = self.model.state.clone();
+        let clamps_before = ws.clamp_events;
+        let res = rotor.advance(&self.model.inputs, &mut state, h, ws);
+        let clamps = ws.clamp_events - clamps_before;
+        match res {
+            Ok(()) => {
+                // Never a NaN or infinite output: check them before accepting the step.
+                let mut out = self.model.outputs.clone();
+                rotor.outputs(&self.model.inputs, &state, ws, &mut out);
+                let bad = out.sections.iter().any(|s| {
+                    !(s.coeffs.cl.is_finite()
+                        && s.coeffs.cm.is_finite()
+                        && s.load.f_normal.is_finite()
+                        && s.load.f_inplane.is_finite())
+                }) || !(out.totals.thrust.is_finite()
+                    && out.ct.is_finite()
+                    && out.totals.torque.is_finite());
+                if bad {
+                    return self.fail(
+                        F,
+                        &format!(
+                            "the outputs became non-finite at t = {}; the state stays at t = {now}",
+                            now + h
+                        ),
+                    );
+                }
+                self.model.state = state;
+                self.model.outputs = out;
+                self.model.outputs_valid = true;
+                if clamps > 0 {
+                    self.logger.log(
+                        fmi2Warning,
+                        "logStatusWarning",
+                        &format!(
+                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {now} and {} (vortex-ring state or near-zero mass flow); results there are not physical",
+                            now + h
+                        ),
+                    );
+                    return fmi2Warning;
+                }
+                fmi2OK
+            }
+            Err(e) => self.fail(F, &format!("{e}; the state stays at t = {now}")),
+        }
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            fmi_state: self.state,
+            params: self.model.params.clone(),
+            inputs: self.model.inputs,
+            state: self.model.state.clone(),
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            needs_init: self.needs_init,
+            clamp_events: self.model.ws.as_ref().map(|w| w.clamp_events).unwrap_or(0),
+        }
+    }
+
+    pub fn restore(&mut self, s: &Snapshot) -> fmi2Status {
+        const F: &str = "fmi2SetFMUstate";
+        if s.params.n_blades as usize != self.table.config.n_blades
+            || s.params.n_segments as usize != self.table.config.n_segments
+        {
+            return self.fail(
+                F,
+                "the FMU state belongs to an FMU with other blade/segment counts",
+            );
+        }
+        let n_state = self.model.rotor.as_ref().map(|r| r.layout.len);
+        self.model.params = s.params.clone();
+        self.model.inputs = s.inputs;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.needs_init = s.needs_init;
+        let has_state = !s.state.x.is_empty();
+        if has_state || matches!(s.fmi_state, FmiState::StepComplete | FmiState::Terminated) {
+            let res = self.resources.clone();
+            if let Err(e) = self.model.build(res.as_deref()) {
+                return self.fail(F, &e);
+            }
+        }
+        let want = self.model.rotor.as_ref().map(|r| r.layout.len).or(n_state);
+        if has_state && Some(s.state.x.len()) != want {
+            return self.fail(F, "the FMU state has a state vector of the wrong length");
+        }
+        self.model.state = s.state.clone();
+        if let Some(ws) = &mut self.model.ws {
+            ws.clamp_events = s.clamp_events;
+        }
+        self.model.outputs_valid = false;
+        self.state = s.fmi_state;
+        fmi2OK
+    }
+
+    /// Versioned, checksummed bytes: magic, version, blade and segment counts, payload length,
+    /// postcard payload, CRC-32 of everything before it.
+    pub fn serialize_snapshot(&self, s: &Snapshot) -> Vec<u8> {
+        let payload = postcard::to_stdvec(s).expect("snapshot serialisation cannot fail");
+        let mut out = Vec::with_capacity(payload.len() + 32);
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        out.extend_from_slice(&(self.table.config.n_blades as u32).to_le_bytes());
+        out.extend_from_slice(&(self.table.config.n_segments as u32).to_le_bytes());
+        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&payload);
+        let crc = crc32fast::hash(&out);
+        out.extend_from_slice(&crc.to_le_bytes());
+        out
+    }
+
+    pub fn deserialize_snapshot(&self, b: &[u8]) -> Result<Snapshot, String> {
+        const HEAD: usize = 8 + 4 + 4 + 4 + 8;
+        if b.len() < HEAD + 4 {
+            return Err(format!(
+                "serialized FMU state too short ({} bytes)",
+                b.len()
+            ));
+        }
+        if &b[..8] != STATE_MAGIC {
+            return Err("not a rotor-airloads FMU state (bad magic)".into());
+        }
+        let u32_at = |i: usize| u32::from_le_bytes(b[i..i + 4].try_into().unwrap());
+        let version = u32_at(8);
+        if version != STATE_VERSION {
+            return Err(format!("FMU state version {version} is not supported (this FMU writes version {STATE_VERSION})"));
+        }
+        let (nb, ns) = (u32_at(12) as usize, u32_at(16) as usize);
+        if nb != self.table.config.n_blades || ns != self.table.config.n_segments {
+            return Err(format!(
+                "FMU state for {nb} blades x {ns} segments; this FMU has {} x {}",
+                self.table.config.n_blades, self.table.config.n_segments
+            ));
+        }
+        let len = u64::from_le_bytes(b[20..28].try_into().unwrap());
+        if len != (b.len() - HEAD - 4) as u64 {
+            return Err(format!(
+                "FMU state truncated or padded: payload {len} bytes declared, {} present",
+                b.len() - HEAD - 4
+            ));
+        }
+        let crc = u32_at(b.len() - 4);
+        if crc32fast::hash(&b[..b.len() - 4]) != crc {
+            return Err("FMU state checksum mismatch (corrupted bytes)".into());
+        }
+        let s: Snapshot = postcard::from_bytes(&b[HEAD..b.len() - 4])
+            .map_err(|e| format!("FMU state payload unreadable: {e}"))?;
+        Ok(s)
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.model.state.time
+    }
+}

@@ -1,0 +1,587 @@
+//! The FMU's model adapter: the FMU parameters as a plain struct, the identifiers that the
+//! variable table points at, and the model (rotor, state, outputs) behind the C API. Nothing here
+//! is `unsafe` or knows about C.
+
+use crate::airfoil::AirfoilTable;
+use crate::fmi2::variables::{Config, Variability};
+use crate::rotor::inflow::UniformInflow;
+use crate::rotor::{
+    GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState, Workspace,
+};
+use serde::{Deserialize, Serialize};
+use std::path::{Component, Path};
+
+macro_rules! id_enum {
+    ($name:ident { $($v:ident),* $(,)? }) => {
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum $name { $($v),* }
+        impl $name {
+            pub const ALL: &'static [$name] = &[$($name::$v),*];
+        }
+    };
+}
+
+id_enum!(InputId {
+    Collective,
+    CyclicCos,
+    CyclicSin,
+    Omega,
+    VInf,
+    ShaftAngle
+});
+
+impl InputId {
+    pub fn name(self) -> &'static str {
+        match self {
+            InputId::Collective => "collective",
+            InputId::CyclicCos => "cyclic_cos",
+            InputId::CyclicSin => "cyclic_sin",
+            InputId::Omega => "Omega",
+            InputId::VInf => "V_inf",
+            InputId::ShaftAngle => "shaft_angle",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        match self {
+            InputId::Omega => "rad/s",
+            InputId::VInf => "m/s",
+            _ => "rad",
+        }
+    }
+    /// Declared bounds (inclusive); the FMU rejects values outside them.
+    pub fn bounds(self) -> (f64, f64) {
+        let d = |x: f64| x.to_radians();
+        match self {
+            InputId::Collective => (d(-20.0), d(40.0)),
+            InputId::CyclicCos | InputId::CyclicSin => (d(-20.0), d(20.0)),
+            // Ω must be positive: C_T, λ and the azimuth step are referred to ΩR.
+            InputId::Omega => (1.0, 2000.0),
+            InputId::VInf => (0.0, 200.0),
+            InputId::ShaftAngle => (d(-90.0), d(90.0)),
+        }
+    }
+    pub fn start(self) -> f64 {
+        self.get(&RotorInputs::default())
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            InputId::Collective => "Collective pitch theta_0 at 0.75 R",
+            InputId::CyclicCos => "Cyclic pitch theta_1c (pitch = ... + theta_1c cos psi)",
+            InputId::CyclicSin => "Cyclic pitch theta_1s (pitch = ... + theta_1s sin psi)",
+            InputId::Omega => "Rotor speed (counter-clockwise seen from above)",
+            InputId::VInf => "Free-stream speed",
+            InputId::ShaftAngle => "Shaft angle, positive nose-up (aft tilt)",
+        }
+    }
+    pub fn get(self, i: &RotorInputs) -> f64 {
+        match self {
+            InputId::Collective => i.collective,
+            InputId::CyclicCos => i.cyclic_cos,
+            InputId::CyclicSin => i.cyclic_sin,
+            InputId::Omega => i.omega,
+            InputId::VInf => i.v_inf,
+            InputId::ShaftAngle => i.shaft_angle,
+        }
+    }
+    pub fn set(self, i: &mut RotorInputs, v: f64) {
+        match self {
+            InputId::Collective => i.collective = v,
+            InputId::CyclicCos => i.cyclic_cos = v,
+            InputId::CyclicSin => i.cyclic_sin = v,
+            InputId::Omega => i.omega = v,
+            InputId::VInf => i.v_inf = v,
+            InputId::ShaftAngle => i.shaft_angle = v,
+        }
+    }
+}
+
+id_enum!(RealParamId {
+    Radius,
+    Chord,
+    RootCutout,
+    Twist,
+    Rho,
+    SpeedOfSound,
+    MaxAzimuthStep,
+    InflowM11
+});
+
+impl RealParamId {
+    pub fn name(self) -> &'static str {
+        match self {
+            RealParamId::Radius => "radius",
+            RealParamId::Chord => "chord",
+            RealParamId::RootCutout => "root_cutout",
+            RealParamId::Twist => "twist",
+            RealParamId::Rho => "rho",
+            RealParamId::SpeedOfSound => "speed_of_sound",
+            RealParamId::MaxAzimuthStep => "max_azimuth_step",
+            RealParamId::InflowM11 => "inflow_m11",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        match self {
+            RealParamId::Radius | RealParamId::Chord => "m",
+            RealParamId::RootCutout | RealParamId::InflowM11 => "",
+            RealParamId::Twist | RealParamId::MaxAzimuthStep => "rad",
+            RealParamId::Rho => "kg/m3",
+            RealParamId::SpeedOfSound => "m/s",
+        }
+    }
+    pub fn bounds(self) -> (f64, f64) {
+        match self {
+            RealParamId::Radius => (0.05, 50.0),
+            RealParamId::Chord => (1e-3, 5.0),
+            RealParamId::RootCutout => (0.0, 0.9),
+            RealParamId::Twist => ((-60f64).to_radians(), 60f64.to_radians()),
+            RealParamId::Rho => (0.01, 3.0),
+            RealParamId::SpeedOfSound => (100.0, 500.0),
+            RealParamId::MaxAzimuthStep => (1e-4, 10f64.to_radians()),
+            RealParamId::InflowM11 => (0.1, 2.0),
+        }
+    }
+    pub fn variability(self) -> Variability {
+        match self {
+            RealParamId::Rho | RealParamId::SpeedOfSound | RealParamId::MaxAzimuthStep => {
+                Variability::Tunable
+            }
+            _ => Variability::Fixed,
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            RealParamId::Radius => "Rotor radius R",
+            RealParamId::Chord => "Blade chord (constant)",
+            RealParamId::RootCutout => "Root cutout as a fraction of R (the aerodynamic blade starts there)",
+            RealParamId::Twist => "Linear twist per unit r/R (tip minus hub-centre pitch), zero at 0.75 R",
+            RealParamId::Rho => "Air density",
+            RealParamId::SpeedOfSound => "Speed of sound",
+            RealParamId::MaxAzimuthStep => "Largest internal integration step in azimuth (Omega dt)",
+            RealParamId::InflowM11 => "Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)",
+        }
+    }
+}
+
+id_enum!(IntParamId {
+    NBlades,
+    NSegments,
+    InflowModel
+});
+
+impl IntParamId {
+    pub fn name(self) -> &'static str {
+        match self {
+            IntParamId::NBlades => "n_blades",
+            IntParamId::NSegments => "n_segments",
+            IntParamId::InflowModel => "inflow_model",
+        }
+    }
+    /// Blade and segment counts are fixed by the build: the only accepted value is the built-in one.
+    pub fn bounds(self, c: Config) -> (i32, i32) {
+        match self {
+            IntParamId::NBlades => (c.n_blades as i32, c.n_blades as i32),
+            IntParamId::NSegments => (c.n_segments as i32, c.n_segments as i32),
+            IntParamId::InflowModel => (0, 0),
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            IntParamId::NBlades => {
+                "Number of blades (fixed when the FMU is packaged: fmu-pack --blades)"
+            }
+            IntParamId::NSegments => {
+                "Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)"
+            }
+            IntParamId::InflowModel => {
+                "Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow equation)"
+            }
+        }
+    }
+}
+
+id_enum!(BoolParamId {});
+
+impl BoolParamId {
+    pub fn name(self) -> &'static str {
+        match self {}
+    }
+    pub fn description(self) -> &'static str {
+        match self {}
+    }
+}
+
+id_enum!(StrParamId { AirfoilFile });
+
+impl StrParamId {
+    pub fn name(self) -> &'static str {
+        match self {
+            StrParamId::AirfoilFile => "airfoil_file",
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            StrParamId::AirfoilFile => {
+                "Static airfoil table (CSV or C81), a path relative to the FMU's resources folder"
+            }
+        }
+    }
+}
+
+id_enum!(OutScalar {
+    Thrust,
+    Ct,
+    Torque,
+    Power,
+    InflowMean,
+    HubRoll,
+    HubPitch
+});
+
+impl OutScalar {
+    pub fn name(self) -> &'static str {
+        match self {
+            OutScalar::Thrust => "thrust",
+            OutScalar::Ct => "CT",
+            OutScalar::Torque => "torque",
+            OutScalar::Power => "power",
+            OutScalar::InflowMean => "inflow_mean",
+            OutScalar::HubRoll => "hub_roll_moment",
+            OutScalar::HubPitch => "hub_pitch_moment",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        match self {
+            OutScalar::Thrust => "N",
+            OutScalar::Torque | OutScalar::HubRoll | OutScalar::HubPitch => "N.m",
+            OutScalar::Power => "W",
+            OutScalar::Ct | OutScalar::InflowMean => "",
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            OutScalar::Thrust => "Rotor thrust along the shaft (sum of f_normal dr)",
+            OutScalar::Ct => "Thrust coefficient T/(rho pi R^2 (Omega R)^2)",
+            OutScalar::Torque => "Rotor (aerodynamic) torque",
+            OutScalar::Power => "Rotor power Omega * torque",
+            OutScalar::InflowMean => "Mean induced inflow ratio lambda_m, positive down",
+            OutScalar::HubRoll => "Hub roll moment, positive for more lift on the advancing side",
+            OutScalar::HubPitch => "Hub pitch moment, positive nose-up",
+        }
+    }
+    pub fn get(self, o: &RotorOutputs) -> f64 {
+        match self {
+            OutScalar::Thrust => o.totals.thrust,
+            OutScalar::Ct => o.ct,
+            OutScalar::Torque => o.totals.torque,
+            OutScalar::Power => o.power,
+            OutScalar::InflowMean => o.inflow_mean,
+            OutScalar::HubRoll => o.totals.hub_roll,
+            OutScalar::HubPitch => o.totals.hub_pitch,
+        }
+    }
+}
+
+id_enum!(SectionQty {
+    Cl,
+    Cd,
+    Cm,
+    Alpha,
+    FNormal,
+    FInplane,
+    MPitch,
+    Sweep,
+    Mach
+});
+
+impl SectionQty {
+    pub fn name(self) -> &'static str {
+        match self {
+            SectionQty::Cl => "CL",
+            SectionQty::Cd => "CD",
+            SectionQty::Cm => "CM",
+            SectionQty::Alpha => "alpha",
+            SectionQty::FNormal => "f_normal",
+            SectionQty::FInplane => "f_inplane",
+            SectionQty::MPitch => "m_pitch",
+            SectionQty::Sweep => "sweep",
+            SectionQty::Mach => "mach",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        match self {
+            SectionQty::Alpha | SectionQty::Sweep => "rad",
+            SectionQty::FNormal | SectionQty::FInplane => "N/m",
+            SectionQty::MPitch => "N.m/m",
+            _ => "",
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            SectionQty::Cl => "Section lift coefficient (local dynamic pressure)",
+            SectionQty::Cd => "Section drag coefficient",
+            SectionQty::Cm => "Section quarter-chord moment coefficient, nose-up positive",
+            SectionQty::Alpha => "Section angle of attack",
+            SectionQty::FNormal => {
+                "Section force per span normal to the disk, positive along thrust"
+            }
+            SectionQty::FInplane => {
+                "Section force per span in the disk plane, positive opposing the blade motion"
+            }
+            SectionQty::MPitch => {
+                "Section pitching moment per span about the quarter chord, nose-up positive"
+            }
+            SectionQty::Sweep => "Section sweep (yaw) angle atan2(U_R, |U_T|)",
+            SectionQty::Mach => "Section Mach number",
+        }
+    }
+    pub fn get(self, o: &RotorOutputs, i: usize) -> f64 {
+        let s = &o.sections[i];
+        match self {
+            SectionQty::Cl => s.coeffs.cl,
+            SectionQty::Cd => s.coeffs.cd,
+            SectionQty::Cm => s.coeffs.cm,
+            SectionQty::Alpha => s.kin.alpha,
+            SectionQty::FNormal => s.load.f_normal,
+            SectionQty::FInplane => s.load.f_inplane,
+            SectionQty::MPitch => s.load.m_pitch,
+            SectionQty::Sweep => s.kin.sweep,
+            SectionQty::Mach => s.kin.mach,
+        }
+    }
+}
+
+/// Every FMU parameter, as a plain value.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FmuParams {
+    pub radius: f64,
+    pub chord: f64,
+    pub root_cutout: f64,
+    pub twist: f64,
+    pub rho: f64,
+    pub speed_of_sound: f64,
+    pub max_azimuth_step: f64,
+    pub inflow_m11: f64,
+    pub n_blades: i32,
+    pub n_segments: i32,
+    pub inflow_model: i32,
+    pub airfoil_file: String,
+}
+
+/// The default airfoil table shipped in `resources/`.
+pub const DEFAULT_AIRFOIL: &str = "naca0012.csv";
+
+impl FmuParams {
+    /// Defaults: the NASA Langley rotor (rotor-inflow.md §6.2).
+    pub fn defaults(c: Config) -> FmuParams {
+        let p = RotorParams::nasa_langley(c.n_blades, c.n_segments);
+        FmuParams {
+            radius: p.geometry.radius,
+            chord: p.geometry.chord,
+            root_cutout: p.geometry.root_cutout,
+            twist: p.geometry.twist,
+            rho: p.rho,
+            speed_of_sound: p.speed_of_sound,
+            max_azimuth_step: p.max_azimuth_step,
+            inflow_m11: p.inflow.m11,
+            n_blades: c.n_blades as i32,
+            n_segments: c.n_segments as i32,
+            inflow_model: 0,
+            airfoil_file: DEFAULT_AIRFOIL.to_string(),
+        }
+    }
+
+    pub fn real(&self, id: RealParamId) -> f64 {
+        match id {
+            RealParamId::Radius => self.radius,
+            RealParamId::Chord => self.chord,
+            RealParamId::RootCutout => self.root_cutout,
+            RealParamId::Twist => self.twist,
+            RealParamId::Rho => self.rho,
+            RealParamId::SpeedOfSound => self.speed_of_sound,
+            RealParamId::MaxAzimuthStep => self.max_azimuth_step,
+            RealParamId::InflowM11 => self.inflow_m11,
+        }
+    }
+
+    pub fn set_real(&mut self, id: RealParamId, v: f64) {
+        match id {
+            RealParamId::Radius => self.radius = v,
+            RealParamId::Chord => self.chord = v,
+            RealParamId::RootCutout => self.root_cutout = v,
+            RealParamId::Twist => self.twist = v,
+            RealParamId::Rho => self.rho = v,
+            RealParamId::SpeedOfSound => self.speed_of_sound = v,
+            RealParamId::MaxAzimuthStep => self.max_azimuth_step = v,
+            RealParamId::InflowM11 => self.inflow_m11 = v,
+        }
+    }
+
+    pub fn int(&self, id: IntParamId) -> i32 {
+        match id {
+            IntParamId::NBlades => self.n_blades,
+            IntParamId::NSegments => self.n_segments,
+            IntParamId::InflowModel => self.inflow_model,
+        }
+    }
+
+    pub fn set_int(&mut self, id: IntParamId, v: i32) {
+        match id {
+            IntParamId::NBlades => self.n_blades = v,
+            IntParamId::NSegments => self.n_segments = v,
+            IntParamId::InflowModel => self.inflow_model = v,
+        }
+    }
+
+    pub fn boolean(&self, id: BoolParamId) -> bool {
+        match id {}
+    }
+
+    pub fn set_boolean(&mut self, id: BoolParamId, _v: bool) {
+        match id {}
+    }
+
+    pub fn string(&self, id: StrParamId) -> &str {
+        match id {
+            StrParamId::AirfoilFile => &self.airfoil_file,
+        }
+    }
+
+    pub fn set_string(&mut self, id: StrParamId, v: String) {
+        match id {
+            StrParamId::AirfoilFile => self.airfoil_file = v,
+        }
+    }
+
+    /// The rotor parameters these FMU parameters describe.
+    pub fn rotor_params(&self) -> RotorParams {
+        RotorParams {
+            geometry: GeometryParams {
+                n_blades: self.n_blades as usize,
+                n_segments: self.n_segments as usize,
+                radius: self.radius,
+                chord: self.chord,
+                root_cutout: self.root_cutout,
+                twist: self.twist,
+            },
+            rho: self.rho,
+            speed_of_sound: self.speed_of_sound,
+            max_azimuth_step: self.max_azimuth_step,
+            inflow: UniformInflow {
+                m11: self.inflow_m11,
+            },
+        }
+    }
+}
+
+/// Resolves `file` inside the resources directory; absolute paths and `..` are refused, so a
+/// parameter cannot reach outside the FMU.
+pub fn resolve_resource(
+    resources: Option<&Path>,
+    file: &str,
+) -> Result<std::path::PathBuf, String> {
+    let rel = Path::new(file);
+    if file.trim().is_empty() {
+        return Err("airfoil_file is empty".into());
+    }
+    if rel.is_absolute()
+        || rel
+            .components()
+            .any(|c| !matches!(c, Component::Normal(_) | Component::CurDir))
+    {
+        return Err(format!("airfoil_file '{file}' must be a relative path inside the resources folder (no '..', not absolute)"));
+    }
+    let dir = resources.ok_or_else(|| {
+        format!(
+            "cannot load airfoil_file '{file}': the importer gave no usable fmuResourceLocation"
+        )
+    })?;
+    Ok(dir.join(rel))
+}
+
+/// The model behind one FMU instance.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub config: Config,
+    pub params: FmuParams,
+    pub inputs: RotorInputs,
+    pub rotor: Option<Rotor>,
+    pub state: RotorState,
+    pub outputs: RotorOutputs,
+    pub outputs_valid: bool,
+    pub ws: Option<Workspace>,
+    /// The fixed parameters the current `rotor` was built from.
+    built_from: Option<FmuParams>,
+}
+
+impl Model {
+    pub fn new(config: Config) -> Model {
+        Model {
+            config,
+            params: FmuParams::defaults(config),
+            inputs: RotorInputs::default(),
+            rotor: None,
+            state: RotorState {
+                time: 0.0,
+                x: Vec::new(),
+            },
+            outputs: RotorOutputs::default(),
+            outputs_valid: false,
+            ws: None,
+            built_from: None,
+        }
+    }
+
+    /// Builds the rotor from the parameters (loading and validating the airfoil table), unless it
+    /// was already built from the same fixed parameters. Tunable parameters are applied in place.
+    pub fn build(&mut self, resources: Option<&Path>) -> Result<(), String> {
+        let fixed_same = self.built_from.as_ref().is_some_and(|b| {
+            let mut b = b.clone();
+            b.rho = self.params.rho;
+            b.speed_of_sound = self.params.speed_of_sound;
+            b.max_azimuth_step = self.params.max_azimuth_step;
+            b == self.params
+        });
+        if fixed_same {
+            self.apply_tunables();
+            return Ok(());
+        }
+        let path = resolve_resource(resources, &self.params.airfoil_file)?;
+        let table = AirfoilTable::from_file(&path).map_err(|e| format!("airfoil table: {e}"))?;
+        let rotor = Rotor::new(self.params.rotor_params(), table);
+        self.ws = Some(rotor.workspace());
+        self.rotor = Some(rotor);
+        self.built_from = Some(self.params.clone());
+        self.outputs_valid = false;
+        Ok(())
+    }
+
+    /// Copies the tunable parameters into the built rotor.
+    pub fn apply_tunables(&mut self) {
+        if let Some(r) = &mut self.rotor {
+            r.params.rho = self.params.rho;
+            r.params.speed_of_sound = self.params.speed_of_sound;
+            r.params.max_azimuth_step = self.params.max_azimuth_step;
+        }
+        self.outputs_valid = false;
+    }
+
+    /// The steady initial state at `time` for the current inputs.
+    pub fn initialize(&mut self, time: f64) {
+        let (Some(r), Some(ws)) = (&self.rotor, &mut self.ws) else {
+            return;
+        };
+        self.state = r.initial_state(&self.inputs, time, ws);
+        self.outputs_valid = false;
+    }
+
+    /// Recomputes the outputs if inputs or state changed since the last evaluation.
+    pub fn refresh_outputs(&mut self) {
+        if self.outputs_valid {
+            return;
+        }
+        if let (Some(r), Some(ws)) = (&self.rotor, &mut self.ws) {
+            r.outputs(&self.inputs, &self.state, ws, &mut self.outputs);
+            self.outputs_valid = true;
+        }
+    }
+}

@@ -1,0 +1,507 @@
+//! modelDescription.xml, the GUID and the documentation page, all generated from the variable
+//! table (fmi-conventions.md §4, §7). XML is written with serde + quick-xml.
+
+use super::variables::{
+    Causality, Config, Initial, Start, VarType, Variable, VariableTable, UNITS,
+};
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+/// The `modelIdentifier` and file stem of the binary.
+pub const MODEL_IDENTIFIER: &str = "RotorAirloads";
+/// Logger categories we use (declared in `<LogCategories>`).
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logEvents",
+        "Information: initialisation, resource loading, configuration",
+    ),
+    (
+        "logStatusWarning",
+        "Warnings: e.g. the momentum closure hit its floor",
+    ),
+    (
+        "logStatusError",
+        "Errors: bad input, wrong calls, bad resources, divergence",
+    ),
+    ("logStatusFatal", "Fatal errors: internal failures"),
+];
+/// Default experiment: 0.5 s (about 18 revolutions of the default rotor) at a 1 ms step.
+pub const DEFAULT_STOP_TIME: f64 = 0.5;
+pub const DEFAULT_STEP: f64 = 1e-3;
+/// generationDateAndTime of this version's files, unless SOURCE_DATE_EPOCH says otherwise at
+/// packaging time (the date must be fixed so that the same inputs give a byte-identical FMU).
+pub const GENERATION_DATE: &str = "2026-12-13T00:00:00Z";
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct Md {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@license")]
+    license: &'static str,
+    #[serde(rename = "@generationTool")]
+    generation_tool: String,
+    #[serde(
+        rename = "@generationDateAndTime",
+        skip_serializing_if = "Option::is_none"
+    )]
+    date: Option<String>,
+    #[serde(rename = "@variableNamingConvention")]
+    naming: &'static str,
+    #[serde(rename = "@numberOfEventIndicators")]
+    n_events: u32,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSim,
+    #[serde(rename = "UnitDefinitions")]
+    units: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefaultExperiment,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct CoSim {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    no_memory_management: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<Unit>,
+}
+
+#[derive(Serialize)]
+struct Unit {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base: BaseUnit,
+    #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty")]
+    display: Vec<DisplayUnit>,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct DisplayUnit {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@factor")]
+    factor: f64,
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<Category>,
+}
+
+#[derive(Serialize)]
+struct Category {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefaultExperiment {
+    #[serde(rename = "@startTime")]
+    start: f64,
+    #[serde(rename = "@stopTime")]
+    stop: f64,
+    #[serde(rename = "@stepSize")]
+    step: f64,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "ScalarVariable")]
+    vars: Vec<ScalarVariable>,
+}
+
+#[derive(Serialize)]
+struct ScalarVariable {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "$value")]
+    ty: TypeElement,
+}
+
+#[derive(Serialize)]
+enum TypeElement {
+    Real(RealAttrs),
+    Integer(IntAttrs),
+    Boolean(BoolAttrs),
+    String(StrAttrs),
+}
+
+#[derive(Serialize)]
+struct RealAttrs {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    display_unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<f64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<f64>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct IntAttrs {
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<i32>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<i32>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<i32>,
+}
+
+#[derive(Serialize)]
+struct BoolAttrs {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<bool>,
+}
+
+#[derive(Serialize)]
+struct StrAttrs {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Outputs")]
+    outputs: Unknowns,
+    #[serde(rename = "InitialUnknowns")]
+    initial_unknowns: Unknowns,
+}
+
+#[derive(Serialize)]
+struct Unknowns {
+    #[serde(rename = "Unknown")]
+    unknowns: Vec<Unknown>,
+}
+
+/// An output or initial unknown; `dependencies` is left out ("depends on everything"): the
+/// airloads depend directly on every input (fmi-conventions.md §4).
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@index")]
+    index: usize,
+}
+
+fn scalar_variable(v: &Variable) -> ScalarVariable {
+    let ty = match v.ty {
+        VarType::Real => TypeElement::Real(RealAttrs {
+            unit: v.unit,
+            display_unit: v.display_unit,
+            min: v.min,
+            max: v.max,
+            start: match &v.start {
+                Some(Start::Real(x)) => Some(*x),
+                _ => None,
+            },
+        }),
+        VarType::Integer => TypeElement::Integer(IntAttrs {
+            min: v.min.map(|x| x as i32),
+            max: v.max.map(|x| x as i32),
+            start: match &v.start {
+                Some(Start::Integer(x)) => Some(*x),
+                _ => None,
+            },
+        }),
+        VarType::Boolean => TypeElement::Boolean(BoolAttrs {
+            start: match &v.start {
+                Some(Start::Boolean(x)) => Some(*x),
+                _ => None,
+            },
+        }),
+        VarType::String => TypeElement::String(StrAttrs {
+            start: match &v.start {
+                Some(Start::String(x)) => Some(x.clone()),
+                _ => None,
+            },
+        }),
+    };
+    ScalarVariable {
+        name: v.name.clone(),
+        vr: v.vr,
+        description: v.description.clone(),
+        causality: v.causality.xml(),
+        variability: v.variability.xml(),
+        initial: v.initial.xml(),
+        ty,
+    }
+}
+
+fn render(table: &VariableTable, guid: String, date: Option<String>) -> String {
+    let c = table.config;
+    let md = Md {
+        fmi_version: "2.0",
+        model_name: MODEL_IDENTIFIER,
+        guid,
+        description: format!(
+            "Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): {} blades x {} segments",
+            c.n_blades, c.n_segments
+        ),
+        version: env!("CARGO_PKG_VERSION"),
+        license: "MIT",
+        generation_tool: format!("rotor-airloads fmu-pack {}", env!("CARGO_PKG_VERSION")),
+        date,
+        naming: "structured",
+        n_events: 0,
+        co_simulation: CoSim {
+            model_identifier: MODEL_IDENTIFIER,
+            variable_step: true,
+            no_memory_management: true,
+            get_set_state: true,
+            serialize_state: true,
+        },
+        units: UnitDefinitions {
+            units: UNITS
+                .iter()
+                .map(|u| Unit {
+                    name: u.name,
+                    base: BaseUnit {
+                        kg: u.kg,
+                        m: u.m,
+                        s: u.s,
+                        rad: u.rad,
+                    },
+                    display: u
+                        .display
+                        .iter()
+                        .map(|(n, f)| DisplayUnit { name: n, factor: *f })
+                        .collect(),
+                })
+                .collect(),
+        },
+        log_categories: LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|(n, d)| Category {
+                    name: n,
+                    description: d,
+                })
+                .collect(),
+        },
+        default_experiment: DefaultExperiment {
+            start: 0.0,
+            stop: DEFAULT_STOP_TIME,
+            step: DEFAULT_STEP,
+        },
+        model_variables: ModelVariables {
+            vars: table.vars.iter().map(scalar_variable).collect(),
+        },
+        model_structure: ModelStructure {
+            outputs: Unknowns {
+                unknowns: table
+                    .vars
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, v)| v.causality == Causality::Output)
+                    .map(|(i, _)| Unknown { index: i + 1 })
+                    .collect(),
+            },
+            // Outputs with initial="calculated" and all calculated parameters, sorted by index.
+            initial_unknowns: Unknowns {
+                unknowns: table
+                    .vars
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, v)| {
+                        (v.causality == Causality::Output && v.initial == Initial::Calculated)
+                            || v.causality == Causality::CalculatedParameter
+                    })
+                    .map(|(i, _)| Unknown { index: i + 1 })
+                    .collect(),
+            },
+        },
+    };
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::new(&mut body);
+    ser.indent(' ', 2);
+    md.serialize(ser)
+        .expect("modelDescription serialisation cannot fail");
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// The GUID of a configuration: a SHA-256 of its modelDescription without GUID and date,
+/// written as a braced UUID. Any interface change changes it.
+pub fn guid(config: Config) -> String {
+    let table = VariableTable::new(config);
+    let xml = render(&table, String::new(), None);
+    let h = Sha256::digest(xml.as_bytes());
+    let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &x[0..8],
+        &x[8..12],
+        &x[12..16],
+        &x[16..20],
+        &x[20..32]
+    )
+}
+
+/// The modelDescription.xml of a configuration; `date` is the generationDateAndTime.
+pub fn model_description_xml(config: Config, date: &str) -> String {
+    let table = VariableTable::new(config);
+    render(&table, guid(config), Some(date.to_string()))
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// documentation/index.html: the model in a paragraph and a table of the variables.
+pub fn documentation_html(config: Config) -> String {
+    let table = VariableTable::new(config);
+    let mut rows = String::new();
+    for v in &table.vars {
+        if matches!(v.causality, Causality::Output)
+            && v.name.contains('[')
+            && !v.name.ends_with("[1,1]")
+        {
+            continue; // one row per per-section array
+        }
+        let start = match &v.start {
+            Some(Start::Real(x)) => format!("{x}"),
+            Some(Start::Integer(x)) => format!("{x}"),
+            Some(Start::Boolean(x)) => format!("{x}"),
+            Some(Start::String(x)) => x.clone(),
+            None => String::new(),
+        };
+        let range = match (v.min, v.max) {
+            (Some(a), Some(b)) => format!("{a} … {b}"),
+            _ => String::new(),
+        };
+        let name = if v.name.ends_with("[1,1]") {
+            v.name.replace("[1,1]", "[q,j]")
+        } else {
+            v.name.clone()
+        };
+        rows += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(&name),
+            v.causality.xml(),
+            v.variability.xml(),
+            v.unit.unwrap_or(""),
+            html_escape(&start),
+            html_escape(&range),
+            html_escape(&v.description)
+        );
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{id} FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
+</head><body>
+<h1>{id} — rotor airloads with dynamic stall (FMI 2.0 Co-Simulation)</h1>
+<p>A blade-element model of a rotor with {nb} rigid blades of {ns} segments each. Every segment sees its
+own tangential, normal and radial velocity (free stream, rotation, cyclic pitch, induced inflow) and
+computes section lift, drag and quarter-chord moment from the section airloads model, using the static
+airfoil table in <code>resources/</code>. The blade loads drive a finite-state inflow model. The FMU
+integrates internally with steps of at most <code>max_azimuth_step</code> of azimuth and lands exactly on
+every communication point; inputs are held constant over a communication step. Angles are in rad
+(display unit deg), per-section outputs are named <code>X[q,j]</code> for blade q and segment j
+(1-based, j = 1 at the root). Sources and licences of the shipped data: <code>resources/README.md</code>.</p>
+<table><tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        id = MODEL_IDENTIFIER,
+        nb = config.n_blades,
+        ns = config.n_segments,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guid_depends_on_the_interface() {
+        let a = guid(Config::DEFAULT);
+        assert_eq!(a.len(), 38);
+        assert_eq!(a, guid(Config::DEFAULT));
+        assert_ne!(
+            a,
+            guid(Config {
+                n_blades: 3,
+                n_segments: 10
+            })
+        );
+    }
+
+    /// The checked-in modelDescription/modelDescription.xml is the generated XML of the default
+    /// build: the test fails when the variable table and the file drift apart.
+    #[test]
+    fn checked_in_model_description_is_current() {
+        let want = model_description_xml(Config::DEFAULT, GENERATION_DATE);
+        let have = include_str!("../../modelDescription/modelDescription.xml");
+        if have != want {
+            std::fs::write(
+                concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/target/modelDescription.generated.xml"
+                ),
+                &want,
+            )
+            .ok();
+            panic!("modelDescription/modelDescription.xml is stale: regenerate it with `cargo run -p fmu-pack -- --xml-only` (new file written to target/modelDescription.generated.xml)");
+        }
+    }
+}

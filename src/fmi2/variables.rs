@@ -1,0 +1,596 @@
+//! The one variable table: name, value reference, type, causality, variability, initial, start,
+//! unit, bounds and description of every FMU variable, and the slot of the model it reads or
+//! writes. Get/Set dispatch, the which-state-may-set-what checks, modelDescription.xml, the
+//! GUID and the documentation page are all generated from it.
+
+use crate::fmi2::model::{BoolParamId, FmuParams};
+use crate::fmi2::model::{InputId, IntParamId, OutScalar, RealParamId, SectionQty, StrParamId};
+
+/// Blade and segment counts are fixed when packaging: `fmu-pack --blades N --segments M` builds
+/// the library with these environment variables set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Config {
+    pub n_blades: usize,
+    pub n_segments: usize,
+}
+
+impl Config {
+    pub const DEFAULT: Config = Config {
+        n_blades: 4,
+        n_segments: 10,
+    };
+
+    /// The counts compiled into this library.
+    pub fn built_in() -> Config {
+        fn parse(s: Option<&str>, d: usize) -> usize {
+            s.and_then(|v| v.parse().ok())
+                .filter(|&n| n >= 1)
+                .unwrap_or(d)
+        }
+        Config {
+            n_blades: parse(option_env!("ROTOR_AIRLOADS_BLADES"), Self::DEFAULT.n_blades),
+            n_segments: parse(
+                option_env!("ROTOR_AIRLOADS_SEGMENTS"),
+                Self::DEFAULT.n_segments,
+            ),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl VarType {
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Independent,
+}
+
+impl Causality {
+    pub fn xml(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn xml(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// No `initial` attribute (inputs, independent).
+    Absent,
+    Exact,
+    Calculated,
+}
+
+impl Initial {
+    pub fn xml(self) -> Option<&'static str> {
+        match self {
+            Initial::Absent => None,
+            Initial::Exact => Some("exact"),
+            Initial::Calculated => Some("calculated"),
+        }
+    }
+}
+
+/// Where a variable's value lives in the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slot {
+    Time,
+    Input(InputId),
+    RealParam(RealParamId),
+    IntParam(IntParamId),
+    BoolParam(BoolParamId),
+    StrParam(StrParamId),
+    /// Segment centre radius r[j] (0-based j).
+    SegmentRadius(usize),
+    /// Segment width dr[j].
+    SegmentWidth(usize),
+    Out(OutScalar),
+    /// A per-section output at flat index q·K + j.
+    Section(SectionQty, usize),
+}
+
+/// A start value of the XML.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    pub start: Option<Start>,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: String,
+    pub slot: Slot,
+}
+
+impl Variable {
+    /// FMI 2.0 §2.2.7 / fmi-conventions.md §3: may this variable be set in `state`?
+    pub fn settable_in(&self, state: super::instance::FmiState) -> bool {
+        use super::instance::FmiState as S;
+        match self.causality {
+            Causality::Independent | Causality::Output | Causality::CalculatedParameter => false,
+            // Inputs are also accepted before initialisation (the compliance checker sets them
+            // there; the leniency is on purpose, conventions §3).
+            Causality::Input => matches!(
+                state,
+                S::Instantiated | S::InitializationMode | S::StepComplete
+            ),
+            Causality::Parameter => match state {
+                S::Instantiated | S::InitializationMode => true,
+                S::StepComplete => self.variability == Variability::Tunable,
+                _ => false,
+            },
+        }
+    }
+}
+
+/// Units used by the table, with their SI base-unit exponents (kg, m, s, rad) and display units
+/// (name, factor, offset).
+pub struct UnitDef {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+    pub display: &'static [(&'static str, f64)],
+}
+
+pub const UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+        display: &[("deg", 57.29577951308232)],
+    },
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+        display: &[("rpm", 9.549296585513721), ("deg/s", 57.29577951308232)],
+    },
+    UnitDef {
+        name: "kg/m3",
+        kg: 1,
+        m: -3,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "W",
+        kg: 1,
+        m: 2,
+        s: -3,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N/m",
+        kg: 1,
+        m: 0,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m/m",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+];
+
+/// The variable table of one build configuration, with per-type value-reference indexes.
+#[derive(Debug, Clone)]
+pub struct VariableTable {
+    pub config: Config,
+    pub vars: Vec<Variable>,
+    /// by_vr[type][vr] = index into `vars`.
+    by_vr: [Vec<usize>; 4],
+}
+
+fn ty_index(t: VarType) -> usize {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
+}
+
+struct Builder {
+    vars: Vec<Variable>,
+    next_vr: [u32; 4],
+}
+
+impl Builder {
+    #[allow(clippy::too_many_arguments)]
+    fn add(
+        &mut self,
+        name: String,
+        ty: VarType,
+        causality: Causality,
+        variability: Variability,
+        initial: Initial,
+        start: Option<Start>,
+        unit: Option<&'static str>,
+        bounds: (Option<f64>, Option<f64>),
+        description: String,
+        slot: Slot,
+    ) {
+        let t = ty_index(ty);
+        let vr = self.next_vr[t];
+        self.next_vr[t] += 1;
+        let display_unit = match unit {
+            Some("rad") => Some("deg"),
+            Some("rad/s") if matches!(slot, Slot::Input(InputId::Omega)) => Some("rpm"),
+            _ => None,
+        };
+        self.vars.push(Variable {
+            name,
+            vr,
+            ty,
+            causality,
+            variability,
+            initial,
+            start,
+            unit,
+            display_unit,
+            min: bounds.0,
+            max: bounds.1,
+            description,
+            slot,
+        });
+    }
+}
+
+impl VariableTable {
+    pub fn new(config: Config) -> VariableTable {
+        use Causality as C;
+        use Variability as V;
+        let d = FmuParams::defaults(config);
+        let mut b = Builder {
+            vars: Vec::new(),
+            next_vr: [0; 4],
+        };
+        b.add(
+            "time".into(),
+            VarType::Real,
+            C::Independent,
+            V::Continuous,
+            Initial::Absent,
+            None,
+            Some("s"),
+            (None, None),
+            "Simulation time".into(),
+            Slot::Time,
+        );
+        for &id in InputId::ALL {
+            let (lo, hi) = id.bounds();
+            b.add(
+                id.name().into(),
+                VarType::Real,
+                C::Input,
+                V::Continuous,
+                Initial::Absent,
+                Some(Start::Real(id.start())),
+                Some(id.unit()),
+                (Some(lo), Some(hi)),
+                id.description().into(),
+                Slot::Input(id),
+            );
+        }
+        for &id in RealParamId::ALL {
+            let (lo, hi) = id.bounds();
+            b.add(
+                id.name().into(),
+                VarType::Real,
+                C::Parameter,
+                id.variability(),
+                Initial::Exact,
+                Some(Start::Real(d.real(id))),
+                Some(id.unit()).filter(|u| !u.is_empty()),
+                (Some(lo), Some(hi)),
+                id.description().into(),
+                Slot::RealParam(id),
+            );
+        }
+        for &id in IntParamId::ALL {
+            let (lo, hi) = id.bounds(config);
+            b.add(
+                id.name().into(),
+                VarType::Integer,
+                C::Parameter,
+                V::Fixed,
+                Initial::Exact,
+                Some(Start::Integer(d.int(id))),
+                None,
+                (Some(lo as f64), Some(hi as f64)),
+                id.description().into(),
+                Slot::IntParam(id),
+            );
+        }
+        for &id in BoolParamId::ALL {
+            b.add(
+                id.name().into(),
+                VarType::Boolean,
+                C::Parameter,
+                V::Fixed,
+                Initial::Exact,
+                Some(Start::Boolean(d.boolean(id))),
+                None,
+                (None, None),
+                id.description().into(),
+                Slot::BoolParam(id),
+            );
+        }
+        for &id in StrParamId::ALL {
+            b.add(
+                id.name().into(),
+                VarType::String,
+                C::Parameter,
+                V::Fixed,
+                Initial::Exact,
+                Some(Start::String(d.string(id).to_string())),
+                None,
+                (None, None),
+                id.description().into(),
+                Slot::StrParam(id),
+            );
+        }
+        for j in 0..config.n_segments {
+            b.add(
+                format!("r[{}]", j + 1),
+                VarType::Real,
+                C::CalculatedParameter,
+                V::Fixed,
+                Initial::Calculated,
+                None,
+                Some("m"),
+                (None, None),
+                format!("Centre radius of segment {}", j + 1),
+                Slot::SegmentRadius(j),
+            );
+        }
+        for j in 0..config.n_segments {
+            b.add(
+                format!("dr[{}]", j + 1),
+                VarType::Real,
+                C::CalculatedParameter,
+                V::Fixed,
+                Initial::Calculated,
+                None,
+                Some("m"),
+                (None, None),
+                format!("Width of segment {}", j + 1),
+                Slot::SegmentWidth(j),
+            );
+        }
+        for &id in OutScalar::ALL {
+            b.add(
+                id.name().into(),
+                VarType::Real,
+                C::Output,
+                V::Continuous,
+                Initial::Calculated,
+                None,
+                Some(id.unit()).filter(|u| !u.is_empty()),
+                (None, None),
+                id.description().into(),
+                Slot::Out(id),
+            );
+        }
+        for &qty in SectionQty::ALL {
+            for q in 0..config.n_blades {
+                for j in 0..config.n_segments {
+                    b.add(
+                        format!("{}[{},{}]", qty.name(), q + 1, j + 1),
+                        VarType::Real,
+                        C::Output,
+                        V::Continuous,
+                        Initial::Calculated,
+                        None,
+                        Some(qty.unit()).filter(|u| !u.is_empty()),
+                        (None, None),
+                        format!("{}, blade {}, segment {}", qty.description(), q + 1, j + 1),
+                        Slot::Section(qty, q * config.n_segments + j),
+                    );
+                }
+            }
+        }
+        let mut by_vr: [Vec<usize>; 4] = Default::default();
+        for (i, v) in b.vars.iter().enumerate() {
+            let t = ty_index(v.ty);
+            debug_assert_eq!(by_vr[t].len(), v.vr as usize);
+            by_vr[t].push(i);
+        }
+        VariableTable {
+            config,
+            vars: b.vars,
+            by_vr,
+        }
+    }
+
+    /// The variable with value reference `vr` of type `ty`.
+    pub fn lookup(&self, ty: VarType, vr: u32) -> Option<&Variable> {
+        self.by_vr[ty_index(ty)]
+            .get(vr as usize)
+            .map(|&i| &self.vars[i])
+    }
+
+    /// The variable of any type with value reference `vr` (for error messages).
+    pub fn any_with_vr(&self, vr: u32) -> Vec<&Variable> {
+        self.vars.iter().filter(|v| v.vr == vr).collect()
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.vars.iter().find(|v| v.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_vrs_dense_per_type() {
+        let t = VariableTable::new(Config::DEFAULT);
+        let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
+        names.sort();
+        let n = names.len();
+        names.dedup();
+        assert_eq!(n, names.len());
+        for ty in [VarType::Real, VarType::Integer, VarType::String] {
+            let vrs: Vec<u32> = t.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
+            assert_eq!(vrs, (0..vrs.len() as u32).collect::<Vec<_>>());
+            for v in &vrs {
+                assert_eq!(t.lookup(ty, *v).unwrap().vr, *v);
+            }
+        }
+        // 4 blades × 10 segments × each per-section quantity.
+        assert_eq!(
+            t.vars.iter().filter(|v| v.name.starts_with("CL[")).count(),
+            40
+        );
+        assert!(t.by_name("CL[4,10]").is_some() && t.by_name("CL[5,1]").is_none());
+    }
+
+    #[test]
+    fn contract_names_exist() {
+        let t = VariableTable::new(Config::DEFAULT);
+        for n in [
+            "collective",
+            "cyclic_cos",
+            "cyclic_sin",
+            "Omega",
+            "V_inf",
+            "shaft_angle",
+            "thrust",
+            "CT",
+            "torque",
+            "power",
+            "inflow_mean",
+            "CL[1,1]",
+            "CM[1,1]",
+            "alpha[1,1]",
+            "f_normal[1,1]",
+            "f_inplane[1,1]",
+            "m_pitch[1,1]",
+            "r[1]",
+            "dr[1]",
+            "radius",
+            "chord",
+            "root_cutout",
+            "twist",
+            "rho",
+            "speed_of_sound",
+            "airfoil_file",
+            "max_azimuth_step",
+        ] {
+            assert!(t.by_name(n).is_some(), "{n}");
+        }
+        let inp = t.by_name("collective").unwrap();
+        assert_eq!((inp.unit, inp.display_unit), (Some("rad"), Some("deg")));
+    }
+}
