@@ -247,6 +247,7 @@ impl OutScalar {
             OutScalar::InflowMean => "inflow_mean",
             OutScalar::HubRoll => "hub_roll_moment",
             OutScalar::HubPitch => "hub_pitch_moment",
+            OutScalar::Azimuth => "azimuth",
         }
     }
     pub fn unit(self) -> &'static str {
@@ -254,6 +255,7 @@ impl OutScalar {
             OutScalar::Thrust => "N",
             OutScalar::Torque | OutScalar::HubRoll | OutScalar::HubPitch => "N.m",
             OutScalar::Power => "W",
+            OutScalar::Azimuth => "rad",
             OutScalar::Ct | OutScalar::InflowMean => "",
         }
     }
@@ -266,6 +268,7 @@ impl OutScalar {
             OutScalar::InflowMean => "Mean induced inflow ratio lambda_m, positive down",
             OutScalar::HubRoll => "Hub roll moment, positive for more lift on the advancing side",
             OutScalar::HubPitch => "Hub pitch moment, positive nose-up",
+            OutScalar::Azimuth => "Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q",
         }
     }
     pub fn get(self, o: &RotorOutputs) -> f64 {
@@ -277,6 +280,7 @@ impl OutScalar {
             OutScalar::InflowMean => o.inflow_mean,
             OutScalar::HubRoll => o.totals.hub_roll,
             OutScalar::HubPitch => o.totals.hub_pitch,
+            OutScalar::Azimuth => o.azimuth,
         }
     }
 }

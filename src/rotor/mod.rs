@@ -102,6 +102,8 @@ pub struct RotorOutputs {
     pub power: f64,
     /// Mean induced inflow ratio λ_m (positive down).
     pub inflow_mean: f64,
+    /// Azimuth of blade 1 (rad, in [0, 2π)).
+    pub azimuth: f64,
     pub sections: Vec<SectionResult>,
 }
 
@@ -361,6 +363,7 @@ impl Rotor {
         out.ct = totals.thrust / (self.params.rho * area * tip * tip);
         out.power = inp.omega * totals.torque;
         out.inflow_mean = state.x[self.layout.inflow] / tip;
+        out.azimuth = state.x[self.layout.azimuth].rem_euclid(2.0 * PI);
         out.sections.clear();
         out.sections.extend_from_slice(&ws.sections);
     }
