@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{3a619b40-5a5c-7f7e-0e22-32c22fb5502c}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{896146e2-25ba-869d-eacc-ceca78c7edaf}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -185,1084 +185,1087 @@
     <ScalarVariable name="hub_pitch_moment" valueReference="41" description="Hub pitch moment, positive nose-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,1]" valueReference="42" description="Section lift coefficient (local dynamic pressure), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,2]" valueReference="43" description="Section lift coefficient (local dynamic pressure), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,3]" valueReference="44" description="Section lift coefficient (local dynamic pressure), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,4]" valueReference="45" description="Section lift coefficient (local dynamic pressure), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,5]" valueReference="46" description="Section lift coefficient (local dynamic pressure), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,6]" valueReference="47" description="Section lift coefficient (local dynamic pressure), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,7]" valueReference="48" description="Section lift coefficient (local dynamic pressure), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,8]" valueReference="49" description="Section lift coefficient (local dynamic pressure), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,9]" valueReference="50" description="Section lift coefficient (local dynamic pressure), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[1,10]" valueReference="51" description="Section lift coefficient (local dynamic pressure), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,1]" valueReference="52" description="Section lift coefficient (local dynamic pressure), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,2]" valueReference="53" description="Section lift coefficient (local dynamic pressure), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,3]" valueReference="54" description="Section lift coefficient (local dynamic pressure), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,4]" valueReference="55" description="Section lift coefficient (local dynamic pressure), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,5]" valueReference="56" description="Section lift coefficient (local dynamic pressure), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,6]" valueReference="57" description="Section lift coefficient (local dynamic pressure), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,7]" valueReference="58" description="Section lift coefficient (local dynamic pressure), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,8]" valueReference="59" description="Section lift coefficient (local dynamic pressure), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,9]" valueReference="60" description="Section lift coefficient (local dynamic pressure), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[2,10]" valueReference="61" description="Section lift coefficient (local dynamic pressure), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,1]" valueReference="62" description="Section lift coefficient (local dynamic pressure), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,2]" valueReference="63" description="Section lift coefficient (local dynamic pressure), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,3]" valueReference="64" description="Section lift coefficient (local dynamic pressure), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,4]" valueReference="65" description="Section lift coefficient (local dynamic pressure), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,5]" valueReference="66" description="Section lift coefficient (local dynamic pressure), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,6]" valueReference="67" description="Section lift coefficient (local dynamic pressure), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,7]" valueReference="68" description="Section lift coefficient (local dynamic pressure), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,8]" valueReference="69" description="Section lift coefficient (local dynamic pressure), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,9]" valueReference="70" description="Section lift coefficient (local dynamic pressure), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[3,10]" valueReference="71" description="Section lift coefficient (local dynamic pressure), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,1]" valueReference="72" description="Section lift coefficient (local dynamic pressure), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,2]" valueReference="73" description="Section lift coefficient (local dynamic pressure), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,3]" valueReference="74" description="Section lift coefficient (local dynamic pressure), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,4]" valueReference="75" description="Section lift coefficient (local dynamic pressure), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,5]" valueReference="76" description="Section lift coefficient (local dynamic pressure), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,6]" valueReference="77" description="Section lift coefficient (local dynamic pressure), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,7]" valueReference="78" description="Section lift coefficient (local dynamic pressure), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,8]" valueReference="79" description="Section lift coefficient (local dynamic pressure), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,9]" valueReference="80" description="Section lift coefficient (local dynamic pressure), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CL[4,10]" valueReference="81" description="Section lift coefficient (local dynamic pressure), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,1]" valueReference="82" description="Section drag coefficient, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,2]" valueReference="83" description="Section drag coefficient, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,3]" valueReference="84" description="Section drag coefficient, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,4]" valueReference="85" description="Section drag coefficient, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,5]" valueReference="86" description="Section drag coefficient, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,6]" valueReference="87" description="Section drag coefficient, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,7]" valueReference="88" description="Section drag coefficient, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,8]" valueReference="89" description="Section drag coefficient, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,9]" valueReference="90" description="Section drag coefficient, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[1,10]" valueReference="91" description="Section drag coefficient, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,1]" valueReference="92" description="Section drag coefficient, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,2]" valueReference="93" description="Section drag coefficient, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,3]" valueReference="94" description="Section drag coefficient, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,4]" valueReference="95" description="Section drag coefficient, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,5]" valueReference="96" description="Section drag coefficient, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,6]" valueReference="97" description="Section drag coefficient, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,7]" valueReference="98" description="Section drag coefficient, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,8]" valueReference="99" description="Section drag coefficient, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,9]" valueReference="100" description="Section drag coefficient, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[2,10]" valueReference="101" description="Section drag coefficient, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,1]" valueReference="102" description="Section drag coefficient, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,2]" valueReference="103" description="Section drag coefficient, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,3]" valueReference="104" description="Section drag coefficient, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,4]" valueReference="105" description="Section drag coefficient, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,5]" valueReference="106" description="Section drag coefficient, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,6]" valueReference="107" description="Section drag coefficient, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,7]" valueReference="108" description="Section drag coefficient, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,8]" valueReference="109" description="Section drag coefficient, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,9]" valueReference="110" description="Section drag coefficient, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[3,10]" valueReference="111" description="Section drag coefficient, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,1]" valueReference="112" description="Section drag coefficient, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,2]" valueReference="113" description="Section drag coefficient, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,3]" valueReference="114" description="Section drag coefficient, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,4]" valueReference="115" description="Section drag coefficient, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,5]" valueReference="116" description="Section drag coefficient, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,6]" valueReference="117" description="Section drag coefficient, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,7]" valueReference="118" description="Section drag coefficient, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,8]" valueReference="119" description="Section drag coefficient, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,9]" valueReference="120" description="Section drag coefficient, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CD[4,10]" valueReference="121" description="Section drag coefficient, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,1]" valueReference="122" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,2]" valueReference="123" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,3]" valueReference="124" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,4]" valueReference="125" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,5]" valueReference="126" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,6]" valueReference="127" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,7]" valueReference="128" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,8]" valueReference="129" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,9]" valueReference="130" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[1,10]" valueReference="131" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,1]" valueReference="132" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,2]" valueReference="133" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,3]" valueReference="134" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,4]" valueReference="135" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,5]" valueReference="136" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,6]" valueReference="137" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,7]" valueReference="138" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,8]" valueReference="139" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,9]" valueReference="140" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[2,10]" valueReference="141" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,1]" valueReference="142" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,2]" valueReference="143" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,3]" valueReference="144" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,4]" valueReference="145" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,5]" valueReference="146" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,6]" valueReference="147" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,7]" valueReference="148" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,8]" valueReference="149" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,9]" valueReference="150" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[3,10]" valueReference="151" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,1]" valueReference="152" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,2]" valueReference="153" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,3]" valueReference="154" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,4]" valueReference="155" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,5]" valueReference="156" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,6]" valueReference="157" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,7]" valueReference="158" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,8]" valueReference="159" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,9]" valueReference="160" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="CM[4,10]" valueReference="161" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="alpha[1,1]" valueReference="162" description="Section angle of attack, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="azimuth" valueReference="42" description="Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,2]" valueReference="163" description="Section angle of attack, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,1]" valueReference="43" description="Section lift coefficient (local dynamic pressure), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,2]" valueReference="44" description="Section lift coefficient (local dynamic pressure), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,3]" valueReference="45" description="Section lift coefficient (local dynamic pressure), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,4]" valueReference="46" description="Section lift coefficient (local dynamic pressure), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,5]" valueReference="47" description="Section lift coefficient (local dynamic pressure), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,6]" valueReference="48" description="Section lift coefficient (local dynamic pressure), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,7]" valueReference="49" description="Section lift coefficient (local dynamic pressure), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,8]" valueReference="50" description="Section lift coefficient (local dynamic pressure), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,9]" valueReference="51" description="Section lift coefficient (local dynamic pressure), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[1,10]" valueReference="52" description="Section lift coefficient (local dynamic pressure), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,1]" valueReference="53" description="Section lift coefficient (local dynamic pressure), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,2]" valueReference="54" description="Section lift coefficient (local dynamic pressure), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,3]" valueReference="55" description="Section lift coefficient (local dynamic pressure), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,4]" valueReference="56" description="Section lift coefficient (local dynamic pressure), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,5]" valueReference="57" description="Section lift coefficient (local dynamic pressure), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,6]" valueReference="58" description="Section lift coefficient (local dynamic pressure), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,7]" valueReference="59" description="Section lift coefficient (local dynamic pressure), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,8]" valueReference="60" description="Section lift coefficient (local dynamic pressure), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,9]" valueReference="61" description="Section lift coefficient (local dynamic pressure), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[2,10]" valueReference="62" description="Section lift coefficient (local dynamic pressure), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,1]" valueReference="63" description="Section lift coefficient (local dynamic pressure), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,2]" valueReference="64" description="Section lift coefficient (local dynamic pressure), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,3]" valueReference="65" description="Section lift coefficient (local dynamic pressure), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,4]" valueReference="66" description="Section lift coefficient (local dynamic pressure), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,5]" valueReference="67" description="Section lift coefficient (local dynamic pressure), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,6]" valueReference="68" description="Section lift coefficient (local dynamic pressure), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,7]" valueReference="69" description="Section lift coefficient (local dynamic pressure), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,8]" valueReference="70" description="Section lift coefficient (local dynamic pressure), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,9]" valueReference="71" description="Section lift coefficient (local dynamic pressure), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[3,10]" valueReference="72" description="Section lift coefficient (local dynamic pressure), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,1]" valueReference="73" description="Section lift coefficient (local dynamic pressure), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,2]" valueReference="74" description="Section lift coefficient (local dynamic pressure), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,3]" valueReference="75" description="Section lift coefficient (local dynamic pressure), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,4]" valueReference="76" description="Section lift coefficient (local dynamic pressure), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,5]" valueReference="77" description="Section lift coefficient (local dynamic pressure), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,6]" valueReference="78" description="Section lift coefficient (local dynamic pressure), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,7]" valueReference="79" description="Section lift coefficient (local dynamic pressure), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,8]" valueReference="80" description="Section lift coefficient (local dynamic pressure), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,9]" valueReference="81" description="Section lift coefficient (local dynamic pressure), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CL[4,10]" valueReference="82" description="Section lift coefficient (local dynamic pressure), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,1]" valueReference="83" description="Section drag coefficient, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,2]" valueReference="84" description="Section drag coefficient, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,3]" valueReference="85" description="Section drag coefficient, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,4]" valueReference="86" description="Section drag coefficient, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,5]" valueReference="87" description="Section drag coefficient, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,6]" valueReference="88" description="Section drag coefficient, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,7]" valueReference="89" description="Section drag coefficient, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,8]" valueReference="90" description="Section drag coefficient, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,9]" valueReference="91" description="Section drag coefficient, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[1,10]" valueReference="92" description="Section drag coefficient, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,1]" valueReference="93" description="Section drag coefficient, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,2]" valueReference="94" description="Section drag coefficient, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,3]" valueReference="95" description="Section drag coefficient, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,4]" valueReference="96" description="Section drag coefficient, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,5]" valueReference="97" description="Section drag coefficient, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,6]" valueReference="98" description="Section drag coefficient, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,7]" valueReference="99" description="Section drag coefficient, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,8]" valueReference="100" description="Section drag coefficient, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,9]" valueReference="101" description="Section drag coefficient, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[2,10]" valueReference="102" description="Section drag coefficient, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,1]" valueReference="103" description="Section drag coefficient, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,2]" valueReference="104" description="Section drag coefficient, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,3]" valueReference="105" description="Section drag coefficient, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,4]" valueReference="106" description="Section drag coefficient, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,5]" valueReference="107" description="Section drag coefficient, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,6]" valueReference="108" description="Section drag coefficient, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,7]" valueReference="109" description="Section drag coefficient, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,8]" valueReference="110" description="Section drag coefficient, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,9]" valueReference="111" description="Section drag coefficient, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[3,10]" valueReference="112" description="Section drag coefficient, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,1]" valueReference="113" description="Section drag coefficient, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,2]" valueReference="114" description="Section drag coefficient, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,3]" valueReference="115" description="Section drag coefficient, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,4]" valueReference="116" description="Section drag coefficient, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,5]" valueReference="117" description="Section drag coefficient, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,6]" valueReference="118" description="Section drag coefficient, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,7]" valueReference="119" description="Section drag coefficient, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,8]" valueReference="120" description="Section drag coefficient, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,9]" valueReference="121" description="Section drag coefficient, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CD[4,10]" valueReference="122" description="Section drag coefficient, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,1]" valueReference="123" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,2]" valueReference="124" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,3]" valueReference="125" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,4]" valueReference="126" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,5]" valueReference="127" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,6]" valueReference="128" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,7]" valueReference="129" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,8]" valueReference="130" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,9]" valueReference="131" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[1,10]" valueReference="132" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,1]" valueReference="133" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,2]" valueReference="134" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,3]" valueReference="135" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,4]" valueReference="136" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,5]" valueReference="137" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,6]" valueReference="138" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,7]" valueReference="139" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,8]" valueReference="140" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,9]" valueReference="141" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[2,10]" valueReference="142" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,1]" valueReference="143" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,2]" valueReference="144" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,3]" valueReference="145" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,4]" valueReference="146" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,5]" valueReference="147" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,6]" valueReference="148" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,7]" valueReference="149" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,8]" valueReference="150" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,9]" valueReference="151" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[3,10]" valueReference="152" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,1]" valueReference="153" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,2]" valueReference="154" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,3]" valueReference="155" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,4]" valueReference="156" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,5]" valueReference="157" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,6]" valueReference="158" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,7]" valueReference="159" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,8]" valueReference="160" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,9]" valueReference="161" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="CM[4,10]" valueReference="162" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha[1,1]" valueReference="163" description="Section angle of attack, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,3]" valueReference="164" description="Section angle of attack, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,2]" valueReference="164" description="Section angle of attack, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,4]" valueReference="165" description="Section angle of attack, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,3]" valueReference="165" description="Section angle of attack, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,5]" valueReference="166" description="Section angle of attack, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,4]" valueReference="166" description="Section angle of attack, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,6]" valueReference="167" description="Section angle of attack, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,5]" valueReference="167" description="Section angle of attack, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,7]" valueReference="168" description="Section angle of attack, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,6]" valueReference="168" description="Section angle of attack, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,8]" valueReference="169" description="Section angle of attack, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,7]" valueReference="169" description="Section angle of attack, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,9]" valueReference="170" description="Section angle of attack, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,8]" valueReference="170" description="Section angle of attack, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,10]" valueReference="171" description="Section angle of attack, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,9]" valueReference="171" description="Section angle of attack, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,1]" valueReference="172" description="Section angle of attack, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,10]" valueReference="172" description="Section angle of attack, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,2]" valueReference="173" description="Section angle of attack, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,1]" valueReference="173" description="Section angle of attack, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,3]" valueReference="174" description="Section angle of attack, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,2]" valueReference="174" description="Section angle of attack, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,4]" valueReference="175" description="Section angle of attack, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,3]" valueReference="175" description="Section angle of attack, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,5]" valueReference="176" description="Section angle of attack, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,4]" valueReference="176" description="Section angle of attack, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,6]" valueReference="177" description="Section angle of attack, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,5]" valueReference="177" description="Section angle of attack, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,7]" valueReference="178" description="Section angle of attack, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,6]" valueReference="178" description="Section angle of attack, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,8]" valueReference="179" description="Section angle of attack, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,7]" valueReference="179" description="Section angle of attack, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,9]" valueReference="180" description="Section angle of attack, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,8]" valueReference="180" description="Section angle of attack, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,10]" valueReference="181" description="Section angle of attack, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,9]" valueReference="181" description="Section angle of attack, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,1]" valueReference="182" description="Section angle of attack, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,10]" valueReference="182" description="Section angle of attack, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,2]" valueReference="183" description="Section angle of attack, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,1]" valueReference="183" description="Section angle of attack, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,3]" valueReference="184" description="Section angle of attack, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,2]" valueReference="184" description="Section angle of attack, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,4]" valueReference="185" description="Section angle of attack, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,3]" valueReference="185" description="Section angle of attack, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,5]" valueReference="186" description="Section angle of attack, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,4]" valueReference="186" description="Section angle of attack, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,6]" valueReference="187" description="Section angle of attack, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,5]" valueReference="187" description="Section angle of attack, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,7]" valueReference="188" description="Section angle of attack, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,6]" valueReference="188" description="Section angle of attack, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,8]" valueReference="189" description="Section angle of attack, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,7]" valueReference="189" description="Section angle of attack, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,9]" valueReference="190" description="Section angle of attack, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,8]" valueReference="190" description="Section angle of attack, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,10]" valueReference="191" description="Section angle of attack, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,9]" valueReference="191" description="Section angle of attack, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,1]" valueReference="192" description="Section angle of attack, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,10]" valueReference="192" description="Section angle of attack, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,2]" valueReference="193" description="Section angle of attack, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,1]" valueReference="193" description="Section angle of attack, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,3]" valueReference="194" description="Section angle of attack, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,2]" valueReference="194" description="Section angle of attack, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,4]" valueReference="195" description="Section angle of attack, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,3]" valueReference="195" description="Section angle of attack, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,5]" valueReference="196" description="Section angle of attack, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,4]" valueReference="196" description="Section angle of attack, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,6]" valueReference="197" description="Section angle of attack, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,5]" valueReference="197" description="Section angle of attack, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,7]" valueReference="198" description="Section angle of attack, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,6]" valueReference="198" description="Section angle of attack, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,8]" valueReference="199" description="Section angle of attack, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,7]" valueReference="199" description="Section angle of attack, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,9]" valueReference="200" description="Section angle of attack, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,8]" valueReference="200" description="Section angle of attack, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,10]" valueReference="201" description="Section angle of attack, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,9]" valueReference="201" description="Section angle of attack, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,1]" valueReference="202" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,10]" valueReference="202" description="Section angle of attack, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_normal[1,1]" valueReference="203" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,2]" valueReference="203" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,2]" valueReference="204" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,3]" valueReference="204" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,3]" valueReference="205" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,4]" valueReference="205" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,4]" valueReference="206" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,5]" valueReference="206" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,5]" valueReference="207" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,6]" valueReference="207" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,6]" valueReference="208" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,7]" valueReference="208" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,7]" valueReference="209" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,8]" valueReference="209" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,8]" valueReference="210" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,9]" valueReference="210" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,9]" valueReference="211" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,10]" valueReference="211" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,10]" valueReference="212" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,1]" valueReference="212" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,1]" valueReference="213" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,2]" valueReference="213" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,2]" valueReference="214" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,3]" valueReference="214" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,3]" valueReference="215" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,4]" valueReference="215" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,4]" valueReference="216" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,5]" valueReference="216" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,5]" valueReference="217" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,6]" valueReference="217" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,6]" valueReference="218" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,7]" valueReference="218" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,7]" valueReference="219" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,8]" valueReference="219" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,8]" valueReference="220" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,9]" valueReference="220" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,9]" valueReference="221" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,10]" valueReference="221" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,10]" valueReference="222" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,1]" valueReference="222" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,1]" valueReference="223" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,2]" valueReference="223" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,2]" valueReference="224" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,3]" valueReference="224" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,3]" valueReference="225" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,4]" valueReference="225" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,4]" valueReference="226" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,5]" valueReference="226" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,5]" valueReference="227" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,6]" valueReference="227" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,6]" valueReference="228" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,7]" valueReference="228" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,7]" valueReference="229" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,8]" valueReference="229" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,8]" valueReference="230" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,9]" valueReference="230" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,9]" valueReference="231" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,10]" valueReference="231" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,10]" valueReference="232" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,1]" valueReference="232" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,1]" valueReference="233" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,2]" valueReference="233" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,2]" valueReference="234" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,3]" valueReference="234" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,3]" valueReference="235" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,4]" valueReference="235" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,4]" valueReference="236" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,5]" valueReference="236" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,5]" valueReference="237" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,6]" valueReference="237" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,6]" valueReference="238" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,7]" valueReference="238" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,7]" valueReference="239" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,8]" valueReference="239" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,8]" valueReference="240" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,9]" valueReference="240" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,9]" valueReference="241" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,10]" valueReference="241" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,10]" valueReference="242" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,1]" valueReference="242" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,1]" valueReference="243" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,2]" valueReference="243" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,2]" valueReference="244" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,3]" valueReference="244" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,3]" valueReference="245" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,4]" valueReference="245" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,4]" valueReference="246" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,5]" valueReference="246" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,5]" valueReference="247" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,6]" valueReference="247" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,6]" valueReference="248" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,7]" valueReference="248" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,7]" valueReference="249" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,8]" valueReference="249" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,8]" valueReference="250" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,9]" valueReference="250" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,9]" valueReference="251" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,10]" valueReference="251" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,10]" valueReference="252" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,1]" valueReference="252" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,1]" valueReference="253" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,2]" valueReference="253" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,2]" valueReference="254" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,3]" valueReference="254" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,3]" valueReference="255" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,4]" valueReference="255" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,4]" valueReference="256" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,5]" valueReference="256" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,5]" valueReference="257" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,6]" valueReference="257" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,6]" valueReference="258" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,7]" valueReference="258" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,7]" valueReference="259" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,8]" valueReference="259" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,8]" valueReference="260" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,9]" valueReference="260" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,9]" valueReference="261" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,10]" valueReference="261" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,10]" valueReference="262" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,1]" valueReference="262" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,1]" valueReference="263" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,2]" valueReference="263" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,2]" valueReference="264" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,3]" valueReference="264" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,3]" valueReference="265" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,4]" valueReference="265" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,4]" valueReference="266" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,5]" valueReference="266" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,5]" valueReference="267" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,6]" valueReference="267" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,6]" valueReference="268" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,7]" valueReference="268" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,7]" valueReference="269" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,8]" valueReference="269" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,8]" valueReference="270" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,9]" valueReference="270" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,9]" valueReference="271" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,10]" valueReference="271" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,10]" valueReference="272" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,1]" valueReference="272" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,1]" valueReference="273" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,2]" valueReference="273" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,2]" valueReference="274" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,3]" valueReference="274" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,3]" valueReference="275" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,4]" valueReference="275" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,4]" valueReference="276" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,5]" valueReference="276" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,5]" valueReference="277" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,6]" valueReference="277" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,6]" valueReference="278" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,7]" valueReference="278" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,7]" valueReference="279" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,8]" valueReference="279" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,8]" valueReference="280" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,9]" valueReference="280" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,9]" valueReference="281" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,10]" valueReference="281" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,10]" valueReference="282" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,1]" valueReference="282" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,1]" valueReference="283" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,2]" valueReference="283" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,2]" valueReference="284" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,3]" valueReference="284" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,3]" valueReference="285" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,4]" valueReference="285" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,4]" valueReference="286" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,5]" valueReference="286" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,5]" valueReference="287" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,6]" valueReference="287" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,6]" valueReference="288" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,7]" valueReference="288" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,7]" valueReference="289" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,8]" valueReference="289" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,8]" valueReference="290" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,9]" valueReference="290" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,9]" valueReference="291" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,10]" valueReference="291" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,10]" valueReference="292" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,1]" valueReference="292" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,1]" valueReference="293" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,2]" valueReference="293" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,2]" valueReference="294" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,3]" valueReference="294" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,3]" valueReference="295" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,4]" valueReference="295" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,4]" valueReference="296" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,5]" valueReference="296" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,5]" valueReference="297" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,6]" valueReference="297" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,6]" valueReference="298" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,7]" valueReference="298" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,7]" valueReference="299" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,8]" valueReference="299" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,8]" valueReference="300" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,9]" valueReference="300" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,9]" valueReference="301" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,10]" valueReference="301" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,10]" valueReference="302" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,1]" valueReference="302" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,1]" valueReference="303" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,2]" valueReference="303" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,2]" valueReference="304" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,3]" valueReference="304" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,3]" valueReference="305" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,4]" valueReference="305" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,4]" valueReference="306" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,5]" valueReference="306" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,5]" valueReference="307" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,6]" valueReference="307" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,6]" valueReference="308" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,7]" valueReference="308" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,7]" valueReference="309" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,8]" valueReference="309" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,8]" valueReference="310" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,9]" valueReference="310" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,9]" valueReference="311" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,10]" valueReference="311" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,10]" valueReference="312" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,1]" valueReference="312" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,1]" valueReference="313" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,2]" valueReference="313" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,2]" valueReference="314" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,3]" valueReference="314" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,3]" valueReference="315" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,4]" valueReference="315" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,4]" valueReference="316" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,5]" valueReference="316" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,5]" valueReference="317" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,6]" valueReference="317" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,6]" valueReference="318" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,7]" valueReference="318" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,7]" valueReference="319" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,8]" valueReference="319" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,8]" valueReference="320" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,9]" valueReference="320" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,9]" valueReference="321" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,10]" valueReference="321" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,10]" valueReference="322" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,1]" valueReference="322" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,1]" valueReference="323" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,2]" valueReference="323" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,2]" valueReference="324" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,3]" valueReference="324" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,3]" valueReference="325" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,4]" valueReference="325" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,4]" valueReference="326" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,5]" valueReference="326" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,5]" valueReference="327" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,6]" valueReference="327" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,6]" valueReference="328" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,7]" valueReference="328" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,7]" valueReference="329" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,8]" valueReference="329" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,8]" valueReference="330" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,9]" valueReference="330" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,9]" valueReference="331" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,10]" valueReference="331" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,10]" valueReference="332" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,1]" valueReference="332" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,1]" valueReference="333" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,2]" valueReference="333" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,2]" valueReference="334" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,3]" valueReference="334" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,3]" valueReference="335" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,4]" valueReference="335" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,4]" valueReference="336" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,5]" valueReference="336" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,5]" valueReference="337" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,6]" valueReference="337" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,6]" valueReference="338" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,7]" valueReference="338" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,7]" valueReference="339" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,8]" valueReference="339" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,8]" valueReference="340" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,9]" valueReference="340" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,9]" valueReference="341" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,10]" valueReference="341" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,10]" valueReference="342" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,1]" valueReference="342" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,1]" valueReference="343" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,2]" valueReference="343" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,2]" valueReference="344" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,3]" valueReference="344" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,3]" valueReference="345" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,4]" valueReference="345" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,4]" valueReference="346" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,5]" valueReference="346" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,5]" valueReference="347" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,6]" valueReference="347" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,6]" valueReference="348" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,7]" valueReference="348" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,7]" valueReference="349" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,8]" valueReference="349" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,8]" valueReference="350" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,9]" valueReference="350" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,9]" valueReference="351" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,10]" valueReference="351" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,10]" valueReference="352" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,1]" valueReference="352" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,1]" valueReference="353" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,2]" valueReference="353" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,2]" valueReference="354" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,3]" valueReference="354" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,3]" valueReference="355" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,4]" valueReference="355" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,4]" valueReference="356" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,5]" valueReference="356" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,5]" valueReference="357" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,6]" valueReference="357" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,6]" valueReference="358" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,7]" valueReference="358" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,7]" valueReference="359" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,8]" valueReference="359" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,8]" valueReference="360" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,9]" valueReference="360" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,9]" valueReference="361" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,10]" valueReference="361" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,10]" valueReference="362" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,1]" valueReference="362" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,1]" valueReference="363" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,2]" valueReference="363" description="Section Mach number, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,2]" valueReference="364" description="Section Mach number, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,3]" valueReference="364" description="Section Mach number, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,3]" valueReference="365" description="Section Mach number, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,4]" valueReference="365" description="Section Mach number, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,4]" valueReference="366" description="Section Mach number, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,5]" valueReference="366" description="Section Mach number, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,5]" valueReference="367" description="Section Mach number, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,6]" valueReference="367" description="Section Mach number, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,6]" valueReference="368" description="Section Mach number, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,7]" valueReference="368" description="Section Mach number, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,7]" valueReference="369" description="Section Mach number, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,8]" valueReference="369" description="Section Mach number, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,8]" valueReference="370" description="Section Mach number, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,9]" valueReference="370" description="Section Mach number, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,9]" valueReference="371" description="Section Mach number, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,10]" valueReference="371" description="Section Mach number, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,10]" valueReference="372" description="Section Mach number, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,1]" valueReference="372" description="Section Mach number, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,1]" valueReference="373" description="Section Mach number, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,2]" valueReference="373" description="Section Mach number, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,2]" valueReference="374" description="Section Mach number, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,3]" valueReference="374" description="Section Mach number, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,3]" valueReference="375" description="Section Mach number, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,4]" valueReference="375" description="Section Mach number, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,4]" valueReference="376" description="Section Mach number, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,5]" valueReference="376" description="Section Mach number, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,5]" valueReference="377" description="Section Mach number, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,6]" valueReference="377" description="Section Mach number, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,6]" valueReference="378" description="Section Mach number, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,7]" valueReference="378" description="Section Mach number, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,7]" valueReference="379" description="Section Mach number, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,8]" valueReference="379" description="Section Mach number, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,8]" valueReference="380" description="Section Mach number, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,9]" valueReference="380" description="Section Mach number, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,9]" valueReference="381" description="Section Mach number, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,10]" valueReference="381" description="Section Mach number, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,10]" valueReference="382" description="Section Mach number, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,1]" valueReference="382" description="Section Mach number, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,1]" valueReference="383" description="Section Mach number, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,2]" valueReference="383" description="Section Mach number, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,2]" valueReference="384" description="Section Mach number, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,3]" valueReference="384" description="Section Mach number, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,3]" valueReference="385" description="Section Mach number, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,4]" valueReference="385" description="Section Mach number, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,4]" valueReference="386" description="Section Mach number, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,5]" valueReference="386" description="Section Mach number, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,5]" valueReference="387" description="Section Mach number, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,6]" valueReference="387" description="Section Mach number, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,6]" valueReference="388" description="Section Mach number, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,7]" valueReference="388" description="Section Mach number, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,7]" valueReference="389" description="Section Mach number, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,8]" valueReference="389" description="Section Mach number, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,8]" valueReference="390" description="Section Mach number, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,9]" valueReference="390" description="Section Mach number, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,9]" valueReference="391" description="Section Mach number, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,10]" valueReference="391" description="Section Mach number, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,10]" valueReference="392" description="Section Mach number, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,1]" valueReference="392" description="Section Mach number, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,1]" valueReference="393" description="Section Mach number, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,2]" valueReference="393" description="Section Mach number, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,2]" valueReference="394" description="Section Mach number, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,3]" valueReference="394" description="Section Mach number, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,3]" valueReference="395" description="Section Mach number, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,4]" valueReference="395" description="Section Mach number, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,4]" valueReference="396" description="Section Mach number, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,5]" valueReference="396" description="Section Mach number, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,5]" valueReference="397" description="Section Mach number, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,6]" valueReference="397" description="Section Mach number, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,6]" valueReference="398" description="Section Mach number, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,7]" valueReference="398" description="Section Mach number, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,7]" valueReference="399" description="Section Mach number, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,8]" valueReference="399" description="Section Mach number, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,8]" valueReference="400" description="Section Mach number, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,9]" valueReference="400" description="Section Mach number, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,9]" valueReference="401" description="Section Mach number, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,10]" valueReference="401" description="Section Mach number, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,10]" valueReference="402" description="Section Mach number, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
@@ -1635,6 +1638,7 @@
       <Unknown index="404"/>
       <Unknown index="405"/>
       <Unknown index="406"/>
+      <Unknown index="407"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="20"/>
@@ -2024,6 +2028,7 @@
       <Unknown index="404"/>
       <Unknown index="405"/>
       <Unknown index="406"/>
+      <Unknown index="407"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

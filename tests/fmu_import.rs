@@ -39,7 +39,11 @@ fn packaged_xml_matches_the_variable_table() {
         };
         assert_eq!(ty, t.ty, "{}", t.name);
     }
-    let outputs = table.vars.iter().filter(|v| v.causality == Causality::Output).count();
+    let outputs = table
+        .vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .count();
     assert_eq!(md.model_structure.outputs.unknowns.len(), outputs);
 }
 
@@ -48,10 +52,13 @@ fn packaged_xml_matches_the_variable_table() {
 #[test]
 fn hover_through_the_fmi_importer() {
     let imp: Fmi2Import = fmi::import::from_path(common::fmu_path()).expect("import FMU");
-    let mut inst = imp.instantiate_cs("hover", false, true).expect("instantiate");
+    let mut inst = imp
+        .instantiate_cs("hover", false, true)
+        .expect("instantiate");
     inst.setup_experiment(None, 0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
-    inst.set_real(&[vr(&imp, "collective")], &[9f64.to_radians()]).unwrap();
+    inst.set_real(&[vr(&imp, "collective")], &[9f64.to_radians()])
+        .unwrap();
     inst.exit_initialization_mode().unwrap();
     let (h, n) = (1e-3, 100);
     let names = ["thrust", "CT", "inflow_mean"];
@@ -64,17 +71,22 @@ fn hover_through_the_fmi_importer() {
     let mut last = [0.0; 3];
     inst.get_real(&vrs, &mut last).unwrap();
     // Hover is axisymmetric and starts in equilibrium: 100 steps change nothing beyond round-off.
-    assert!((last[0] / first[0] - 1.0).abs() < 1e-9, "{first:?} {last:?}");
+    assert!(
+        (last[0] / first[0] - 1.0).abs() < 1e-9,
+        "{first:?} {last:?}"
+    );
     assert!(last[0] > 100.0);
     assert!((last[2] / (last[1] / 2.0).sqrt() - 1.0).abs() < 1e-9);
     // thrust = Σ_q Σ_j f_normal[q,j] dr[j]
     let mut sum = 0.0;
     for j in 1..=10 {
         let mut dr = [0.0];
-        inst.get_real(&[vr(&imp, &format!("dr[{j}]"))], &mut dr).unwrap();
+        inst.get_real(&[vr(&imp, &format!("dr[{j}]"))], &mut dr)
+            .unwrap();
         for q in 1..=4 {
             let mut f = [0.0];
-            inst.get_real(&[vr(&imp, &format!("f_normal[{q},{j}]"))], &mut f).unwrap();
+            inst.get_real(&[vr(&imp, &format!("f_normal[{q},{j}]"))], &mut f)
+                .unwrap();
             sum += f[0] * dr[0];
         }
     }

@@ -234,7 +234,8 @@ id_enum!(OutScalar {
     Power,
     InflowMean,
     HubRoll,
-    HubPitch
+    HubPitch,
+    Azimuth
 });
 
 impl OutScalar {
