@@ -4,8 +4,8 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::sync::OnceLock;
 
-/// The packaged default FMU: `ROTOR_AIRLOADS_FMU` if set, else `target/fmu/RotorAirloads.fmu`,
-/// packaged with fmu-pack first if it is missing.
+/// The packaged default FMU: `ROTOR_AIRLOADS_FMU` if set (the test script packages first), else
+/// `target/fmu/RotorAirloads.fmu`, freshly packaged with fmu-pack so that it is never stale.
 pub fn fmu_path() -> PathBuf {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
     PATH.get_or_init(|| {
@@ -14,7 +14,7 @@ pub fn fmu_path() -> PathBuf {
         }
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         let p = root.join("target/fmu/RotorAirloads.fmu");
-        if !p.exists() {
+        {
             let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
             let st = Command::new(cargo)
                 .current_dir(&root)
