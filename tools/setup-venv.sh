@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Creates .venv with the pinned Python packages of tests/requirements.txt (fmpy, ecospy,
+# numpy, matplotlib, pytest). Idempotent: reinstalls only when the requirements changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+  "$PY" -m venv .venv
+fi
+stamp=.venv/.requirements.sha
+want=$(sha256sum tests/requirements.txt | cut -d' ' -f1)
+if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  .venv/bin/python -m pip install -q --disable-pip-version-check -r tests/requirements.txt
+  echo "$want" > "$stamp"
+fi
