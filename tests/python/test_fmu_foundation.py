@@ -123,3 +123,13 @@ def test_second_importer_ecos(fmu_path, tmp_path):
     assert len(thrust) >= 50 and np.all(np.isfinite(thrust))
     # defaults: hover at 8 deg collective, steady thrust of a few hundred newtons
     assert 200 < thrust[-1] < 2000 and np.ptp(thrust[1:]) < 1e-6 * thrust[-1]
+
+
+def test_packaging_is_byte_identical(fmu_path, tmp_path):
+    """fmu-pack with the same inputs gives the same bytes (entry order, timestamps, permissions
+    and generation date are fixed)."""
+    from conftest import ROOT
+    out = tmp_path / "again.fmu"
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--out", str(out)],
+                   cwd=ROOT, check=True, capture_output=True)
+    assert out.read_bytes() == open(fmu_path, "rb").read()
