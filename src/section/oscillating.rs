@@ -1,0 +1,179 @@
+//! A section driven through a prescribed oscillating-airfoil motion (the `section` CLI, the
+//! oracle tests and the identification tool):
+//!
+//!   α(t) = A0 + A1 sin ωt about x/c = X,   h(t)/b = H sin ωt (down),
+//!   U(t) = U0 (1 + λ_V sin(ωt + φ_V)),     k = ω b / U0,  τ = U0 t / b,
+//!
+//! with an optional sweep Λ (independence principle: the section sees U cos Λ and the
+//! normal-plane angle; coefficients are referred back to the total velocity).
+
+use super::{sweep, Section, SectionInputs};
+use crate::integrate::{rk4_step, Rk4Buffers};
+use std::f64::consts::PI;
+
+/// The prescribed motion (angles in rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motion {
+    pub alpha_mean: f64,
+    pub alpha_amp: f64,
+    /// Reduced frequency k = ω b / U0.
+    pub k: f64,
+    /// Plunge amplitude H = h/b (positive down).
+    pub plunge_amp: f64,
+    /// Free-stream oscillation λ_V and its phase φ_V.
+    pub u_amp: f64,
+    pub u_phase: f64,
+    /// Sweep angle Λ.
+    pub sweep: f64,
+}
+
+impl Motion {
+    pub fn pitch(alpha_mean: f64, alpha_amp: f64, k: f64) -> Motion {
+        Motion {
+            alpha_mean,
+            alpha_amp,
+            k,
+            plunge_amp: 0.0,
+            u_amp: 0.0,
+            u_phase: 0.0,
+            sweep: 0.0,
+        }
+    }
+
+    /// Streamwise α, α', α'' at τ.
+    pub fn alpha(&self, tau: f64) -> (f64, f64, f64) {
+        let (s, c) = (self.k * tau).sin_cos();
+        let a1 = self.alpha_amp;
+        (
+            self.alpha_mean + a1 * s,
+            a1 * self.k * c,
+            -a1 * self.k * self.k * s,
+        )
+    }
+
+    /// Section inputs at τ, in the normal plane.
+    pub fn inputs(&self, tau: f64) -> SectionInputs {
+        let k = self.k;
+        let (s, c) = (k * tau).sin_cos();
+        let (a, ad, add) = self.alpha(tau);
+        let cl = self.sweep.cos();
+        let (an, and, andd) = sweep::normal_plane_angle(a, ad, add, cl);
+        let ph = k * tau + self.u_phase;
+        let u = 1.0 + self.u_amp * ph.sin();
+        let ud = self.u_amp * k * ph.cos();
+        SectionInputs {
+            alpha: an,
+            alpha_rate: and,
+            alpha_acc: andd,
+            // The plunge velocity normal to the chord is unaffected by sweep; in normal-plane
+            // units (U_ref cos Λ) it is scaled by 1/cos Λ, as is every τ-rate below.
+            plunge_rate: self.plunge_amp * k * c / cl,
+            plunge_acc: -self.plunge_amp * k * k * s / (cl * cl),
+            u,
+            u_rate: ud,
+        }
+        .normal_time(cl)
+    }
+}
+
+impl SectionInputs {
+    /// Rescales a streamwise-τ description to the normal-plane reference speed U_ref cos Λ:
+    /// τ_n = τ cos Λ, so d/dτ_n = (1/cos Λ) d/dτ. The speed ratio u stays U/U0 (the section's
+    /// reference speed is U0 cos Λ and its actual speed U cos Λ).
+    fn normal_time(mut self, cos_sweep: f64) -> SectionInputs {
+        let f = 1.0 / cos_sweep;
+        self.alpha_rate *= f;
+        self.alpha_acc *= f * f;
+        self.u_rate *= f;
+        self
+    }
+}
+
+/// One output row (the CSV columns of the `section` CLI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    pub t_over_t: f64,
+    pub tau: f64,
+    pub alpha: f64,
+    pub u_ratio: f64,
+    pub cl: f64,
+    pub cm: f64,
+    pub cd: f64,
+    pub cl_static: f64,
+    pub cm_static: f64,
+    pub alpha_eff: f64,
+    /// Generalised lift L̄_0 on ρU0²b (normal plane), for the Isaacs normalisation.
+    pub l0: f64,
+}
+
+/// Integrates the section through `cycles` cycles, writing `steps_per_cycle` rows per cycle
+/// (plus the initial row). RK4 in τ_n with sub-steps small enough for the wake eigenvalues.
+pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize) -> Vec<Row> {
+    let cl_sweep = m.sweep.cos();
+    let period = 2.0 * PI / m.k; // in streamwise τ
+    let dtau = period / steps_per_cycle as f64;
+    let u_max = 1.0 + m.u_amp.abs();
+    // RK4 is stable for |λ|Δτ ≲ 2.8; keep a margin of 5 for accuracy on the fastest wake mode.
+    let rho = section.wake.spectral_radius().max(1e-12);
+    let sub = ((dtau * cl_sweep * u_max * rho) / 0.5).ceil().max(1.0) as usize;
+    let h = dtau / sub as f64;
+    let n = section.n_states();
+    let mut z = vec![0.0; n];
+    let mut buf = Rk4Buffers::new(n);
+    let mut rows = Vec::with_capacity(cycles * steps_per_cycle + 1);
+    let total = cycles * steps_per_cycle;
+    let row = |tau: f64, z: &[f64]| {
+        let i = m.inputs(tau);
+        let o = section.outputs(z, &i);
+        let (a, _, _) = m.alpha(tau);
+        let st = section.table.coeffs(a, section.mach_ref * i.u);
+        Row {
+            t_over_t: tau / period,
+            tau,
+            alpha: a,
+            u_ratio: i.u,
+            cl: sweep::refer_to_total(o.cl, cl_sweep),
+            cm: sweep::refer_to_total(o.cm, cl_sweep),
+            cd: sweep::refer_to_total(o.cd, cl_sweep),
+            cl_static: st.cl,
+            cm_static: st.cm,
+            alpha_eff: o.alpha_eff,
+            l0: o.l0,
+        }
+    };
+    rows.push(row(0.0, &z));
+    for step in 0..total {
+        for s in 0..sub {
+            let tau = step as f64 * dtau + s as f64 * h;
+            // The wake runs in normal-plane reduced time τ_n = τ cos Λ.
+            rk4_step(
+                &mut z,
+                tau * cl_sweep,
+                h * cl_sweep,
+                &mut buf,
+                |tn, zs, dz| section.rhs(zs, &m.inputs(tn / cl_sweep), dz),
+            );
+        }
+        rows.push(row((step + 1) as f64 * dtau, &z));
+    }
+    rows
+}
+
+/// Complex first-harmonic amplitude (re, im) of `f` over the last full cycle of `rows`, for a
+/// signal written as Re(X e^{ikτ}).
+pub fn first_harmonic(
+    rows: &[Row],
+    steps_per_cycle: usize,
+    k: f64,
+    f: impl Fn(&Row) -> f64,
+) -> (f64, f64) {
+    let last = &rows[rows.len() - 1 - steps_per_cycle..rows.len() - 1];
+    let n = last.len() as f64;
+    let (mut re, mut im) = (0.0, 0.0);
+    for r in last {
+        let (s, c) = (k * r.tau).sin_cos();
+        re += f(r) * c;
+        im -= f(r) * s;
+    }
+    (2.0 * re / n, 2.0 * im / n)
+}
