@@ -84,8 +84,14 @@ pub struct AttachedLoads {
 #[inline]
 pub fn loads(p: &AttachedParams, i: &SectionInputs, lambda0: f64) -> AttachedLoads {
     let (w0, w1, w0d, w1d) = upwash(p, i);
+    loads_from_upwash(p, [w0, w1, w0d, w1d], i.u, lambda0)
+}
+
+/// §2.1 loads from the upwash terms [w̄_0, w̄_1, w̄_0', w̄_1'] directly (w̄_n = 0 for n ≥ 2).
+#[inline]
+pub fn loads_from_upwash(p: &AttachedParams, w: [f64; 4], u: f64, lambda0: f64) -> AttachedLoads {
+    let [w0, w1, w0d, w1d] = w;
     let q = w0 + 0.5 * w1 - lambda0;
-    let u = i.u;
     let l0 = 2.0 * PI * p.f_l * u * q + PI * w0d;
     let l1 = -PI * u * (p.f_l * q - 0.5 * w1) + PI / 8.0 * w1d;
     let u2 = u * u;
@@ -117,10 +123,21 @@ mod tests {
         assert!(l.cm.abs() < 1e-14);
     }
 
-    /// §9.3: a pure w̄_1 held constant (pivot at mid-chord, α = 0): C_L = π w̄_1 and
-    /// C_M,c/4 = −(π/4) w̄_1.
+    /// §9.3: a pure w̄_1 held constant (w̄_0 = 0, no wake downwash after the transient):
+    /// C_L = π w̄_1 and C_M,c/4 = −(π/4) w̄_1.
     #[test]
-    fn pure_pitch_rate() {
+    fn pure_w1_input() {
+        let p = AttachedParams::flat_plate(0.5);
+        let q = 0.02;
+        let l = loads_from_upwash(&p, [0.0, q, 0.0, 0.0], 1.0, 0.0);
+        assert!((l.cl - PI * q).abs() < 1e-15);
+        assert!((l.cm + PI / 4.0 * q).abs() < 1e-15);
+    }
+
+    /// Quasi-steady pitch rate about mid-chord with α = 0 at the instant (a = 0): the
+    /// circulatory lift is π α' and the apparent mass adds π w̄_0' = π u α'.
+    #[test]
+    fn pitch_rate_about_mid_chord() {
         let p = AttachedParams::flat_plate(0.5);
         let q = 0.02;
         let i = SectionInputs {
@@ -129,8 +146,8 @@ mod tests {
             ..Default::default()
         };
         let l = loads(&p, &i, 0.0);
-        assert!((l.cl - PI * q).abs() < 1e-15);
-        assert!((l.cm + PI / 4.0 * q).abs() < 1e-15);
+        assert!((l.cl_circ - PI * q).abs() < 1e-15);
+        assert!((l.cl - 2.0 * PI * q).abs() < 1e-15);
     }
 
     /// Moment about any point x_p: M_p = −b L_1 + x_p L_0; for the quarter chord this is the
