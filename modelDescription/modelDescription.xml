@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{896146e2-25ba-869d-eacc-ceca78c7edaf}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{242eebb0-c02c-a7e2-0d05-952fb5c02a04}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -100,6 +100,9 @@
     </ScalarVariable>
     <ScalarVariable name="inflow_model" valueReference="2" description="Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow equation)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="unsteady_sections" valueReference="0" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="airfoil_file" valueReference="0" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="naca0012.csv"/>
@@ -1271,7 +1274,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
@@ -1639,9 +1641,9 @@
       <Unknown index="405"/>
       <Unknown index="406"/>
       <Unknown index="407"/>
+      <Unknown index="408"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -2029,6 +2031,7 @@
       <Unknown index="405"/>
       <Unknown index="406"/>
       <Unknown index="407"/>
+      <Unknown index="408"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -199,14 +199,18 @@ impl IntParamId {
     }
 }
 
-id_enum!(BoolParamId {});
+id_enum!(BoolParamId { UnsteadySections });
 
 impl BoolParamId {
     pub fn name(self) -> &'static str {
-        match self {}
+        match self {
+            BoolParamId::UnsteadySections => "unsteady_sections",
+        }
     }
     pub fn description(self) -> &'static str {
-        match self {}
+        match self {
+            BoolParamId::UnsteadySections => "Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads",
+        }
     }
 }
 
@@ -369,6 +373,7 @@ pub struct FmuParams {
     pub n_blades: i32,
     pub n_segments: i32,
     pub inflow_model: i32,
+    pub unsteady_sections: bool,
     pub airfoil_file: String,
 }
 
@@ -391,6 +396,7 @@ impl FmuParams {
             n_blades: c.n_blades as i32,
             n_segments: c.n_segments as i32,
             inflow_model: 0,
+            unsteady_sections: p.unsteady_sections,
             airfoil_file: DEFAULT_AIRFOIL.to_string(),
         }
     }
@@ -438,11 +444,15 @@ impl FmuParams {
     }
 
     pub fn boolean(&self, id: BoolParamId) -> bool {
-        match id {}
+        match id {
+            BoolParamId::UnsteadySections => self.unsteady_sections,
+        }
     }
 
-    pub fn set_boolean(&mut self, id: BoolParamId, _v: bool) {
-        match id {}
+    pub fn set_boolean(&mut self, id: BoolParamId, v: bool) {
+        match id {
+            BoolParamId::UnsteadySections => self.unsteady_sections = v,
+        }
     }
 
     pub fn string(&self, id: StrParamId) -> &str {
@@ -474,6 +484,7 @@ impl FmuParams {
             inflow: UniformInflow {
                 m11: self.inflow_m11,
             },
+            unsteady_sections: self.unsteady_sections,
         }
     }
 }

@@ -34,6 +34,9 @@ pub struct RotorParams {
     /// Largest internal step in azimuth, Ω Δt (rad).
     pub max_azimuth_step: f64,
     pub inflow: UniformInflow,
+    /// Add the attached-flow unsteady terms of the section model (pitch rate, apparent mass) to
+    /// the quasi-steady table loads; false = purely quasi-steady sections.
+    pub unsteady_sections: bool,
 }
 
 impl RotorParams {
@@ -45,6 +48,7 @@ impl RotorParams {
             speed_of_sound: 340.3,
             max_azimuth_step: 2f64.to_radians(),
             inflow: UniformInflow::default(),
+            unsteady_sections: true,
         }
     }
 }
@@ -197,11 +201,54 @@ impl Rotor {
                     self.params.speed_of_sound,
                 );
                 s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
+                if self.params.unsteady_sections && s.kin.ut > 0.0 {
+                    let (d_cl, d_cm) = self.unsteady_increments(inp, &s.kin, psi, vx);
+                    s.coeffs.cl += d_cl;
+                    s.coeffs.cm += d_cm;
+                }
                 s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
                 totals.add(&s.load, self.segments.r[j], self.segments.dr[j], psi);
             }
         }
         totals
+    }
+
+    /// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
+    /// (section::rotor_unsteady_increments): pitch rate and apparent mass, with the rates of the
+    /// held inputs — U̇_T = Ω V_x cos ψ, θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ). The segment has no
+    /// shed-wake states of its own: the rotor inflow model carries the wake
+    /// (rotor-inflow.md §4.1, `shed_wake = rotor`). Reverse flow (U_T ≤ 0) stays quasi-steady.
+    #[inline]
+    fn unsteady_increments(
+        &self,
+        inp: &RotorInputs,
+        k: &SectionKinematics,
+        psi: f64,
+        vx: f64,
+    ) -> (f64, f64) {
+        let (s, c) = psi.sin_cos();
+        let ut_dot = inp.omega * vx * c;
+        let u2 = k.speed * k.speed;
+        let speed_rate = k.ut * ut_dot / k.speed;
+        let phi_dot = -k.up * ut_dot / u2;
+        let theta_ddot = -inp.omega * inp.omega * (inp.cyclic_cos * c + inp.cyclic_sin * s);
+        let d = self.airfoil.derived(k.mach);
+        let p = section::AttachedParams {
+            pivot_a: -0.5,
+            f_l: d.lift_slope / (2.0 * PI),
+            alpha0: d.alpha0,
+            cm0: 0.0,
+        };
+        section::rotor_unsteady_increments(
+            &p,
+            0.5 * self.params.geometry.chord,
+            k.speed,
+            speed_rate,
+            k.alpha,
+            k.theta_dot,
+            theta_ddot,
+            phi_dot,
+        )
     }
 
     /// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped.
@@ -412,5 +459,41 @@ mod tests {
         rotor.advance(&inp, &mut s, 0.1, &mut ws).unwrap();
         assert!((s.x[1] / v0 - 1.0).abs() < 1e-9);
         assert!((s.time - 0.1).abs() < 1e-15);
+    }
+
+    /// The section model's attached-flow increments in the rotor: hover with θ_1s, so that
+    /// θ̇ = Ω θ_1s cos ψ and θ̈ = −Ω² θ_1s sin ψ, U̇ = φ̇ = 0. About the quarter chord (a = −½)
+    /// airloads-2d.md §2.1 gives ΔC_L = 2π f_L α' + π(α' + ½ α'') and ΔC_M from L̄_1, checked
+    /// here against the closed form with α' = b θ̇/U, α'' = (b/U)² θ̈.
+    #[test]
+    fn unsteady_increments_follow_the_section_theory() {
+        let mut rotor = default_rotor();
+        let inp = RotorInputs {
+            cyclic_sin: 0.05,
+            ..RotorInputs::default()
+        };
+        let mut ws = rotor.workspace();
+        let mut st = rotor.initial_state(&inp, 0.0, &mut ws);
+        st.x[0] = 0.3;
+        let mut on = RotorOutputs::default();
+        rotor.outputs(&inp, &st, &mut ws, &mut on);
+        rotor.params.unsteady_sections = false;
+        let mut off = RotorOutputs::default();
+        rotor.outputs(&inp, &st, &mut ws, &mut off);
+        let b = 0.5 * rotor.params.geometry.chord;
+        for (i, (a, q)) in on.sections.iter().zip(&off.sections).enumerate() {
+            let psi = st.x[0] + 2.0 * PI * (i / 10) as f64 / 4.0;
+            let u = a.kin.speed;
+            let rate = b / u * inp.omega * inp.cyclic_sin * psi.cos();
+            let acc = (b / u).powi(2) * (-inp.omega * inp.omega * inp.cyclic_sin * psi.sin());
+            let f_l = rotor.airfoil.derived(a.kin.mach).lift_slope / (2.0 * PI);
+            let want_cl = 2.0 * PI * f_l * rate + PI * (rate + 0.5 * acc);
+            // C_M,c/4 = (−L̄_1 − ½L̄_0)/2 with L̄_1 = −π(f_L α' − ½α') + (π/8)α''.
+            let l1 = -PI * (f_l * rate - 0.5 * rate) + PI / 8.0 * acc;
+            let want_cm = (-l1 - 0.5 * want_cl) / 2.0;
+            assert!((a.coeffs.cl - q.coeffs.cl - want_cl).abs() < 1e-12, "{i}");
+            assert!((a.coeffs.cm - q.coeffs.cm - want_cm).abs() < 1e-12, "{i}");
+            assert!(want_cl.abs() > 1e-4);
+        }
     }
 }
