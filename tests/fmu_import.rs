@@ -1,6 +1,7 @@
 //! Loads the packaged FMU with the `fmi` crate's importer (an independent reader of the XML and
 //! caller of the C API) and steps it through a hover case.
 
+#[allow(dead_code)]
 mod common;
 
 use fmi::fmi2::import::Fmi2Import;

@@ -240,7 +240,7 @@ impl Instance {
                 format!("{func}: unknown value reference {vr}")
             } else {
                 format!(
-                    "{func}: value reference {vr} is not a {} variable (it is {})",
+                    "{func}: value reference {vr} is not of type {} (it is {})",
                     ty.name(),
                     others.join(", ")
                 )
@@ -617,38 +617,74 @@ impl Instance {
         }
     }
 
+    /// Checks a snapshot's content (it may come from deserialised bytes): every parameter and
+    /// input within its declared range, finite times and states, a valid airfoil path.
+    fn validate_snapshot(&self, s: &Snapshot) -> Result<(), String> {
+        let c = self.table.config;
+        if s.params.n_blades as usize != c.n_blades || s.params.n_segments as usize != c.n_segments
+        {
+            return Err("the FMU state belongs to an FMU with other blade/segment counts".into());
+        }
+        for v in &self.table.vars {
+            let x = match v.slot {
+                Slot::Input(id) => id.get(&s.inputs),
+                Slot::RealParam(id) => s.params.real(id),
+                Slot::IntParam(id) => s.params.int(id) as f64,
+                _ => continue,
+            };
+            Self::check_bounds("fmi2SetFMUstate", v, x)
+                .map_err(|e| format!("invalid FMU state: {e}"))?;
+        }
+        resolve_resource(Some(std::path::Path::new(".")), &s.params.airfoil_file)
+            .map_err(|e| format!("invalid FMU state: {e}"))?;
+        let times_ok = s.start_time.is_finite()
+            && s.state.time.is_finite()
+            && s.stop_time
+                .map_or(true, |t| t.is_finite() && t >= s.start_time);
+        if !times_ok {
+            return Err("invalid FMU state: non-finite or inconsistent times".into());
+        }
+        if let Some(k) = s.state.x.iter().position(|x| !x.is_finite()) {
+            return Err(format!("invalid FMU state: state {k} is not finite"));
+        }
+        Ok(())
+    }
+
+    /// Restores a snapshot; all or nothing (on error the instance is unchanged apart from the
+    /// move to the Error state).
     pub fn restore(&mut self, s: &Snapshot) -> fmi2Status {
         const F: &str = "fmi2SetFMUstate";
-        if s.params.n_blades as usize != self.table.config.n_blades
-            || s.params.n_segments as usize != self.table.config.n_segments
-        {
-            return self.fail(
-                F,
-                "the FMU state belongs to an FMU with other blade/segment counts",
-            );
+        if let Err(e) = self.validate_snapshot(s) {
+            return self.fail(F, &e);
         }
-        let n_state = self.model.rotor.as_ref().map(|r| r.layout.len);
-        self.model.params = s.params.clone();
-        self.model.inputs = s.inputs;
+        let mut m = self.model.clone();
+        m.params = s.params.clone();
+        m.inputs = s.inputs;
+        let has_state = !s.state.x.is_empty();
+        if has_state || matches!(s.fmi_state, FmiState::StepComplete | FmiState::Terminated) {
+            if let Err(e) = m.build(self.resources.as_deref()) {
+                return self.fail(F, &e);
+            }
+            let want = m.rotor.as_ref().map(|r| r.layout.len).unwrap_or(0);
+            if s.state.x.len() != want {
+                return self.fail(
+                    F,
+                    &format!(
+                        "invalid FMU state: {} states where the model has {want}",
+                        s.state.x.len()
+                    ),
+                );
+            }
+        }
+        m.state = s.state.clone();
+        if let Some(ws) = &mut m.ws {
+            ws.clamp_events = s.clamp_events;
+        }
+        m.outputs_valid = false;
+        self.model = m;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.needs_init = s.needs_init;
-        let has_state = !s.state.x.is_empty();
-        if has_state || matches!(s.fmi_state, FmiState::StepComplete | FmiState::Terminated) {
-            let res = self.resources.clone();
-            if let Err(e) = self.model.build(res.as_deref()) {
-                return self.fail(F, &e);
-            }
-        }
-        let want = self.model.rotor.as_ref().map(|r| r.layout.len).or(n_state);
-        if has_state && Some(s.state.x.len()) != want {
-            return self.fail(F, "the FMU state has a state vector of the wrong length");
-        }
-        self.model.state = s.state.clone();
-        if let Some(ws) = &mut self.model.ws {
-            ws.clamp_events = s.clamp_events;
-        }
-        self.model.outputs_valid = false;
         self.state = s.fmi_state;
         fmi2OK
     }

@@ -6,6 +6,7 @@ use std::sync::OnceLock;
 
 /// The packaged default FMU: `ROTOR_AIRLOADS_FMU` if set (the test script packages first), else
 /// `target/fmu/RotorAirloads.fmu`, freshly packaged with fmu-pack so that it is never stale.
+#[allow(dead_code)]
 pub fn fmu_path() -> PathBuf {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
     PATH.get_or_init(|| {
@@ -27,3 +28,4 @@ pub fn fmu_path() -> PathBuf {
     })
     .clone()
 }
+pub mod capi;

@@ -1,0 +1,376 @@
+//! FMU reliability through the C API: exact state save/restore and serialisation, the strict
+//! state machine and input validation (each bad input: fmi2Error, one log line naming the
+//! variable, values unchanged, recoverable through fmi2SetFMUstate), many instances in threads.
+
+mod common;
+
+use common::capi::{Fmu, FORWARD_FLIGHT};
+use rotor_airloads::fmi2::exports::*;
+use rotor_airloads::fmi2::ffi::*;
+
+const H: f64 = 2e-4;
+
+fn run(f: &Fmu, t0: f64, n: usize) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|k| {
+            assert_eq!(f.step(t0 + k as f64 * H, H), fmi2OK, "{:?}", f.messages());
+            f.all_reals()
+        })
+        .collect()
+}
+
+fn bits(v: &[Vec<f64>]) -> Vec<Vec<u64>> {
+    v.iter()
+        .map(|r| r.iter().map(|x| x.to_bits()).collect())
+        .collect()
+}
+
+#[test]
+fn restore_and_repeat_is_bitwise_identical() {
+    let f = Fmu::new("a");
+    f.init(FORWARD_FLIGHT);
+    run(&f, 0.0, 50);
+    let s = f.get_state();
+    let first = run(&f, 50.0 * H, 40);
+    assert_eq!(f.set_state(s), fmi2OK);
+    let again = run(&f, 50.0 * H, 40);
+    assert_eq!(bits(&first), bits(&again));
+    f.free_state(s);
+}
+
+#[test]
+fn serialised_state_continues_bitwise_in_a_new_instance() {
+    let a = Fmu::new("a");
+    a.init(FORWARD_FLIGHT);
+    run(&a, 0.0, 30);
+    let s = a.get_state();
+    let bytes = a.serialize(s);
+    let ref_run = run(&a, 30.0 * H, 40);
+    let b = Fmu::new("b");
+    let s2 = b.deserialize(&bytes).expect("deserialize");
+    assert_eq!(b.set_state(s2), fmi2OK, "{:?}", b.messages());
+    // Serialising the restored state gives the same bytes.
+    let s3 = b.get_state();
+    assert_eq!(b.serialize(s3), bytes);
+    let b_run = run(&b, 30.0 * H, 40);
+    assert_eq!(bits(&ref_run), bits(&b_run));
+    a.free_state(s);
+    b.free_state(s2);
+    b.free_state(s3);
+}
+
+#[test]
+fn bad_serialised_bytes_are_refused_with_a_message() {
+    let a = Fmu::new("a");
+    a.init(FORWARD_FLIGHT);
+    let s = a.get_state();
+    let good = a.serialize(s);
+    let mut cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("empty", vec![], "too short"),
+        (
+            "garbage",
+            b"not an FMU state at all, just some bytes".to_vec(),
+            "magic",
+        ),
+        ("truncated", good[..good.len() - 9].to_vec(), "truncated"),
+    ];
+    let mut flipped = good.clone();
+    let mid = flipped.len() / 2;
+    flipped[mid] ^= 0x40;
+    cases.push(("flipped bit", flipped, "checksum"));
+    let mut version = good.clone();
+    version[8] = 99;
+    cases.push(("wrong version", version, "version 99"));
+    for (what, b, needle) in cases {
+        let f = Fmu::new("b");
+        f.init(FORWARD_FLIGHT);
+        let before = f.all_reals();
+        assert_eq!(f.deserialize(&b).err(), Some(fmi2Error), "{what}");
+        let e = f.last_error();
+        assert!(
+            e.contains("fmi2DeSerializeFMUstate") && e.contains(needle),
+            "{what}: {e}"
+        );
+        assert_eq!(
+            f.messages().iter().filter(|m| m.0 >= fmi2Error).count(),
+            1,
+            "{what}"
+        );
+        assert_eq!(
+            bits(&[before]),
+            bits(&[f.all_reals()]),
+            "{what}: values changed"
+        );
+    }
+    a.free_state(s);
+}
+
+/// Every bad input of issue 6 item 3: fmi2Error, exactly one error line naming the culprit,
+/// the values unchanged (read in the Error state), and after fmi2SetFMUstate the run continues
+/// bitwise as if the bad call never happened.
+#[test]
+fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
+    type Case = (&'static str, fn(&Fmu) -> u32, &'static str);
+    let cases: Vec<Case> = vec![
+        (
+            "NaN input",
+            |f| f.set("collective", f64::NAN),
+            "'collective'",
+        ),
+        (
+            "infinite input",
+            |f| f.set("V_inf", f64::INFINITY),
+            "'V_inf'",
+        ),
+        (
+            "input above max",
+            |f| f.set("V_inf", 500.0),
+            "outside its declared range",
+        ),
+        ("input below min", |f| f.set("Omega", 0.0), "'Omega'"),
+        (
+            "unknown value reference",
+            |f| {
+                let v = 1.0;
+                fmi2SetReal(f.c, &99_999, 1, &v)
+            },
+            "unknown value reference 99999",
+        ),
+        (
+            "wrong type",
+            |f| {
+                // The VR of the Real 'radius' used in fmi2SetInteger (no Integer has that VR).
+                let r = f.table.by_name("radius").unwrap().vr;
+                let v = 1;
+                fmi2SetInteger(f.c, &r, 1, &v)
+            },
+            "is not of type Integer",
+        ),
+        ("output set", |f| f.set("thrust", 1.0), "'thrust'"),
+        (
+            "fixed parameter after init",
+            |f| f.set("radius", 1.0),
+            "fixed parameter",
+        ),
+        (
+            "calculated parameter",
+            |f| f.set("r[1]", 1.0),
+            "calculated parameter",
+        ),
+        (
+            "NULL array",
+            |f| fmi2SetReal(f.c, std::ptr::null(), 1, std::ptr::null()),
+            "NULL array",
+        ),
+        (
+            "h = 0",
+            |f| f.step(f.get("time"), 0.0),
+            "communicationStepSize",
+        ),
+        (
+            "h < 0",
+            |f| f.step(f.get("time"), -1e-3),
+            "communicationStepSize",
+        ),
+        (
+            "wrong communication point",
+            |f| f.step(f.get("time") + 0.5, 1e-3),
+            "does not match",
+        ),
+        (
+            "past the stop time",
+            |f| f.step(f.get("time"), 20.0),
+            "stop time",
+        ),
+        (
+            "n_blades other than built in",
+            |f| {
+                let vr = f.table.by_name("n_blades").unwrap().vr;
+                let v = 3;
+                fmi2SetInteger(f.c, &vr, 1, &v)
+            },
+            "n_blades",
+        ),
+        (
+            "enter init twice",
+            |f| f.enter(),
+            "illegal call in state StepComplete",
+        ),
+        (
+            "directional derivative",
+            |f| {
+                fmi2GetDirectionalDerivative(
+                    f.c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null_mut(),
+                )
+            },
+            "not supported",
+        ),
+    ];
+    // The reference continuation of the clean run.
+    let clean = Fmu::new("clean");
+    clean.init(FORWARD_FLIGHT);
+    run(&clean, 0.0, 10);
+    let want = run(&clean, 10.0 * H, 10);
+    for (what, call, needle) in cases {
+        let f = Fmu::new("t");
+        f.init(FORWARD_FLIGHT);
+        run(&f, 0.0, 10);
+        let s = f.get_state();
+        let before = f.all_reals();
+        f.clear_log();
+        assert_eq!(call(&f), fmi2Error, "{what}");
+        let errors: Vec<_> = f
+            .messages()
+            .into_iter()
+            .filter(|m| m.0 >= fmi2Error)
+            .collect();
+        assert_eq!(errors.len(), 1, "{what}: {errors:?}");
+        assert!(errors[0].1.contains(needle), "{what}: {}", errors[0].1);
+        assert_eq!(
+            bits(&[before]),
+            bits(&[f.all_reals()]),
+            "{what}: values changed"
+        );
+        // In the Error state only debug reads, Reset, SetFMUstate, FreeInstance are allowed.
+        assert_eq!(f.step(10.0 * H, H), fmi2Error, "{what}: stepping in Error");
+        assert_eq!(f.set_state(s), fmi2OK, "{what}");
+        let got = run(&f, 10.0 * H, 10);
+        assert_eq!(bits(&want), bits(&got), "{what}: not recoverable bitwise");
+        f.free_state(s);
+    }
+}
+
+#[test]
+fn state_machine_refuses_wrong_calls() {
+    let f = Fmu::new("sm");
+    // DoStep before initialisation.
+    assert_eq!(f.step(0.0, 1e-3), fmi2Error);
+    assert!(
+        f.last_error()
+            .contains("illegal call in state Instantiated"),
+        "{}",
+        f.last_error()
+    );
+    // Reset returns to Instantiated with the start values.
+    assert_eq!(fmi2Reset(f.c), fmi2OK);
+    f.init(&[("collective", 0.1)]);
+    assert_eq!(f.step(0.0, 1e-3), fmi2OK);
+    assert_eq!(fmi2Terminate(f.c), fmi2OK);
+    // A call after terminate.
+    assert_eq!(f.step(1e-3, 1e-3), fmi2Error);
+    assert!(f.last_error().contains("Terminated"));
+    assert_eq!(fmi2Reset(f.c), fmi2OK);
+    f.clear_log();
+    assert_eq!(f.setup(Some(1.0)), fmi2OK);
+    assert_eq!(f.enter(), fmi2OK);
+    let c = f.get("collective");
+    assert_eq!(c, 8f64.to_radians(), "reset restores the start value");
+    assert_eq!(f.exit(), fmi2OK);
+    // Variable step sizes are accepted and land exactly.
+    let mut t = 0.0;
+    for h in [1e-4, 2e-2, 3.7e-3, 1e-5] {
+        assert_eq!(f.step(t, h), fmi2OK);
+        t += h;
+    }
+    assert_eq!(f.get("time"), t);
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments() {
+    let uri = common::capi::resource_uri();
+    let g = rotor_airloads::fmi2::model_description::guid(
+        rotor_airloads::fmi2::variables::Config::built_in(),
+    );
+    let e = Fmu::with("x", "{00000000-0000-0000-0000-000000000000}", Some(&uri))
+        .err()
+        .expect("wrong GUID");
+    assert!(e.lock().unwrap()[0].1.contains("does not match"));
+    let e = Fmu::with("   ", &g, Some(&uri)).err().expect("blank name");
+    assert!(e.lock().unwrap()[0].1.contains("instance name"));
+    // A missing resource location is only an error when the table is needed.
+    let f = Fmu::with("x", &g, None)
+        .ok()
+        .expect("instantiate without resources");
+    assert_eq!(f.setup(None), fmi2OK);
+    assert_eq!(f.enter(), fmi2OK);
+    assert_eq!(f.exit(), fmi2Error);
+    assert!(
+        f.last_error().contains("fmuResourceLocation"),
+        "{}",
+        f.last_error()
+    );
+}
+
+#[test]
+fn missing_or_malformed_table_fails_initialisation_with_file_and_line() {
+    let dir = std::env::temp_dir().join(format!("ra_res_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("bad.csv"),
+        "alpha_deg,CL,CD,CM\n-180,0,0,0\n0,0,0.01,0\n0,0,0.01,0\n180,0,0,0\n",
+    )
+    .unwrap();
+    let uri = url::Url::from_directory_path(&dir).unwrap().to_string();
+    let g = rotor_airloads::fmi2::model_description::guid(
+        rotor_airloads::fmi2::variables::Config::built_in(),
+    );
+    for (file, needle) in [
+        ("missing.csv", "missing.csv"),
+        ("bad.csv", "bad.csv:4:"),
+        ("../escape.csv", "relative path"),
+    ] {
+        let f = Fmu::with("x", &g, Some(&uri)).ok().unwrap();
+        assert_eq!(f.setup(None), fmi2OK);
+        assert_eq!(f.enter(), fmi2OK);
+        let vr = f.table.by_name("airfoil_file").unwrap().vr;
+        let cs = std::ffi::CString::new(file).unwrap();
+        let p = cs.as_ptr();
+        let st = fmi2SetString(f.c, &vr, 1, &p);
+        if st == fmi2OK {
+            assert_eq!(f.exit(), fmi2Error, "{file}");
+        } else {
+            assert_eq!(st, fmi2Error);
+        }
+        assert!(
+            f.last_error().contains(needle),
+            "{file}: {}",
+            f.last_error()
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// 8 instances in parallel threads with different inputs: each equals the same instance run
+/// alone, bitwise (no global mutable state).
+#[test]
+fn eight_instances_in_threads_match_single_runs() {
+    let inputs: Vec<f64> = (0..8).map(|i| 0.08 + 0.02 * i as f64).collect();
+    let alone: Vec<Vec<Vec<u64>>> = inputs
+        .iter()
+        .map(|&c| {
+            let f = Fmu::new("alone");
+            f.init(&[("collective", c), ("V_inf", 40.0)]);
+            bits(&run(&f, 0.0, 60))
+        })
+        .collect();
+    let handles: Vec<_> = inputs
+        .iter()
+        .map(|&c| {
+            std::thread::spawn(move || {
+                let f = Fmu::new("thread");
+                f.init(&[("collective", c), ("V_inf", 40.0)]);
+                bits(&run(&f, 0.0, 60))
+            })
+        })
+        .collect();
+    for (h, want) in handles.into_iter().zip(&alone) {
+        assert_eq!(&h.join().unwrap(), want);
+    }
+    assert_ne!(alone[0], alone[1]);
+}
