@@ -374,3 +374,25 @@ fn eight_instances_in_threads_match_single_runs() {
     }
     assert_ne!(alone[0], alone[1]);
 }
+
+/// Regression (found by the property tests): a state saved in InitializationMode (no state
+/// vector yet), restored after initialisation, then an error and a debug read of an output in
+/// the Error state panicked inside the FMU (caught as an internal error). Now a clean read.
+#[test]
+fn debug_read_after_restoring_an_uninitialised_state() {
+    let f = Fmu::new("regr");
+    assert_eq!(f.setup(None), fmi2OK);
+    assert_eq!(f.enter(), fmi2OK);
+    let s = f.get_state();
+    assert_eq!(f.exit(), fmi2OK);
+    assert_eq!(f.set_state(s), fmi2OK);
+    assert_eq!(f.set("time", 0.0), fmi2Error);
+    f.clear_log();
+    let _ = f.get("thrust");
+    assert!(
+        f.messages().iter().all(|m| !m.1.contains("panic")),
+        "{:?}",
+        f.messages()
+    );
+    f.free_state(s);
+}

@@ -596,8 +596,12 @@ impl Model {
             return;
         }
         if let (Some(r), Some(ws)) = (&self.rotor, &mut self.ws) {
-            r.outputs(&self.inputs, &self.state, ws, &mut self.outputs);
-            self.outputs_valid = true;
+            // A state restored from before initialisation has no state vector yet (found by the
+            // property tests): keep the last outputs for debug reads until it is initialised.
+            if self.state.x.len() == r.layout.len {
+                r.outputs(&self.inputs, &self.state, ws, &mut self.outputs);
+                self.outputs_valid = true;
+            }
         }
     }
 }

@@ -140,6 +140,16 @@ pub struct Workspace {
     pub clamp_events: u64,
 }
 
+/// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
+/// section reduced frequency k = Ω b / U. Near the reverse-flow boundary U → 0 and the pitch-rate
+/// term b θ̇ / U would grow without bound, so the terms fade out (C¹ smoothstep) between
+/// k = 0.5 and k = 0.25, i.e. U from 2Ωb to 4Ωb; below it the section is quasi-steady.
+#[inline]
+pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
+    let x = ((speed - 2.0 * omega_b) / (2.0 * omega_b)).clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
 /// The rotor model: parameters, precomputed segments and the airfoil table.
 #[derive(Debug, Clone)]
 pub struct Rotor {
@@ -202,9 +212,12 @@ impl Rotor {
                 );
                 s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
                 if self.params.unsteady_sections && s.kin.ut > 0.0 {
-                    let (d_cl, d_cm) = self.unsteady_increments(inp, &s.kin, psi, vx);
-                    s.coeffs.cl += d_cl;
-                    s.coeffs.cm += d_cm;
+                    let w = low_speed_blend(s.kin.speed, inp.omega * 0.5 * g.chord);
+                    if w > 0.0 {
+                        let (d_cl, d_cm) = self.unsteady_increments(inp, &s.kin, psi, vx);
+                        s.coeffs.cl += w * d_cl;
+                        s.coeffs.cm += w * d_cm;
+                    }
                 }
                 s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
                 totals.add(&s.load, self.segments.r[j], self.segments.dr[j], psi);
@@ -495,5 +508,15 @@ mod tests {
             assert!((a.coeffs.cm - q.coeffs.cm - want_cm).abs() < 1e-12, "{i}");
             assert!(want_cl.abs() > 1e-4);
         }
+    }
+
+    #[test]
+    fn low_speed_blend_is_smooth_and_bounded() {
+        let ob = 7.3;
+        assert_eq!(low_speed_blend(0.0, ob), 0.0);
+        assert_eq!(low_speed_blend(2.0 * ob, ob), 0.0);
+        assert_eq!(low_speed_blend(4.0 * ob, ob), 1.0);
+        assert_eq!(low_speed_blend(100.0, ob), 1.0);
+        assert!((low_speed_blend(3.0 * ob, ob) - 0.5).abs() < 1e-15);
     }
 }

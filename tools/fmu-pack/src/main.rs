@@ -231,6 +231,16 @@ fn pack(args: &Args) -> Result<PathBuf, String> {
         let data = std::fs::read(res.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
         entries.push((format!("resources/{}", zip_path(&f)), data, 0o644));
     }
+    // FMI cross-check regression files (RotorAirloads_in.csv, _ref.csv, _ref.opt) travel in
+    // documentation/ so users can regression-test the FMU in their own CI.
+    let cross = root.join("crosscheck");
+    if cross.is_dir() {
+        for f in files_under(&cross)? {
+            let data =
+                std::fs::read(cross.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
+            entries.push((format!("documentation/{}", zip_path(&f)), data, 0o644));
+        }
+    }
     for dir in &args.extra {
         for f in files_under(dir)? {
             let data = std::fs::read(dir.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
