@@ -150,6 +150,44 @@ impl AirfoilTable {
         Self::from_str(&path.display().to_string(), &text)
     }
 
+    /// Reads one CSV file per Mach number (the form of `shared/data/naca0012-static/`). Each
+    /// file's Mach number is its `mach` column if it has one, else the `M<number>` in its file
+    /// name (e.g. `naca0012_c81_M0.30.csv`); two files with the same Mach are an error.
+    pub fn from_mach_files(paths: &[&Path]) -> Result<AirfoilTable, TableError> {
+        if paths.len() == 1 {
+            return Self::from_file(paths[0]);
+        }
+        let mut tables: Vec<MachTable> = Vec::new();
+        let mut name = String::new();
+        for p in paths {
+            let file = p.display().to_string();
+            let mut t = Self::from_file(p)?;
+            if t.tables.len() == 1 && t.tables[0].mach == 0.0 {
+                let m = mach_from_file_name(p).ok_or_else(|| TableError {
+                    file: file.clone(),
+                    line: 0,
+                    message: "no 'mach' column and no M<number> in the file name: cannot tell its Mach number".into(),
+                })?;
+                t.tables[0].mach = m;
+            }
+            for mt in t.tables {
+                if tables.iter().any(|x| (x.mach - mt.mach).abs() < 1e-12) {
+                    return Err(TableError {
+                        file,
+                        line: 0,
+                        message: format!("Mach {} is given twice", mt.mach),
+                    });
+                }
+                tables.push(mt);
+            }
+            if name.is_empty() {
+                name = t.name;
+            }
+        }
+        tables.sort_by(|a, b| a.mach.total_cmp(&b.mach));
+        Ok(AirfoilTable { name, tables })
+    }
+
     /// Parses a table from text; `file` is only used in error messages.
     pub fn from_str(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         let first = text
@@ -245,6 +283,27 @@ impl AirfoilTable {
             cm0: l(a.cm0, b.cm0),
         }
     }
+}
+
+/// The Mach number in a file name: the number after the last `M` (or `m`) that is followed by
+/// a digit, e.g. `naca0012_c81_M0.30.csv` → 0.30.
+fn mach_from_file_name(p: &Path) -> Option<f64> {
+    let stem = p.file_stem()?.to_string_lossy().into_owned();
+    let b = stem.as_bytes();
+    (0..b.len()).rev().find_map(|i| {
+        if (b[i] == b'M' || b[i] == b'm') && b.get(i + 1).is_some_and(|c| c.is_ascii_digit()) {
+            let num: String = stem[i + 1..]
+                .chars()
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
+                .collect();
+            num.trim_end_matches('.')
+                .parse()
+                .ok()
+                .filter(|m: &f64| (0.0..5.0).contains(m))
+        } else {
+            None
+        }
+    })
 }
 
 /// Derives α_0, C_lα, α_ss, CL_max and C_M0 from one Mach table.
@@ -373,5 +432,49 @@ mod tests {
         assert!((t.coeffs(a, 0.25).cl - 0.5 * (c2 + c3)).abs() < 1e-12);
         assert_eq!(t.coeffs(a, 0.0).cl, c2);
         assert_eq!(t.coeffs(a, 0.99).cl, t.coeffs(a, 0.9).cl);
+    }
+
+    /// One CSV file per Mach number, Mach from the file name, read back equal to the combined
+    /// table with a mach column.
+    #[test]
+    fn one_file_per_mach() {
+        let dir = std::env::temp_dir().join(format!("mach_files_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let t = table();
+        let mut paths = Vec::new();
+        for mt in &t.tables[..3] {
+            let p = dir.join(format!("naca0012_M{:.2}.csv", mt.mach));
+            let mut text = String::from("# test\nalpha_deg,CL,CD,CM\n");
+            for (a, v) in mt.cl.alphas().iter().zip(mt.cl.values()) {
+                text += &format!(
+                    "{},{},{},{}\n",
+                    a.to_degrees(),
+                    v,
+                    mt.cd.eval(*a),
+                    mt.cm.eval(*a)
+                );
+            }
+            std::fs::write(&p, text).unwrap();
+            paths.push(p);
+        }
+        let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
+        let m = AirfoilTable::from_mach_files(&refs).unwrap();
+        assert_eq!(
+            m.tables.iter().map(|x| x.mach).collect::<Vec<_>>(),
+            vec![0.2, 0.3, 0.4]
+        );
+        let a = 12f64.to_radians();
+        assert!((m.coeffs(a, 0.25).cl - t.coeffs(a, 0.25).cl).abs() < 1e-12);
+        let dup = [refs[0], refs[0]];
+        assert!(AirfoilTable::from_mach_files(&dup)
+            .unwrap_err()
+            .message
+            .contains("twice"));
+        assert_eq!(
+            mach_from_file_name(Path::new("x/naca0012_c81_M0.75.csv")),
+            Some(0.75)
+        );
+        assert_eq!(mach_from_file_name(Path::new("table.csv")), None);
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

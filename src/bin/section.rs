@@ -59,9 +59,10 @@ struct Cli {
     /// Shed-wake states N of the Peters–Karunamoorthy–Cao model (0 = quasi-steady wake).
     #[arg(long, default_value_t = 8)]
     states: usize,
-    /// Static airfoil table (CSV or C81); default: the shipped NACA 0012 table.
+    /// Static airfoil table (CSV or C81); several CSV files, one per Mach number, separated by
+    /// commas. Default: the shipped NACA 0012 table.
     #[arg(long)]
-    airfoil: Option<PathBuf>,
+    airfoil: Option<String>,
     /// Stall-parameter file (JSON), for --stall on.
     #[arg(long)]
     params: Option<PathBuf>,
@@ -191,8 +192,12 @@ fn main() -> ExitCode {
 
 fn main_inner(c: &Cli) -> Result<(), String> {
     check(c)?;
-    let path = c.airfoil.clone().unwrap_or_else(default_airfoil);
-    let table = AirfoilTable::from_file(&path).map_err(|e| e.to_string())?;
+    let paths: Vec<PathBuf> = match &c.airfoil {
+        Some(list) => list.split(',').map(PathBuf::from).collect(),
+        None => vec![default_airfoil()],
+    };
+    let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
+    let table = AirfoilTable::from_mach_files(&refs).map_err(|e| e.to_string())?;
     let sweep = c.sweep_deg.to_radians();
     // The section works in the plane normal to the leading edge (independence principle).
     let sec = Section::from_table(table, c.mach * sweep.cos(), c.pivot, c.states);
