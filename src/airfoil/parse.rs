@@ -238,6 +238,15 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
     }
     let title = lines[k];
     let tl = k + 1;
+    if !title.is_ascii() {
+        // Fixed-width C81 columns are bytes; a multi-byte character would shift them (and
+        // slicing inside it would panic — found by the fuzzer).
+        return Err(err(
+            file,
+            tl,
+            "not a CSV table (no 'alpha_deg' header), and the C81 title line is not ASCII",
+        ));
+    }
     if title.len() < 42 {
         return Err(err(
             file,
@@ -411,6 +420,15 @@ mod tests {
         let t = parse_csv("m.csv", text).unwrap();
         assert_eq!(t.tables.len(), 2);
         assert_eq!(t.tables[0].mach, 0.2);
+    }
+
+    /// Regression (found by the fuzzer): a non-ASCII first line used to panic when sliced at
+    /// the fixed C81 title columns.
+    #[test]
+    fn non_ascii_title_is_an_error_not_a_panic() {
+        let text = "a\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}al\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}\u{e9}CL,CD,CM\n-180,0,0,0\n";
+        let e = AirfoilTable::from_str("f.c81", text).unwrap_err();
+        assert_eq!(e.line, 1);
     }
 
     /// A C81 deck written field by field (7 characters each) with 2 Mach numbers, one of them
