@@ -133,7 +133,15 @@ fn bad_input_gives_one_line_and_nonzero_exit() {
         vec!["--k", "0.1", "--states", "40"],
         vec!["--k", "0.1", "--cycles", "0"],
         vec!["--k", "0.1", "--stall", "maybe"],
-        vec!["--k", "0.1", "--stall", "on"],
+        vec!["--k", "0.1", "--params", "/nonexistent.json"],
+        vec![
+            "--k",
+            "0.1",
+            "--stall",
+            "on",
+            "--params",
+            "/nonexistent.json",
+        ],
         vec!["--k", "0.1", "--airfoil", "/nonexistent/table.csv"],
         vec![],
     ];

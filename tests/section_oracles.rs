@@ -121,6 +121,7 @@ fn flat_plate(n_states: usize, pivot: f64) -> Section {
         wake: ShedWake::new(n_states),
         table,
         mach_ref: 0.0,
+        stall: None,
     }
 }
 

@@ -8,7 +8,7 @@
 use clap::{Parser, ValueEnum};
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::section::oscillating::{run, Motion};
-use rotor_airloads::section::Section;
+use rotor_airloads::section::{Section, StallParams};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -63,7 +63,7 @@ struct Cli {
     /// commas. Default: the shipped NACA 0012 table.
     #[arg(long)]
     airfoil: Option<String>,
-    /// Stall-parameter file (JSON), for --stall on.
+    /// Stall-parameter file (JSON fields of StallParams; missing fields keep their defaults).
     #[arg(long)]
     params: Option<PathBuf>,
     /// Dynamic stall model on or off (off: attached flow).
@@ -144,14 +144,8 @@ fn check(c: &Cli) -> Result<(), String> {
             c.states
         ));
     }
-    if c.stall == OnOff::On {
-        return Err(
-            "--stall on: the dynamic stall model is not available in this version; use --stall off"
-                .into(),
-        );
-    }
-    if c.params.is_some() {
-        return Err("--params applies to the dynamic stall model (--stall on), which is not available in this version".into());
+    if c.params.is_some() && c.stall == OnOff::Off {
+        return Err("--params applies to the dynamic stall model: use it with --stall on".into());
     }
     Ok(())
 }
@@ -200,7 +194,18 @@ fn main_inner(c: &Cli) -> Result<(), String> {
     let table = AirfoilTable::from_mach_files(&refs).map_err(|e| e.to_string())?;
     let sweep = c.sweep_deg.to_radians();
     // The section works in the plane normal to the leading edge (independence principle).
-    let sec = Section::from_table(table, c.mach * sweep.cos(), c.pivot, c.states);
+    let mut sec = Section::from_table(table, c.mach * sweep.cos(), c.pivot, c.states);
+    if c.stall == OnOff::On {
+        let params = match &c.params {
+            Some(p) => {
+                let text =
+                    std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+                serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))?
+            }
+            None => StallParams::default(),
+        };
+        sec.stall = Some(params);
+    }
     let motion = Motion {
         alpha_mean: c.alpha_mean_deg.to_radians(),
         alpha_amp: c.alpha_amp_deg.to_radians(),

@@ -7,10 +7,12 @@
 pub mod attached;
 pub mod oscillating;
 pub mod shed_wake;
+pub mod stall;
 pub mod sweep;
 
 pub use attached::{AttachedLoads, AttachedParams, SectionInputs};
 pub use shed_wake::ShedWake;
+pub use stall::StallParams;
 
 use crate::airfoil::{AirfoilTable, Coeffs};
 use crate::rotor::SectionKinematics;
@@ -38,6 +40,8 @@ pub struct Section {
     pub table: AirfoilTable,
     /// Mach number of U_ref (0 = incompressible; the table is then read at its lowest Mach).
     pub mach_ref: f64,
+    /// The dynamic stall layer (§5.1–5.2); None = attached flow only.
+    pub stall: Option<StallParams>,
 }
 
 /// Outputs of the 2-D section at one instant, on the local dynamic pressure.
@@ -70,11 +74,63 @@ impl Section {
             wake: ShedWake::new(n_states),
             table,
             mach_ref: mach,
+            stall: None,
         }
     }
 
+    /// Wake states, then (with stall) [Γ_L, ψ_L, Γ_M, ψ_M].
     pub fn n_states(&self) -> usize {
         self.wake.n
+            + if self.stall.is_some() {
+                stall::N_STALL
+            } else {
+                0
+            }
+    }
+
+    /// Attached loads and the static deficiencies at state `x`.
+    #[inline]
+    fn attached_and_deficiency(
+        &self,
+        x: &[f64],
+        i: &SectionInputs,
+    ) -> (AttachedLoads, stall::Deficiency, f64) {
+        let z = &x[..self.wake.n];
+        let lambda0 = self.wake.lambda0(z, self.drive(i));
+        let l = attached::loads(&self.attached, i, lambda0);
+        let d = match &self.stall {
+            Some(_) => {
+                let st = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u);
+                let cl_lin = 2.0 * PI * self.attached.f_l * (l.alpha_eff - self.attached.alpha0);
+                stall::Deficiency {
+                    lift: cl_lin - st.cl,
+                    moment: self.attached.cm0 - st.cm,
+                }
+            }
+            None => stall::Deficiency::default(),
+        };
+        (l, d, lambda0)
+    }
+
+    /// The initial state at the inputs `i`: no wake memory, stall filters at their quasi-static
+    /// values (so a run starts on the static table).
+    pub fn initial_state(&self, i: &SectionInputs) -> Vec<f64> {
+        let mut x = vec![0.0; self.n_states()];
+        if let Some(p) = &self.stall {
+            let (_, d, _) = self.attached_and_deficiency(&x, i);
+            p.quasi_static_state(d, i.u, &mut x[self.wake.n..]);
+        }
+        x
+    }
+
+    /// Largest rate of the state equations (per unit τ) for explicit step limits.
+    pub fn rate_bound(&self, x: &[f64], i: &SectionInputs) -> f64 {
+        let mut r = self.wake.spectral_radius() * i.u.abs();
+        if let Some(p) = &self.stall {
+            let (_, d, _) = self.attached_and_deficiency(x, i);
+            r = r.max(p.rate_bound(d, i.u));
+        }
+        r
     }
 
     /// W = w̄_0 + ½ w̄_1, the ¾-chord upwash that drives the wake.
@@ -84,20 +140,30 @@ impl Section {
         w0 + 0.5 * w1
     }
 
-    /// dz/dτ of the shed-wake states.
+    /// d/dτ of the state: shed-wake states, then the stall filters.
     #[inline]
-    pub fn rhs(&self, z: &[f64], i: &SectionInputs, dz: &mut [f64]) {
-        self.wake.rhs(z, self.drive(i), i.u, dz);
+    pub fn rhs(&self, x: &[f64], i: &SectionInputs, dx: &mut [f64]) {
+        let n = self.wake.n;
+        self.wake.rhs(&x[..n], self.drive(i), i.u, &mut dx[..n]);
+        if let Some(p) = &self.stall {
+            let (_, d, _) = self.attached_and_deficiency(x, i);
+            p.rhs(&x[n..], d, i.u, i.u_rate, &mut dx[n..]);
+        }
     }
 
-    /// Loads at state z; the drag is the static table at α_eff and the local Mach number.
-    pub fn outputs(&self, z: &[f64], i: &SectionInputs) -> SectionOutputs {
-        let lambda0 = self.wake.lambda0(z, self.drive(i));
-        let l = attached::loads(&self.attached, i, lambda0);
+    /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
+    pub fn outputs(&self, x: &[f64], i: &SectionInputs) -> SectionOutputs {
+        let (l, _, lambda0) = self.attached_and_deficiency(x, i);
         let cd = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u).cd;
+        let n = self.wake.n;
+        let (g_l, g_m) = if self.stall.is_some() {
+            (x[n], x[n + 2])
+        } else {
+            (0.0, 0.0)
+        };
         SectionOutputs {
-            cl: l.cl,
-            cm: l.cm,
+            cl: l.cl - g_l,
+            cm: l.cm - g_m,
             cd,
             cl_circ: l.cl_circ,
             alpha_eff: l.alpha_eff,

@@ -114,11 +114,15 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     let dtau = period / steps_per_cycle as f64;
     let u_max = 1.0 + m.u_amp.abs();
     // RK4 is stable for |λ|Δτ ≲ 2.8; keep a margin of 5 for accuracy on the fastest wake mode.
-    let rho = section.wake.spectral_radius().max(1e-12);
+    let n = section.n_states();
+    let mut z = section.initial_state(&m.inputs(0.0));
+    // The stall filters stiffen with the deficiency: bound their rate over the cycle's angles.
+    let rho = (0..=16)
+        .map(|k| section.rate_bound(&z, &m.inputs(period * k as f64 / 16.0)))
+        .fold(section.wake.spectral_radius(), f64::max)
+        .max(1e-12);
     let sub = ((dtau * cl_sweep * u_max * rho) / 0.5).ceil().max(1.0) as usize;
     let h = dtau / sub as f64;
-    let n = section.n_states();
-    let mut z = vec![0.0; n];
     let mut buf = Rk4Buffers::new(n);
     let mut rows = Vec::with_capacity(cycles * steps_per_cycle + 1);
     let total = cycles * steps_per_cycle;
