@@ -255,6 +255,8 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         ));
     }
     let name = title[..30].trim().to_string();
+    // End-of-file errors point at the last line (found by the fuzzer: they named line N + 1).
+    let last = lines.len();
     let counts: Result<Vec<usize>, _> = (0..6)
         .map(|i| title[30 + 2 * i..32 + 2 * i].trim().parse::<usize>())
         .collect();
@@ -281,9 +283,13 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         let mut first = true;
         while mach.len() < nm {
             let ln = k + 1;
-            let line = lines
-                .get(k)
-                .ok_or_else(|| err(file, ln, format!("C81 {what}: file ends in the Mach line")))?;
+            let line = lines.get(k).ok_or_else(|| {
+                err(
+                    file,
+                    last,
+                    format!("C81 {what}: file ends in the Mach line"),
+                )
+            })?;
             let f = fields7(line);
             let start = if first { 1 } else { 0 };
             first = false;
@@ -297,9 +303,13 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         let mut pts = vec![Vec::new(); nm];
         for _ in 0..na {
             let ln = k + 1;
-            let line = lines
-                .get(k)
-                .ok_or_else(|| err(file, ln, format!("C81 {what}: file ends inside the table")))?;
+            let line = lines.get(k).ok_or_else(|| {
+                err(
+                    file,
+                    last,
+                    format!("C81 {what}: file ends inside the table"),
+                )
+            })?;
             let f = fields7(line);
             if f.is_empty() {
                 return Err(err(file, ln, format!("C81 {what}: empty row")));
@@ -315,7 +325,7 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
                 let cont = lines.get(k).ok_or_else(|| {
                     err(
                         file,
-                        ln2,
+                        last,
                         format!("C81 {what}: file ends inside a continued row"),
                     )
                 })?;
@@ -464,7 +474,8 @@ mod tests {
         assert!(
             (c.cl - 0.3).abs() < 1e-12 && (c.cd - 1.3).abs() < 1e-12 && (c.cm - 2.3).abs() < 1e-12
         );
-        let e = AirfoilTable::from_str("t.c81", &s[..s.len() - 10]).unwrap_err();
-        assert!(e.line > 0, "{e}");
+        let cut = &s[..s.len() - 10];
+        let e = AirfoilTable::from_str("t.c81", cut).unwrap_err();
+        assert!(e.line > 0 && e.line <= cut.lines().count(), "{e}");
     }
 }
