@@ -329,6 +329,7 @@ fn wagner_indicial_lift() {
     for (n, col) in fs {
         let sec = flat_plate(n, 0.25);
         let mut z = vec![0.0; n];
+        let ev = rotor_airloads::section::stall::StallEvents::default();
         // Step in α at s = 0⁺ (u = 1, pivot at c/4 irrelevant: α' = 0 after the step).
         let inp = rotor_airloads::section::SectionInputs {
             alpha,
@@ -347,25 +348,25 @@ fn wagner_indicial_lift() {
                 let mut k3 = vec![0.0; n];
                 let mut k4 = vec![0.0; n];
                 let mut t = vec![0.0; n];
-                sec.rhs(&z, &inp, &mut k1);
+                sec.rhs(&z, &inp, &ev, 0.0, &mut k1);
                 for j in 0..n {
                     t[j] = z[j] + 0.5 * ds * k1[j];
                 }
-                sec.rhs(&t, &inp, &mut k2);
+                sec.rhs(&t, &inp, &ev, 0.0, &mut k2);
                 for j in 0..n {
                     t[j] = z[j] + 0.5 * ds * k2[j];
                 }
-                sec.rhs(&t, &inp, &mut k3);
+                sec.rhs(&t, &inp, &ev, 0.0, &mut k3);
                 for j in 0..n {
                     t[j] = z[j] + ds * k3[j];
                 }
-                sec.rhs(&t, &inp, &mut k4);
+                sec.rhs(&t, &inp, &ev, 0.0, &mut k4);
                 for j in 0..n {
                     z[j] += ds / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
                 }
                 s += ds;
             }
-            let phi = sec.outputs(&z, &inp).cl_circ / (2.0 * PI * alpha);
+            let phi = sec.outputs(&z, &inp, &ev).cl_circ / (2.0 * PI * alpha);
             worst_fs = worst_fs.max((phi - col[i]).abs());
             if s_target <= 20.0 {
                 worst_exact = worst_exact.max((phi - phi_exact).abs());

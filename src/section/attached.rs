@@ -24,6 +24,9 @@ pub struct SectionInputs {
     /// Speed ratio u = U/U_ref and u'.
     pub u: f64,
     pub u_rate: f64,
+    /// Sweep angle Λ (rad) for the stall model's sweep hooks; the kinematics above are already
+    /// in the plane normal to the leading edge.
+    pub sweep: f64,
 }
 
 /// Constant section properties of the attached-flow theory.

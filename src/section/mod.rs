@@ -88,20 +88,27 @@ impl Section {
             }
     }
 
-    /// Attached loads and the static deficiencies at state `x`.
+    /// Attached loads and the static deficiencies at state `x` (look-up angle with the
+    /// hysteresis shift, static table stretched by the sweep hook).
     #[inline]
     fn attached_and_deficiency(
         &self,
         x: &[f64],
         i: &SectionInputs,
+        ev: &stall::StallEvents,
     ) -> (AttachedLoads, stall::Deficiency, f64) {
         let z = &x[..self.wake.n];
         let lambda0 = self.wake.lambda0(z, self.drive(i));
         let l = attached::loads(&self.attached, i, lambda0);
         let d = match &self.stall {
-            Some(_) => {
-                let st = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u);
-                let cl_lin = 2.0 * PI * self.attached.f_l * (l.alpha_eff - self.attached.alpha0);
+            Some(p) => {
+                let look = l.alpha_eff + p.hysteresis_shift(ev, i.alpha_rate);
+                let (stretch, _) = p.sweep_factors(i.sweep);
+                let a0 = self.attached.alpha0;
+                let st = self
+                    .table
+                    .coeffs(a0 + (look - a0) / stretch, self.mach_ref * i.u);
+                let cl_lin = 2.0 * PI * self.attached.f_l * (look - a0);
                 stall::Deficiency {
                     lift: cl_lin - st.cl,
                     moment: self.attached.cm0 - st.cm,
@@ -117,7 +124,7 @@ impl Section {
     pub fn initial_state(&self, i: &SectionInputs) -> Vec<f64> {
         let mut x = vec![0.0; self.n_states()];
         if let Some(p) = &self.stall {
-            let (_, d, _) = self.attached_and_deficiency(&x, i);
+            let (_, d, _) = self.attached_and_deficiency(&x, i, &stall::StallEvents::default());
             p.quasi_static_state(d, i.u, &mut x[self.wake.n..]);
         }
         x
@@ -127,7 +134,7 @@ impl Section {
     pub fn rate_bound(&self, x: &[f64], i: &SectionInputs) -> f64 {
         let mut r = self.wake.spectral_radius() * i.u.abs();
         if let Some(p) = &self.stall {
-            let (_, d, _) = self.attached_and_deficiency(x, i);
+            let (_, d, _) = self.attached_and_deficiency(x, i, &stall::StallEvents::default());
             r = r.max(p.rate_bound(d, i.u));
         }
         r
@@ -140,26 +147,58 @@ impl Section {
         w0 + 0.5 * w1
     }
 
-    /// d/dτ of the state: shed-wake states, then the stall filters.
+    /// d/dτ of the state at reference time τ: shed-wake states, then the stall filters.
     #[inline]
-    pub fn rhs(&self, x: &[f64], i: &SectionInputs, dx: &mut [f64]) {
+    pub fn rhs(
+        &self,
+        x: &[f64],
+        i: &SectionInputs,
+        ev: &stall::StallEvents,
+        tau: f64,
+        dx: &mut [f64],
+    ) {
         let n = self.wake.n;
         self.wake.rhs(&x[..n], self.drive(i), i.u, &mut dx[..n]);
         if let Some(p) = &self.stall {
-            let (_, d, _) = self.attached_and_deficiency(x, i);
-            p.rhs(&x[n..], d, i.u, i.u_rate, &mut dx[n..]);
+            let (_, d, _) = self.attached_and_deficiency(x, i, ev);
+            let (_, f_d) = p.sweep_factors(i.sweep);
+            p.rhs(
+                &x[n..],
+                d,
+                p.pulse(ev, tau),
+                i.u,
+                i.u_rate,
+                f_d,
+                &mut dx[n..],
+            );
+        }
+    }
+
+    /// Updates the stall events after an accepted step ending at τ.
+    pub fn update_events(
+        &self,
+        x: &[f64],
+        i: &SectionInputs,
+        ev: &mut stall::StallEvents,
+        tau: f64,
+    ) {
+        if let Some(p) = &self.stall {
+            let (l, _, _) = self.attached_and_deficiency(x, i, ev);
+            let (stretch, _) = p.sweep_factors(i.sweep);
+            let d = self.table.derived(self.mach_ref * i.u);
+            let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
+            p.update_events(ev, tau, l.alpha_eff, i.alpha_rate, alpha_ss);
         }
     }
 
     /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
-    pub fn outputs(&self, x: &[f64], i: &SectionInputs) -> SectionOutputs {
-        let (l, _, lambda0) = self.attached_and_deficiency(x, i);
+    pub fn outputs(&self, x: &[f64], i: &SectionInputs, ev: &stall::StallEvents) -> SectionOutputs {
+        let (l, _, lambda0) = self.attached_and_deficiency(x, i, ev);
         let cd = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u).cd;
         let n = self.wake.n;
-        let (g_l, g_m) = if self.stall.is_some() {
-            (x[n], x[n + 2])
-        } else {
-            (0.0, 0.0)
+        let (g_l, g_m) = match &self.stall {
+            Some(p) => p.losses(&x[n..]),
+            None => (0.0, 0.0),
         };
         SectionOutputs {
             cl: l.cl - g_l,

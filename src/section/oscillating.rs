@@ -7,6 +7,7 @@
 //! with an optional sweep Λ (independence principle: the section sees U cos Λ and the
 //! normal-plane angle; coefficients are referred back to the total velocity).
 
+use super::stall::StallEvents;
 use super::{sweep, Section, SectionInputs};
 use crate::integrate::{rk4_step, Rk4Buffers};
 use std::f64::consts::PI;
@@ -71,6 +72,7 @@ impl Motion {
             plunge_acc: -self.plunge_amp * k * k * s / (cl * cl),
             u,
             u_rate: ud,
+            sweep: self.sweep,
         }
         .normal_time(cl)
     }
@@ -124,11 +126,12 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     let sub = ((dtau * cl_sweep * u_max * rho) / 0.5).ceil().max(1.0) as usize;
     let h = dtau / sub as f64;
     let mut buf = Rk4Buffers::new(n);
+    let mut ev = StallEvents::default();
     let mut rows = Vec::with_capacity(cycles * steps_per_cycle + 1);
     let total = cycles * steps_per_cycle;
-    let row = |tau: f64, z: &[f64]| {
+    let row = |tau: f64, z: &[f64], ev: &StallEvents| {
         let i = m.inputs(tau);
-        let o = section.outputs(z, &i);
+        let o = section.outputs(z, &i, ev);
         let (a, _, _) = m.alpha(tau);
         let st = section.table.coeffs(a, section.mach_ref * i.u);
         Row {
@@ -145,20 +148,24 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
             l0: o.l0,
         }
     };
-    rows.push(row(0.0, &z));
+    rows.push(row(0.0, &z, &ev));
     for step in 0..total {
         for s in 0..sub {
             let tau = step as f64 * dtau + s as f64 * h;
-            // The wake runs in normal-plane reduced time τ_n = τ cos Λ.
+            // The section runs in normal-plane reduced time τ_n = τ cos Λ; the stall events are
+            // updated after each accepted sub-step (crossings located to the sub-step).
+            let evc = ev;
             rk4_step(
                 &mut z,
                 tau * cl_sweep,
                 h * cl_sweep,
                 &mut buf,
-                |tn, zs, dz| section.rhs(zs, &m.inputs(tn / cl_sweep), dz),
+                |tn, zs, dz| section.rhs(zs, &m.inputs(tn / cl_sweep), &evc, tn, dz),
             );
+            let t1 = tau + h;
+            section.update_events(&z, &m.inputs(t1), &mut ev, t1 * cl_sweep);
         }
-        rows.push(row((step + 1) as f64 * dtau, &z));
+        rows.push(row((step + 1) as f64 * dtau, &z, &ev));
     }
     rows
 }

@@ -1,54 +1,114 @@
-//! Primary lift and moment stall (airloads-2d.md §5.1–5.2): ONERA / Ahaus–Peters second-order
-//! filters of the static deficiencies, in the explicit first-order form that needs no
-//! derivative of the deficiency, in reference reduced time τ with speed ratio u:
+//! The stall layer of the section model (airloads-2d.md §5–6), in reference reduced time τ with
+//! speed ratio u. Each feature has its own switch.
 //!
-//!   Δ_L = C_L,lin(α_eff) − C_L,static(α_eff),   C_L,lin = 2π f_L (α_eff − α_0)
-//!   r = (r_0 + r_2 Δ_L²)²,  a = a_0 + a_2 Δ_L²,  E_L = e_2 Δ_L³/3
+//! **Primary lift and moment stall** (§5.1–5.2; structure [P], coupling [R]): ONERA /
+//! Ahaus–Peters second-order filters of the static deficiencies, in the explicit first-order form
+//! that needs no derivative of the deficiency:
+//!
+//!   Δ_L = C_L,lin(α_look) − C_L,static(α_look),  C_L,lin = 2π f_L (α_look − α_0)
+//!   r = (r_0 + r_2 Δ_L²)²/f_d²,  a = (a_0 + a_2 Δ_L²)/f_d,  E_L = e_2 Δ_L³/3
 //!   Γ_L' = ψ_L + u E_L
 //!   ψ_L' = (u'/u) Γ_L' − a u Γ_L' − r u² Γ_L + r u² Δ_L − u' E_L
 //!
-//! and the same pair for the moment with Δ_M = C_M0 − C_M,static(α_eff), the rates r, a of the
-//! lift deficiency (Petot's practice) and E_M = e_M2 Δ_L² Δ_M (§5.2, frozen-coefficient form).
-//! The loads are C_L = C_L,att − Γ_L and C_M = C_M,att − Γ_M. In the quasi-static limit Γ → Δ,
-//! so the loads return to the static table at any angle, including beyond stall.
+//! and the same pair for the moment with Δ_M = C_M0 − C_M,static(α_look), the rates of the lift
+//! deficiency (Petot's practice) and E_M = e_M2 Δ_L² Δ_M. In the quasi-static limit Γ → Δ, so
+//! the loads return to the static table at any angle, including beyond stall.
 //!
-//! Status: the structure is [P] (ONERA/Petot), the coupling details [R]; the default numbers
-//! are the literature values of §8, which must be identified on measured loops.
+//! **Secondary lift stall** (§5.3, [R]): at the upward crossing α_eff = α_ss with α' > 0 the pitch
+//! rate q* is recorded; if q* ≥ q_crit a pulse F_s = h_s + K(q* − q_crit) acts from
+//! τ_i = τ_cross + τ_delay to τ_e = min(τ_i + Δτ, first α_eff < α_end), driving
+//! Γ_s'' = u²ω_s²(F_s − Γ_s) − 2ζ_s ω_s u Γ_s' + (u'/u)Γ_s'; the loads get −Γ_s and −κ_Ms Γ_s.
+//! A negative h_s is a lift *gain* (the secondary vortex). Re-armed after α_eff < α_ss − Δα_rearm.
+//!
+//! **Static hysteresis** (§5.4, [R]): at the stall crossing, H = 1 if q* < q_up, with the weight
+//! g(q*) = 1 below q_low, linear to 0 at q_up; on the downstroke (α' < 0) the look-up angle is
+//! α_eff + H g Δα_hys, which delays reattachment. H is reset below α_ss − Δα_hys or at the next
+//! upward crossing.
+//!
+//! **Sweep hooks** (§6, [R]): α_ss(Λ) = α_ss(0)[1 + k_Λs(1/cos Λ − 1)] by stretching the static
+//! table in α (C_static(α · α_ss(0)/α_ss(Λ))), and the stall filters slowed by
+//! f_d = 1 + k_Λd(1/cos Λ − 1). Fixed here: §6 says the time constants are *divided* by that
+//! factor yet calls the result "a longer effective delay"; dividing the filter *rates* is what
+//! gives the longer delay, so that is what is implemented.
 
 use serde::{Deserialize, Serialize};
 
-/// Stall-model parameters (the moment rates follow the lift rates).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Stall-model parameters. Missing fields in a parameter file keep these defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StallParams {
     pub lift_stall: bool,
     pub moment_stall: bool,
+    pub secondary_stall: bool,
+    pub hysteresis: bool,
+    pub sweep_hooks: bool,
+    // Primary filters (§5.1–5.2).
     pub r0: f64,
     pub r2: f64,
     pub a0: f64,
     pub a2: f64,
     pub e2: f64,
     pub e_m2: f64,
+    // Secondary pulse (§5.3).
+    pub pulse_height: f64,
+    pub pulse_gain: f64,
+    pub pulse_length: f64,
+    pub pulse_delay: f64,
+    pub pulse_omega: f64,
+    pub pulse_zeta: f64,
+    pub q_crit: f64,
+    pub kappa_ms: f64,
+    pub alpha_end_deg: Option<f64>,
+    pub rearm_deg: f64,
+    // Static hysteresis (§5.4).
+    pub hysteresis_deg: f64,
+    pub q_low: f64,
+    pub q_up: f64,
+    // Sweep hooks (§6).
+    pub k_sweep_stall: f64,
+    pub k_sweep_delay: f64,
+    /// How the values were obtained (identification record); not used by the model.
+    pub provenance: Option<serde_json::Value>,
 }
 
 impl Default for StallParams {
-    /// The typical ONERA/EDLIN values quoted in airloads-2d.md §8 (not calibrated).
+    /// The literature starting values of airloads-2d.md §8 (not calibrated); the [R] features
+    /// are neutral (pulse height 0, hysteresis 0, sweep hooks 0).
     fn default() -> Self {
         StallParams {
             lift_stall: true,
             moment_stall: true,
+            secondary_stall: true,
+            hysteresis: true,
+            sweep_hooks: true,
             r0: 0.2,
             r2: 0.1,
             a0: 0.25,
             a2: 0.1,
             e2: -0.6,
             e_m2: -0.6,
+            pulse_height: 0.0,
+            pulse_gain: 0.0,
+            pulse_length: 6.0,
+            pulse_delay: 0.0,
+            pulse_omega: 0.3,
+            pulse_zeta: 0.7,
+            q_crit: 0.01,
+            kappa_ms: 0.0,
+            alpha_end_deg: None,
+            rearm_deg: 2.0,
+            hysteresis_deg: 0.0,
+            q_low: 0.002,
+            q_up: 0.01,
+            k_sweep_stall: 0.0,
+            k_sweep_delay: 0.0,
+            provenance: None,
         }
     }
 }
 
-/// Number of continuous stall states: [Γ_L, ψ_L, Γ_M, ψ_M].
-pub const N_STALL: usize = 4;
+/// Continuous stall states: [Γ_L, ψ_L, Γ_M, ψ_M, Γ_s, ψ_s].
+pub const N_STALL: usize = 6;
 
 /// Static deficiencies (Δ_L, Δ_M) at the look-up angle.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -57,16 +117,82 @@ pub struct Deficiency {
     pub moment: f64,
 }
 
+/// The discrete (event) state of the stall layer.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StallEvents {
+    /// The upward stall crossing can trigger (re-armed below α_ss − Δα_rearm).
+    pub armed: bool,
+    /// α_eff was above α_ss at the last check.
+    pub above: bool,
+    /// Pitch rate recorded at the last crossing.
+    pub q_star: f64,
+    /// Secondary pulse window [start, end) in τ and its height (end ≤ start: none).
+    pub pulse_start: f64,
+    pub pulse_end: f64,
+    pub pulse_force: f64,
+    /// Hysteresis latch H and weight g(q*).
+    pub hyst_on: bool,
+    pub hyst_weight: f64,
+    /// Number of secondary pulses triggered (diagnostics).
+    pub pulses: u32,
+}
+
+impl Default for StallEvents {
+    fn default() -> Self {
+        StallEvents {
+            armed: true,
+            above: false,
+            q_star: 0.0,
+            pulse_start: 0.0,
+            pulse_end: 0.0,
+            pulse_force: 0.0,
+            hyst_on: false,
+            hyst_weight: 0.0,
+            pulses: 0,
+        }
+    }
+}
+
 impl StallParams {
-    /// The filter coefficients (r, a) for a lift deficiency Δ_L.
+    /// Sweep factors (stall-angle stretch α_ss(Λ)/α_ss(0), filter slow-down f_d).
     #[inline]
-    fn rates(&self, dl: f64) -> (f64, f64) {
-        let d2 = dl * dl;
-        let w = self.r0 + self.r2 * d2;
-        (w * w, self.a0 + self.a2 * d2)
+    pub fn sweep_factors(&self, sweep: f64) -> (f64, f64) {
+        if !self.sweep_hooks || sweep == 0.0 {
+            return (1.0, 1.0);
+        }
+        let s = 1.0 / sweep.cos().abs().max(1e-3) - 1.0;
+        (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
     }
 
-    /// The quasi-static state for deficiencies `d`: Γ = Δ, Γ' = 0 ⇒ ψ = −u E.
+    /// The filter coefficients (r, a) for a lift deficiency Δ_L and slow-down f_d.
+    #[inline]
+    fn rates(&self, dl: f64, f_d: f64) -> (f64, f64) {
+        let d2 = dl * dl;
+        let w = (self.r0 + self.r2 * d2) / f_d;
+        (w * w, (self.a0 + self.a2 * d2) / f_d)
+    }
+
+    /// The look-up angle shift of the static hysteresis (rad).
+    #[inline]
+    pub fn hysteresis_shift(&self, ev: &StallEvents, alpha_rate: f64) -> f64 {
+        if self.hysteresis && ev.hyst_on && alpha_rate < 0.0 {
+            ev.hyst_weight * self.hysteresis_deg.to_radians()
+        } else {
+            0.0
+        }
+    }
+
+    /// Secondary-pulse forcing F_s at τ.
+    #[inline]
+    pub fn pulse(&self, ev: &StallEvents, tau: f64) -> f64 {
+        if self.secondary_stall && tau >= ev.pulse_start && tau < ev.pulse_end {
+            ev.pulse_force
+        } else {
+            0.0
+        }
+    }
+
+    /// The quasi-static state for deficiencies `d`: Γ = Δ, Γ' = 0 ⇒ ψ = −u E; no pulse.
     pub fn quasi_static_state(&self, d: Deficiency, u: f64, x: &mut [f64]) {
         let el = self.e2 * d.lift.powi(3) / 3.0;
         let em = self.e_m2 * d.lift * d.lift * d.moment;
@@ -74,16 +200,29 @@ impl StallParams {
         x[1] = if self.lift_stall { -u * el } else { 0.0 };
         x[2] = if self.moment_stall { d.moment } else { 0.0 };
         x[3] = if self.moment_stall { -u * em } else { 0.0 };
+        x[4] = 0.0;
+        x[5] = 0.0;
     }
 
-    /// d/dτ of [Γ_L, ψ_L, Γ_M, ψ_M] for deficiencies `d`, speed ratio u and u'.
+    /// d/dτ of the six stall states for deficiencies `d`, pulse forcing `f_s`, speed ratio u, u'
+    /// and filter slow-down f_d.
     #[inline]
-    pub fn rhs(&self, x: &[f64], d: Deficiency, u: f64, u_rate: f64, dx: &mut [f64]) {
-        let (r, a) = self.rates(d.lift);
+    #[allow(clippy::too_many_arguments)]
+    pub fn rhs(
+        &self,
+        x: &[f64],
+        d: Deficiency,
+        f_s: f64,
+        u: f64,
+        u_rate: f64,
+        f_d: f64,
+        dx: &mut [f64],
+    ) {
+        let (r, a) = self.rates(d.lift, f_d);
+        let ur = u_rate / u;
         let pair = |gamma: f64, psi: f64, delta: f64, e: f64| {
             let g1 = psi + u * e;
-            let p1 =
-                (u_rate / u) * g1 - a * u * g1 - r * u * u * gamma + r * u * u * delta - u_rate * e;
+            let p1 = ur * g1 - a * u * g1 - r * u * u * gamma + r * u * u * delta - u_rate * e;
             (g1, p1)
         };
         let el = self.e2 * d.lift.powi(3) / 3.0;
@@ -102,12 +241,74 @@ impl StallParams {
         };
         dx[2] = g;
         dx[3] = p;
+        if self.secondary_stall {
+            let w = self.pulse_omega / f_d;
+            dx[4] = x[5];
+            dx[5] = u * u * w * w * (f_s - x[4]) - 2.0 * self.pulse_zeta * w * u * x[5] + ur * x[5];
+        } else {
+            dx[4] = 0.0;
+            dx[5] = 0.0;
+        }
     }
 
-    /// Largest filter rate √r·u + a·u (per unit τ), for explicit step limits.
+    /// Lift and moment stall losses (Γ_L + Γ_s, Γ_M + κ_Ms Γ_s) from the state.
+    #[inline]
+    pub fn losses(&self, x: &[f64]) -> (f64, f64) {
+        let gs = if self.secondary_stall { x[4] } else { 0.0 };
+        (x[0] + gs, x[2] + self.kappa_ms * gs)
+    }
+
+    /// Updates the event state after an accepted step ending at τ with effective angle α_eff,
+    /// pitch rate α' (per τ) and static stall angle α_ss (rad). Crossings are located to the
+    /// step (first order in the step size).
+    pub fn update_events(
+        &self,
+        ev: &mut StallEvents,
+        tau: f64,
+        alpha_eff: f64,
+        alpha_rate: f64,
+        alpha_ss: f64,
+    ) {
+        let above = alpha_eff >= alpha_ss;
+        if above && !ev.above && alpha_rate > 0.0 && ev.armed {
+            // Upward stall crossing (§5.3 step 1).
+            ev.q_star = alpha_rate;
+            ev.armed = false;
+            if self.secondary_stall && alpha_rate >= self.q_crit {
+                ev.pulse_start = tau + self.pulse_delay;
+                ev.pulse_end = ev.pulse_start + self.pulse_length;
+                ev.pulse_force = self.pulse_height + self.pulse_gain * (alpha_rate - self.q_crit);
+                ev.pulses += 1;
+            }
+            // Static hysteresis latch (§5.4).
+            let q = alpha_rate;
+            ev.hyst_on = self.hysteresis && q < self.q_up;
+            ev.hyst_weight = if q <= self.q_low {
+                1.0
+            } else if q < self.q_up {
+                (self.q_up - q) / (self.q_up - self.q_low)
+            } else {
+                0.0
+            };
+        }
+        if let Some(end) = self.alpha_end_deg {
+            if tau >= ev.pulse_start && tau < ev.pulse_end && alpha_eff < end.to_radians() {
+                ev.pulse_end = tau;
+            }
+        }
+        if alpha_eff < alpha_ss - self.rearm_deg.to_radians() {
+            ev.armed = true;
+        }
+        if ev.hyst_on && alpha_eff < alpha_ss - self.hysteresis_deg.to_radians().abs() {
+            ev.hyst_on = false;
+        }
+        ev.above = above;
+    }
+
+    /// Largest filter rate (per unit τ), for explicit step limits.
     pub fn rate_bound(&self, d: Deficiency, u: f64) -> f64 {
-        let (r, a) = self.rates(d.lift);
-        (r.sqrt() + a) * u.abs()
+        let (r, a) = self.rates(d.lift, 1.0);
+        (r.sqrt() + a).max(self.pulse_omega * (1.0 + self.pulse_zeta)) * u.abs()
     }
 }
 
@@ -115,10 +316,33 @@ impl StallParams {
 mod tests {
     use super::*;
 
+    fn rk4(p: &StallParams, x: &mut [f64; 6], d: Deficiency, f_s: f64, h: f64) {
+        let mut k = [[0.0; 6]; 4];
+        let mut xt = *x;
+        for s in 0..4 {
+            let mut dx = [0.0; 6];
+            p.rhs(&xt, d, f_s, 1.0, 0.0, 1.0, &mut dx);
+            k[s] = dx;
+            let f = if s < 2 { 0.5 } else { 1.0 };
+            for i in 0..6 {
+                xt[i] = x[i] + f * h * k[s][i];
+            }
+        }
+        for i in 0..6 {
+            x[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+        }
+    }
+
+    fn step_response(w: f64, z: f64, t: f64) -> f64 {
+        let wd = w * (1.0 - z * z).sqrt();
+        1.0 - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin())
+    }
+
     /// §9.3: a step in Δ_L with constant coefficients (e = 0, u = 1) gives the textbook
-    /// second-order step response with ω = √r, ζ = a/(2√r).
+    /// second-order step response with ω = √r, ζ = a/(2√r); the secondary filter likewise with
+    /// ω_s, ζ_s for a step in F_s.
     #[test]
-    fn step_response_is_second_order() {
+    fn step_responses_are_second_order() {
         let p = StallParams {
             e2: 0.0,
             e_m2: 0.0,
@@ -130,32 +354,16 @@ mod tests {
             lift: 0.5,
             moment: 0.0,
         };
-        let (w, z) = (p.r0, p.a0 / (2.0 * p.r0));
-        let wd = w * (1.0 - z * z).sqrt();
-        let mut x = [0.0; 4];
-        let mut dx = [0.0; 4];
+        let mut x = [0.0; 6];
         let h = 1e-3;
-        let mut t = 0.0;
-        while t < 30.0 - 1e-9 {
-            // RK4
-            let mut k = [[0.0; 4]; 4];
-            let mut xt = x;
-            for s in 0..4 {
-                p.rhs(&xt, d, 1.0, 0.0, &mut dx);
-                k[s] = dx;
-                let f = if s < 2 { 0.5 } else { 1.0 };
-                for i in 0..4 {
-                    xt[i] = x[i] + f * h * k[s][i];
-                }
-            }
-            for i in 0..4 {
-                x[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
-            }
-            t += h;
-            if (t.round() - t).abs() < 1e-6 && (t.round() as i32) % 5 == 0 {
-                let exact = 0.5
-                    * (1.0 - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin()));
-                assert!((x[0] - exact).abs() < 1e-9, "t={t}: {} vs {exact}", x[0]);
+        for n in 1..=30_000 {
+            rk4(&p, &mut x, d, -0.4, h);
+            let t = n as f64 * h;
+            if n % 5000 == 0 {
+                let want = 0.5 * step_response(p.r0, p.a0 / (2.0 * p.r0), t);
+                assert!((x[0] - want).abs() < 1e-9, "t={t}: {} vs {want}", x[0]);
+                let want_s = -0.4 * step_response(p.pulse_omega, p.pulse_zeta, t);
+                assert!((x[4] - want_s).abs() < 1e-9, "t={t}: {} vs {want_s}", x[4]);
             }
         }
     }
@@ -168,10 +376,38 @@ mod tests {
             lift: 0.8,
             moment: 0.1,
         };
-        let mut x = [0.0; 4];
+        let mut x = [0.0; 6];
         p.quasi_static_state(d, 1.3, &mut x);
-        let mut dx = [1.0; 4];
-        p.rhs(&x, d, 1.3, 0.0, &mut dx);
+        let mut dx = [1.0; 6];
+        p.rhs(&x, d, 0.0, 1.3, 0.0, 1.0, &mut dx);
         assert!(dx.iter().all(|v| v.abs() < 1e-14), "{dx:?}");
+    }
+
+    /// The pulse fires only at or above the critical rate; the hysteresis latch only below q_up,
+    /// with the linear weight in between.
+    #[test]
+    fn events_follow_the_critical_rates() {
+        let p = StallParams {
+            pulse_height: -0.5,
+            hysteresis_deg: 2.0,
+            ..StallParams::default()
+        };
+        let ss = 13f64.to_radians();
+        for (q, pulse, hyst, w) in [
+            (0.02, true, false, 0.0),
+            (0.005, false, true, 0.625),
+            (0.001, false, true, 1.0),
+        ] {
+            let mut ev = StallEvents::default();
+            p.update_events(&mut ev, 0.0, ss - 0.01, q, ss);
+            p.update_events(&mut ev, 1.0, ss + 0.01, q, ss);
+            assert_eq!(ev.pulses > 0, pulse, "q={q}");
+            assert_eq!(ev.hyst_on, hyst, "q={q}");
+            assert!((ev.hyst_weight - w).abs() < 1e-12, "q={q}");
+            assert_eq!(p.pulse(&ev, 2.0) != 0.0, pulse);
+            // Shift on the downstroke only.
+            assert_eq!(p.hysteresis_shift(&ev, 0.01), 0.0);
+            assert!((p.hysteresis_shift(&ev, -0.01) - w * 2f64.to_radians()).abs() < 1e-15);
+        }
     }
 }
