@@ -6,6 +6,7 @@
 
 pub mod airfoil;
 pub mod fmi2;
+pub mod identify;
 pub mod integrate;
 pub mod rotor;
 pub mod section;

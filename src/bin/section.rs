@@ -63,7 +63,8 @@ struct Cli {
     /// commas. Default: the shipped NACA 0012 table.
     #[arg(long)]
     airfoil: Option<String>,
-    /// Stall-parameter file (JSON fields of StallParams; missing fields keep their defaults).
+    /// Stall-parameter file (JSON fields of StallParams; missing fields keep the literature
+    /// values). Default with --stall on: resources/naca0012_stall.json.
     #[arg(long)]
     params: Option<PathBuf>,
     /// Dynamic stall model on or off (off: attached flow).
@@ -74,11 +75,19 @@ struct Cli {
     out: PathBuf,
 }
 
-fn default_airfoil() -> PathBuf {
-    let dir = std::env::var_os("ROTOR_AIRLOADS_RESOURCES")
+fn resources_dir() -> PathBuf {
+    std::env::var_os("ROTOR_AIRLOADS_RESOURCES")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/resources")));
-    dir.join("naca0012.csv")
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/resources")))
+}
+
+fn default_airfoil() -> PathBuf {
+    resources_dir().join("naca0012.csv")
+}
+
+/// The shipped NACA 0012 stall parameters (identified on McAlister frame 10022).
+fn default_params() -> PathBuf {
+    resources_dir().join("naca0012_stall.json")
 }
 
 fn check(c: &Cli) -> Result<(), String> {
@@ -196,14 +205,10 @@ fn main_inner(c: &Cli) -> Result<(), String> {
     // The section works in the plane normal to the leading edge (independence principle).
     let mut sec = Section::from_table(table, c.mach * sweep.cos(), c.pivot, c.states);
     if c.stall == OnOff::On {
-        let params = match &c.params {
-            Some(p) => {
-                let text =
-                    std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-                serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))?
-            }
-            None => StallParams::default(),
-        };
+        let p = c.params.clone().unwrap_or_else(default_params);
+        let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+        let params: StallParams =
+            serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))?;
         sec.stall = Some(params);
     }
     let motion = Motion {

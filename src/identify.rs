@@ -1,0 +1,364 @@
+//! Stall-parameter identification (issue: the `identify` tool): fit the stall constants of the
+//! section model to a measured oscillating-airfoil loop by minimising the per-stroke RMS error,
+//! each stroke normalised by the measured range, with argmin's Nelder–Mead simplex inside
+//! physical bounds (a sine map keeps every trial point inside its box).
+
+use crate::airfoil::{wrap_angle, AirfoilTable};
+use crate::section::oscillating::{run, Motion, Row};
+use crate::section::{Section, StallParams};
+use argmin::core::{CostFunction, Error, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use std::path::Path;
+
+/// Measured loops: per column, α (rad) and the coefficient, in loop order.
+#[derive(Debug, Clone)]
+pub struct MeasuredLoop {
+    /// (column name lower-case, α, values)
+    pub columns: Vec<(String, Vec<f64>, Vec<f64>)>,
+}
+
+/// Reads one or more loop files (`#` comments, a header with `alpha_deg` and coefficient
+/// columns, one point per line in loop order; a blank cell = not measured at that point) and
+/// collects each wanted column from the first file that has it. Errors name file and line.
+pub fn read_loops(paths: &[&Path], want: &[String]) -> Result<MeasuredLoop, String> {
+    let mut out: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
+    for path in paths {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
+        let mut header: Option<Vec<String>> = None;
+        let mut ia = 0;
+        let mut mine: Vec<(usize, String, Vec<f64>, Vec<f64>)> = Vec::new();
+        for (k, raw) in text.lines().enumerate() {
+            let line = raw.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            match &header {
+                None => {
+                    let h: Vec<String> = cells.iter().map(|c| c.to_ascii_lowercase()).collect();
+                    ia = h
+                        .iter()
+                        .position(|c| c == "alpha_deg")
+                        .ok_or_else(|| format!("{file}:{}: no 'alpha_deg' column", k + 1))?;
+                    for w in want {
+                        let w = w.to_ascii_lowercase();
+                        if out.iter().any(|c| c.0 == w) {
+                            continue;
+                        }
+                        if let Some(i) = h.iter().position(|c| *c == w) {
+                            mine.push((i, w, Vec::new(), Vec::new()));
+                        }
+                    }
+                    header = Some(h);
+                }
+                Some(h) => {
+                    if cells.len() != h.len() {
+                        return Err(format!(
+                            "{file}:{}: {} cells where the header has {}",
+                            k + 1,
+                            cells.len(),
+                            h.len()
+                        ));
+                    }
+                    let num = |s: &str| -> Result<f64, String> {
+                        s.parse::<f64>()
+                            .ok()
+                            .filter(|v| v.is_finite())
+                            .ok_or_else(|| {
+                                format!("{file}:{}: '{s}' is not a finite number", k + 1)
+                            })
+                    };
+                    let a = num(cells[ia])?.to_radians();
+                    for (i, _, al, v) in mine.iter_mut() {
+                        if !cells[*i].is_empty() {
+                            al.push(a);
+                            v.push(num(cells[*i])?);
+                        }
+                    }
+                }
+            }
+        }
+        for (_, w, al, v) in mine {
+            if al.len() < 8 {
+                return Err(format!(
+                    "{file}: column '{w}' has too few points ({}; at least 8)",
+                    al.len()
+                ));
+            }
+            out.push((w, al, v));
+        }
+    }
+    for w in want {
+        if !out.iter().any(|c| c.0 == w.to_ascii_lowercase()) {
+            return Err(format!("no loop file has the column '{w}'"));
+        }
+    }
+    // Keep the order of `want`.
+    out.sort_by_key(|c| want.iter().position(|w| w.to_ascii_lowercase() == c.0));
+    Ok(MeasuredLoop { columns: out })
+}
+
+/// The coefficient a column names, from a model row: cl, cm, cd, or cn = CL cos α + CD sin α.
+fn model_value(r: &Row, col: &str) -> f64 {
+    match col {
+        "cm" => r.cm,
+        "cd" => r.cd,
+        "cn" => r.cl * r.alpha.cos() + r.cd * r.alpha.sin(),
+        _ => r.cl,
+    }
+}
+
+/// Per-stroke error of one column: (upstroke, downstroke) RMS, each divided by the measured
+/// range. A measured point's stroke is the sign of α's change between its neighbours; the model
+/// branch of the same stroke over its last cycle is interpolated at the point's α.
+pub fn stroke_errors(
+    rows: &[Row],
+    steps_per_cycle: usize,
+    meas: &MeasuredLoop,
+    col: &str,
+) -> (f64, f64) {
+    let last = &rows[rows.len() - 1 - steps_per_cycle..];
+    let mut up: Vec<(f64, f64)> = Vec::new();
+    let mut down: Vec<(f64, f64)> = Vec::new();
+    for w in last.windows(2) {
+        let p = (w[1].alpha, model_value(&w[1], col));
+        if w[1].alpha >= w[0].alpha {
+            up.push(p);
+        } else {
+            down.push(p);
+        }
+    }
+    up.sort_by(|a, b| a.0.total_cmp(&b.0));
+    down.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let interp = |br: &[(f64, f64)], a: f64| -> f64 {
+        if br.is_empty() {
+            return f64::NAN;
+        }
+        if a <= br[0].0 {
+            return br[0].1;
+        }
+        if a >= br[br.len() - 1].0 {
+            return br[br.len() - 1].1;
+        }
+        let i = br.partition_point(|p| p.0 < a);
+        let (x0, y0) = br[i - 1];
+        let (x1, y1) = br[i];
+        if x1 > x0 {
+            y0 + (a - x0) / (x1 - x0) * (y1 - y0)
+        } else {
+            y0
+        }
+    };
+    let (_, alpha, values) = meas.columns.iter().find(|c| c.0 == col).expect("column");
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+    let range = (hi - lo).max(1e-12);
+    let n = alpha.len();
+    let (mut su, mut nu, mut sd, mut nd) = (0.0, 0, 0.0, 0);
+    for i in 0..n {
+        let prev = alpha[if i == 0 { 0 } else { i - 1 }];
+        let next = alpha[if i + 1 == n { n - 1 } else { i + 1 }];
+        let a = alpha[i];
+        let rising = next - prev >= 0.0;
+        let m = if rising {
+            interp(&up, a)
+        } else {
+            interp(&down, a)
+        };
+        let e = (m - values[i]) / range;
+        if rising {
+            su += e * e;
+            nu += 1;
+        } else {
+            sd += e * e;
+            nd += 1;
+        }
+    }
+    (
+        (su / nu.max(1) as f64).sqrt(),
+        (sd / nd.max(1) as f64).sqrt(),
+    )
+}
+
+/// A parameter that can be fitted, with its physical bounds.
+pub const FITTABLE: &[(&str, f64, f64)] = &[
+    ("r0", 0.02, 1.5),
+    ("r2", 0.0, 2.0),
+    ("a0", 0.02, 3.0),
+    ("a2", 0.0, 3.0),
+    ("e2", -3.0, 3.0),
+    ("e_m2", -3.0, 3.0),
+    ("pulse_height", -2.0, 1.0),
+    // Bounded as airloads-2d.md §8.1 advises, so a fit cannot move the primary peak.
+    ("pulse_omega", 0.3, 2.0),
+    ("pulse_length", 1.0, 8.0),
+    ("pulse_delay", 0.0, 10.0),
+    ("kappa_ms", -1.0, 1.0),
+    ("hysteresis_deg", 0.0, 4.0),
+];
+
+pub fn get_param(p: &StallParams, name: &str) -> f64 {
+    match name {
+        "r0" => p.r0,
+        "r2" => p.r2,
+        "a0" => p.a0,
+        "a2" => p.a2,
+        "e2" => p.e2,
+        "e_m2" => p.e_m2,
+        "pulse_height" => p.pulse_height,
+        "pulse_omega" => p.pulse_omega,
+        "pulse_length" => p.pulse_length,
+        "pulse_delay" => p.pulse_delay,
+        "kappa_ms" => p.kappa_ms,
+        "hysteresis_deg" => p.hysteresis_deg,
+        _ => f64::NAN,
+    }
+}
+
+pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
+    match name {
+        "r0" => p.r0 = v,
+        "r2" => p.r2 = v,
+        "a0" => p.a0 = v,
+        "a2" => p.a2 = v,
+        "e2" => p.e2 = v,
+        "e_m2" => p.e_m2 = v,
+        "pulse_height" => p.pulse_height = v,
+        "pulse_omega" => p.pulse_omega = v,
+        "pulse_length" => p.pulse_length = v,
+        "pulse_delay" => p.pulse_delay = v,
+        "kappa_ms" => p.kappa_ms = v,
+        "hysteresis_deg" => p.hysteresis_deg = v,
+        _ => {}
+    }
+}
+
+/// The identification problem.
+#[derive(Clone)]
+pub struct Problem {
+    pub section: Section,
+    pub motion: Motion,
+    pub meas: MeasuredLoop,
+    pub start: StallParams,
+    pub names: Vec<String>,
+    pub cycles: usize,
+    pub steps_per_cycle: usize,
+}
+
+/// Fit result: parameters, per-column (up, down) errors and the combined cost.
+#[derive(Debug, Clone)]
+pub struct Fit {
+    pub params: StallParams,
+    pub errors: Vec<(String, f64, f64)>,
+    pub cost: f64,
+    pub evaluations: u64,
+}
+
+/// Combined per-stroke error: the quadratic mean of the two strokes.
+pub fn combined(up: f64, down: f64) -> f64 {
+    ((up * up + down * down) / 2.0).sqrt()
+}
+
+impl Problem {
+    fn bounds(&self, name: &str) -> (f64, f64) {
+        FITTABLE
+            .iter()
+            .find(|f| f.0 == name)
+            .map(|f| (f.1, f.2))
+            .unwrap_or((f64::MIN, f64::MAX))
+    }
+
+    /// Unconstrained y → bounded parameter (sine map).
+    fn to_params(&self, y: &[f64]) -> StallParams {
+        let mut p = self.start.clone();
+        for (n, v) in self.names.iter().zip(y) {
+            let (lo, hi) = self.bounds(n);
+            set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+        }
+        p
+    }
+
+    fn from_params(&self, p: &StallParams) -> Vec<f64> {
+        self.names
+            .iter()
+            .map(|n| {
+                let (lo, hi) = self.bounds(n);
+                let x = ((get_param(p, n) - lo) / (hi - lo)).clamp(1e-6, 1.0 - 1e-6);
+                (2.0 * x - 1.0).asin()
+            })
+            .collect()
+    }
+
+    /// Errors of a parameter set.
+    pub fn evaluate(&self, p: &StallParams) -> (f64, Vec<(String, f64, f64)>) {
+        let mut s = self.section.clone();
+        s.stall = Some(p.clone());
+        let rows = run(&s, &self.motion, self.cycles, self.steps_per_cycle);
+        if rows.iter().any(|r| !r.cl.is_finite() || !r.cm.is_finite()) {
+            return (1e3, vec![]);
+        }
+        let mut errs = Vec::new();
+        let mut cost = 0.0;
+        for (c, _, _) in &self.meas.columns {
+            let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &self.meas, c);
+            cost += combined(u, d);
+            errs.push((c.clone(), u, d));
+        }
+        (cost / self.meas.columns.len() as f64, errs)
+    }
+
+    /// Nelder–Mead from the start parameters, `restarts` times from the last best point.
+    pub fn fit(&self, max_iters: u64, restarts: usize) -> Result<Fit, Error> {
+        let mut y0 = self.from_params(&self.start);
+        let mut evals = 0;
+        for _ in 0..=restarts {
+            let mut simplex = vec![y0.clone()];
+            for i in 0..y0.len() {
+                let mut v = y0.clone();
+                v[i] += 0.35;
+                simplex.push(v);
+            }
+            let solver = NelderMead::new(simplex).with_sd_tolerance(1e-7)?;
+            let res = Executor::new(self.clone(), solver)
+                .configure(|s| s.max_iters(max_iters))
+                .run()?;
+            evals += res.state().get_func_counts().values().sum::<u64>();
+            y0 = res.state().get_best_param().cloned().unwrap_or(y0);
+        }
+        let params = self.to_params(&y0);
+        let (cost, errors) = self.evaluate(&params);
+        Ok(Fit {
+            params,
+            errors,
+            cost,
+            evaluations: evals,
+        })
+    }
+}
+
+impl CostFunction for Problem {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, y: &Vec<f64>) -> Result<f64, Error> {
+        Ok(self.evaluate(&self.to_params(y)).0)
+    }
+}
+
+/// The section for an identification: table at Mach M, pitch axis, 8 wake states.
+pub fn section_for(table: AirfoilTable, mach: f64, pivot: f64) -> Section {
+    Section::from_table(table, mach, pivot, 8)
+}
+
+/// Mean and amplitude of a measured loop's α (deg), as a plausibility check of the motion.
+pub fn alpha_span(meas: &MeasuredLoop) -> (f64, f64) {
+    let (lo, hi) = meas.columns[0]
+        .1
+        .iter()
+        .fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+    (
+        wrap_angle(0.5 * (lo + hi)).to_degrees(),
+        (0.5 * (hi - lo)).to_degrees(),
+    )
+}

@@ -1,0 +1,125 @@
+//! The identification tool and the shipped NACA 0012 stall defaults against measured loops.
+
+use rotor_airloads::airfoil::AirfoilTable;
+use rotor_airloads::identify::{combined, read_loops, stroke_errors, Problem};
+use rotor_airloads::section::oscillating::{run, Motion, Row};
+use rotor_airloads::section::{Section, StallParams};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn data(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data")
+        .join(p)
+}
+
+fn read_rows(path: &Path) -> Vec<Row> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let h: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let c = |n: &str| h.iter().position(|x| *x == n).unwrap();
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            Row {
+                t_over_t: v[c("t_over_T")],
+                tau: v[c("tau")],
+                alpha: v[c("alpha_deg")].to_radians(),
+                u_ratio: v[c("u_ratio")],
+                cl: v[c("CL")],
+                cm: v[c("CM")],
+                cd: v[c("CD")],
+                cl_static: v[c("CL_static")],
+                cm_static: v[c("CM_static")],
+                alpha_eff: v[c("alpha_eff_deg")].to_radians(),
+                l0: 0.0,
+            }
+        })
+        .collect()
+}
+
+/// The acceptance command: `section ... --stall on` with the shipped defaults
+/// reproduces McAlister frame 10022 with per-stroke normalised RMS ≤ 0.09 (CL) and ≤ 0.12 (CM).
+#[test]
+fn shipped_defaults_reproduce_mcalister_10022() {
+    let out = std::env::temp_dir().join(format!("mc10022_{}.csv", std::process::id()));
+    let o = Command::new(env!("CARGO_BIN_EXE_section"))
+        .args([
+            "--alpha-mean-deg",
+            "12",
+            "--alpha-amp-deg",
+            "9.9",
+            "--k",
+            "0.098",
+            "--mach",
+            "0.301",
+            "--stall",
+            "on",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows = read_rows(&out);
+    let cl = data("mcalister-10022/frame10022_cl.csv");
+    let cm = data("mcalister-10022/frame10022_cm.csv");
+    let meas = read_loops(&[&cl, &cm], &["cl".into(), "cm".into()]).unwrap();
+    let (u, d) = stroke_errors(&rows, 720, &meas, "cl");
+    let e_cl = combined(u, d);
+    let (u2, d2) = stroke_errors(&rows, 720, &meas, "cm");
+    let e_cm = combined(u2, d2);
+    println!("McAlister 10022, shipped defaults: CL {e_cl:.4} (up {u:.4}, down {d:.4}), CM {e_cm:.4} (up {u2:.4}, down {d2:.4})");
+    assert!(e_cl <= 0.09, "CL {e_cl}");
+    assert!(e_cm <= 0.12, "CM {e_cm}");
+    std::fs::remove_file(&out).ok();
+}
+
+/// Identification recovers known parameters (within 5 %) from a loop made by the model itself:
+/// deep stall of NACA 0012 at M 0.3, CL and CM, three constants fitted from a perturbed start.
+#[test]
+fn identification_recovers_known_parameters() {
+    let table =
+        AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
+    let truth: StallParams =
+        serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap();
+    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
+    let mut sec = Section::from_table(table, 0.3, 0.25, 8);
+    sec.stall = Some(truth.clone());
+    let spc = 360;
+    let rows = run(&sec, &motion, 5, spc);
+    let last = &rows[4 * spc..];
+    let dir = std::env::temp_dir().join(format!("synth_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("loop.csv");
+    let mut text = String::from("# synthetic loop from the model\nalpha_deg,cl,cm\n");
+    for r in last.iter().step_by(4) {
+        text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
+    }
+    std::fs::write(&f, text).unwrap();
+    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
+    let mut start = truth.clone();
+    start.r0 *= 1.3;
+    start.a0 *= 0.75;
+    start.e2 *= 0.7;
+    sec.stall = None;
+    let problem = Problem {
+        section: sec,
+        motion,
+        meas,
+        start,
+        names: vec!["r0".into(), "a0".into(), "e2".into()],
+        cycles: 5,
+        steps_per_cycle: spc,
+    };
+    let fit = problem.fit(400, 3).unwrap();
+    for (n, got, want) in [
+        ("r0", fit.params.r0, truth.r0),
+        ("a0", fit.params.a0, truth.a0),
+        ("e2", fit.params.e2, truth.e2),
+    ] {
+        println!("{n}: fitted {got:.5}, true {want:.5}");
+        assert!((got / want - 1.0).abs() < 0.05, "{n}: {got} vs {want}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
