@@ -196,6 +196,7 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     ("pulse_length", 1.0, 8.0),
     ("pulse_delay", 0.0, 10.0),
     ("kappa_ms", -1.0, 1.0),
+    ("q_crit", 0.0, 0.05),
     ("hysteresis_deg", 0.0, 4.0),
 ];
 
@@ -213,6 +214,7 @@ pub fn get_param(p: &StallParams, name: &str) -> f64 {
         "pulse_delay" => p.pulse_delay,
         "kappa_ms" => p.kappa_ms,
         "hysteresis_deg" => p.hysteresis_deg,
+        "q_crit" => p.q_crit,
         _ => f64::NAN,
     }
 }
@@ -231,6 +233,7 @@ pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
         "pulse_delay" => p.pulse_delay = v,
         "kappa_ms" => p.kappa_ms = v,
         "hysteresis_deg" => p.hysteresis_deg = v,
+        "q_crit" => p.q_crit = v,
         _ => {}
     }
 }

@@ -43,8 +43,8 @@ struct Cli {
     #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     pivot: f64,
     /// Output parameter file (JSON).
-    #[arg(long)]
-    out: PathBuf,
+    #[arg(long, required_unless_present = "evaluate_only")]
+    out: Option<PathBuf>,
     /// Parameters to fit (comma-separated; default: r0,r2,a0,a2,e2 and e_m2 with a CM column).
     #[arg(long)]
     fit: Option<String>,
@@ -62,6 +62,9 @@ struct Cli {
     iters: u64,
     #[arg(long, default_value_t = 2)]
     restarts: usize,
+    /// Only evaluate the --start parameters on this loop (a prediction); write nothing.
+    #[arg(long)]
+    evaluate_only: bool,
 }
 
 fn main() -> ExitCode {
@@ -174,7 +177,17 @@ fn run(c: &Cli) -> Result<(), String> {
         cycles: c.cycles,
         steps_per_cycle: c.steps_per_cycle,
     };
-    let (cost0, _) = problem.evaluate(&start);
+    let (cost0, errs0) = problem.evaluate(&start);
+    if c.evaluate_only {
+        println!("identify: evaluation of the start parameters, cost {cost0:.4}");
+        for (col, u, d) in &errs0 {
+            println!(
+                "  {col}: per-stroke normalised RMS up {u:.4}, down {d:.4}, combined {:.4}",
+                combined(*u, *d)
+            );
+        }
+        return Ok(());
+    }
     let fit = problem
         .fit(c.iters, c.restarts)
         .map_err(|e| format!("optimiser: {e}"))?;
@@ -206,8 +219,9 @@ fn run(c: &Cli) -> Result<(), String> {
         "cost": fit.cost,
     }));
     let text = serde_json::to_string_pretty(&out).expect("params serialise");
-    std::fs::write(&c.out, text + "\n")
-        .map_err(|e| format!("cannot write {}: {e}", c.out.display()))?;
-    println!("identify: wrote {}", c.out.display());
+    let out_path = c.out.as_ref().expect("required unless --evaluate-only");
+    std::fs::write(out_path, text + "\n")
+        .map_err(|e| format!("cannot write {}: {e}", out_path.display()))?;
+    println!("identify: wrote {}", out_path.display());
     Ok(())
 }

@@ -11,6 +11,25 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+/// Low-speed blend u_0 of the section coefficients (fraction of the reference speed).
+pub const LOW_SPEED: f64 = 0.1;
+
+/// u² with the low-speed blend: u² + u_0²(1 − S(|u|/3u_0)), S the C¹ smoothstep on [0, 1];
+/// exactly u² for |u| ≥ 3u_0, never below u_0²·(some positive floor) near u = 0.
+#[inline]
+pub fn low_speed_weight(u: f64) -> f64 {
+    let x = (u.abs() / (3.0 * LOW_SPEED)).min(1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
+/// See [`low_speed_weight`]: the weight S(|u|/3u_0) is 1 above 3u_0 and 0 at u = 0.
+#[inline]
+pub fn blended_u2(u: f64) -> f64 {
+    let x = (u.abs() / (3.0 * LOW_SPEED)).min(1.0);
+    let s = x * x * (3.0 - 2.0 * x);
+    u * u + LOW_SPEED * LOW_SPEED * (1.0 - s)
+}
+
 /// Kinematic inputs of one section at reduced time τ.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct SectionInputs {
@@ -97,14 +116,18 @@ pub fn loads_from_upwash(p: &AttachedParams, w: [f64; 4], u: f64, lambda0: f64) 
     let q = w0 + 0.5 * w1 - lambda0;
     let l0 = 2.0 * PI * p.f_l * u * q + PI * w0d;
     let l1 = -PI * u * (p.f_l * q - 0.5 * w1) + PI / 8.0 * w1d;
-    let u2 = u * u;
+    // Low-speed blend (U → 0): the coefficients are referred to blended_u2(u), exactly u² for
+    // |u| ≥ 3u_0 and u_0² at u = 0, so they stay finite when the free stream passes through zero;
+    // the generalised loads L̄_n themselves are unblended.
+    let u2 = blended_u2(u);
+    let us = u2.sqrt();
     AttachedLoads {
         l0,
         l1,
         cl: l0 / u2,
         cm: (-l1 - 0.5 * l0) / (2.0 * u2) + p.cm0,
-        cl_circ: 2.0 * PI * p.f_l * q / u,
-        alpha_eff: q / u + p.alpha0,
+        cl_circ: 2.0 * PI * p.f_l * q / us,
+        alpha_eff: q * u / u2 + p.alpha0,
     }
 }
 

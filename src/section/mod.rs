@@ -102,7 +102,11 @@ impl Section {
         let l = attached::loads(&self.attached, i, lambda0);
         let d = match &self.stall {
             Some(p) => {
-                let look = l.alpha_eff + p.hysteresis_shift(ev, i.alpha_rate);
+                // Low-speed blend: as U → 0 the effective angle (a ratio of two vanishing
+                // quantities) is meaningless, so the look-up fades to the geometric angle.
+                let w = attached::low_speed_weight(i.u);
+                let a_eff = w * l.alpha_eff + (1.0 - w) * i.alpha;
+                let look = a_eff + p.hysteresis_shift(ev, i.alpha_rate);
                 let (stretch, _) = p.sweep_factors(i.sweep);
                 let a0 = self.attached.alpha0;
                 let st = self
@@ -147,6 +151,14 @@ impl Section {
         w0 + 0.5 * w1
     }
 
+    /// Reverse flow (|α| > 90°, the trailing edge leading): the linear theory does not apply;
+    /// the section is quasi-steady on the table (rotor-inflow.md §2.3 (b)) and the stall filters
+    /// hold their values until the flow is forward again.
+    #[inline]
+    pub fn reverse_flow(i: &SectionInputs) -> bool {
+        crate::airfoil::wrap_angle(i.alpha).abs() > std::f64::consts::FRAC_PI_2
+    }
+
     /// d/dτ of the state at reference time τ: shed-wake states, then the stall filters.
     #[inline]
     pub fn rhs(
@@ -159,6 +171,10 @@ impl Section {
     ) {
         let n = self.wake.n;
         self.wake.rhs(&x[..n], self.drive(i), i.u, &mut dx[..n]);
+        if Self::reverse_flow(i) {
+            dx[n..].fill(0.0);
+            return;
+        }
         if let Some(p) = &self.stall {
             let (_, d, _) = self.attached_and_deficiency(x, i, ev);
             let (_, f_d) = p.sweep_factors(i.sweep);
@@ -174,26 +190,49 @@ impl Section {
         }
     }
 
-    /// Updates the stall events after an accepted step ending at τ.
+    /// Updates the stall events after an accepted step ending at τ. On the way out of reverse
+    /// flow the stall filters restart from their quasi-static values: the flow there is fully
+    /// separated (|α| ≈ 90°), and the values held since the entry belong to the other stroke.
     pub fn update_events(
         &self,
-        x: &[f64],
+        x: &mut [f64],
         i: &SectionInputs,
         ev: &mut stall::StallEvents,
         tau: f64,
     ) {
-        if let Some(p) = &self.stall {
-            let (l, _, _) = self.attached_and_deficiency(x, i, ev);
-            let (stretch, _) = p.sweep_factors(i.sweep);
-            let d = self.table.derived(self.mach_ref * i.u);
-            let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
-            p.update_events(ev, tau, l.alpha_eff, i.alpha_rate, alpha_ss);
+        let Some(p) = &self.stall else { return };
+        let reverse = Self::reverse_flow(i);
+        if ev.reverse && !reverse {
+            let (_, d, _) = self.attached_and_deficiency(x, i, ev);
+            p.quasi_static_state(d, i.u, &mut x[self.wake.n..]);
         }
+        ev.reverse = reverse;
+        if reverse {
+            return;
+        }
+        let (l, _, _) = self.attached_and_deficiency(x, i, ev);
+        let (stretch, _) = p.sweep_factors(i.sweep);
+        let d = self.table.derived(self.mach_ref * i.u);
+        let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
+        p.update_events(ev, tau, l.alpha_eff, i.alpha_rate, alpha_ss);
     }
 
     /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
     pub fn outputs(&self, x: &[f64], i: &SectionInputs, ev: &stall::StallEvents) -> SectionOutputs {
         let (l, _, lambda0) = self.attached_and_deficiency(x, i, ev);
+        if Self::reverse_flow(i) {
+            let st = self.table.coeffs(i.alpha, self.mach_ref * i.u);
+            return SectionOutputs {
+                cl: st.cl,
+                cm: st.cm,
+                cd: st.cd,
+                cl_circ: st.cl,
+                alpha_eff: i.alpha,
+                lambda0,
+                l0: l.l0,
+                l1: l.l1,
+            };
+        }
         let cd = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u).cd;
         let n = self.wake.n;
         let (g_l, g_m) = match &self.stall {

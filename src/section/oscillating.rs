@@ -163,7 +163,7 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
                 |tn, zs, dz| section.rhs(zs, &m.inputs(tn / cl_sweep), &evc, tn, dz),
             );
             let t1 = tau + h;
-            section.update_events(&z, &m.inputs(t1), &mut ev, t1 * cl_sweep);
+            section.update_events(&mut z, &m.inputs(t1), &mut ev, t1 * cl_sweep);
         }
         rows.push(row((step + 1) as f64 * dtau, &z, &ev));
     }

@@ -10,6 +10,9 @@
 //!   Γ_L' = ψ_L + u E_L
 //!   ψ_L' = (u'/u) Γ_L' − a u Γ_L' − r u² Γ_L + r u² Δ_L − u' E_L
 //!
+//! (implemented in the equivalent distance-derivative form of [`StallParams::rhs`], which is
+//! regular at u = 0)
+//!
 //! and the same pair for the moment with Δ_M = C_M0 − C_M,static(α_look), the rates of the lift
 //! deficiency (Petot's practice) and E_M = e_M2 Δ_L² Δ_M. In the quasi-static limit Γ → Δ, so
 //! the loads return to the static table at any angle, including beyond stall.
@@ -107,7 +110,7 @@ impl Default for StallParams {
     }
 }
 
-/// Continuous stall states: [Γ_L, ψ_L, Γ_M, ψ_M, Γ_s, ψ_s].
+/// Continuous stall states: [Γ_L, φ_L, Γ_M, φ_M, Γ_s, χ_s] (see [`StallParams::rhs`]).
 pub const N_STALL: usize = 6;
 
 /// Static deficiencies (Δ_L, Δ_M) at the look-up angle.
@@ -135,6 +138,8 @@ pub struct StallEvents {
     pub hyst_weight: f64,
     /// Number of secondary pulses triggered (diagnostics).
     pub pulses: u32,
+    /// The section was in reverse flow at the last check.
+    pub reverse: bool,
 }
 
 impl Default for StallEvents {
@@ -149,6 +154,7 @@ impl Default for StallEvents {
             hyst_on: false,
             hyst_weight: 0.0,
             pulses: 0,
+            reverse: false,
         }
     }
 }
@@ -192,20 +198,27 @@ impl StallParams {
         }
     }
 
-    /// The quasi-static state for deficiencies `d`: Γ = Δ, Γ' = 0 ⇒ ψ = −u E; no pulse.
-    pub fn quasi_static_state(&self, d: Deficiency, u: f64, x: &mut [f64]) {
+    /// The quasi-static state for deficiencies `d`: Γ = Δ, dΓ/dσ = 0 ⇒ φ = −E; no pulse.
+    pub fn quasi_static_state(&self, d: Deficiency, _u: f64, x: &mut [f64]) {
         let el = self.e2 * d.lift.powi(3) / 3.0;
         let em = self.e_m2 * d.lift * d.lift * d.moment;
         x[0] = if self.lift_stall { d.lift } else { 0.0 };
-        x[1] = if self.lift_stall { -u * el } else { 0.0 };
+        x[1] = if self.lift_stall { -el } else { 0.0 };
         x[2] = if self.moment_stall { d.moment } else { 0.0 };
-        x[3] = if self.moment_stall { -u * em } else { 0.0 };
+        x[3] = if self.moment_stall { -em } else { 0.0 };
         x[4] = 0.0;
         x[5] = 0.0;
     }
 
-    /// d/dτ of the six stall states for deficiencies `d`, pulse forcing `f_s`, speed ratio u, u'
-    /// and filter slow-down f_d.
+    /// d/dτ of the six stall states [Γ_L, φ_L, Γ_M, φ_M, Γ_s, χ_s] for deficiencies `d`, pulse
+    /// forcing `f_s`, speed ratio u and filter slow-down f_d.
+    ///
+    /// The second state of each pair is a derivative in the distance coordinate σ (dσ = u dτ):
+    /// φ = dΓ/dσ − E, χ_s = dΓ_s/dσ. Then Γ' = u(φ + E), φ' = u[−a(φ + E) − r(Γ − Δ)] and
+    /// Γ_s' = u χ_s, χ_s' = u[ω_s²(F_s − Γ_s) − 2ζ_s ω_s χ_s]. This is §5.1's system exactly for
+    /// u > 0 (its ψ = Γ' − uE is u φ), but it carries no (u'/u) term, so it stays regular when
+    /// the free stream passes through zero — §5.1's form, with ψ as a state, is singular there
+    /// (found by the low-speed test; the fix is ours, recorded in docs/model.md).
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn rhs(
@@ -214,16 +227,14 @@ impl StallParams {
         d: Deficiency,
         f_s: f64,
         u: f64,
-        u_rate: f64,
+        _u_rate: f64,
         f_d: f64,
         dx: &mut [f64],
     ) {
         let (r, a) = self.rates(d.lift, f_d);
-        let ur = u_rate / u;
-        let pair = |gamma: f64, psi: f64, delta: f64, e: f64| {
-            let g1 = psi + u * e;
-            let p1 = ur * g1 - a * u * g1 - r * u * u * gamma + r * u * u * delta - u_rate * e;
-            (g1, p1)
+        let pair = |gamma: f64, phi: f64, delta: f64, e: f64| {
+            let gs = phi + e;
+            (u * gs, u * (-a * gs - r * (gamma - delta)))
         };
         let el = self.e2 * d.lift.powi(3) / 3.0;
         let em = self.e_m2 * d.lift * d.lift * d.moment;
@@ -243,8 +254,8 @@ impl StallParams {
         dx[3] = p;
         if self.secondary_stall {
             let w = self.pulse_omega / f_d;
-            dx[4] = x[5];
-            dx[5] = u * u * w * w * (f_s - x[4]) - 2.0 * self.pulse_zeta * w * u * x[5] + ur * x[5];
+            dx[4] = u * x[5];
+            dx[5] = u * (w * w * (f_s - x[4]) - 2.0 * self.pulse_zeta * w * x[5]);
         } else {
             dx[4] = 0.0;
             dx[5] = 0.0;
