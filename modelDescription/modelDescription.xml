@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{242eebb0-c02c-a7e2-0d05-952fb5c02a04}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{70b32c2b-15f6-394e-d5ed-3bfed43c8879}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -104,8 +104,29 @@
     <ScalarVariable name="unsteady_sections" valueReference="0" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <ScalarVariable name="dynamic_stall" valueReference="1" description="Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="lift_stall" valueReference="2" description="Primary lift stall filter (Ahaus-Peters / ONERA)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="moment_stall" valueReference="3" description="Moment stall filter" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="secondary_stall" valueReference="4" description="Pulse-driven secondary lift stall" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="static_hysteresis" valueReference="5" description="Static hysteresis shift of the reattachment angle" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="sweep_stall_hooks" valueReference="6" description="Sweep (yawed-flow) stall-delay hooks" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
     <ScalarVariable name="airfoil_file" valueReference="0" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="naca0012.csv"/>
+    </ScalarVariable>
+    <ScalarVariable name="stall_params_file" valueReference="1" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="naca0012_stall.json"/>
     </ScalarVariable>
     <ScalarVariable name="r[1]" valueReference="15" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
@@ -1274,13 +1295,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
@@ -1642,15 +1656,15 @@
       <Unknown index="406"/>
       <Unknown index="407"/>
       <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
@@ -2032,6 +2046,13 @@
       <Unknown index="406"/>
       <Unknown index="407"/>
       <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

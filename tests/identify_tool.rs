@@ -129,9 +129,17 @@ fn identification_recovers_known_parameters() {
 #[test]
 fn stored_fits_reach_the_reported_errors() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let eval = |table: &Path, params: &str, loops: &[PathBuf], cols: &[&str], a0: f64, a1: f64, k: f64, m: f64| {
+    let eval = |table: &Path,
+                params: &str,
+                loops: &[PathBuf],
+                cols: &[&str],
+                a0: f64,
+                a1: f64,
+                k: f64,
+                m: f64| {
         let t = AirfoilTable::from_mach_files(&[table]).unwrap();
-        let p: StallParams = serde_json::from_str(&std::fs::read_to_string(root.join(params)).unwrap()).unwrap();
+        let p: StallParams =
+            serde_json::from_str(&std::fs::read_to_string(root.join(params)).unwrap()).unwrap();
         let refs: Vec<&Path> = loops.iter().map(|p| p.as_path()).collect();
         let cols: Vec<String> = cols.iter().map(|s| s.to_string()).collect();
         let meas = read_loops(&refs, &cols).unwrap();
@@ -144,14 +152,46 @@ fn stored_fits_reach_the_reported_errors() {
             cycles: 4,
             steps_per_cycle: 360,
         };
-        problem.evaluate(&p).1.into_iter().map(|(c, u, d)| (c, combined(u, d))).collect::<Vec<_>>()
+        problem
+            .evaluate(&p)
+            .1
+            .into_iter()
+            .map(|(c, u, d)| (c, combined(u, d)))
+            .collect::<Vec<_>>()
     };
-    let g = eval(&data("glasgow-0501/static_polar.csv"), "docs/fits/glasgow_05014061.json", &[data("glasgow-0501/05014061_measured.csv")], &["cl", "cm"], 20.035, 9.665, 0.077, 0.119);
+    let g = eval(
+        &data("glasgow-0501/static_polar.csv"),
+        "docs/fits/glasgow_05014061.json",
+        &[data("glasgow-0501/05014061_measured.csv")],
+        &["cl", "cm"],
+        20.035,
+        9.665,
+        0.077,
+        0.119,
+    );
     println!("Glasgow 05014061 fit: {g:?}");
     assert!(g[0].1 <= 0.075 && g[1].1 <= 0.082, "{g:?}");
     let table = root.join("tools/data/naca23012_glasgow_ramp.csv");
-    let f = eval(&table, "docs/fits/glasgow_23012_02010351.json", &[data("glasgow-naca23012/02010351_cn.csv")], &["cn"], 10.26, 10.17, 0.174, 0.117);
-    let p = eval(&table, "docs/fits/glasgow_23012_02010351.json", &[data("glasgow-naca23012/02010151_cn.csv")], &["cn"], 10.37, 5.96, 0.125, 0.116);
+    let f = eval(
+        &table,
+        "docs/fits/glasgow_23012_02010351.json",
+        &[data("glasgow-naca23012/02010351_cn.csv")],
+        &["cn"],
+        10.26,
+        10.17,
+        0.174,
+        0.117,
+    );
+    let p = eval(
+        &table,
+        "docs/fits/glasgow_23012_02010351.json",
+        &[data("glasgow-naca23012/02010151_cn.csv")],
+        &["cn"],
+        10.37,
+        5.96,
+        0.125,
+        0.116,
+    );
     println!("Glasgow 23012A: fit 02010351 {f:?}, prediction 02010151 {p:?}");
     assert!(f[0].1 <= 0.058, "{f:?}");
     assert!(p[0].1 <= 0.12, "{p:?}");

@@ -644,7 +644,13 @@ impl Instance {
         if !times_ok {
             return Err("invalid FMU state: non-finite or inconsistent times".into());
         }
-        if let Some(k) = s.state.x.iter().position(|x| !x.is_finite()) {
+        if let Some(k) = s
+            .state
+            .x
+            .iter()
+            .chain(&s.state.stall)
+            .position(|x| !x.is_finite())
+        {
             return Err(format!("invalid FMU state: state {k} is not finite"));
         }
         Ok(())
@@ -666,6 +672,16 @@ impl Instance {
                 return self.fail(F, &e);
             }
             let want = m.rotor.as_ref().map(|r| r.layout.len).unwrap_or(0);
+            let n_sec = self.table.config.n_blades * self.table.config.n_segments;
+            let want_stall = match m.rotor.as_ref().and_then(|r| r.params.stall.as_ref()) {
+                Some(_) if has_state => n_sec * crate::section::stall::N_STALL,
+                _ => 0,
+            };
+            if s.state.stall.len() != want_stall
+                || (want_stall > 0 && s.state.events.len() != n_sec)
+            {
+                return self.fail(F, "invalid FMU state: stall states do not match the model");
+            }
             if s.state.x.len() != want {
                 return self.fail(
                     F,

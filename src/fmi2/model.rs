@@ -8,6 +8,7 @@ use crate::rotor::inflow::UniformInflow;
 use crate::rotor::{
     GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState, Workspace,
 };
+use crate::section::StallParams;
 use serde::{Deserialize, Serialize};
 use std::path::{Component, Path};
 
@@ -199,27 +200,51 @@ impl IntParamId {
     }
 }
 
-id_enum!(BoolParamId { UnsteadySections });
+id_enum!(BoolParamId {
+    UnsteadySections,
+    DynamicStall,
+    LiftStall,
+    MomentStall,
+    SecondaryStall,
+    Hysteresis,
+    SweepHooks
+});
 
 impl BoolParamId {
     pub fn name(self) -> &'static str {
         match self {
             BoolParamId::UnsteadySections => "unsteady_sections",
+            BoolParamId::DynamicStall => "dynamic_stall",
+            BoolParamId::LiftStall => "lift_stall",
+            BoolParamId::MomentStall => "moment_stall",
+            BoolParamId::SecondaryStall => "secondary_stall",
+            BoolParamId::Hysteresis => "static_hysteresis",
+            BoolParamId::SweepHooks => "sweep_stall_hooks",
         }
     }
     pub fn description(self) -> &'static str {
         match self {
             BoolParamId::UnsteadySections => "Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads",
+            BoolParamId::DynamicStall => "Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table",
+            BoolParamId::LiftStall => "Primary lift stall filter (Ahaus-Peters / ONERA)",
+            BoolParamId::MomentStall => "Moment stall filter",
+            BoolParamId::SecondaryStall => "Pulse-driven secondary lift stall",
+            BoolParamId::Hysteresis => "Static hysteresis shift of the reattachment angle",
+            BoolParamId::SweepHooks => "Sweep (yawed-flow) stall-delay hooks",
         }
     }
 }
 
-id_enum!(StrParamId { AirfoilFile });
+id_enum!(StrParamId {
+    AirfoilFile,
+    StallParamsFile
+});
 
 impl StrParamId {
     pub fn name(self) -> &'static str {
         match self {
             StrParamId::AirfoilFile => "airfoil_file",
+            StrParamId::StallParamsFile => "stall_params_file",
         }
     }
     pub fn description(self) -> &'static str {
@@ -227,6 +252,7 @@ impl StrParamId {
             StrParamId::AirfoilFile => {
                 "Static airfoil table (CSV or C81), a path relative to the FMU's resources folder"
             }
+            StrParamId::StallParamsFile => "Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder",
         }
     }
 }
@@ -374,11 +400,20 @@ pub struct FmuParams {
     pub n_segments: i32,
     pub inflow_model: i32,
     pub unsteady_sections: bool,
+    pub dynamic_stall: bool,
+    pub lift_stall: bool,
+    pub moment_stall: bool,
+    pub secondary_stall: bool,
+    pub static_hysteresis: bool,
+    pub sweep_stall_hooks: bool,
     pub airfoil_file: String,
+    pub stall_params_file: String,
 }
 
 /// The default airfoil table shipped in `resources/`.
 pub const DEFAULT_AIRFOIL: &str = "naca0012.csv";
+/// The default stall parameters shipped in `resources/` (identified on McAlister 10022).
+pub const DEFAULT_STALL: &str = "naca0012_stall.json";
 
 impl FmuParams {
     /// Defaults: the NASA Langley rotor (rotor-inflow.md §6.2).
@@ -397,7 +432,14 @@ impl FmuParams {
             n_segments: c.n_segments as i32,
             inflow_model: 0,
             unsteady_sections: p.unsteady_sections,
+            dynamic_stall: true,
+            lift_stall: true,
+            moment_stall: true,
+            secondary_stall: true,
+            static_hysteresis: true,
+            sweep_stall_hooks: true,
             airfoil_file: DEFAULT_AIRFOIL.to_string(),
+            stall_params_file: DEFAULT_STALL.to_string(),
         }
     }
 
@@ -446,24 +488,38 @@ impl FmuParams {
     pub fn boolean(&self, id: BoolParamId) -> bool {
         match id {
             BoolParamId::UnsteadySections => self.unsteady_sections,
+            BoolParamId::DynamicStall => self.dynamic_stall,
+            BoolParamId::LiftStall => self.lift_stall,
+            BoolParamId::MomentStall => self.moment_stall,
+            BoolParamId::SecondaryStall => self.secondary_stall,
+            BoolParamId::Hysteresis => self.static_hysteresis,
+            BoolParamId::SweepHooks => self.sweep_stall_hooks,
         }
     }
 
     pub fn set_boolean(&mut self, id: BoolParamId, v: bool) {
         match id {
             BoolParamId::UnsteadySections => self.unsteady_sections = v,
+            BoolParamId::DynamicStall => self.dynamic_stall = v,
+            BoolParamId::LiftStall => self.lift_stall = v,
+            BoolParamId::MomentStall => self.moment_stall = v,
+            BoolParamId::SecondaryStall => self.secondary_stall = v,
+            BoolParamId::Hysteresis => self.static_hysteresis = v,
+            BoolParamId::SweepHooks => self.sweep_stall_hooks = v,
         }
     }
 
     pub fn string(&self, id: StrParamId) -> &str {
         match id {
             StrParamId::AirfoilFile => &self.airfoil_file,
+            StrParamId::StallParamsFile => &self.stall_params_file,
         }
     }
 
     pub fn set_string(&mut self, id: StrParamId, v: String) {
         match id {
             StrParamId::AirfoilFile => self.airfoil_file = v,
+            StrParamId::StallParamsFile => self.stall_params_file = v,
         }
     }
 
@@ -485,6 +541,7 @@ impl FmuParams {
                 m11: self.inflow_m11,
             },
             unsteady_sections: self.unsteady_sections,
+            stall: None,
         }
     }
 }
@@ -539,6 +596,8 @@ impl Model {
             state: RotorState {
                 time: 0.0,
                 x: Vec::new(),
+                stall: Vec::new(),
+                events: Vec::new(),
             },
             outputs: RotorOutputs::default(),
             outputs_valid: false,
@@ -563,7 +622,24 @@ impl Model {
         }
         let path = resolve_resource(resources, &self.params.airfoil_file)?;
         let table = AirfoilTable::from_file(&path).map_err(|e| format!("airfoil table: {e}"))?;
-        let rotor = Rotor::new(self.params.rotor_params(), table);
+        let mut rp = self.params.rotor_params();
+        if self.params.dynamic_stall {
+            let sp = resolve_resource(resources, &self.params.stall_params_file)?;
+            let text = std::fs::read_to_string(&sp)
+                .map_err(|e| format!("stall parameters {}: {e}", sp.display()))?;
+            let mut stall: StallParams = serde_json::from_str(&text).map_err(|e| {
+                format!("stall parameters {}: line {}: {e}", sp.display(), e.line())
+            })?;
+            stall.provenance = None;
+            // The FMU switches override the file's.
+            stall.lift_stall &= self.params.lift_stall;
+            stall.moment_stall &= self.params.moment_stall;
+            stall.secondary_stall &= self.params.secondary_stall;
+            stall.hysteresis &= self.params.static_hysteresis;
+            stall.sweep_hooks &= self.params.sweep_stall_hooks;
+            rp.stall = Some(stall);
+        }
+        let rotor = Rotor::new(rp, table);
         self.ws = Some(rotor.workspace());
         self.rotor = Some(rotor);
         self.built_from = Some(self.params.clone());

@@ -19,12 +19,13 @@ pub use loads::{RotorTotals, SectionLoad};
 use crate::airfoil::{AirfoilTable, Coeffs};
 use crate::integrate::{rk4_step, Rk4Buffers};
 use crate::section;
+use crate::section::stall::{Deficiency, StallEvents, StallParams, N_STALL};
 use inflow::UniformInflow;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Rotor parameters: geometry, air and numerics.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RotorParams {
     pub geometry: GeometryParams,
     /// Air density ρ (kg/m³).
@@ -37,6 +38,9 @@ pub struct RotorParams {
     /// Add the attached-flow unsteady terms of the section model (pitch rate, apparent mass) to
     /// the quasi-steady table loads; false = purely quasi-steady sections.
     pub unsteady_sections: bool,
+    /// The dynamic stall layer of every segment (airloads-2d.md §5–6); None = quasi-static stall
+    /// (the static table).
+    pub stall: Option<StallParams>,
 }
 
 impl RotorParams {
@@ -49,6 +53,7 @@ impl RotorParams {
             max_azimuth_step: 2f64.to_radians(),
             inflow: UniformInflow::default(),
             unsteady_sections: true,
+            stall: None,
         }
     }
 }
@@ -86,6 +91,13 @@ pub struct RotorState {
     pub time: f64,
     /// Flat state vector, see [`StateLayout`].
     pub x: Vec<f64>,
+    /// Stall-filter states, 6 per section (q·K + j), advanced exactly after each RK4 step
+    /// (empty without the stall layer).
+    #[serde(default)]
+    pub stall: Vec<f64>,
+    /// Stall events per section.
+    #[serde(default)]
+    pub events: Vec<StallEvents>,
 }
 
 /// Everything evaluated at one section.
@@ -94,6 +106,11 @@ pub struct SectionResult {
     pub kin: SectionKinematics,
     pub coeffs: Coeffs,
     pub load: SectionLoad,
+    /// Effective angle (rad) and static deficiencies of the stall layer (forward flow only).
+    pub alpha_eff: f64,
+    pub deficiency: Deficiency,
+    /// Forward flow with the stall layer active (U_T > 0, |α| ≤ 90°).
+    pub stall_active: bool,
 }
 
 /// Outputs of the rotor at one instant. Per-section arrays are indexed q·K + j (blade-major).
@@ -189,6 +206,8 @@ impl Rotor {
         &self,
         inp: &RotorInputs,
         x: &[f64],
+        stall: &[f64],
+        events: &[StallEvents],
         sections: &mut [SectionResult],
     ) -> RotorTotals {
         let g = &self.params.geometry;
@@ -196,10 +215,12 @@ impl Rotor {
         let v_mean = x[self.layout.inflow];
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let mut totals = RotorTotals::default();
+        let b = 0.5 * g.chord;
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             for j in 0..nk {
-                let s = &mut sections[q * nk + j];
+                let i = q * nk + j;
+                let s = &mut sections[i];
                 s.kin = kinematics::section(
                     inp,
                     vx,
@@ -211,12 +232,55 @@ impl Rotor {
                     self.params.speed_of_sound,
                 );
                 s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
-                if self.params.unsteady_sections && s.kin.ut > 0.0 {
-                    let w = low_speed_blend(s.kin.speed, inp.omega * 0.5 * g.chord);
-                    if w > 0.0 {
-                        let (d_cl, d_cm) = self.unsteady_increments(inp, &s.kin, psi, vx);
-                        s.coeffs.cl += w * d_cl;
-                        s.coeffs.cm += w * d_cm;
+                s.stall_active = false;
+                s.alpha_eff = s.kin.alpha;
+                let forward = s.kin.ut > 0.0 && s.kin.alpha.abs() <= 0.5 * PI;
+                let w = if forward {
+                    low_speed_blend(s.kin.speed, inp.omega * b)
+                } else {
+                    0.0
+                };
+                let (d_cl, d_cm) = if self.params.unsteady_sections && w > 0.0 {
+                    let (a, m) = self.unsteady_increments(inp, &s.kin, psi, vx);
+                    (w * a, w * m)
+                } else {
+                    (0.0, 0.0)
+                };
+                // The stall filters run only at full speed (w = 1, U ≥ 4Ωb): near the
+                // reverse-flow boundary the section is quasi-static and the filters restart from
+                // their quasi-static values when it leaves the low-speed zone (the angle there
+                // swings through ±90° over a few semichords, where no filter memory is physical).
+                match (&self.params.stall, forward && w >= 1.0 && !stall.is_empty()) {
+                    (Some(p), true) => {
+                        // Stall layer (airloads-2d.md §5): C_L = C_L,att − Γ_L − Γ_s with
+                        // C_L,att = 2π f_L(α − α_0) + the unsteady terms, and the deficiency at
+                        // the ¾-chord angle α_eff = α + b θ̇/U (pitch axis at c/4, blended at low
+                        // speed), shifted by the hysteresis latch.
+                        let d = self.airfoil.derived(s.kin.mach);
+                        let f_l = d.lift_slope / (2.0 * PI);
+                        let a_eff = s.kin.alpha
+                            + w * b * s.kin.theta_dot / s.kin.speed.max(section::MIN_SPEED);
+                        let ev = &events[i];
+                        let look = a_eff + p.hysteresis_shift(ev, ev.last_rate);
+                        let (stretch, _) = p.sweep_factors(s.kin.sweep);
+                        let st = self
+                            .airfoil
+                            .coeffs(d.alpha0 + (look - d.alpha0) / stretch, s.kin.mach);
+                        let def = Deficiency {
+                            lift: 2.0 * PI * f_l * (look - d.alpha0) - st.cl,
+                            moment: d.cm0 - st.cm,
+                        };
+                        let (loss_l, loss_m) = p.losses(&stall[i * N_STALL..(i + 1) * N_STALL]);
+                        s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l;
+                        s.coeffs.cm = d.cm0 + d_cm - loss_m;
+                        s.coeffs.cd = st.cd;
+                        s.alpha_eff = a_eff;
+                        s.deficiency = def;
+                        s.stall_active = true;
+                    }
+                    _ => {
+                        s.coeffs.cl += d_cl;
+                        s.coeffs.cm += d_cm;
                     }
                 }
                 s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
@@ -224,6 +288,56 @@ impl Rotor {
             }
         }
         totals
+    }
+
+    /// Advances the stall layer of every section over dt after an RK4 step (operator
+    /// splitting): the filters exactly with the deficiencies of the new state (frozen over the
+    /// step), then the events; on the way out of reverse flow the filters restart quasi-static.
+    fn advance_stall(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        state: &mut RotorState,
+        dt: f64,
+        t_end: f64,
+        ws: &mut Workspace,
+    ) {
+        let Some(p) = &self.params.stall else { return };
+        self.eval_sections(inp, x, &state.stall, &state.events, &mut ws.sections);
+        let b = 0.5 * self.params.geometry.chord;
+        for (i, s) in ws.sections.iter().enumerate() {
+            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+            let ev = &mut state.events[i];
+            if !s.stall_active {
+                ev.reverse = true;
+                continue;
+            }
+            if ev.reverse {
+                p.quasi_static_state(s.deficiency, 1.0, xs);
+                ev.reverse = false;
+                ev.last_alpha = s.alpha_eff;
+                continue;
+            }
+            let dsigma = s.kin.speed * dt / b;
+            let (_, f_d) = p.sweep_factors(s.kin.sweep);
+            // Pulse timing in semichords travelled, accumulated per section.
+            let f_s = p.pulse(ev, ev.pulse_clock);
+            p.advance_exact(xs, s.deficiency, f_s, dsigma, f_d);
+            ev.pulse_clock += dsigma;
+            let rate = if dsigma > 0.0 {
+                (s.alpha_eff - ev.last_alpha) / dsigma
+            } else {
+                0.0
+            };
+            ev.last_rate = rate;
+            ev.last_alpha = s.alpha_eff;
+            let d = self.airfoil.derived(s.kin.mach);
+            let (stretch, _) = p.sweep_factors(s.kin.sweep);
+            let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
+            let clock = ev.pulse_clock;
+            p.update_events(ev, clock, s.alpha_eff, rate, alpha_ss);
+        }
+        let _ = t_end;
     }
 
     /// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
@@ -269,10 +383,12 @@ impl Rotor {
         &self,
         inp: &RotorInputs,
         x: &[f64],
+        stall: &[f64],
+        events: &[StallEvents],
         dx: &mut [f64],
         sections: &mut [SectionResult],
     ) -> bool {
-        let totals = self.eval_sections(inp, x, sections);
+        let totals = self.eval_sections(inp, x, stall, events, sections);
         let l = &self.layout;
         dx[l.azimuth] = inp.omega;
         let (dv, clamped) = self.params.inflow.rhs(
@@ -297,7 +413,9 @@ impl Rotor {
         for i in 0..N_PSI {
             x[self.layout.azimuth] = psi0 + 2.0 * PI / q * i as f64 / N_PSI as f64;
             x[self.layout.inflow] = v;
-            sum += self.eval_sections(inp, &x, &mut ws.sections).thrust;
+            sum += self
+                .eval_sections(inp, &x, &[], &[], &mut ws.sections)
+                .thrust;
         }
         sum / N_PSI as f64
     }
@@ -346,7 +464,32 @@ impl Rotor {
             0.5 * (lo + hi)
         };
         x[self.layout.inflow] = v;
-        RotorState { time, x }
+        let mut st = RotorState {
+            time,
+            x,
+            stall: Vec::new(),
+            events: Vec::new(),
+        };
+        if let Some(p) = &self.params.stall {
+            // Stall filters at their quasi-static values for the initial kinematics.
+            let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
+            st.stall = vec![0.0; n * N_STALL];
+            st.events = vec![StallEvents::default(); n];
+            self.eval_sections(inp, &st.x, &st.stall, &st.events, &mut ws.sections);
+            for (i, s) in ws.sections.iter().enumerate() {
+                let ev = &mut st.events[i];
+                ev.last_alpha = s.alpha_eff;
+                ev.reverse = !s.stall_active;
+                if s.stall_active {
+                    p.quasi_static_state(
+                        s.deficiency,
+                        1.0,
+                        &mut st.stall[i * N_STALL..(i + 1) * N_STALL],
+                    );
+                }
+            }
+        }
+        st
     }
 
     /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
@@ -379,29 +522,41 @@ impl Rotor {
     ) -> Result<(), StepError> {
         let n = self.substeps(inp, state, h);
         let dt = h / n as f64;
+        // Work on a copy: on failure the caller's state is unchanged.
+        let mut st = state.clone();
         let mut x = std::mem::take(&mut ws.x);
         x.copy_from_slice(&state.x);
         let mut clamps = 0u64;
         for i in 0..n {
             let t = state.time + i as f64 * dt;
             let sections = &mut ws.sections;
+            let (stall, events) = (&st.stall, &st.events);
             rk4_step(&mut x, t, dt, &mut ws.rk, |_, xs, dx| {
-                if self.rhs(inp, xs, dx, sections) {
+                if self.rhs(inp, xs, stall, events, dx, sections) {
                     clamps += 1;
                 }
             });
-            if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-                ws.x = x;
-                return Err(StepError::NonFinite {
-                    time: t + dt,
-                    what: format!("state {k}"),
+            self.advance_stall(inp, &x, &mut st, dt, t + dt, ws);
+            let bad = x
+                .iter()
+                .position(|v| !v.is_finite())
+                .map(|k| format!("state {k}"))
+                .or_else(|| {
+                    st.stall
+                        .iter()
+                        .position(|v| !v.is_finite())
+                        .map(|k| format!("stall state {k}"))
                 });
+            if let Some(what) = bad {
+                ws.x = x;
+                return Err(StepError::NonFinite { time: t + dt, what });
             }
         }
         // Keep the azimuth in [0, 2π) so that long runs keep full precision.
         x[self.layout.azimuth] = x[self.layout.azimuth].rem_euclid(2.0 * PI);
-        state.x.copy_from_slice(&x);
-        state.time += h;
+        st.x.copy_from_slice(&x);
+        st.time = state.time + h;
+        *state = st;
         ws.x = x;
         ws.clamp_events += clamps;
         Ok(())
@@ -415,7 +570,8 @@ impl Rotor {
         ws: &mut Workspace,
         out: &mut RotorOutputs,
     ) {
-        let totals = self.eval_sections(inp, &state.x, &mut ws.sections);
+        let totals =
+            self.eval_sections(inp, &state.x, &state.stall, &state.events, &mut ws.sections);
         let g = &self.params.geometry;
         let tip = self.tip_speed(inp);
         let area = PI * g.radius * g.radius;
@@ -518,5 +674,90 @@ mod tests {
         assert_eq!(low_speed_blend(4.0 * ob, ob), 1.0);
         assert_eq!(low_speed_blend(100.0, ob), 1.0);
         assert!((low_speed_blend(3.0 * ob, ob) - 0.5).abs() < 1e-15);
+    }
+
+    fn stall_rotor() -> Rotor {
+        let mut r = default_rotor();
+        r.params.stall = Some(
+            serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap(),
+        );
+        r
+    }
+
+    /// Hover is steady, so the stall filters sit at their quasi-static values and the loads
+    /// are those of the quasi-static (table) rotor.
+    #[test]
+    fn stall_layer_is_quasi_static_in_hover() {
+        let inp = RotorInputs {
+            collective: 14f64.to_radians(),
+            ..RotorInputs::default()
+        };
+        let (a, b) = (default_rotor(), stall_rotor());
+        let (mut wa, mut wb) = (a.workspace(), b.workspace());
+        let (mut sa, mut sb) = (
+            a.initial_state(&inp, 0.0, &mut wa),
+            b.initial_state(&inp, 0.0, &mut wb),
+        );
+        a.advance(&inp, &mut sa, 0.02, &mut wa).unwrap();
+        b.advance(&inp, &mut sb, 0.02, &mut wb).unwrap();
+        let (mut oa, mut ob) = (RotorOutputs::default(), RotorOutputs::default());
+        a.outputs(&inp, &sa, &mut wa, &mut oa);
+        b.outputs(&inp, &sb, &mut wb, &mut ob);
+        assert!(
+            (ob.totals.thrust / oa.totals.thrust - 1.0).abs() < 1e-6,
+            "{} {}",
+            ob.totals.thrust,
+            oa.totals.thrust
+        );
+    }
+
+    /// Forward flight at μ ≈ 0.35 with a high collective (16°): the retreating side exceeds the static
+    /// CL max (dynamic overshoot), which the quasi-static rotor cannot do, and everything stays
+    /// finite.
+    #[test]
+    fn stall_layer_gives_dynamic_overshoot_on_the_retreating_side() {
+        let inp = RotorInputs {
+            v_inf: 66.75,
+            shaft_angle: (-5.7f64).to_radians(),
+            collective: 16f64.to_radians(),
+            cyclic_cos: 0.3f64.to_radians(),
+            cyclic_sin: (-6.8f64).to_radians(),
+            ..RotorInputs::default()
+        };
+        let overshoot = |r: &Rotor| {
+            let mut ws = r.workspace();
+            let mut s = r.initial_state(&inp, 0.0, &mut ws);
+            let mut out = RotorOutputs::default();
+            let (mut over, mut psi_at) = (f64::MIN, 0.0);
+            for k in 0..300 {
+                r.advance(&inp, &mut s, 2e-4, &mut ws).unwrap();
+                r.outputs(&inp, &s, &mut ws, &mut out);
+                if k > 150 {
+                    for (i, sec) in out.sections.iter().enumerate() {
+                        let clmax = r.airfoil.derived(sec.kin.mach).cl_max;
+                        if sec.coeffs.cl - clmax > over {
+                            over = sec.coeffs.cl - clmax;
+                            psi_at =
+                                (s.x[0] + 2.0 * PI * (i / 10) as f64 / 4.0).rem_euclid(2.0 * PI);
+                        }
+                        assert!(sec.coeffs.cl.is_finite() && sec.coeffs.cm.is_finite());
+                    }
+                }
+            }
+            (over, psi_at)
+        };
+        let (over, psi_at) = overshoot(&stall_rotor());
+        let (over_qs, _) = overshoot(&default_rotor());
+        println!("quasi-static rotor: largest CL above the static CL max {over_qs:.3}");
+        println!(
+            "largest CL above the static CL max: {over:.3} at psi = {:.0} deg",
+            psi_at.to_degrees()
+        );
+        assert!(over > over_qs + 0.03, "{over} vs {over_qs}");
+        assert!(
+            psi_at > PI,
+            "overshoot on the retreating side, got psi = {}",
+            psi_at.to_degrees()
+        );
     }
 }

@@ -122,6 +122,7 @@ pub struct Deficiency {
 
 /// The discrete (event) state of the stall layer.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
 pub struct StallEvents {
     /// The upward stall crossing can trigger (re-armed below α_ss − Δα_rearm).
     pub armed: bool,
@@ -140,6 +141,12 @@ pub struct StallEvents {
     pub pulses: u32,
     /// The section was in reverse flow at the last check.
     pub reverse: bool,
+    /// Last reduced rate of α_eff (per semichord travelled), for the rotor's sections.
+    pub last_rate: f64,
+    /// α_eff at the last check (rad), for the rotor's rate estimate.
+    pub last_alpha: f64,
+    /// Semichords travelled by a rotor section: its clock for the pulse window.
+    pub pulse_clock: f64,
 }
 
 impl Default for StallEvents {
@@ -155,6 +162,9 @@ impl Default for StallEvents {
             hyst_weight: 0.0,
             pulses: 0,
             reverse: false,
+            last_rate: 0.0,
+            last_alpha: 0.0,
+            pulse_clock: 0.0,
         }
     }
 }
@@ -316,6 +326,32 @@ impl StallParams {
         ev.above = above;
     }
 
+    /// Advances the six stall states over a distance dσ = U dt / b with the deficiencies, the
+    /// pulse forcing and the coefficients frozen over the step, exactly (each filter pair is a
+    /// linear 2×2 system with constant coefficients): stable and accurate for any step, so stiff
+    /// filters at high speed do not force small steps on a rotor.
+    pub fn advance_exact(&self, x: &mut [f64], d: Deficiency, f_s: f64, dsigma: f64, f_d: f64) {
+        let (r, a) = self.rates(d.lift, f_d);
+        if self.lift_stall {
+            let e = self.e2 * d.lift.powi(3) / 3.0;
+            let (g, s) = exact_pair(x[0] - d.lift, x[1] + e, r, a, dsigma);
+            x[0] = g + d.lift;
+            x[1] = s - e;
+        }
+        if self.moment_stall {
+            let e = self.e_m2 * d.lift * d.lift * d.moment;
+            let (g, s) = exact_pair(x[2] - d.moment, x[3] + e, r, a, dsigma);
+            x[2] = g + d.moment;
+            x[3] = s - e;
+        }
+        if self.secondary_stall {
+            let w = self.pulse_omega / f_d;
+            let (g, s) = exact_pair(x[4] - f_s, x[5], w * w, 2.0 * self.pulse_zeta * w, dsigma);
+            x[4] = g + f_s;
+            x[5] = s;
+        }
+    }
+
     /// Largest filter rate (per unit τ), for explicit step limits.
     pub fn rate_bound(&self, d: Deficiency, u: f64) -> f64 {
         let (r, a) = self.rates(d.lift, 1.0);
@@ -323,9 +359,61 @@ impl StallParams {
     }
 }
 
+/// exp(M h)·(g, s) for g' = s, s' = −r g − a s (primes per unit σ), by Cayley–Hamilton.
+#[inline]
+pub fn exact_pair(g: f64, s: f64, r: f64, a: f64, h: f64) -> (f64, f64) {
+    if h == 0.0 {
+        return (g, s);
+    }
+    let mu = -0.5 * a;
+    let disc = mu * mu - r;
+    // exp(Mh) = e^{μh} [c I + q (M − μ I)], M = [[0, 1], [−r, −a]].
+    let (c, q) = if disc > 1e-14 {
+        let w = disc.sqrt();
+        ((w * h).cosh(), (w * h).sinh() / w)
+    } else if disc < -1e-14 {
+        let w = (-disc).sqrt();
+        ((w * h).cos(), (w * h).sin() / w)
+    } else {
+        (1.0, h)
+    };
+    let e = (mu * h).exp();
+    let g1 = e * (c * g + q * (-mu * g + s));
+    let s1 = e * (c * s + q * (-r * g + (-a - mu) * s));
+    (g1, s1)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The exact step agrees with fine RK4 on the same linear system, for damped, oscillatory
+    /// and critically damped cases and for a step 100 times the filter time scale.
+    #[test]
+    fn exact_pair_matches_fine_integration() {
+        for (r, a) in [(0.04, 0.25), (1.0, 0.1), (0.25, 1.0), (50.0, 2.0)] {
+            let (g0, s0, h) = (0.7, -0.2, 3.0);
+            let (mut g, mut s) = (g0, s0);
+            let n = 300_000;
+            let dt = h / n as f64;
+            for _ in 0..n {
+                let f = |g: f64, s: f64| (s, -r * g - a * s);
+                let k1 = f(g, s);
+                let k2 = f(g + 0.5 * dt * k1.0, s + 0.5 * dt * k1.1);
+                let k3 = f(g + 0.5 * dt * k2.0, s + 0.5 * dt * k2.1);
+                let k4 = f(g + dt * k3.0, s + dt * k3.1);
+                g += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+                s += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            }
+            let (ge, se) = exact_pair(g0, s0, r, a, h);
+            assert!(
+                (ge - g).abs() < 1e-9 && (se - s).abs() < 1e-9,
+                "r={r} a={a}: {ge} {g}; {se} {s}"
+            );
+        }
+        let (g, s) = exact_pair(1.0, 0.0, 1e4, 100.0, 50.0);
+        assert!(g.abs() < 1e-12 && s.abs() < 1e-12, "stiff decay");
+    }
 
     fn rk4(p: &StallParams, x: &mut [f64; 6], d: Deficiency, f_s: f64, h: f64) {
         let mut k = [[0.0; 6]; 4];
