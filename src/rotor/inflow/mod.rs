@@ -4,3 +4,4 @@
 pub mod uniform;
 
 pub use uniform::UniformInflow;
+pub mod peters_he;
