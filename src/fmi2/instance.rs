@@ -298,6 +298,7 @@ impl Instance {
             }
             Slot::Out(id) if have_out => id.get(&m.outputs),
             Slot::Section(q, i) if have_out => q.get(&m.outputs, i),
+            Slot::InflowState(i) => m.outputs.inflow_states.get(i).copied().unwrap_or(0.0),
             // Only reachable in Error/Terminated before any evaluation (debug reads).
             _ => 0.0,
         }
@@ -473,6 +474,12 @@ impl Instance {
                     config.n_segments
                 ),
                 _ => e,
+            })
+            .and_then(|()| match v.slot {
+                Slot::IntParam(super::model::IntParamId::InflowStates) if ![3, 6, 10, 15, 21, 28].contains(&x) => Err(format!(
+                    "{F}: inflow_states = {x} is not a Peters-He state set (3, 6, 10, 15, 21 or 28)"
+                )),
+                _ => Ok(()),
             })
         };
         let slots = match self.validate_set(F, VarType::Integer, vrs, vals, check) {

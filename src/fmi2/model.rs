@@ -4,7 +4,7 @@
 
 use crate::airfoil::AirfoilTable;
 use crate::fmi2::variables::{Config, Variability};
-use crate::rotor::inflow::UniformInflow;
+use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
     GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState, Workspace,
 };
@@ -166,7 +166,8 @@ impl RealParamId {
 id_enum!(IntParamId {
     NBlades,
     NSegments,
-    InflowModel
+    InflowModel,
+    InflowStates
 });
 
 impl IntParamId {
@@ -175,6 +176,7 @@ impl IntParamId {
             IntParamId::NBlades => "n_blades",
             IntParamId::NSegments => "n_segments",
             IntParamId::InflowModel => "inflow_model",
+            IntParamId::InflowStates => "inflow_states",
         }
     }
     /// Blade and segment counts are fixed by the build: the only accepted value is the built-in one.
@@ -182,7 +184,8 @@ impl IntParamId {
         match self {
             IntParamId::NBlades => (c.n_blades as i32, c.n_blades as i32),
             IntParamId::NSegments => (c.n_segments as i32, c.n_segments as i32),
-            IntParamId::InflowModel => (0, 0),
+            IntParamId::InflowModel => (0, 2),
+            IntParamId::InflowStates => (3, 28),
         }
     }
     pub fn description(self) -> &'static str {
@@ -193,9 +196,8 @@ impl IntParamId {
             IntParamId::NSegments => {
                 "Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)"
             }
-            IntParamId::InflowModel => {
-                "Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow equation)"
-            }
+            IntParamId::InflowModel => "Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He",
+            IntParamId::InflowStates => "Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)",
         }
     }
 }
@@ -399,6 +401,7 @@ pub struct FmuParams {
     pub n_blades: i32,
     pub n_segments: i32,
     pub inflow_model: i32,
+    pub inflow_states: i32,
     pub unsteady_sections: bool,
     pub dynamic_stall: bool,
     pub lift_stall: bool,
@@ -427,10 +430,13 @@ impl FmuParams {
             rho: p.rho,
             speed_of_sound: p.speed_of_sound,
             max_azimuth_step: p.max_azimuth_step,
-            inflow_m11: p.inflow.m11,
+            inflow_m11: crate::rotor::inflow::uniform::M11_PITT_PETERS,
             n_blades: c.n_blades as i32,
             n_segments: c.n_segments as i32,
+            // Peters–He (2) is implemented and selectable; the default stays the dynamic uniform
+            // model until the Peters–He rotor is validated (open issue on the 3-D rotor).
             inflow_model: 0,
+            inflow_states: 15,
             unsteady_sections: p.unsteady_sections,
             dynamic_stall: true,
             lift_stall: true,
@@ -474,6 +480,7 @@ impl FmuParams {
             IntParamId::NBlades => self.n_blades,
             IntParamId::NSegments => self.n_segments,
             IntParamId::InflowModel => self.inflow_model,
+            IntParamId::InflowStates => self.inflow_states,
         }
     }
 
@@ -482,6 +489,7 @@ impl FmuParams {
             IntParamId::NBlades => self.n_blades = v,
             IntParamId::NSegments => self.n_segments = v,
             IntParamId::InflowModel => self.inflow_model = v,
+            IntParamId::InflowStates => self.inflow_states = v,
         }
     }
 
@@ -537,8 +545,19 @@ impl FmuParams {
             rho: self.rho,
             speed_of_sound: self.speed_of_sound,
             max_azimuth_step: self.max_azimuth_step,
-            inflow: UniformInflow {
-                m11: self.inflow_m11,
+            inflow: match self.inflow_model {
+                0 => InflowModel::Uniform(UniformInflow {
+                    m11: self.inflow_m11,
+                }),
+                1 => InflowModel::PittPeters(PittPeters {
+                    m11: self.inflow_m11,
+                }),
+                _ => InflowModel::PetersHe(PetersHe::new(
+                    crate::rotor::inflow::peters_he::StateSet::qp_for_states(
+                        self.inflow_states as usize,
+                    )
+                    .unwrap_or(4),
+                )),
             },
             unsteady_sections: self.unsteady_sections,
             stall: None,

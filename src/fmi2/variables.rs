@@ -6,6 +6,9 @@
 use crate::fmi2::model::{BoolParamId, FmuParams};
 use crate::fmi2::model::{InputId, IntParamId, OutScalar, RealParamId, SectionQty, StrParamId};
 
+/// Outputs `inflow_state[1..28]`: the largest Peters–He set offered (Q_p = 6).
+pub const MAX_INFLOW_STATES: usize = 28;
+
 /// Blade and segment counts are fixed when packaging: `fmu-pack --blades N --segments M` builds
 /// the library with these environment variables set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -130,6 +133,8 @@ pub enum Slot {
     Out(OutScalar),
     /// A per-section output at flat index q·K + j.
     Section(SectionQty, usize),
+    /// Inflow state i (0-based), nondimensional by ΩR; 0 beyond the active count.
+    InflowState(usize),
 }
 
 /// A start value of the XML.
@@ -480,6 +485,9 @@ impl VariableTable {
                 id.description().into(),
                 Slot::Out(id),
             );
+        }
+        for i in 0..MAX_INFLOW_STATES {
+            b.add(format!("inflow_state[{}]", i + 1), VarType::Real, C::Output, V::Continuous, Initial::Calculated, None, None, (None, None), format!("Inflow state {} over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)", i + 1), Slot::InflowState(i));
         }
         for &qty in SectionQty::ALL {
             for q in 0..config.n_blades {

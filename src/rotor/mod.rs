@@ -20,7 +20,7 @@ use crate::airfoil::{AirfoilTable, Coeffs};
 use crate::integrate::{rk4_step, Rk4Buffers};
 use crate::section;
 use crate::section::stall::{Deficiency, StallEvents, StallParams, N_STALL};
-use inflow::UniformInflow;
+use inflow::{mass_flow, InflowModel, UniformInflow};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -34,7 +34,7 @@ pub struct RotorParams {
     pub speed_of_sound: f64,
     /// Largest internal step in azimuth, Ω Δt (rad).
     pub max_azimuth_step: f64,
-    pub inflow: UniformInflow,
+    pub inflow: InflowModel,
     /// Add the attached-flow unsteady terms of the section model (pitch rate, apparent mass) to
     /// the quasi-steady table loads; false = purely quasi-steady sections.
     pub unsteady_sections: bool,
@@ -51,7 +51,7 @@ impl RotorParams {
             rho: 1.225,
             speed_of_sound: 340.3,
             max_azimuth_step: 2f64.to_radians(),
-            inflow: UniformInflow::default(),
+            inflow: InflowModel::Uniform(UniformInflow::default()),
             unsteady_sections: true,
             stall: None,
         }
@@ -68,19 +68,13 @@ pub struct StateLayout {
 }
 
 impl StateLayout {
-    pub fn new() -> Self {
+    pub fn new(n_inflow: usize) -> Self {
         StateLayout {
             azimuth: 0,
             inflow: 1,
-            n_inflow: 1,
-            len: 2,
+            n_inflow,
+            len: 1 + n_inflow,
         }
-    }
-}
-
-impl Default for StateLayout {
-    fn default() -> Self {
-        Self::new()
     }
 }
 
@@ -125,6 +119,8 @@ pub struct RotorOutputs {
     pub inflow_mean: f64,
     /// Azimuth of blade 1 (rad, in [0, 2π)).
     pub azimuth: f64,
+    /// Inflow states nondimensionalised by ΩR (α_j^r, β_j^r; λ_0, λ_s, λ_c; or λ).
+    pub inflow_states: Vec<f64>,
     pub sections: Vec<SectionResult>,
 }
 
@@ -153,8 +149,16 @@ pub struct Workspace {
     rk: Rk4Buffers,
     sections: Vec<SectionResult>,
     x: Vec<f64>,
+    inflow: InflowScratch,
     /// Number of right-hand-side evaluations at which the momentum closure hit its floor.
     pub clamp_events: u64,
+}
+
+/// Scratch of the inflow right-hand side (forcing vector, matrix for the L solve).
+#[derive(Debug, Clone, Default)]
+pub struct InflowScratch {
+    tau: Vec<f64>,
+    mat: Vec<f64>,
 }
 
 /// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
@@ -174,15 +178,102 @@ pub struct Rotor {
     pub segments: Segments,
     pub airfoil: AirfoilTable,
     pub layout: StateLayout,
+    /// Peters–He: φ_i(r̄_k) per segment k and state i (row-major K × n), and each state's
+    /// harmonic m and whether it is a sine state.
+    shape: Vec<f64>,
+    harmonic: Vec<(usize, bool)>,
 }
 
 impl Rotor {
     pub fn new(params: RotorParams, airfoil: AirfoilTable) -> Rotor {
+        let layout = StateLayout::new(params.inflow.n_states());
         Rotor {
             segments: Segments::new(&params.geometry),
             params,
             airfoil,
-            layout: StateLayout::new(),
+            layout,
+            shape: Vec::new(),
+            harmonic: Vec::new(),
+        }
+        .with_inflow_tables()
+    }
+
+    /// Precomputes the Peters–He shape functions at the segment radii.
+    fn with_inflow_tables(mut self) -> Rotor {
+        if let InflowModel::PetersHe(ph) = &self.params.inflow {
+            let n = ph.n_states();
+            self.harmonic = (0..n)
+                .map(|i| {
+                    let (r, _, sine) = ph.state(i);
+                    (r as usize, sine)
+                })
+                .collect();
+            self.shape = Vec::with_capacity(self.segments.rbar.len() * n);
+            for &rb in &self.segments.rbar {
+                for i in 0..n {
+                    let (r, j, _) = ph.state(i);
+                    self.shape.push(inflow::peters_he::shape(r, j, rb));
+                }
+            }
+        }
+        self
+    }
+
+    /// Induced velocity (m/s, down) at segment k of a blade at azimuth ψ.
+    #[inline]
+    fn induced(&self, s: &[f64], k: usize, rbar: f64, psi: f64) -> f64 {
+        match &self.params.inflow {
+            InflowModel::Uniform(_) => s[0],
+            InflowModel::PittPeters(_) => {
+                let (sn, cs) = psi.sin_cos();
+                s[0] + rbar * (s[1] * sn + s[2] * cs)
+            }
+            InflowModel::PetersHe(_) => {
+                let n = self.harmonic.len();
+                let row = &self.shape[k * n..(k + 1) * n];
+                let mut v = 0.0;
+                for i in 0..n {
+                    let (m, sine) = self.harmonic[i];
+                    let a = m as f64 * psi;
+                    let t = if m == 0 {
+                        1.0
+                    } else if sine {
+                        a.sin()
+                    } else {
+                        a.cos()
+                    };
+                    v += row[i] * t * s[i];
+                }
+                v
+            }
+        }
+    }
+
+    /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k.
+    fn ph_forcing(&self, x: &[f64], sections: &[SectionResult], tau: &mut [f64]) {
+        let g = &self.params.geometry;
+        let (nq, nk) = (g.n_blades, g.n_segments);
+        let n = self.harmonic.len();
+        tau[..n].fill(0.0);
+        let c = 1.0 / (PI * self.params.rho * g.radius * g.radius);
+        for q in 0..nq {
+            let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
+            for k in 0..nk {
+                let l = sections[q * nk + k].load.f_normal * self.segments.dr[k] / g.radius;
+                let row = &self.shape[k * n..(k + 1) * n];
+                for i in 0..n {
+                    let (m, sine) = self.harmonic[i];
+                    let a = m as f64 * psi;
+                    let t = if m == 0 {
+                        0.5
+                    } else if sine {
+                        a.sin()
+                    } else {
+                        a.cos()
+                    };
+                    tau[i] += c * l * row[i] * t;
+                }
+            }
         }
     }
 
@@ -192,6 +283,10 @@ impl Rotor {
             rk: Rk4Buffers::new(self.layout.len),
             sections: vec![SectionResult::default(); n],
             x: vec![0.0; self.layout.len],
+            inflow: InflowScratch {
+                tau: vec![0.0; self.layout.n_inflow],
+                mat: Vec::with_capacity(self.layout.n_inflow * self.layout.n_inflow),
+            },
             clamp_events: 0,
         }
     }
@@ -212,7 +307,7 @@ impl Rotor {
     ) -> RotorTotals {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
-        let v_mean = x[self.layout.inflow];
+        let si = &x[self.layout.inflow..self.layout.inflow + self.layout.n_inflow];
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let mut totals = RotorTotals::default();
         let b = 0.5 * g.chord;
@@ -228,7 +323,7 @@ impl Rotor {
                     psi,
                     self.segments.r[j],
                     self.segments.twist[j],
-                    v_mean,
+                    self.induced(si, j, self.segments.rbar[j], psi),
                     self.params.speed_of_sound,
                 );
                 s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
@@ -387,21 +482,94 @@ impl Rotor {
         events: &[StallEvents],
         dx: &mut [f64],
         sections: &mut [SectionResult],
+        scratch: &mut InflowScratch,
     ) -> bool {
         let totals = self.eval_sections(inp, x, stall, events, sections);
-        let l = &self.layout;
+        let l = self.layout;
         dx[l.azimuth] = inp.omega;
-        let (dv, clamped) = self.params.inflow.rhs(
-            totals.thrust,
-            self.params.rho,
-            self.params.geometry.radius,
+        let p = &self.params;
+        let r = p.geometry.radius;
+        let tip = self.tip_speed(inp);
+        let si = &x[l.inflow..l.inflow + l.n_inflow];
+        let dv = &mut dx[l.inflow..l.inflow + l.n_inflow];
+        match &p.inflow {
+            InflowModel::Uniform(u) => {
+                let (d, clamped) = u.rhs(
+                    totals.thrust,
+                    p.rho,
+                    r,
+                    inp.v_inplane(),
+                    inp.v_through(),
+                    si[0],
+                    tip,
+                );
+                dv[0] = d;
+                clamped
+            }
+            InflowModel::PittPeters(pp) => {
+                let mf = mass_flow(inp.v_inplane(), inp.v_through(), p.inflow.mean(si), tip);
+                let a = p.rho * PI * r.powi(3);
+                // C_Ms: more lift on the advancing side (hub roll); C_Mc: more lift at the rear.
+                let f = [
+                    totals.thrust / a,
+                    totals.hub_roll / (a * r),
+                    -totals.hub_pitch / (a * r),
+                ];
+                pp.rhs(si, &f, mf.vt, mf.v, mf.x, r, dv);
+                mf.clamped
+            }
+            InflowModel::PetersHe(ph) => {
+                let mf = mass_flow(inp.v_inplane(), inp.v_through(), p.inflow.mean(si), tip);
+                self.ph_forcing(x, sections, &mut scratch.tau);
+                ph.rhs(si, &scratch.tau, mf.vt, mf.v, mf.x, r, dv, &mut scratch.mat);
+                mf.clamped
+            }
+        }
+    }
+
+    /// Azimuth-averaged steady forcing target of the inflow states at `x` (initialisation).
+    fn steady_target(&self, inp: &RotorInputs, x: &[f64], ws: &mut Workspace, out: &mut [f64]) {
+        const N_PSI: usize = 24;
+        let q = self.params.geometry.n_blades as f64;
+        let l = self.layout;
+        let p = &self.params;
+        let r = p.geometry.radius;
+        let mut xx = x.to_vec();
+        let n = l.n_inflow;
+        let mut acc = vec![0.0; n.max(3)];
+        let mut tau = vec![0.0; n];
+        for i in 0..N_PSI {
+            xx[l.azimuth] = 2.0 * PI / q * i as f64 / N_PSI as f64;
+            let t = self.eval_sections(inp, &xx, &[], &[], &mut ws.sections);
+            match &p.inflow {
+                InflowModel::PetersHe(_) => {
+                    self.ph_forcing(&xx, &ws.sections, &mut tau);
+                    for k in 0..n {
+                        acc[k] += tau[k] / N_PSI as f64;
+                    }
+                }
+                _ => {
+                    let a = p.rho * PI * r.powi(3);
+                    acc[0] += t.thrust / a / N_PSI as f64;
+                    acc[1] += t.hub_roll / (a * r) / N_PSI as f64;
+                    acc[2] += -t.hub_pitch / (a * r) / N_PSI as f64;
+                }
+            }
+        }
+        let si = &x[l.inflow..l.inflow + n];
+        let mf = mass_flow(
             inp.v_inplane(),
             inp.v_through(),
-            x[l.inflow],
+            p.inflow.mean(si),
             self.tip_speed(inp),
         );
-        dx[l.inflow] = dv;
-        clamped
+        match &p.inflow {
+            InflowModel::Uniform(_) => out[0] = si[0],
+            InflowModel::PittPeters(pp) => {
+                pp.steady(&[acc[0], acc[1], acc[2]], mf.vt, mf.v, mf.x, r, out)
+            }
+            InflowModel::PetersHe(ph) => ph.steady(&acc, mf.vt, mf.v, mf.x, r, out),
+        }
     }
 
     /// Revolution-averaged thrust at a frozen mean inflow `v` (m/s), starting azimuth `psi0`.
@@ -412,7 +580,9 @@ impl Rotor {
         let mut sum = 0.0;
         for i in 0..N_PSI {
             x[self.layout.azimuth] = psi0 + 2.0 * PI / q * i as f64 / N_PSI as f64;
-            x[self.layout.inflow] = v;
+            self.params
+                .inflow
+                .uniform_states(v, &mut x[self.layout.inflow..]);
             sum += self
                 .eval_sections(inp, &x, &[], &[], &mut ws.sections)
                 .thrust;
@@ -463,7 +633,33 @@ impl Rotor {
             }
             0.5 * (lo + hi)
         };
-        x[self.layout.inflow] = v;
+        self.params
+            .inflow
+            .uniform_states(v, &mut x[self.layout.inflow..]);
+        // Pitt–Peters / Peters–He: under-relaxed fixed point on the steady solution with the
+        // azimuth-averaged loads (rotor-inflow.md §3.5: 0.3 converges in ~40 iterations).
+        if !matches!(self.params.inflow, InflowModel::Uniform(_)) {
+            let n = self.layout.n_inflow;
+            let mut target = vec![0.0; n];
+            for _ in 0..120 {
+                self.steady_target(inp, &x, ws, &mut target);
+                let mut change: f64 = 0.0;
+                for k in 0..n {
+                    let xi = &mut x[self.layout.inflow + k];
+                    let d = 0.3 * (target[k] - *xi);
+                    change = change.max(d.abs());
+                    *xi += d;
+                }
+                if !change.is_finite() || change < 1e-10 * tip.max(1.0) {
+                    break;
+                }
+            }
+            if x.iter().any(|v| !v.is_finite()) {
+                self.params
+                    .inflow
+                    .uniform_states(v, &mut x[self.layout.inflow..]);
+            }
+        }
         let mut st = RotorState {
             time,
             x,
@@ -496,13 +692,33 @@ impl Rotor {
     /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ 1).
     pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
         let by_azimuth = inp.omega.abs() * h / self.params.max_azimuth_step;
-        let rate = self.params.inflow.rate(
-            self.params.geometry.radius,
-            inp.v_inplane(),
-            inp.v_through(),
-            state.x[self.layout.inflow],
-            self.tip_speed(inp),
-        );
+        let l = self.layout;
+        let r = self.params.geometry.radius;
+        let si = &state.x[l.inflow..l.inflow + l.n_inflow];
+        let rate = match &self.params.inflow {
+            InflowModel::Uniform(u) => u.rate(
+                r,
+                inp.v_inplane(),
+                inp.v_through(),
+                si[0],
+                self.tip_speed(inp),
+            ),
+            other => {
+                // Largest decay rate of [M]⁻¹[V][L]⁻¹ (per unit V/R): 11.4 for Q_p = 4 in
+                // hover (rotor-inflow.md §3.5), growing with Q_p; 4 + 3 Q_p bounds the sets used.
+                let mf = mass_flow(
+                    inp.v_inplane(),
+                    inp.v_through(),
+                    other.mean(si),
+                    self.tip_speed(inp),
+                );
+                let qp = match other {
+                    InflowModel::PetersHe(ph) => ph.set.qp as f64,
+                    _ => 1.0,
+                };
+                (4.0 + 3.0 * qp) * mf.vt.max(mf.v) / r
+            }
+        };
         let n = by_azimuth.max(rate * h).ceil();
         if n.is_finite() {
             (n as usize).max(1)
@@ -530,9 +746,10 @@ impl Rotor {
         for i in 0..n {
             let t = state.time + i as f64 * dt;
             let sections = &mut ws.sections;
+            let scratch = &mut ws.inflow;
             let (stall, events) = (&st.stall, &st.events);
             rk4_step(&mut x, t, dt, &mut ws.rk, |_, xs, dx| {
-                if self.rhs(inp, xs, stall, events, dx, sections) {
+                if self.rhs(inp, xs, stall, events, dx, sections, scratch) {
                     clamps += 1;
                 }
             });
@@ -578,7 +795,10 @@ impl Rotor {
         out.totals = totals;
         out.ct = totals.thrust / (self.params.rho * area * tip * tip);
         out.power = inp.omega * totals.torque;
-        out.inflow_mean = state.x[self.layout.inflow] / tip;
+        let si = &state.x[self.layout.inflow..self.layout.inflow + self.layout.n_inflow];
+        out.inflow_mean = self.params.inflow.mean(si) / tip;
+        out.inflow_states.clear();
+        out.inflow_states.extend(si.iter().map(|v| v / tip));
         out.azimuth = state.x[self.layout.azimuth].rem_euclid(2.0 * PI);
         out.sections.clear();
         out.sections.extend_from_slice(&ws.sections);
@@ -759,5 +979,39 @@ mod tests {
             "overshoot on the retreating side, got psi = {}",
             psi_at.to_degrees()
         );
+    }
+
+    /// Peters–He, hover: the initial state (steady solution of the azimuth-averaged loads) is an
+    /// equilibrium of the mean and axisymmetric states, and λ_m/√(C_T/2) is within the 0.4–1.2 %
+    /// that the finite radial expansion leaves (rotor-inflow.md §7).
+    #[test]
+    fn peters_he_hover_initial_state_is_steady() {
+        let mut p = RotorParams::nasa_langley(4, 10);
+        p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
+        let t =
+            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+                .unwrap();
+        let rotor = Rotor::new(p, t);
+        let inp = RotorInputs::default();
+        let mut ws = rotor.workspace();
+        let s = rotor.initial_state(&inp, 0.0, &mut ws);
+        let mut dx = vec![0.0; rotor.layout.len];
+        let mut scratch = ws.inflow.clone();
+        rotor.rhs(
+            &inp,
+            &s.x,
+            &s.stall,
+            &s.events,
+            &mut dx,
+            &mut ws.sections,
+            &mut scratch,
+        );
+        let mut out = RotorOutputs::default();
+        rotor.outputs(&inp, &s, &mut ws, &mut out);
+        let ratio = out.inflow_mean / (out.ct / 2.0).sqrt();
+        assert!((ratio - 1.0).abs() < 0.02, "{ratio}");
+        // States (0,1), (0,3), (0,5): steady; the m = Q = 4 harmonic is forced by the blade sum
+        // (blade-locked 4/rev inflow) and starts its own transient.
+        assert!(dx[1..4].iter().all(|d| d.abs() < 1e-3), "{dx:?}");
     }
 }
