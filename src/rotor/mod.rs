@@ -158,7 +158,7 @@ pub struct Workspace {
 #[derive(Debug, Clone, Default)]
 pub struct InflowScratch {
     tau: Vec<f64>,
-    mat: Vec<f64>,
+    mat: (Vec<f64>, Vec<f64>),
 }
 
 /// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
@@ -219,13 +219,25 @@ impl Rotor {
         self
     }
 
-    /// Induced velocity (m/s, down) at segment k of a blade at azimuth ψ.
+    /// cos(mψ), sin(mψ) for m = 0..=8 by the angle-addition recurrence (one sin_cos per blade).
     #[inline]
-    fn induced(&self, s: &[f64], k: usize, rbar: f64, psi: f64) -> f64 {
+    fn trig(psi: f64) -> [(f64, f64); 9] {
+        let (s1, c1) = psi.sin_cos();
+        let mut t = [(1.0, 0.0); 9];
+        for m in 1..9 {
+            let (c, s) = t[m - 1];
+            t[m] = (c * c1 - s * s1, s * c1 + c * s1);
+        }
+        t
+    }
+
+    /// Induced velocity (m/s, down) at segment k of a blade at azimuth ψ (trig = Self::trig(ψ)).
+    #[inline]
+    fn induced(&self, s: &[f64], k: usize, rbar: f64, trig: &[(f64, f64); 9]) -> f64 {
         match &self.params.inflow {
             InflowModel::Uniform(_) => s[0],
             InflowModel::PittPeters(_) => {
-                let (sn, cs) = psi.sin_cos();
+                let (cs, sn) = trig[1];
                 s[0] + rbar * (s[1] * sn + s[2] * cs)
             }
             InflowModel::PetersHe(_) => {
@@ -234,14 +246,7 @@ impl Rotor {
                 let mut v = 0.0;
                 for i in 0..n {
                     let (m, sine) = self.harmonic[i];
-                    let a = m as f64 * psi;
-                    let t = if m == 0 {
-                        1.0
-                    } else if sine {
-                        a.sin()
-                    } else {
-                        a.cos()
-                    };
+                    let t = if sine { trig[m].1 } else { trig[m].0 };
                     v += row[i] * t * s[i];
                 }
                 v
@@ -258,18 +263,18 @@ impl Rotor {
         let c = 1.0 / (PI * self.params.rho * g.radius * g.radius);
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
+            let trig = Self::trig(psi);
             for k in 0..nk {
                 let l = sections[q * nk + k].load.f_normal * self.segments.dr[k] / g.radius;
                 let row = &self.shape[k * n..(k + 1) * n];
                 for i in 0..n {
                     let (m, sine) = self.harmonic[i];
-                    let a = m as f64 * psi;
                     let t = if m == 0 {
                         0.5
                     } else if sine {
-                        a.sin()
+                        trig[m].1
                     } else {
-                        a.cos()
+                        trig[m].0
                     };
                     tau[i] += c * l * row[i] * t;
                 }
@@ -285,7 +290,10 @@ impl Rotor {
             x: vec![0.0; self.layout.len],
             inflow: InflowScratch {
                 tau: vec![0.0; self.layout.n_inflow],
-                mat: Vec::with_capacity(self.layout.n_inflow * self.layout.n_inflow),
+                mat: (
+                    Vec::with_capacity(self.layout.n_inflow * self.layout.n_inflow),
+                    Vec::with_capacity(self.layout.n_inflow * self.layout.n_inflow),
+                ),
             },
             clamp_events: 0,
         }
@@ -313,6 +321,7 @@ impl Rotor {
         let b = 0.5 * g.chord;
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
+            let trig = Self::trig(psi);
             for j in 0..nk {
                 let i = q * nk + j;
                 let s = &mut sections[i];
@@ -323,7 +332,7 @@ impl Rotor {
                     psi,
                     self.segments.r[j],
                     self.segments.twist[j],
-                    self.induced(si, j, self.segments.rbar[j], psi),
+                    self.induced(si, j, self.segments.rbar[j], &trig),
                     self.params.speed_of_sound,
                 );
                 s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);

@@ -167,6 +167,9 @@ pub struct PetersHe {
     pub set: StateSet,
     /// Apparent mass K_j^r per state (cos then sin).
     pub k: Vec<f64>,
+    /// Γ of the cosine and sine blocks (row-major), precomputed: only the X factors change.
+    gamma_c: Vec<f64>,
+    gamma_s: Vec<f64>,
 }
 
 impl PetersHe {
@@ -178,7 +181,52 @@ impl PetersHe {
             .chain(set.sin.iter())
             .map(|&(r, j)| 2.0 / PI * h_nm(j, r))
             .collect();
-        PetersHe { set, k }
+        let gamma_c = set
+            .cos
+            .iter()
+            .flat_map(|&(r, j)| set.cos.iter().map(move |&(m, n)| gamma(r, j, m, n)))
+            .collect();
+        let gamma_s = set
+            .sin
+            .iter()
+            .flat_map(|&(r, j)| set.sin.iter().map(move |&(m, n)| gamma(r, j, m, n)))
+            .collect();
+        PetersHe {
+            set,
+            k,
+            gamma_c,
+            gamma_s,
+        }
+    }
+
+    /// L^c, L^s at skew X into `lc`, `ls` (§3.3), from the precomputed Γ; no allocation once
+    /// the buffers have their size.
+    pub fn l_into(&self, x: f64, lc: &mut Vec<f64>, ls: &mut Vec<f64>) {
+        let (nc, ns) = (self.set.cos.len(), self.set.sin.len());
+        let mut xp = [1.0f64; 20];
+        for i in 1..20 {
+            xp[i] = xp[i - 1] * x;
+        }
+        lc.clear();
+        for (a, &(r, _)) in self.set.cos.iter().enumerate() {
+            for (b, &(m, _)) in self.set.cos.iter().enumerate() {
+                let f = if r == 0 {
+                    xp[m as usize]
+                } else {
+                    let sign = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
+                    xp[(m - r).unsigned_abs() as usize] + sign * xp[(m + r) as usize]
+                };
+                lc.push(f * self.gamma_c[a * nc + b]);
+            }
+        }
+        ls.clear();
+        for (a, &(r, _)) in self.set.sin.iter().enumerate() {
+            for (b, &(m, _)) in self.set.sin.iter().enumerate() {
+                let sign = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
+                let f = xp[(m - r).unsigned_abs() as usize] - sign * xp[(m + r) as usize];
+                ls.push(f * self.gamma_s[a * ns + b]);
+            }
+        }
     }
 
     pub fn n_states(&self) -> usize {
@@ -207,26 +255,23 @@ impl PetersHe {
         x: f64,
         radius: f64,
         dv: &mut [f64],
-        scratch: &mut Vec<f64>,
+        scratch: &mut (Vec<f64>, Vec<f64>),
     ) {
         let nc = self.set.cos.len();
         let ns = self.set.sin.len();
-        let (lc, ls) = l_matrices(&self.set, x);
-        scratch.clear();
-        scratch.extend_from_slice(&lc);
+        let (lc, ls) = scratch;
+        self.l_into(x, lc, ls);
         let mut y: [f64; 64] = [0.0; 64];
         y[..nc].copy_from_slice(&v[..nc]);
-        solve_in_place(scratch, &mut y[..nc], nc);
+        solve_in_place(lc, &mut y[..nc], nc);
         for i in 0..nc {
             // [V]: V_T on the first state α_1^0 only, V on every other (§3.5).
             let mf = if i == 0 { vt_d } else { v_d };
             dv[i] = (0.5 * tau[i] - mf / radius * y[i]) / self.k[i];
         }
         if ns > 0 {
-            scratch.clear();
-            scratch.extend_from_slice(&ls);
             y[..ns].copy_from_slice(&v[nc..]);
-            solve_in_place(scratch, &mut y[..ns], ns);
+            solve_in_place(ls, &mut y[..ns], ns);
             for i in 0..ns {
                 dv[nc + i] = (0.5 * tau[nc + i] - v_d / radius * y[i]) / self.k[nc + i];
             }
@@ -237,7 +282,8 @@ impl PetersHe {
     pub fn steady(&self, tau: &[f64], vt_d: f64, v_d: f64, x: f64, radius: f64, out: &mut [f64]) {
         let nc = self.set.cos.len();
         let ns = self.set.sin.len();
-        let (lc, ls) = l_matrices(&self.set, x);
+        let (mut lc, mut ls) = (Vec::new(), Vec::new());
+        self.l_into(x, &mut lc, &mut ls);
         for i in 0..nc {
             let mut s = 0.0;
             for k in 0..nc {
@@ -386,6 +432,16 @@ mod tests {
         let mph = |i: usize| 2.0 * m[[0, 2, 1][i]] / (e[i] * d[i]);
         assert!((mph(0) - 8.0 / (3.0 * PI)).abs() < 1e-12);
         assert!((mph(1) - 16.0 / (45.0 * PI)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn precomputed_l_equals_direct() {
+        let ph = PetersHe::new(4);
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        ph.l_into(0.37, &mut a, &mut b);
+        let (c, d) = l_matrices(&ph.set, 0.37);
+        assert_eq!(a, c);
+        assert_eq!(b, d);
     }
 
     #[test]

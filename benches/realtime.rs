@@ -1,0 +1,136 @@
+//! Real-time benchmark through the FMU C API (the packaged .fmu loaded by the `fmi` crate's
+//! importer): microseconds per internal step and per rotor revolution, and the real-time factor
+//! (simulated seconds per wall second), for the default NASA model rotor and a UH-60A-size rotor
+//! (R = 8.18 m, c = 0.527 m, 4 blades, Ω = 27 rad/s, −16° twist, μ = 0.23), at 4 × 10 and 4 × 20
+//! segments, Peters–He with 15 states and the full stall model. `cargo bench --bench realtime`.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use std::path::PathBuf;
+use std::process::Command;
+use std::time::Instant;
+
+fn fmu(segments: usize) -> PathBuf {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let out = root.join(format!("target/fmu/bench/RotorAirloads_4x{segments}.fmu"));
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let st = Command::new(cargo)
+        .current_dir(&root)
+        .args([
+            "run",
+            "--release",
+            "-q",
+            "-p",
+            "fmu-pack",
+            "--",
+            "--blades",
+            "4",
+            "--segments",
+            &segments.to_string(),
+            "--out",
+        ])
+        .arg(&out)
+        .status()
+        .expect("fmu-pack");
+    assert!(st.success());
+    out
+}
+
+struct Case {
+    name: &'static str,
+    reals: Vec<(&'static str, f64)>,
+    omega: f64,
+}
+
+fn run(path: &PathBuf, case: &Case, sim_time: f64, h: f64) -> (f64, f64, usize) {
+    let imp: Fmi2Import = fmi::import::from_path(path).expect("import");
+    let md = imp.model_description();
+    let vr = |n: &str| {
+        md.model_variable_by_name(n)
+            .unwrap_or_else(|_| panic!("{n}"))
+            .value_reference
+    };
+    let mut inst = imp
+        .instantiate_cs("bench", false, false)
+        .expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    for (n, v) in &case.reals {
+        inst.set_real(&[vr(n)], &[*v]).unwrap();
+    }
+    inst.set_integer(&[vr("inflow_model")], &[2]).unwrap();
+    inst.set_integer(&[vr("inflow_states")], &[15]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let max_step = case
+        .reals
+        .iter()
+        .find(|x| x.0 == "max_azimuth_step")
+        .map(|x| x.1)
+        .unwrap_or(2f64.to_radians());
+    let n = (sim_time / h).round() as usize;
+    let t0 = Instant::now();
+    for k in 0..n {
+        inst.do_step(k as f64 * h, h, true).unwrap();
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let mut thrust = [0.0];
+    inst.get_real(&[vr("thrust")], &mut thrust).unwrap();
+    let internal = ((case.omega * h / max_step).ceil() as usize).max(1) * n;
+    (wall, thrust[0], internal)
+}
+
+fn main() {
+    let cases = [
+        Case {
+            name: "NASA model rotor (R 0.86 m, 2113 rpm, mu 0.23)",
+            reals: vec![
+                ("V_inf", 43.86),
+                ("shaft_angle", (-3.04f64).to_radians()),
+                ("collective", 8.16f64.to_radians()),
+                ("cyclic_cos", 1.52f64.to_radians()),
+                ("cyclic_sin", (-4.13f64).to_radians()),
+            ],
+            omega: 221.27,
+        },
+        Case {
+            name: "UH-60A size (R 8.18 m, 27 rad/s, mu 0.23)",
+            reals: vec![
+                ("radius", 8.18),
+                ("chord", 0.527),
+                ("twist", (-16f64).to_radians()),
+                ("Omega", 27.0),
+                ("V_inf", 0.23 * 27.0 * 8.18),
+                ("shaft_angle", (-5f64).to_radians()),
+                ("collective", 9f64.to_radians()),
+                ("cyclic_sin", (-6f64).to_radians()),
+            ],
+            omega: 27.0,
+        },
+    ];
+    println!("realtime benchmark (one core, release build, Peters-He 15 states, full stall model, 2 deg max azimuth step)");
+    println!(
+        "{:<48} {:>5} {:>10} {:>12} {:>14} {:>10}",
+        "case", "segs", "sim s", "us/step", "us/revolution", "RTF"
+    );
+    for segs in [10usize, 20] {
+        let path = fmu(segs);
+        for c in &cases {
+            let rev = 2.0 * std::f64::consts::PI / c.omega;
+            let sim = 20.0 * rev;
+            let h = rev / 90.0;
+            let _ = run(&path, c, 2.0 * rev, h); // warm-up
+            let (wall, thrust, steps) = run(&path, c, sim, h);
+            println!(
+                "{:<48} {:>5} {:>10.3} {:>12.2} {:>14.1} {:>10.1}   (thrust {:.0} N)",
+                c.name,
+                4 * segs,
+                sim,
+                wall / steps as f64 * 1e6,
+                wall / 20.0 * 1e6,
+                sim / wall,
+                thrust
+            );
+        }
+    }
+}
