@@ -5,6 +5,7 @@
 //! boundary (the only `unsafe` code).
 
 pub mod airfoil;
+pub mod cli;
 pub mod fmi2;
 pub mod identify;
 pub mod integrate;
