@@ -396,3 +396,63 @@ fn debug_read_after_restoring_an_uninitialised_state() {
     );
     f.free_state(s);
 }
+
+/// Results do not depend on the step: halving `max_azimuth_step` (2° → 1°) changes the
+/// revolution-averaged C_T by less than 0.1 %, and communication steps from 0.1 ms to 20 ms give
+/// the same answer at common times (the FMU sub-steps; the internal step is the same). Forward
+/// flight with retreating-side stall, full stall model.
+#[test]
+fn results_are_independent_of_the_step() {
+    let rev = 2.0 * std::f64::consts::PI / 221.27;
+    let mean_ct = |max_step: f64| {
+        let f = Fmu::new("steps");
+        assert_eq!(f.setup(None), fmi2OK);
+        assert_eq!(f.enter(), fmi2OK);
+        for (n, v) in FORWARD_FLIGHT {
+            assert_eq!(f.set(n, *v), fmi2OK);
+        }
+        assert_eq!(f.set("max_azimuth_step", max_step), fmi2OK);
+        assert_eq!(f.exit(), fmi2OK);
+        let n = 180;
+        let h = rev / n as f64;
+        let mut sum = 0.0;
+        for k in 0..6 * n {
+            assert_eq!(f.step(k as f64 * h, h), fmi2OK);
+            if k >= 4 * n {
+                sum += f.get("CT");
+            }
+        }
+        sum / (2 * n) as f64
+    };
+    let (a, b) = (mean_ct(2f64.to_radians()), mean_ct(1f64.to_radians()));
+    println!(
+        "revolution-averaged CT: 2 deg steps {a:.6}, 1 deg steps {b:.6}, change {:.4} %",
+        100.0 * (a / b - 1.0)
+    );
+    assert!((a / b - 1.0).abs() < 1e-3);
+    // Communication step independence: 0.1 ms against 20 ms, compared every 20 ms.
+    let run_h = |h: f64, t_end: f64| {
+        let f = Fmu::new("comm");
+        f.init(FORWARD_FLIGHT);
+        let n = (t_end / h).round() as usize;
+        let every = (0.02 / h).round() as usize;
+        let mut out = Vec::new();
+        for k in 0..n {
+            assert_eq!(f.step(k as f64 * h, h), fmi2OK);
+            if (k + 1) % every == 0 {
+                out.push((f.get("thrust"), f.get("CL[2,7]")));
+            }
+        }
+        out
+    };
+    let fine = run_h(1e-4, 0.1);
+    let coarse = run_h(0.02, 0.1);
+    assert_eq!(fine.len(), coarse.len());
+    let mut worst: f64 = 0.0;
+    for (x, y) in fine.iter().zip(&coarse) {
+        worst = worst.max((x.0 / y.0 - 1.0).abs()).max((x.1 - y.1).abs());
+    }
+    println!("communication step 0.1 ms vs 20 ms: worst difference {worst:.2e}");
+    // Both land on the same internal grid only up to round-off of the sub-step size.
+    assert!(worst < 2e-3, "{worst}");
+}
