@@ -204,3 +204,144 @@ fn peters_he_reproduces_the_forward_flight_oracle() {
         );
     }
 }
+
+/// Least-squares fit λ_0 + λ_c r̄ cos ψ + λ_s r̄ sin ψ of (r̄, ψ, λ) points (area weights r̄).
+fn lsq(points: &[(f64, f64, f64)]) -> [f64; 3] {
+    let mut a = [[0.0; 3]; 3];
+    let mut b = [0.0; 3];
+    for &(r, psi, lam) in points {
+        let f = [1.0, r * psi.cos(), r * psi.sin()];
+        for i in 0..3 {
+            for k in 0..3 {
+                a[i][k] += r * f[i] * f[k];
+            }
+            b[i] += r * f[i] * lam;
+        }
+    }
+    let mut m: Vec<f64> = a.iter().flatten().copied().collect();
+    rotor_airloads::rotor::inflow::peters_he::solve_in_place(&mut m, &mut b, 3);
+    b
+}
+
+fn nasa_points(file: &str) -> Vec<(f64, f64, f64)> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data/nasa-inflow")
+        .join(file);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    text.lines()
+        .skip(1)
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split(',')
+                .take(3)
+                .map(|x| x.trim().parse().unwrap())
+                .collect();
+            // r̄ ≤ 1 only; the files are negative = downwash: flip to positive down.
+            (v[1] <= 1.0).then(|| (v[1], v[0].to_radians(), -v[2]))
+        })
+        .collect()
+}
+
+/// The NASA Langley laser-velocimeter inflow at μ = 0.15, 0.23, 0.35 against the Peters–He
+/// (15 states) rotor trimmed to the test C_T: mean, longitudinal and lateral gradients of a
+/// least-squares fit over the disk, printed; asserted are the robust features — positive
+/// fore-aft gradient (more downwash at the rear) in both, and upwash at the leading edge
+/// (ψ = 180°, mean over r̄ = 0.8…1) at μ ≥ 0.23 in both.
+#[test]
+fn nasa_inflow_comparison() {
+    let cases = [
+        (
+            "nasa_report_rotor_inflow_data_mu_015.csv",
+            28.50,
+            -3.00,
+            1.11,
+            -3.23,
+            7.0,
+        ),
+        (
+            "nasa_report_rotor_inflow_data_mu_023.csv",
+            43.86,
+            -3.04,
+            1.52,
+            -4.13,
+            7.0,
+        ),
+        (
+            "nasa_report_rotor_inflow_data_mu_35.csv",
+            66.75,
+            -5.70,
+            0.30,
+            -6.80,
+            9.5,
+        ),
+    ];
+    let r = rotor(InflowModel::PetersHe(PetersHe::new(4)));
+    for (file, v, a_s, th1c, th1s, th0) in cases {
+        let meas = nasa_points(file);
+        let fm = lsq(&meas);
+        let mut inp = RotorInputs {
+            v_inf: v,
+            shaft_angle: f64::to_radians(a_s),
+            collective: f64::to_radians(th0),
+            cyclic_cos: f64::to_radians(th1c),
+            cyclic_sin: f64::to_radians(th1s),
+            ..RotorInputs::default()
+        };
+        // trim the collective to C_T = 0.0064 (secant)
+        let (mut t0, mut t1) = (inp.collective - 0.03, inp.collective);
+        inp.collective = t0;
+        let mut f0 = averages(&r, &inp, 6, 2).0 - 0.0064;
+        for _ in 0..8 {
+            inp.collective = t1;
+            let f1 = averages(&r, &inp, 6, 2).0 - 0.0064;
+            if f1.abs() < 1e-6 {
+                break;
+            }
+            let t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
+            (t0, f0, t1) = (t1, f1, t2);
+        }
+        // Time-averaged inflow states over two revolutions.
+        let mut ws = r.workspace();
+        let mut s = r.initial_state(&inp, 0.0, &mut ws);
+        let rev = 2.0 * PI / inp.omega;
+        let n = 180;
+        let mut mean = vec![0.0; r.layout.n_inflow];
+        for k in 0..8 * n {
+            r.advance(&inp, &mut s, rev / n as f64, &mut ws).unwrap();
+            if k >= 6 * n {
+                for (m, x) in mean.iter_mut().zip(&s.x[1..]) {
+                    *m += x / (2 * n) as f64;
+                }
+            }
+        }
+        let tip = inp.omega * r.params.geometry.radius;
+        let model: Vec<(f64, f64, f64)> = meas
+            .iter()
+            .map(|&(rb, psi, _)| (rb, psi, r.induced_at(&mean, rb, psi) / tip))
+            .collect();
+        let fp = lsq(&model);
+        // Leading edge: the mean over r̄ = 0.8…1.0 at ψ = 180°.
+        let le_model = (0..=8)
+            .map(|k| r.induced_at(&mean, 0.8 + 0.025 * k as f64, PI))
+            .sum::<f64>()
+            / 9.0
+            / tip;
+        let le_meas = meas
+            .iter()
+            .filter(|p| (p.1 - PI).abs() < 1e-6 && p.0 >= 0.8)
+            .map(|p| p.2)
+            .fold(f64::NAN, |a: f64, b| if a.is_nan() { b } else { a.min(b) });
+        let mu = inp.v_inplane() / tip;
+        println!(
+            "NASA mu {mu:.2} (theta0 {:.2} deg): lambda_0 meas {:.5} model {:.5}; lambda_c meas {:.5} model {:.5}; lambda_s meas {:.5} model {:.5}; leading edge (r 0.8-1, psi 180): model {le_model:.5}, meas (r>=0.8) {le_meas:.5}",
+            inp.collective.to_degrees(), fm[0], fp[0], fm[1], fp[1], fm[2], fp[2]
+        );
+        assert!(fm[1] > 0.0 && fp[1] > 0.0, "fore-aft gradient sign");
+        if mu >= 0.2 {
+            assert!(
+                le_model < 0.0 && le_meas < 0.0,
+                "upwash at the leading edge: model {le_model}, measured {le_meas}"
+            );
+        }
+    }
+}

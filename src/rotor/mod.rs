@@ -219,6 +219,26 @@ impl Rotor {
         self
     }
 
+    /// Induced velocity (m/s, down) at any station r̄ and azimuth ψ for inflow states `s`
+    /// (evaluates the shape functions directly; for post-processing, not the hot path).
+    pub fn induced_at(&self, s: &[f64], rbar: f64, psi: f64) -> f64 {
+        let trig = Self::trig(psi);
+        match &self.params.inflow {
+            InflowModel::PetersHe(ph) => (0..ph.n_states())
+                .map(|i| {
+                    let (r, j, sine) = ph.state(i);
+                    let t = if sine {
+                        trig[r as usize].1
+                    } else {
+                        trig[r as usize].0
+                    };
+                    inflow::peters_he::shape(r, j, rbar) * t * s[i]
+                })
+                .sum(),
+            _ => self.induced(s, 0, rbar, &trig),
+        }
+    }
+
     /// cos(mψ), sin(mψ) for m = 0..=8 by the angle-addition recurrence (one sin_cos per blade).
     #[inline]
     fn trig(psi: f64) -> [(f64, f64); 9] {
