@@ -345,3 +345,82 @@ fn nasa_inflow_comparison() {
         }
     }
 }
+
+/// Retreating-blade stall (dissertation ch. 1): at μ = 0.35 with the collective raised to 18°,
+/// the incidence peaks on the retreating side past static stall, the lift there is far below the
+/// attached value (stall) and the nose-down moment spike is on the retreating side (full stall
+/// model, uniform inflow).
+#[test]
+fn retreating_blade_stall() {
+    let t =
+        AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
+    let mut p = RotorParams::nasa_langley(4, 10);
+    p.stall = Some(serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap());
+    let r = Rotor::new(p, t);
+    let inp = RotorInputs {
+        v_inf: 66.75,
+        shaft_angle: (-5.7f64).to_radians(),
+        collective: 18f64.to_radians(),
+        cyclic_cos: 0.3f64.to_radians(),
+        cyclic_sin: (-6.8f64).to_radians(),
+        ..RotorInputs::default()
+    };
+    let mut ws = r.workspace();
+    let mut s = r.initial_state(&inp, 0.0, &mut ws);
+    let rev = 2.0 * PI / inp.omega;
+    let n = 360;
+    let mut out = RotorOutputs::default();
+    // Blade 1, segment 7 (r̄ = 0.72) over the 5th revolution.
+    let j = 6;
+    let mut hist = Vec::new();
+    for k in 0..5 * n {
+        r.advance(&inp, &mut s, rev / n as f64, &mut ws).unwrap();
+        if k >= 4 * n {
+            r.outputs(&inp, &s, &mut ws, &mut out);
+            let sec = out.sections[j];
+            hist.push((out.azimuth, sec.alpha_eff, sec.coeffs.cl, sec.coeffs.cm));
+        }
+    }
+    let (ia, _) = hist
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+        .unwrap();
+    let (il, _) = hist
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1 .2.total_cmp(&b.1 .2))
+        .unwrap();
+    let (im, _) = hist
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1 .3.total_cmp(&b.1 .3))
+        .unwrap();
+    let deg = |i: usize| hist[i].0.to_degrees();
+    let cl_after = hist[(il + 30).min(hist.len() - 1)].2;
+    println!(
+        "segment 7: incidence peak {:.1} deg at psi {:.0}; CL peak {:.3} at psi {:.0}, 30 deg later {:.3}; CM min {:.3} at psi {:.0}",
+        hist[ia].1.to_degrees(), deg(ia), hist[il].2, deg(il), cl_after, hist[im].3, deg(im)
+    );
+    for i in [ia, im] {
+        assert!(
+            deg(i) > 180.0 && deg(i) < 360.0,
+            "not on the retreating side: {}",
+            deg(i)
+        );
+    }
+    let d = r.airfoil.derived(0.3);
+    assert!(
+        hist[ia].1 > d.alpha_stall,
+        "the section is driven past static stall"
+    );
+    // Stalled at the incidence peak: the lift is far below the attached value 2π f_L α_eff.
+    let attached = d.lift_slope * (hist[ia].1 - d.alpha0);
+    println!(
+        "at the incidence peak: CL {:.3}, attached {:.3}",
+        hist[ia].2, attached
+    );
+    assert!(hist[ia].2 < attached - 0.3, "lift drop");
+    let _ = (il, cl_after);
+    assert!(hist[im].3 < -0.05, "nose-down moment spike");
+}
