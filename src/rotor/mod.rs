@@ -355,7 +355,6 @@ impl Rotor {
                     self.induced(si, j, self.segments.rbar[j], &trig),
                     self.params.speed_of_sound,
                 );
-                s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
                 s.stall_active = false;
                 s.alpha_eff = s.kin.alpha;
                 let forward = s.kin.ut > 0.0 && s.kin.alpha.abs() <= 0.5 * PI;
@@ -364,8 +363,10 @@ impl Rotor {
                 } else {
                     0.0
                 };
+                // The table's derived quantities at this Mach number, once per section.
+                let d = self.airfoil.derived(s.kin.mach);
                 let (d_cl, d_cm) = if self.params.unsteady_sections && w > 0.0 {
-                    let (a, m) = self.unsteady_increments(inp, &s.kin, psi, vx);
+                    let (a, m) = self.unsteady_increments(inp, &s.kin, trig[1], vx, &d);
                     (w * a, w * m)
                 } else {
                     (0.0, 0.0)
@@ -380,7 +381,6 @@ impl Rotor {
                         // C_L,att = 2π f_L(α − α_0) + the unsteady terms, and the deficiency at
                         // the ¾-chord angle α_eff = α + b θ̇/U (pitch axis at c/4, blended at low
                         // speed), shifted by the hysteresis latch.
-                        let d = self.airfoil.derived(s.kin.mach);
                         let f_l = d.lift_slope / (2.0 * PI);
                         let a_eff = s.kin.alpha
                             + w * b * s.kin.theta_dot / s.kin.speed.max(section::MIN_SPEED);
@@ -403,6 +403,7 @@ impl Rotor {
                         s.stall_active = true;
                     }
                     _ => {
+                        s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
                         s.coeffs.cl += d_cl;
                         s.coeffs.cm += d_cm;
                     }
@@ -474,16 +475,16 @@ impl Rotor {
         &self,
         inp: &RotorInputs,
         k: &SectionKinematics,
-        psi: f64,
+        trig1: (f64, f64),
         vx: f64,
+        d: &crate::airfoil::Derived,
     ) -> (f64, f64) {
-        let (s, c) = psi.sin_cos();
+        let (c, s) = trig1;
         let ut_dot = inp.omega * vx * c;
         let u2 = k.speed * k.speed;
         let speed_rate = k.ut * ut_dot / k.speed;
         let phi_dot = -k.up * ut_dot / u2;
         let theta_ddot = -inp.omega * inp.omega * (inp.cyclic_cos * c + inp.cyclic_sin * s);
-        let d = self.airfoil.derived(k.mach);
         let p = section::AttachedParams {
             pivot_a: -0.5,
             f_l: d.lift_slope / (2.0 * PI),
