@@ -109,7 +109,6 @@ fn forward_flight_mean_inflow_against_glauert() {
                 (t0, f0, t1) = (t1, f1, t2);
             }
             let (ct, lam) = res;
-            let _ = th0;
             let tip = inp.omega * r.params.geometry.radius;
             let mu = inp.v_inplane() / tip;
             let lf = inp.v_through() / tip;
@@ -421,6 +420,5 @@ fn retreating_blade_stall() {
         hist[ia].2, attached
     );
     assert!(hist[ia].2 < attached - 0.3, "lift drop");
-    let _ = (il, cl_after);
     assert!(hist[im].3 < -0.05, "nose-down moment spike");
 }

@@ -424,7 +424,6 @@ impl Rotor {
         x: &[f64],
         state: &mut RotorState,
         dt: f64,
-        t_end: f64,
         ws: &mut Workspace,
     ) {
         let Some(p) = &self.params.stall else { return };
@@ -462,7 +461,6 @@ impl Rotor {
             let clock = ev.pulse_clock;
             p.update_events(ev, clock, s.alpha_eff, rate, alpha_ss);
         }
-        let _ = t_end;
     }
 
     /// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
@@ -783,7 +781,7 @@ impl Rotor {
                     clamps += 1;
                 }
             });
-            self.advance_stall(inp, &x, &mut st, dt, t + dt, ws);
+            self.advance_stall(inp, &x, &mut st, dt, ws);
             let bad = x
                 .iter()
                 .position(|v| !v.is_finite())
