@@ -1042,4 +1042,27 @@ mod tests {
         // (blade-locked 4/rev inflow) and starts its own transient.
         assert!(dx[1..4].iter().all(|d| d.abs() < 1e-3), "{dx:?}");
     }
+
+    /// Negative thrust in hover (collective −8°): momentum theory gives an upwash of the same
+    /// magnitude, λ = −√(|C_T|/2) — the reason the momentum floor acts on |V_T| and not as the
+    /// one-sided clamp λ ≥ λ_floor of rotor-inflow.md §3.5 (documented deviation).
+    #[test]
+    fn negative_thrust_hover_is_momentum_theory() {
+        let rotor = default_rotor();
+        let inp = RotorInputs {
+            collective: (-8f64).to_radians(),
+            ..RotorInputs::default()
+        };
+        let mut ws = rotor.workspace();
+        let s = rotor.initial_state(&inp, 0.0, &mut ws);
+        let mut out = RotorOutputs::default();
+        rotor.outputs(&inp, &s, &mut ws, &mut out);
+        assert!(out.ct < 0.0);
+        assert!(
+            (out.inflow_mean / -(out.ct.abs() / 2.0).sqrt() - 1.0).abs() < 1e-9,
+            "{} {}",
+            out.inflow_mean,
+            out.ct
+        );
+    }
 }

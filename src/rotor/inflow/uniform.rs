@@ -29,15 +29,12 @@ impl Default for UniformInflow {
     }
 }
 
-/// Momentum mass flow V_T (m/s) with the floors of §3.5. Returns (V_T, clamped?).
+/// Momentum mass flow V_T (m/s) with the floor of §3.5 on its magnitude (see
+/// [`super::mass_flow`]). Returns (V_T, clamped?).
 #[inline]
 pub fn mass_flow_total(v_inplane: f64, v_through: f64, v_mean: f64, tip_speed: f64) -> (f64, bool) {
-    let lam = v_through + v_mean;
-    let floor = LAMBDA_FLOOR * tip_speed;
-    let clamped = lam < floor;
-    let lam_c = if clamped { floor } else { lam };
-    let vt = v_inplane.hypot(lam_c).max(V_MIN * tip_speed);
-    (vt, clamped)
+    let m = super::mass_flow(v_inplane, v_through, v_mean, tip_speed);
+    (m.vt, m.clamped)
 }
 
 impl UniformInflow {
