@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The embedded default case: the NASA Langley model rotor in forward flight at mu ~ 0.3, a few
-revolutions, run through the FMU with fmpy. Writes a CSV of the key outputs and a PNG with the
-thrust history, CL against azimuth for a few segments of blade 1, and CL over the rotor disk.
+"""The embedded default case: the NASA Langley model rotor in forward flight at mu ~ 0.3 with a
+collective high enough for retreating-blade stall, a few revolutions, run through the FMU with
+fmpy. Writes a CSV of the key outputs and a PNG with the thrust history, CL against azimuth for a
+few segments of blade 1, CL over the rotor disk, and CL-alpha loops of three segments.
 
 Usage: tools/run_default_case.py --fmu target/fmu/RotorAirloads.fmu --out out
 """
@@ -15,9 +16,9 @@ CASE = {
     # mu = V cos(alpha_s) / (Omega R) = 57.1 / 190.4 ~ 0.30
     "V_inf": 57.1,
     "shaft_angle": np.radians(-6.0),
-    "collective": np.radians(9.0),
+    "collective": np.radians(15.0),
     "cyclic_cos": np.radians(1.0),
-    "cyclic_sin": np.radians(-6.0),
+    "cyclic_sin": np.radians(-4.0),
     "Omega": 221.27,
 }
 REVS = 6
@@ -67,14 +68,14 @@ def main():
     last = t >= stop - period - 1e-12
     psi = np.degrees(res["azimuth"][last])
     order = np.argsort(psi)
-    fig = plt.figure(figsize=(15, 4.8))
-    ax1 = fig.add_subplot(1, 3, 1)
+    fig = plt.figure(figsize=(20, 4.8))
+    ax1 = fig.add_subplot(1, 4, 1)
     ax1.plot(t * 1e3, res["thrust"], lw=1)
     ax1.set_xlabel("time (ms)")
     ax1.set_ylabel("thrust (N)")
     ax1.set_title(f"Thrust, mu = {mu:.2f} (mean CT = {res['CT'][last].mean():.4f})")
     ax1.grid(alpha=0.3)
-    ax2 = fig.add_subplot(1, 3, 2)
+    ax2 = fig.add_subplot(1, 4, 2)
     for j in sorted(set([1, max(1, n_seg // 2), max(1, (4 * n_seg) // 5), n_seg])):
         ax2.plot(psi[order], res[f"CL[1,{j}]"][last][order], label=f"segment {j} (r = {r[j-1]:.3f} m)")
     ax2.set_xlabel("azimuth of blade 1 (deg; 90 = advancing, 270 = retreating)")
@@ -84,7 +85,7 @@ def main():
     ax2.legend(fontsize=8)
     ax2.grid(alpha=0.3)
     ax2.set_title("Section lift over the last revolution")
-    ax3 = fig.add_subplot(1, 3, 3, projection="polar")
+    ax3 = fig.add_subplot(1, 4, 3, projection="polar")
     cl = np.array([res[f"CL[1,{j}]"][last][order] for j in segs])
     ax3.set_theta_zero_location("S")  # psi = 0 downstream (tail) at the bottom
     ax3.set_theta_direction(1)
@@ -92,6 +93,14 @@ def main():
     fig.colorbar(pc, ax=ax3, label="CL", shrink=0.8)
     ax3.set_title("CL over the disk (flight direction up)")
     ax3.set_yticklabels([])
+    ax4 = fig.add_subplot(1, 4, 4)
+    for j in sorted(set([max(1, n_seg // 2), max(1, (7 * n_seg) // 10), max(1, (9 * n_seg) // 10)])):
+        ax4.plot(np.degrees(res[f"alpha[1,{j}]"][last]), res[f"CL[1,{j}]"][last], label=f"segment {j}")
+    ax4.set_xlabel("alpha (deg)")
+    ax4.set_ylabel("CL")
+    ax4.set_title("CL-alpha loops over the last revolution (dynamic stall)")
+    ax4.grid(alpha=0.3)
+    ax4.legend(fontsize=8)
     fig.tight_layout()
     png = os.path.join(a.out, "default_case.png")
     fig.savefig(png, dpi=110)
