@@ -23,6 +23,8 @@ pub struct ShedWake {
     half_b: Vec<f64>,
     /// ½ bᵀ A⁻¹ c: the jump of λ̄_0 per unit step in W (0.49995 for N = 8).
     jump: f64,
+    /// Largest |eigenvalue| of A⁻¹, computed once.
+    radius: f64,
 }
 
 /// b_n of PKC (airloads-2d.md §3), n = 1..N, computed in f64 (exact for N ≤ 12).
@@ -72,6 +74,7 @@ impl ShedWake {
                 ainv_c: vec![],
                 half_b: vec![],
                 jump: 0.0,
+                radius: 0.0,
             };
         }
         let (a, b, c) = matrices(n_states);
@@ -89,7 +92,13 @@ impl ShedWake {
                 rm.push(ainv[(i, j)]);
             }
         }
+        let radius = ainv
+            .complex_eigenvalues()
+            .iter()
+            .map(|e| e.norm())
+            .fold(0.0, f64::max);
         ShedWake {
+            radius,
             n: n_states,
             ainv: rm,
             ainv_c: ainv_c.iter().copied().collect(),
@@ -129,14 +138,7 @@ impl ShedWake {
 
     /// Largest |eigenvalue| of A⁻¹ (per unit s), for explicit step-size limits.
     pub fn spectral_radius(&self) -> f64 {
-        if self.n == 0 {
-            return 0.0;
-        }
-        let m = DMatrix::from_row_slice(self.n, self.n, &self.ainv);
-        m.complex_eigenvalues()
-            .iter()
-            .map(|e| e.norm())
-            .fold(0.0, f64::max)
+        self.radius
     }
 }
 
