@@ -31,23 +31,98 @@ fn models() -> Vec<(&'static str, InflowModel)> {
 
 /// Revolution-averaged CT and λ_m over `revs` revolutions after `settle` revolutions.
 fn averages(r: &Rotor, inp: &RotorInputs, settle: usize, revs: usize) -> (f64, f64) {
+    let a = averages_with_moments(r, inp, settle, revs);
+    (a[0], a[1])
+}
+
+/// Revolution-averaged [C_T, λ_m, C_Ms, C_Mc] (hub moments as coefficients on ρπR²(ΩR)²R;
+/// C_Ms roll, more lift on the advancing side; C_Mc more lift at the rear = −pitch moment).
+fn averages_with_moments(r: &Rotor, inp: &RotorInputs, settle: usize, revs: usize) -> [f64; 4] {
     let mut ws = r.workspace();
     let mut s = r.initial_state(inp, 0.0, &mut ws);
     let rev = 2.0 * PI / inp.omega;
     let n = 180;
     let h = rev / n as f64;
     let mut out = RotorOutputs::default();
-    let (mut ct, mut lam) = (0.0, 0.0);
+    let g = &r.params.geometry;
+    let tip = inp.omega * g.radius;
+    let norm = r.params.rho * PI * g.radius.powi(3) * tip * tip;
+    let mut acc = [0.0; 4];
     for k in 0..(settle + revs) * n {
         r.advance(inp, &mut s, h, &mut ws).unwrap();
         if k >= settle * n {
             r.outputs(inp, &s, &mut ws, &mut out);
-            ct += out.ct;
-            lam += out.inflow_mean;
+            acc[0] += out.ct;
+            acc[1] += out.inflow_mean;
+            acc[2] += out.totals.hub_roll / norm;
+            acc[3] += -out.totals.hub_pitch / norm;
         }
     }
-    let m = (revs * n) as f64;
-    (ct / m, lam / m)
+    acc.map(|v| v / (revs * n) as f64)
+}
+
+/// Trims collective and both cyclics (Newton, finite-difference Jacobian) to C_T = `target`
+/// and zero revolution-averaged hub moments: the moment-trimmed rotor, i.e. the disk that carries
+/// thrust only — the condition of Glauert's momentum theory, and what the articulated test rotor
+/// reached by flapping. Returns the trimmed inputs and [C_T, λ_m, C_Ms, C_Mc].
+fn moment_trim(r: &Rotor, mut inp: RotorInputs, target: f64) -> (RotorInputs, [f64; 4]) {
+    let resid = |inp: &RotorInputs| {
+        let a = averages_with_moments(r, inp, 6, 2);
+        ([a[0] - target, a[2], a[3]], a)
+    };
+    let set = |inp: &mut RotorInputs, u: [f64; 3]| {
+        inp.collective = u[0];
+        inp.cyclic_cos = u[1];
+        inp.cyclic_sin = u[2];
+    };
+    let mut u = [inp.collective, inp.cyclic_cos, inp.cyclic_sin];
+    let (mut f, mut a) = resid(&inp);
+    for _ in 0..8 {
+        if f.iter().all(|v| v.abs() < 1e-3 * target) {
+            break;
+        }
+        let d = 1e-3;
+        let mut jac = [[0.0; 3]; 3];
+        for c in 0..3 {
+            let mut up = u;
+            up[c] += d;
+            let mut ip = inp;
+            set(&mut ip, up);
+            let (fp, _) = resid(&ip);
+            for row in 0..3 {
+                jac[row][c] = (fp[row] - f[row]) / d;
+            }
+        }
+        // Cramer's rule for the 3 × 3 step.
+        let det = |m: [[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let d0 = det(jac);
+        for c in 0..3 {
+            let mut m = jac;
+            for row in 0..3 {
+                m[row][c] = -f[row];
+            }
+            u[c] += det(m) / d0;
+        }
+        set(&mut inp, u);
+        (f, a) = resid(&inp);
+    }
+    (inp, a)
+}
+
+/// Glauert's λ_i = C_T / (2√(μ² + (λ_f + λ_i)²)), Newton.
+fn glauert(ct: f64, mu: f64, lf: f64) -> f64 {
+    let mut li = 0.02;
+    for _ in 0..50 {
+        let s = (mu * mu + (lf + li).powi(2)).sqrt();
+        let f = li - ct / (2.0 * s);
+        let df = 1.0 + ct * (lf + li) / (2.0 * s.powi(3));
+        li -= f / df;
+    }
+    li
 }
 
 /// Hover: λ_m = √(C_T/2) within 0.5 % for the uniform and Pitt–Peters models (their mean
@@ -70,9 +145,14 @@ fn hover_mean_inflow_is_momentum_theory() {
     }
 }
 
-/// Forward flight, the NASA cases of rotor-inflow.md §6.2 (μ = 0.15, 0.23, 0.35 with the test
-/// cyclic and collective): the mean inflow against Glauert's formula with the model's own C_T,
-/// asserted for the uniform model, measured and printed for the others.
+/// Forward flight, the NASA cases of rotor-inflow.md §6.2 (μ = 0.15, 0.23, 0.35): the mean
+/// inflow against Glauert's formula with the model's own C_T, within 5 % for every model.
+///
+/// The rotor is moment-trimmed (collective and both cyclics: C_T = 0.0064, zero hub moments).
+/// Glauert's momentum theory is the mean inflow of a disk that carries thrust only; Pitt–Peters
+/// and Peters–He also couple λ_0 to the pitch moment (L_{0,c} = −(15π/64)X/V, §3.6), which is a
+/// real effect of the skewed wake, not an error: with the test cyclic on this rigid rotor
+/// (C_Mc ≈ −0.08 C_T at μ = 0.35) it moves λ_m 6–18 % away from Glauert — printed below.
 #[test]
 fn forward_flight_mean_inflow_against_glauert() {
     let cases = [
@@ -83,57 +163,53 @@ fn forward_flight_mean_inflow_against_glauert() {
     for (name, m) in models() {
         let r = rotor(m);
         for (v, a_s, th0, th1c, th1s) in cases {
-            let mut inp = RotorInputs {
+            let inp = RotorInputs {
                 v_inf: v,
                 shaft_angle: f64::to_radians(a_s),
-                collective: f64::to_radians(th0),
+                collective: f64::to_radians(th0 - 2.5),
                 cyclic_cos: f64::to_radians(th1c),
                 cyclic_sin: f64::to_radians(th1s),
                 ..RotorInputs::default()
             };
-            // Collective trimmed (secant) to the test C_T = 0.0064, as in §7.2: the mapped test
-            // cyclic then leaves small hub moments.
-            let target = 0.0064;
-            let (mut t0, mut t1) = (inp.collective - 0.03, inp.collective);
-            inp.collective = t0;
-            let mut f0 = averages(&r, &inp, 6, 2).0 - target;
-            let mut res = (0.0, 0.0);
-            for _ in 0..8 {
-                inp.collective = t1;
-                res = averages(&r, &inp, 6, 2);
-                let f1 = res.0 - target;
-                if f1.abs() < 1e-6 {
-                    break;
-                }
-                let t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
-                (t0, f0, t1) = (t1, f1, t2);
-            }
-            let (ct, lam) = res;
             let tip = inp.omega * r.params.geometry.radius;
             let mu = inp.v_inplane() / tip;
             let lf = inp.v_through() / tip;
-            // Glauert: λ_i = C_T / (2√(μ² + (λ_f + λ_i)²)), Newton.
-            let mut li = 0.02;
-            for _ in 0..50 {
-                let s = (mu * mu + (lf + li).powi(2)).sqrt();
-                let f = li - ct / (2.0 * s);
-                let df = 1.0 + ct * (lf + li) / (2.0 * s.powi(3));
-                li -= f / df;
-            }
+            let (trimmed, a) = moment_trim(&r, inp, 0.0064);
+            let (ct, lam) = (a[0], a[1]);
+            let li = glauert(ct, mu, lf);
             let err = lam / li - 1.0;
             println!(
-                "{name} mu {mu:.3}: theta0 {:.3} deg, CT {ct:.5}, lambda_m {lam:.5}, Glauert {li:.5}, error {:+.2} %",
-                inp.collective.to_degrees(),
+                "{name} mu {mu:.3}: trim theta0 {:.3} theta1c {:.3} theta1s {:.3} deg, CT {ct:.5}, CMs {:.1e}, CMc {:.1e}, lambda_m {lam:.5}, Glauert {li:.5}, error {:+.2} %",
+                trimmed.collective.to_degrees(),
+                trimmed.cyclic_cos.to_degrees(),
+                trimmed.cyclic_sin.to_degrees(),
+                a[2],
+                a[3],
                 100.0 * err
             );
-            // The uniform model's equilibrium is Glauert's equation itself (to the 4/rev ripple
-            // of C_T). Pitt–Peters and Peters–He couple λ_m to the hub moments that the rigid
-            // rotor with the test cyclic carries; their differences are reported here and
-            // still under study (open issue on the 3-D rotor: Peters–He is 7 % above the
-            // §7.2 oracle λ_m at μ = 0.15), so only the uniform model is asserted.
-            if name == "uniform" {
-                assert!(err.abs() < 0.005, "{name} mu {mu}: {err}");
-            }
+            assert!(
+                (ct / 0.0064 - 1.0).abs() < 0.01,
+                "{name}: trim failed, CT {ct}"
+            );
+            assert!(
+                a[2].abs() < 1e-5 && a[3].abs() < 1e-5,
+                "{name}: moment trim failed"
+            );
+            // 5 %: the issue's bound. The uniform model's equilibrium is Glauert's equation
+            // itself (0.5 %, the 4/rev ripple of C_T); Peters–He's λ_m = √3 α_1^0 also feels
+            // the radial and higher-harmonic states through the skewed-wake coupling.
+            let tol = if name == "uniform" { 0.005 } else { 0.05 };
+            assert!(err.abs() < tol, "{name} mu {mu}: {err}");
+            // With the test cyclic instead (collective trimmed only), for the record.
+            let mut fixed = inp;
+            fixed.collective = trimmed.collective;
+            let b = averages_with_moments(&r, &fixed, 6, 2);
+            println!(
+                "    with the test cyclic and the same collective: CT {:.5}, CMc/CT {:+.3}, lambda_m/Glauert {:+.2} %",
+                b[0],
+                b[3] / b[0],
+                100.0 * (b[1] / glauert(b[0], mu, lf) - 1.0)
+            );
         }
     }
 }
@@ -278,7 +354,7 @@ fn nasa_inflow_comparison() {
     for (file, v, a_s, th1c, th1s, th0) in cases {
         let meas = nasa_points(file);
         let fm = lsq(&meas);
-        let mut inp = RotorInputs {
+        let inp = RotorInputs {
             v_inf: v,
             shaft_angle: f64::to_radians(a_s),
             collective: f64::to_radians(th0),
@@ -286,19 +362,10 @@ fn nasa_inflow_comparison() {
             cyclic_sin: f64::to_radians(th1s),
             ..RotorInputs::default()
         };
-        // trim the collective to C_T = 0.0064 (secant)
-        let (mut t0, mut t1) = (inp.collective - 0.03, inp.collective);
-        inp.collective = t0;
-        let mut f0 = averages(&r, &inp, 6, 2).0 - 0.0064;
-        for _ in 0..8 {
-            inp.collective = t1;
-            let f1 = averages(&r, &inp, 6, 2).0 - 0.0064;
-            if f1.abs() < 1e-6 {
-                break;
-            }
-            let t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
-            (t0, f0, t1) = (t1, f1, t2);
-        }
+        // Moment trim to C_T = 0.0064 (collective and cyclic, zero hub moments): the test rotor
+        // was articulated and trimmed to small flapping, i.e. its hub carried no moment; the
+        // rigid model rotor with the test's shaft-referenced cyclic would (rotor-inflow.md §5.3).
+        let (inp, _) = moment_trim(&r, inp, 0.0064);
         // Time-averaged inflow states over two revolutions.
         let mut ws = r.workspace();
         let mut s = r.initial_state(&inp, 0.0, &mut ws);
@@ -336,6 +403,7 @@ fn nasa_inflow_comparison() {
             inp.collective.to_degrees(), fm[0], fp[0], fm[1], fp[1], fm[2], fp[2]
         );
         assert!(fm[1] > 0.0 && fp[1] > 0.0, "fore-aft gradient sign");
+        assert!(fm[2] < 0.0 && fp[2] < 0.0, "lateral gradient sign");
         if mu >= 0.2 {
             assert!(
                 le_model < 0.0 && le_meas < 0.0,

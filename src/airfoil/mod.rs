@@ -12,7 +12,10 @@
 //! A look-up does no search: every curve carries a uniform bucket index built at load time
 //! ([`Curve::eval`] is O(1) and exact).
 
+mod grid;
 mod parse;
+
+pub use grid::{GridTable, MachSlot};
 
 pub use parse::{parse_c81, parse_csv, TableError};
 

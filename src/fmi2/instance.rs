@@ -97,7 +97,7 @@ pub struct Snapshot {
 
 /// Magic, version and layout of serialised FMU states.
 const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
-pub const STATE_VERSION: u32 = 1;
+pub const STATE_VERSION: u32 = 2;
 
 /// An FMU instance.
 pub struct Instance {

@@ -381,7 +381,7 @@ impl SectionQty {
             SectionQty::FNormal => s.load.f_normal,
             SectionQty::FInplane => s.load.f_inplane,
             SectionQty::MPitch => s.load.m_pitch,
-            SectionQty::Sweep => s.kin.sweep,
+            SectionQty::Sweep => s.kin.sweep(),
             SectionQty::Mach => s.kin.mach,
         }
     }
@@ -560,6 +560,7 @@ impl FmuParams {
                 )),
             },
             unsteady_sections: self.unsteady_sections,
+            inflow_blade_passage: false,
             stall: None,
         }
     }
@@ -617,6 +618,7 @@ impl Model {
                 x: Vec::new(),
                 stall: Vec::new(),
                 events: Vec::new(),
+                history: Default::default(),
             },
             outputs: RotorOutputs::default(),
             outputs_valid: false,

@@ -66,34 +66,41 @@ pub struct SectionKinematics {
     pub theta_dot: f64,
     /// Angle of attack α = θ − φ wrapped into [−π, π] (rad).
     pub alpha: f64,
-    /// Sweep angle Λ = atan2(U_R, |U_T|) (rad).
-    pub sweep: f64,
     /// Section Mach number √(U_T² + U_P² + U_R²)/a∞.
     pub mach: f64,
 }
 
-/// Kinematics at blade azimuth ψ (rad), station r (m, with twist θ_tw at that station) and local
-/// induced velocity v_i (m/s, positive down). Rigid blade, zero flap (rotor-inflow.md §2.2).
+impl SectionKinematics {
+    /// Sweep angle Λ = atan2(U_R, |U_T|) (rad), §2.3 (the hot path uses cos Λ from the
+    /// velocities instead).
+    pub fn sweep(&self) -> f64 {
+        self.ur.atan2(self.ut.abs())
+    }
+}
+
+/// Kinematics at blade azimuth ψ (given as (sin ψ, cos ψ), computed once per blade), station r (m,
+/// with twist θ_tw at that station) and local induced velocity v_i (m/s, positive down). Rigid
+/// blade, zero flap (rotor-inflow.md §2.2).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub fn section(
     inp: &RotorInputs,
     v_inplane: f64,
     v_through: f64,
-    psi: f64,
+    (s, c): (f64, f64),
     r: f64,
     twist: f64,
     v_induced: f64,
     speed_of_sound: f64,
 ) -> SectionKinematics {
-    let (s, c) = psi.sin_cos();
     let ut = inp.omega * r + v_inplane * s;
     let up = v_through + v_induced;
     let ur = v_inplane * c;
     let theta = inp.collective + twist + inp.cyclic_cos * c + inp.cyclic_sin * s;
     // §2.1: θ* = −θ_1c sin ψ + θ_1s cos ψ with inputs held over the step; θ̇ = Ω θ*.
     let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c);
-    let speed = ut.hypot(up);
+    // (no overflow concern at rotor speeds: plain square roots, not hypot)
+    let speed = (ut * ut + up * up).sqrt();
     let phi = up.atan2(ut);
     SectionKinematics {
         ut,
@@ -104,7 +111,6 @@ pub fn section(
         theta,
         theta_dot,
         alpha: wrap_angle(theta - phi),
-        sweep: ur.atan2(ut.abs()),
         mach: (speed * speed + ur * ur).sqrt() / speed_of_sound,
     }
 }
@@ -123,16 +129,16 @@ mod tests {
         };
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let r = 0.5;
-        let adv = section(&inp, vx, vz, PI / 2.0, r, 0.0, 2.0, 340.0);
-        let ret = section(&inp, vx, vz, 1.5 * PI, r, 0.0, 2.0, 340.0);
+        let adv = section(&inp, vx, vz, (PI / 2.0).sin_cos(), r, 0.0, 2.0, 340.0);
+        let ret = section(&inp, vx, vz, (1.5 * PI).sin_cos(), r, 0.0, 2.0, 340.0);
         assert!((adv.ut - (inp.omega * r + 40.0)).abs() < 1e-9);
         assert!((ret.ut - (inp.omega * r - 40.0)).abs() < 1e-9);
         // θ_1s < 0 lowers pitch on the advancing side.
         assert!(adv.theta < ret.theta);
         assert!(ret.alpha > adv.alpha);
         // At ψ = 0 the radial flow is outboard (free stream blows towards the tail).
-        let tail = section(&inp, vx, vz, 0.0, r, 0.0, 0.0, 340.0);
-        assert!((tail.ur - 40.0).abs() < 1e-12 && tail.sweep > 0.0);
+        let tail = section(&inp, vx, vz, (0.0f64).sin_cos(), r, 0.0, 0.0, 340.0);
+        assert!((tail.ur - 40.0).abs() < 1e-12 && tail.sweep() > 0.0);
     }
 
     #[test]
@@ -141,7 +147,7 @@ mod tests {
             v_inf: 80.0,
             ..RotorInputs::default()
         };
-        let k = section(&inp, 80.0, 0.0, 1.5 * PI, 0.1, 0.0, 1.0, 340.0);
+        let k = section(&inp, 80.0, 0.0, (1.5 * PI).sin_cos(), 0.1, 0.0, 1.0, 340.0);
         assert!(k.ut < 0.0);
         assert!(k.alpha.abs() > PI / 2.0, "{}", k.alpha);
     }

@@ -20,7 +20,12 @@ pub struct SectionLoad {
 #[inline]
 pub fn section_load(k: &SectionKinematics, c: &Coeffs, rho: f64, chord: f64) -> SectionLoad {
     let q = 0.5 * rho * k.speed * k.speed * chord;
-    let (s, co) = k.phi.sin_cos();
+    // sin φ, cos φ of φ = atan2(U_P, U_T), without trigonometry.
+    let (s, co) = if k.speed > 0.0 {
+        (k.up / k.speed, k.ut / k.speed)
+    } else {
+        (0.0, 1.0)
+    };
     SectionLoad {
         f_normal: q * (c.cl * co - c.cd * s),
         f_inplane: q * (c.cl * s + c.cd * co),
@@ -43,8 +48,7 @@ pub struct RotorTotals {
 
 impl RotorTotals {
     #[inline]
-    pub fn add(&mut self, l: &SectionLoad, r: f64, dr: f64, psi: f64) {
-        let (s, c) = psi.sin_cos();
+    pub fn add(&mut self, l: &SectionLoad, r: f64, dr: f64, (s, c): (f64, f64)) {
         self.thrust += l.f_normal * dr;
         self.torque += l.f_inplane * r * dr;
         self.hub_roll += l.f_normal * r * s * dr;

@@ -4,8 +4,10 @@
 //!
 //! State is a plain value ([`RotorState`]): time and a flat vector `x` laid out by
 //! [`StateLayout`] — `x[0]` the azimuth ψ of blade 1 (∫Ω dt), then the inflow states (m/s).
-//! [`Rotor::advance`] takes the state in and gives it out, sub-stepping with RK4 so that no
-//! internal step exceeds `max_azimuth_step` of azimuth.
+//! [`Rotor::advance`] takes the state in and gives it out, sub-stepping so that no internal step
+//! exceeds `max_azimuth_step` of azimuth: one evaluation of the blade sections per internal step
+//! (second-order Adams–Bashforth on the inflow states, the stall filters advanced exactly with a
+//! mid-step forcing), see [`Rotor::advance`].
 
 pub mod geometry;
 pub mod inflow;
@@ -16,8 +18,7 @@ pub use geometry::{GeometryParams, Segments};
 pub use kinematics::{RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 
-use crate::airfoil::{AirfoilTable, Coeffs};
-use crate::integrate::{rk4_step, Rk4Buffers};
+use crate::airfoil::{AirfoilTable, Coeffs, GridTable};
 use crate::section;
 use crate::section::stall::{Deficiency, StallEvents, StallParams, N_STALL};
 use inflow::{mass_flow, InflowModel, UniformInflow};
@@ -38,6 +39,12 @@ pub struct RotorParams {
     /// Add the attached-flow unsteady terms of the section model (pitch rate, apparent mass) to
     /// the quasi-steady table loads; false = purely quasi-steady sections.
     pub unsteady_sections: bool,
+    /// Peters–He: force the harmonics m ≥ Q with the raw Q-blade sum. Off by default: for
+    /// m ≥ Q the blade sum aliases the blades' own mean load onto a blade-locked inflow (for
+    /// m = Q, Σ_q L_q cos(Qψ_q) = cos(Qψ) Σ_q L_q), i.e. the near field of each blade's bound
+    /// vortex, which the section model's lift theory already contains (docs/model.md §5).
+    #[serde(default)]
+    pub inflow_blade_passage: bool,
     /// The dynamic stall layer of every segment (airloads-2d.md §5–6); None = quasi-static stall
     /// (the static table).
     pub stall: Option<StallParams>,
@@ -53,6 +60,7 @@ impl RotorParams {
             max_azimuth_step: 2f64.to_radians(),
             inflow: InflowModel::Uniform(UniformInflow::default()),
             unsteady_sections: true,
+            inflow_blade_passage: false,
             stall: None,
         }
     }
@@ -92,6 +100,21 @@ pub struct RotorState {
     /// Stall events per section.
     #[serde(default)]
     pub events: Vec<StallEvents>,
+    /// Multistep history of the integrator (empty at the start and after a change of inputs).
+    #[serde(default)]
+    pub history: History,
+}
+
+/// What the second-order one-evaluation integrator remembers from the previous internal step:
+/// the derivative of `x`, the step size, the inputs it was evaluated with and each section's
+/// stall deficiencies (for the mid-step extrapolation of the filter forcing).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct History {
+    pub valid: bool,
+    pub dt: f64,
+    pub inputs: Option<RotorInputs>,
+    pub rate: Vec<f64>,
+    pub deficiency: Vec<Deficiency>,
 }
 
 /// Everything evaluated at one section.
@@ -105,6 +128,10 @@ pub struct SectionResult {
     pub deficiency: Deficiency,
     /// Forward flow with the stall layer active (U_T > 0, |α| ≤ 90°).
     pub stall_active: bool,
+    /// With the stall layer: the static stall angle at this Mach number and sweep (rad), and
+    /// the sweep slow-down factor of the filter rates.
+    pub alpha_ss: f64,
+    pub slow_down: f64,
 }
 
 /// Outputs of the rotor at one instant. Per-section arrays are indexed q·K + j (blade-major).
@@ -146,9 +173,12 @@ impl std::fmt::Display for StepError {
 /// Scratch space for a rotor: RK4 stages and the per-section results of the last evaluation.
 #[derive(Debug, Clone)]
 pub struct Workspace {
-    rk: Rk4Buffers,
     sections: Vec<SectionResult>,
+    /// Derivative at the start of the step and at the Heun predictor.
+    rate: Vec<f64>,
+    rate2: Vec<f64>,
     x: Vec<f64>,
+    trial: Option<RotorState>,
     inflow: InflowScratch,
     /// Number of right-hand-side evaluations at which the momentum closure hit its floor.
     pub clamp_events: u64,
@@ -177,11 +207,16 @@ pub struct Rotor {
     pub params: RotorParams,
     pub segments: Segments,
     pub airfoil: AirfoilTable,
+    /// The airfoil table on one common α grid (the hot-path look-up; built from `airfoil`).
+    grid: GridTable,
     pub layout: StateLayout,
     /// Peters–He: φ_i(r̄_k) per segment k and state i (row-major K × n), and each state's
     /// harmonic m and whether it is a sine state.
     shape: Vec<f64>,
     harmonic: Vec<(usize, bool)>,
+    /// The forcing weights ε_m φ_i(r̄_k) Δr̄_k (§3.4), zero for the harmonics that are not forced
+    /// (m ≥ Q unless `inflow_blade_passage`), same layout as `shape`.
+    force_weight: Vec<f64>,
 }
 
 impl Rotor {
@@ -190,10 +225,12 @@ impl Rotor {
         Rotor {
             segments: Segments::new(&params.geometry),
             params,
+            grid: GridTable::new(&airfoil),
             airfoil,
             layout,
             shape: Vec::new(),
             harmonic: Vec::new(),
+            force_weight: Vec::new(),
         }
         .with_inflow_tables()
     }
@@ -209,10 +246,22 @@ impl Rotor {
                 })
                 .collect();
             self.shape = Vec::with_capacity(self.segments.rbar.len() * n);
-            for &rb in &self.segments.rbar {
+            self.force_weight = Vec::with_capacity(self.segments.rbar.len() * n);
+            let q = self.params.geometry.n_blades;
+            let radius = self.params.geometry.radius;
+            for (k, &rb) in self.segments.rbar.iter().enumerate() {
                 for i in 0..n {
                     let (r, j, _) = ph.state(i);
-                    self.shape.push(inflow::peters_he::shape(r, j, rb));
+                    let phi = inflow::peters_he::shape(r, j, rb);
+                    self.shape.push(phi);
+                    let eps = if r == 0 { 0.5 } else { 1.0 };
+                    let forced = (r as usize) < q || self.params.inflow_blade_passage;
+                    let w = if forced {
+                        eps * phi * self.segments.dr[k] / radius
+                    } else {
+                        0.0
+                    };
+                    self.force_weight.push(w);
                 }
             }
         }
@@ -251,30 +300,51 @@ impl Rotor {
         t
     }
 
-    /// Induced velocity (m/s, down) at segment k of a blade at azimuth ψ (trig = Self::trig(ψ)).
+    /// Per-blade factors of the induced velocity at azimuth ψ (trig = Self::trig(ψ)): for
+    /// Peters–He w_i = s_i cos/sin(m_i ψ), so that the induced velocity at segment k is the dot
+    /// product of w with the precomputed shape row φ_i(r̄_k) (contiguous, no branch per state);
+    /// for the other models w holds (λ_0, λ_1-weight) as used by [`Self::induced`].
     #[inline]
-    fn induced(&self, s: &[f64], k: usize, rbar: f64, trig: &[(f64, f64); 9]) -> f64 {
+    fn blade_weights(&self, s: &[f64], trig: &[(f64, f64); 9], w: &mut [f64; 64]) {
         match &self.params.inflow {
-            InflowModel::Uniform(_) => s[0],
+            InflowModel::Uniform(_) => w[0] = s[0],
             InflowModel::PittPeters(_) => {
                 let (cs, sn) = trig[1];
-                s[0] + rbar * (s[1] * sn + s[2] * cs)
+                w[0] = s[0];
+                w[1] = s[1] * sn + s[2] * cs;
             }
             InflowModel::PetersHe(_) => {
-                let n = self.harmonic.len();
-                let row = &self.shape[k * n..(k + 1) * n];
-                let mut v = 0.0;
-                for i in 0..n {
-                    let (m, sine) = self.harmonic[i];
+                for (i, &(m, sine)) in self.harmonic.iter().enumerate() {
                     let t = if sine { trig[m].1 } else { trig[m].0 };
-                    v += row[i] * t * s[i];
+                    w[i] = s[i] * t;
                 }
-                v
             }
         }
     }
 
-    /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k.
+    /// Induced velocity (m/s, down) at segment k (radius r̄) from the blade factors w.
+    #[inline]
+    fn induced_w(&self, w: &[f64; 64], k: usize, rbar: f64) -> f64 {
+        match &self.params.inflow {
+            InflowModel::Uniform(_) => w[0],
+            InflowModel::PittPeters(_) => w[0] + rbar * w[1],
+            InflowModel::PetersHe(_) => {
+                let n = self.harmonic.len();
+                let row = &self.shape[k * n..(k + 1) * n];
+                row.iter().zip(&w[..n]).map(|(a, b)| a * b).sum()
+            }
+        }
+    }
+
+    /// Induced velocity (m/s, down) at segment k of a blade at azimuth ψ (trig = Self::trig(ψ)).
+    fn induced(&self, s: &[f64], k: usize, rbar: f64, trig: &[(f64, f64); 9]) -> f64 {
+        let mut w = [0.0; 64];
+        self.blade_weights(s, trig, &mut w);
+        self.induced_w(&w, k, rbar)
+    }
+
+    /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k,
+    /// with the precomputed weights ε_m φ Δr̄ (zero for the harmonics that are not forced).
     fn ph_forcing(&self, x: &[f64], sections: &[SectionResult], tau: &mut [f64]) {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
@@ -284,20 +354,19 @@ impl Rotor {
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
+            // Σ_k L_qk w_ki for each state i, then one trig factor per state and blade.
+            let mut acc = [0.0f64; 64];
             for k in 0..nk {
-                let l = sections[q * nk + k].load.f_normal * self.segments.dr[k] / g.radius;
-                let row = &self.shape[k * n..(k + 1) * n];
+                let l = sections[q * nk + k].load.f_normal;
+                let row = &self.force_weight[k * n..(k + 1) * n];
                 for i in 0..n {
-                    let (m, sine) = self.harmonic[i];
-                    let t = if m == 0 {
-                        0.5
-                    } else if sine {
-                        trig[m].1
-                    } else {
-                        trig[m].0
-                    };
-                    tau[i] += c * l * row[i] * t;
+                    acc[i] += l * row[i];
                 }
+            }
+            for i in 0..n {
+                let (m, sine) = self.harmonic[i];
+                let t = if sine { trig[m].1 } else { trig[m].0 };
+                tau[i] += c * acc[i] * t;
             }
         }
     }
@@ -305,9 +374,11 @@ impl Rotor {
     pub fn workspace(&self) -> Workspace {
         let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
         Workspace {
-            rk: Rk4Buffers::new(self.layout.len),
             sections: vec![SectionResult::default(); n],
+            rate: vec![0.0; self.layout.len],
+            rate2: vec![0.0; self.layout.len],
             x: vec![0.0; self.layout.len],
+            trial: None,
             inflow: InflowScratch {
                 tau: vec![0.0; self.layout.n_inflow],
                 mat: (
@@ -342,6 +413,8 @@ impl Rotor {
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
+            let mut w = [0.0; 64];
+            self.blade_weights(si, &trig, &mut w);
             for j in 0..nk {
                 let i = q * nk + j;
                 let s = &mut sections[i];
@@ -349,10 +422,10 @@ impl Rotor {
                     inp,
                     vx,
                     vz,
-                    psi,
+                    (trig[1].1, trig[1].0),
                     self.segments.r[j],
                     self.segments.twist[j],
-                    self.induced(si, j, self.segments.rbar[j], &trig),
+                    self.induced_w(&w, j, self.segments.rbar[j]),
                     self.params.speed_of_sound,
                 );
                 s.stall_active = false;
@@ -363,8 +436,9 @@ impl Rotor {
                 } else {
                     0.0
                 };
-                // The table's derived quantities at this Mach number, once per section.
-                let d = self.airfoil.derived(s.kin.mach);
+                // The table's Mach bracket and derived quantities, once per section.
+                let slot = self.grid.slot(s.kin.mach);
+                let d = self.grid.derived_at(slot);
                 let (d_cl, d_cm) = if self.params.unsteady_sections && w > 0.0 {
                     let (a, m) = self.unsteady_increments(inp, &s.kin, trig[1], vx, &d);
                     (w * a, w * m)
@@ -386,10 +460,13 @@ impl Rotor {
                             + w * b * s.kin.theta_dot / s.kin.speed.max(section::MIN_SPEED);
                         let ev = &events[i];
                         let look = a_eff + p.hysteresis_shift(ev, ev.last_rate);
-                        let (stretch, _) = p.sweep_factors(s.kin.sweep);
+                        // cos Λ = |U_T|/√(U_T² + U_R²) (Λ = atan2(U_R, |U_T|), §2.3).
+                        let cos_sweep =
+                            s.kin.ut / (s.kin.ut * s.kin.ut + s.kin.ur * s.kin.ur).sqrt();
+                        let (stretch, delay) = p.sweep_factors_cos(cos_sweep);
                         let st = self
-                            .airfoil
-                            .coeffs(d.alpha0 + (look - d.alpha0) / stretch, s.kin.mach);
+                            .grid
+                            .coeffs_at(d.alpha0 + (look - d.alpha0) / stretch, slot);
                         let def = Deficiency {
                             lift: 2.0 * PI * f_l * (look - d.alpha0) - st.cl,
                             moment: d.cm0 - st.cm,
@@ -401,37 +478,48 @@ impl Rotor {
                         s.alpha_eff = a_eff;
                         s.deficiency = def;
                         s.stall_active = true;
+                        s.alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
+                        s.slow_down = delay;
                     }
                     _ => {
-                        s.coeffs = section::quasi_steady(&self.airfoil, &s.kin);
+                        s.coeffs = if s.kin.speed < section::MIN_SPEED {
+                            Coeffs::default()
+                        } else {
+                            self.grid.coeffs_at(s.kin.alpha, slot)
+                        };
                         s.coeffs.cl += d_cl;
                         s.coeffs.cm += d_cm;
                     }
                 }
                 s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
-                totals.add(&s.load, self.segments.r[j], self.segments.dr[j], psi);
+                totals.add(
+                    &s.load,
+                    self.segments.r[j],
+                    self.segments.dr[j],
+                    (trig[1].1, trig[1].0),
+                );
             }
         }
         totals
     }
 
-    /// Advances the stall layer of every section over dt after an RK4 step (operator
-    /// splitting): the filters exactly with the deficiencies of the new state (frozen over the
-    /// step), then the events; on the way out of reverse flow the filters restart quasi-static.
-    fn advance_stall(
-        &self,
-        inp: &RotorInputs,
-        x: &[f64],
-        state: &mut RotorState,
-        dt: f64,
-        ws: &mut Workspace,
-    ) {
+    /// Advances the stall layer of every section over dt from the evaluation at the start of the
+    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, `advance_exact`) with
+    /// the deficiency extrapolated to mid-step from the previous step's — second order in dt,
+    /// and no step-size limit however fast the filters are — then the events; on the way out of
+    /// reverse flow the filters restart quasi-static.
+    fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &Workspace) {
         let Some(p) = &self.params.stall else { return };
-        self.eval_sections(inp, x, &state.stall, &state.events, &mut ws.sections);
         let b = 0.5 * self.params.geometry.chord;
+        let h = &mut state.history;
+        let extrapolate = h.valid && h.deficiency.len() == ws.sections.len() && h.dt > 0.0;
+        let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
+        h.deficiency
+            .resize(ws.sections.len(), Deficiency::default());
         for (i, s) in ws.sections.iter().enumerate() {
             let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
             let ev = &mut state.events[i];
+            let prev = std::mem::replace(&mut h.deficiency[i], s.deficiency);
             if !s.stall_active {
                 ev.reverse = true;
                 continue;
@@ -442,12 +530,14 @@ impl Rotor {
                 ev.last_alpha = s.alpha_eff;
                 continue;
             }
+            let mid = Deficiency {
+                lift: s.deficiency.lift + ratio * (s.deficiency.lift - prev.lift),
+                moment: s.deficiency.moment + ratio * (s.deficiency.moment - prev.moment),
+            };
             let dsigma = s.kin.speed * dt / b;
-            let (_, f_d) = p.sweep_factors(s.kin.sweep);
             // Pulse timing in semichords travelled, accumulated per section.
             let f_s = p.pulse(ev, ev.pulse_clock);
-            p.advance_exact(xs, s.deficiency, f_s, dsigma, f_d);
-            ev.pulse_clock += dsigma;
+            p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
             let rate = if dsigma > 0.0 {
                 (s.alpha_eff - ev.last_alpha) / dsigma
             } else {
@@ -455,11 +545,9 @@ impl Rotor {
             };
             ev.last_rate = rate;
             ev.last_alpha = s.alpha_eff;
-            let d = self.airfoil.derived(s.kin.mach);
-            let (stretch, _) = p.sweep_factors(s.kin.sweep);
-            let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
             let clock = ev.pulse_clock;
-            p.update_events(ev, clock, s.alpha_eff, rate, alpha_ss);
+            p.update_events(ev, clock, s.alpha_eff, rate, s.alpha_ss);
+            ev.pulse_clock += dsigma;
         }
     }
 
@@ -693,6 +781,7 @@ impl Rotor {
             x,
             stall: Vec::new(),
             events: Vec::new(),
+            history: History::default(),
         };
         if let Some(p) = &self.params.stall {
             // Stall filters at their quasi-static values for the initial kinematics.
@@ -717,7 +806,7 @@ impl Rotor {
     }
 
     /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
-    /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ 1).
+    /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ ½).
     pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
         let by_azimuth = inp.omega.abs() * h / self.params.max_azimuth_step;
         let l = self.layout;
@@ -747,7 +836,8 @@ impl Rotor {
                 (4.0 + 3.0 * qp) * mf.vt.max(mf.v) / r
             }
         };
-        let n = by_azimuth.max(rate * h).ceil();
+        // Adams–Bashforth 2 is stable for rate·dt < 1 on the real axis; keep a factor 2 margin.
+        let n = by_azimuth.max(2.0 * rate * h).ceil();
         if n.is_finite() {
             (n as usize).max(1)
         } else {
@@ -757,6 +847,18 @@ impl Rotor {
 
     /// Advances `state` by `h` seconds with inputs held constant (zero-order hold). On failure the
     /// state is unchanged.
+    ///
+    /// Each internal step evaluates the blade sections once, at its start (rotor-inflow.md §4.1:
+    /// kinematics, section loads, forcing), and then
+    /// * advances the stall filters exactly over the step ([`Self::advance_stall`]);
+    /// * advances ψ, the inflow states (and any other states in `x`) with the variable-step
+    ///   second-order Adams–Bashforth formula x += dt[(1 + r/2) f_n − (r/2) f_{n−1}],
+    ///   r = dt/dt_{n−1}, whose history lives in the state (so save/restore stays exact). With no
+    ///   history — the first step, or inputs changed at a communication point — it takes a Heun
+    ///   step (two evaluations).
+    ///
+    /// One evaluation per step instead of RK4's four: the section evaluation is the whole cost,
+    /// and the inflow dynamics are slow on the step (rate·dt ≤ ½ is enforced in `substeps`).
     pub fn advance(
         &self,
         inp: &RotorInputs,
@@ -766,45 +868,103 @@ impl Rotor {
     ) -> Result<(), StepError> {
         let n = self.substeps(inp, state, h);
         let dt = h / n as f64;
-        // Work on a copy: on failure the caller's state is unchanged.
-        let mut st = state.clone();
-        let mut x = std::mem::take(&mut ws.x);
-        x.copy_from_slice(&state.x);
+        // Work on a copy (buffers reused): on failure the caller's state is unchanged.
+        let mut st = ws.trial.take().unwrap_or_else(|| state.clone());
+        st.clone_from(state);
         let mut clamps = 0u64;
+        let len = self.layout.len;
         for i in 0..n {
             let t = state.time + i as f64 * dt;
-            let sections = &mut ws.sections;
-            let scratch = &mut ws.inflow;
-            let (stall, events) = (&st.stall, &st.events);
-            rk4_step(&mut x, t, dt, &mut ws.rk, |_, xs, dx| {
-                if self.rhs(inp, xs, stall, events, dx, sections, scratch) {
+            if self.rhs_at(inp, &st.x, &st.stall, &st.events, ws, false) {
+                clamps += 1;
+            }
+            let same_inputs = st.history.inputs.as_ref() == Some(inp);
+            let multistep = st.history.valid && same_inputs && st.history.rate.len() == len;
+            // Stall filters over [t, t + dt] from the evaluation at t.
+            if !same_inputs {
+                st.history.deficiency.clear();
+            }
+            self.advance_stall(&mut st, dt, ws);
+            if multistep {
+                let r = dt / st.history.dt;
+                let (a, b) = (1.0 + 0.5 * r, 0.5 * r);
+                for k in 0..len {
+                    st.x[k] += dt * (a * ws.rate[k] - b * st.history.rate[k]);
+                }
+            } else {
+                // Heun: predictor, then the trapezoidal corrector with the derivative there.
+                ws.x.clear();
+                ws.x.extend(st.x.iter().zip(&ws.rate).map(|(x, f)| x + dt * f));
+                let xp = std::mem::take(&mut ws.x);
+                if self.rhs_at(inp, &xp, &st.stall, &st.events, ws, true) {
                     clamps += 1;
                 }
-            });
-            self.advance_stall(inp, &x, &mut st, dt, ws);
-            let bad = x
-                .iter()
-                .position(|v| !v.is_finite())
-                .map(|k| format!("state {k}"))
-                .or_else(|| {
-                    st.stall
-                        .iter()
-                        .position(|v| !v.is_finite())
-                        .map(|k| format!("stall state {k}"))
-                });
+                ws.x = xp;
+                for k in 0..len {
+                    st.x[k] += 0.5 * dt * (ws.rate[k] + ws.rate2[k]);
+                }
+            }
+            st.history.rate.clear();
+            st.history.rate.extend_from_slice(&ws.rate);
+            st.history.dt = dt;
+            st.history.inputs = Some(*inp);
+            st.history.valid = true;
+            let bad =
+                st.x.iter()
+                    .position(|v| !v.is_finite())
+                    .map(|k| format!("state {k}"))
+                    .or_else(|| {
+                        st.stall
+                            .iter()
+                            .position(|v| !v.is_finite())
+                            .map(|k| format!("stall state {k}"))
+                    });
             if let Some(what) = bad {
-                ws.x = x;
+                ws.trial = Some(st);
                 return Err(StepError::NonFinite { time: t + dt, what });
             }
         }
         // Keep the azimuth in [0, 2π) so that long runs keep full precision.
-        x[self.layout.azimuth] = x[self.layout.azimuth].rem_euclid(2.0 * PI);
-        st.x.copy_from_slice(&x);
+        st.x[self.layout.azimuth] = st.x[self.layout.azimuth].rem_euclid(2.0 * PI);
         st.time = state.time + h;
-        *state = st;
-        ws.x = x;
+        std::mem::swap(state, &mut st);
+        ws.trial = Some(st);
         ws.clamp_events += clamps;
         Ok(())
+    }
+
+    /// Evaluates the sections and the derivative of `x` into `ws.rate` (or `ws.rate2` for the
+    /// Heun predictor); returns whether the momentum closure was clamped.
+    fn rhs_at(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        stall: &[f64],
+        events: &[StallEvents],
+        ws: &mut Workspace,
+        second: bool,
+    ) -> bool {
+        let dx = if second {
+            std::mem::take(&mut ws.rate2)
+        } else {
+            std::mem::take(&mut ws.rate)
+        };
+        let mut dx = dx;
+        let clamped = self.rhs(
+            inp,
+            x,
+            stall,
+            events,
+            &mut dx,
+            &mut ws.sections,
+            &mut ws.inflow,
+        );
+        if second {
+            ws.rate2 = dx;
+        } else {
+            ws.rate = dx;
+        }
+        clamped
     }
 
     /// Outputs at `state` (same evaluation as the right-hand side).

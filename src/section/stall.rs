@@ -114,7 +114,7 @@ impl Default for StallParams {
 pub const N_STALL: usize = 6;
 
 /// Static deficiencies (Δ_L, Δ_M) at the look-up angle.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Deficiency {
     pub lift: f64,
     pub moment: f64,
@@ -176,7 +176,16 @@ impl StallParams {
         if !self.sweep_hooks || sweep == 0.0 {
             return (1.0, 1.0);
         }
-        let s = 1.0 / sweep.cos().abs().max(1e-3) - 1.0;
+        self.sweep_factors_cos(sweep.cos())
+    }
+
+    /// [`Self::sweep_factors`] from cos Λ (the rotor has it from the velocities, no trigonometry).
+    #[inline]
+    pub fn sweep_factors_cos(&self, cos_sweep: f64) -> (f64, f64) {
+        if !self.sweep_hooks {
+            return (1.0, 1.0);
+        }
+        let s = 1.0 / cos_sweep.abs().max(1e-3) - 1.0;
         (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
     }
 
@@ -332,19 +341,22 @@ impl StallParams {
     /// filters at high speed do not force small steps on a rotor.
     pub fn advance_exact(&self, x: &mut [f64], d: Deficiency, f_s: f64, dsigma: f64, f_d: f64) {
         let (r, a) = self.rates(d.lift, f_d);
+        // Lift and moment filters share (r, a): one transition matrix for both.
+        let m = Transition::new(r, a, dsigma);
         if self.lift_stall {
             let e = self.e2 * d.lift.powi(3) / 3.0;
-            let (g, s) = exact_pair(x[0] - d.lift, x[1] + e, r, a, dsigma);
+            let (g, s) = m.apply(x[0] - d.lift, x[1] + e);
             x[0] = g + d.lift;
             x[1] = s - e;
         }
         if self.moment_stall {
             let e = self.e_m2 * d.lift * d.lift * d.moment;
-            let (g, s) = exact_pair(x[2] - d.moment, x[3] + e, r, a, dsigma);
+            let (g, s) = m.apply(x[2] - d.moment, x[3] + e);
             x[2] = g + d.moment;
             x[3] = s - e;
         }
-        if self.secondary_stall {
+        // The pulse filter at rest with no pulse stays at rest (exactly): skip the work.
+        if self.secondary_stall && (x[4] != f_s || x[5] != 0.0) {
             let w = self.pulse_omega / f_d;
             let (g, s) = exact_pair(x[4] - f_s, x[5], w * w, 2.0 * self.pulse_zeta * w, dsigma);
             x[4] = g + f_s;
@@ -362,25 +374,41 @@ impl StallParams {
 /// exp(M h)·(g, s) for g' = s, s' = −r g − a s (primes per unit σ), by Cayley–Hamilton.
 #[inline]
 pub fn exact_pair(g: f64, s: f64, r: f64, a: f64, h: f64) -> (f64, f64) {
-    if h == 0.0 {
-        return (g, s);
+    Transition::new(r, a, h).apply(g, s)
+}
+
+/// The transition matrix exp(M h), M = [[0, 1], [−r, −a]], as 2 × 2 entries.
+#[derive(Debug, Clone, Copy)]
+struct Transition([f64; 4]);
+
+impl Transition {
+    #[inline]
+    fn new(r: f64, a: f64, h: f64) -> Transition {
+        if h == 0.0 {
+            return Transition([1.0, 0.0, 0.0, 1.0]);
+        }
+        let mu = -0.5 * a;
+        let disc = mu * mu - r;
+        // exp(Mh) = e^{μh} [c I + q (M − μ I)].
+        let (c, q) = if disc > 1e-14 {
+            let w = disc.sqrt();
+            ((w * h).cosh(), (w * h).sinh() / w)
+        } else if disc < -1e-14 {
+            let w = (-disc).sqrt();
+            let (sn, cs) = (w * h).sin_cos();
+            (cs, sn / w)
+        } else {
+            (1.0, h)
+        };
+        let e = (mu * h).exp();
+        Transition([e * (c - q * mu), e * q, -e * q * r, e * (c + q * (-a - mu))])
     }
-    let mu = -0.5 * a;
-    let disc = mu * mu - r;
-    // exp(Mh) = e^{μh} [c I + q (M − μ I)], M = [[0, 1], [−r, −a]].
-    let (c, q) = if disc > 1e-14 {
-        let w = disc.sqrt();
-        ((w * h).cosh(), (w * h).sinh() / w)
-    } else if disc < -1e-14 {
-        let w = (-disc).sqrt();
-        ((w * h).cos(), (w * h).sin() / w)
-    } else {
-        (1.0, h)
-    };
-    let e = (mu * h).exp();
-    let g1 = e * (c * g + q * (-mu * g + s));
-    let s1 = e * (c * s + q * (-r * g + (-a - mu) * s));
-    (g1, s1)
+
+    #[inline]
+    fn apply(&self, g: f64, s: f64) -> (f64, f64) {
+        let m = &self.0;
+        (m[0] * g + m[1] * s, m[2] * g + m[3] * s)
+    }
 }
 
 #[cfg(test)]

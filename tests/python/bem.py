@@ -70,3 +70,43 @@ def hover_thrust(p, theta0, table, n_seg, n_blades):
             lo = mid
     lam = 0.5 * (lo + hi)
     return thrust(lam), lam
+
+
+def hover_thrust_annular(p, theta0, table, n_seg, n_blades):
+    """Hover thrust (N) of the classical blade-element / annulus-momentum theory: each annulus
+    carries its own induced velocity v(r) from dT = 4 pi rho r v^2 dr = Q (1/2) rho c U^2
+    (cl cos phi - cd sin phi) dr, solved per annulus by bisection (no tip loss, no swirl).
+    Returns the thrust and the thrust-weighted... the area-mean inflow ratio of the annuli."""
+    R, c, r0, tw = p["radius"], p["chord"], p["root_cutout"], p["twist"]
+    rho, a, om = p["rho"], p["speed_of_sound"], p["Omega"]
+    rb = r0 + (np.arange(n_seg) + 0.5) * (1 - r0) / n_seg
+    dr = R * (1 - r0) / n_seg
+    theta = theta0 + tw * (rb - 0.75)
+    tip = om * R
+    total, lam_area = 0.0, 0.0
+    for k in range(n_seg):
+        r = rb[k] * R
+
+        def blade(v):
+            ut, up = om * r, v
+            phi = np.arctan2(up, ut)
+            u2 = ut ** 2 + up ** 2
+            m = np.sqrt(u2) / a
+            al = np.array([theta[k] - phi])
+            cl = coeff(table, "cl", al, m)[0]
+            cd = coeff(table, "cd", al, m)[0]
+            return n_blades * 0.5 * rho * c * u2 * (cl * np.cos(phi) - cd * np.sin(phi))
+
+        def g(v):
+            return 4 * np.pi * rho * r * v * abs(v) - blade(v)
+        lo, hi = -0.3 * tip, 0.3 * tip
+        for _ in range(100):
+            mid = 0.5 * (lo + hi)
+            if g(mid) > 0:
+                hi = mid
+            else:
+                lo = mid
+        v = 0.5 * (lo + hi)
+        total += blade(v) * dr
+        lam_area += v / tip * 2 * rb[k] * (1 - r0) / n_seg
+    return total, lam_area / (1 - r0 ** 2)
