@@ -88,6 +88,7 @@ pub struct Snapshot {
     pub fmi_state: FmiState,
     pub params: FmuParams,
     pub inputs: RotorInputs,
+    pub elastic: crate::rotor::ElasticInputs,
     pub state: RotorState,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -259,7 +260,7 @@ impl Instance {
         let needs_model = vrs.iter().any(|&vr| {
             matches!(
                 self.table.lookup(ty, vr).map(|v| v.slot),
-                Some(Slot::Out(_) | Slot::Section(..))
+                Some(Slot::Out(_) | Slot::Section(..) | Slot::Blade(..))
             )
         });
         if needs_model && self.state == FmiState::InitializationMode {
@@ -299,6 +300,8 @@ impl Instance {
             Slot::Out(id) if have_out => id.get(&m.outputs),
             Slot::Section(q, i) if have_out => q.get(&m.outputs, i),
             Slot::InflowState(i) => m.outputs.inflow_states.get(i).copied().unwrap_or(0.0),
+            Slot::Blade(q, b) if have_out => q.get(&m.outputs, b),
+            Slot::SectionInput(q, i) => q.get(&m.elastic, i),
             // Only reachable in Error/Terminated before any evaluation (debug reads).
             _ => 0.0,
         }
@@ -452,6 +455,7 @@ impl Instance {
         for (slot, &x) in slots.iter().zip(vals) {
             match *slot {
                 Slot::Input(id) => id.set(&mut self.model.inputs, x),
+                Slot::SectionInput(q, i) => q.set(&mut self.model.elastic, i, x),
                 Slot::RealParam(id) => self.model.params.set_real(id, x),
                 _ => unreachable!("validated settable"),
             }
@@ -566,6 +570,7 @@ impl Instance {
             return self.fail(F, "the model is not initialised");
         };
         let mut state = self.model.state.clone();
+        ws.set_elastic(&self.model.elastic);
         let clamps_before = ws.clamp_events;
         let res = rotor.advance(&self.model.inputs, &mut state, h, ws);
         let clamps = ws.clamp_events - clamps_before;
@@ -616,6 +621,7 @@ impl Instance {
             fmi_state: self.state,
             params: self.model.params.clone(),
             inputs: self.model.inputs,
+            elastic: self.model.elastic.clone(),
             state: self.model.state.clone(),
             start_time: self.start_time,
             stop_time: self.stop_time,
@@ -635,6 +641,7 @@ impl Instance {
         for v in &self.table.vars {
             let x = match v.slot {
                 Slot::Input(id) => id.get(&s.inputs),
+                Slot::SectionInput(q, i) => q.get(&s.elastic, i),
                 Slot::RealParam(id) => s.params.real(id),
                 Slot::IntParam(id) => s.params.int(id) as f64,
                 _ => continue,
@@ -656,9 +663,23 @@ impl Instance {
             .x
             .iter()
             .chain(&s.state.stall)
+            .chain(&s.state.vortex)
+            .chain(&s.state.history.rate)
             .position(|x| !x.is_finite())
         {
             return Err(format!("invalid FMU state: state {k} is not finite"));
+        }
+        let e = &s.elastic;
+        let n_el = if c.structural_inputs {
+            c.n_blades * c.n_segments
+        } else {
+            0
+        };
+        if [&e.twist, &e.twist_rate, &e.v_normal, &e.v_inplane]
+            .iter()
+            .any(|v| v.len() != n_el)
+        {
+            return Err("invalid FMU state: structural inputs do not match the FMU".into());
         }
         Ok(())
     }
@@ -673,6 +694,7 @@ impl Instance {
         let mut m = self.model.clone();
         m.params = s.params.clone();
         m.inputs = s.inputs;
+        m.elastic = s.elastic.clone();
         let has_state = !s.state.x.is_empty();
         if has_state || matches!(s.fmi_state, FmiState::StepComplete | FmiState::Terminated) {
             if let Err(e) = m.build(self.resources.as_deref()) {
@@ -684,8 +706,27 @@ impl Instance {
                 Some(_) if has_state => n_sec * crate::section::stall::N_STALL,
                 _ => 0,
             };
+            let want_vortex = match m.rotor.as_ref() {
+                Some(r)
+                    if want_stall > 0
+                        && r.params.radial_coupling == crate::rotor::RadialCoupling::Convect
+                        && r.params.stall.as_ref().is_some_and(|p| p.secondary_stall) =>
+                {
+                    n_sec
+                }
+                _ => 0,
+            };
+            let want_history = if s.state.history.rate.is_empty() {
+                0
+            } else {
+                want
+            };
             if s.state.stall.len() != want_stall
                 || (want_stall > 0 && s.state.events.len() != n_sec)
+                || s.state.vortex.len() != want_vortex
+                || s.state.history.rate.len() != want_history
+                || !(s.state.history.deficiency.is_empty()
+                    || s.state.history.deficiency.len() == n_sec)
             {
                 return self.fail(F, "invalid FMU state: stall states do not match the model");
             }

@@ -6,7 +6,8 @@ use crate::airfoil::AirfoilTable;
 use crate::fmi2::variables::{Config, Variability};
 use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
-    GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState, Workspace,
+    ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState,
+    Workspace,
 };
 use crate::section::StallParams;
 use serde::{Deserialize, Serialize};
@@ -104,7 +105,9 @@ id_enum!(RealParamId {
     Rho,
     SpeedOfSound,
     MaxAzimuthStep,
-    InflowM11
+    InflowM11,
+    FlapInertia,
+    FlapSpring
 });
 
 impl RealParamId {
@@ -118,6 +121,8 @@ impl RealParamId {
             RealParamId::SpeedOfSound => "speed_of_sound",
             RealParamId::MaxAzimuthStep => "max_azimuth_step",
             RealParamId::InflowM11 => "inflow_m11",
+            RealParamId::FlapInertia => "flap_inertia",
+            RealParamId::FlapSpring => "flap_spring",
         }
     }
     pub fn unit(self) -> &'static str {
@@ -127,6 +132,8 @@ impl RealParamId {
             RealParamId::Twist | RealParamId::MaxAzimuthStep => "rad",
             RealParamId::Rho => "kg/m3",
             RealParamId::SpeedOfSound => "m/s",
+            RealParamId::FlapInertia => "kg.m2",
+            RealParamId::FlapSpring => "N.m/rad",
         }
     }
     pub fn bounds(self) -> (f64, f64) {
@@ -139,6 +146,8 @@ impl RealParamId {
             RealParamId::SpeedOfSound => (100.0, 500.0),
             RealParamId::MaxAzimuthStep => (1e-4, 10f64.to_radians()),
             RealParamId::InflowM11 => (0.1, 2.0),
+            RealParamId::FlapInertia => (1e-6, 1e5),
+            RealParamId::FlapSpring => (0.0, 1e8),
         }
     }
     pub fn variability(self) -> Variability {
@@ -159,6 +168,8 @@ impl RealParamId {
             RealParamId::SpeedOfSound => "Speed of sound",
             RealParamId::MaxAzimuthStep => "Largest internal integration step in azimuth (Omega dt)",
             RealParamId::InflowM11 => "Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)",
+            RealParamId::FlapInertia => "Blade flap inertia about the hinge I_b (hinged_flap; the default gives Lock number 8 on the default rotor)",
+            RealParamId::FlapSpring => "Flap hinge spring K_beta (hinged_flap; 0 = articulated)",
         }
     }
 }
@@ -167,7 +178,8 @@ id_enum!(IntParamId {
     NBlades,
     NSegments,
     InflowModel,
-    InflowStates
+    InflowStates,
+    RadialCoupling
 });
 
 impl IntParamId {
@@ -177,6 +189,7 @@ impl IntParamId {
             IntParamId::NSegments => "n_segments",
             IntParamId::InflowModel => "inflow_model",
             IntParamId::InflowStates => "inflow_states",
+            IntParamId::RadialCoupling => "radial_coupling",
         }
     }
     /// Blade and segment counts are fixed by the build: the only accepted value is the built-in one.
@@ -186,6 +199,7 @@ impl IntParamId {
             IntParamId::NSegments => (c.n_segments as i32, c.n_segments as i32),
             IntParamId::InflowModel => (0, 2),
             IntParamId::InflowStates => (3, 28),
+            IntParamId::RadialCoupling => (0, 2),
         }
     }
     pub fn description(self) -> &'static str {
@@ -198,6 +212,7 @@ impl IntParamId {
             }
             IntParamId::InflowModel => "Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He",
             IntParamId::InflowStates => "Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)",
+            IntParamId::RadialCoupling => "Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex",
         }
     }
 }
@@ -209,7 +224,9 @@ id_enum!(BoolParamId {
     MomentStall,
     SecondaryStall,
     Hysteresis,
-    SweepHooks
+    SweepHooks,
+    InflowBladePassage,
+    HingedFlap
 });
 
 impl BoolParamId {
@@ -222,6 +239,8 @@ impl BoolParamId {
             BoolParamId::SecondaryStall => "secondary_stall",
             BoolParamId::Hysteresis => "static_hysteresis",
             BoolParamId::SweepHooks => "sweep_stall_hooks",
+            BoolParamId::InflowBladePassage => "inflow_blade_passage",
+            BoolParamId::HingedFlap => "hinged_flap",
         }
     }
     pub fn description(self) -> &'static str {
@@ -233,6 +252,8 @@ impl BoolParamId {
             BoolParamId::SecondaryStall => "Pulse-driven secondary lift stall",
             BoolParamId::Hysteresis => "Static hysteresis shift of the reattachment angle",
             BoolParamId::SweepHooks => "Sweep (yawed-flow) stall-delay hooks",
+            BoolParamId::InflowBladePassage => "Peters-He: force the harmonics m >= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)",
+            BoolParamId::HingedFlap => "Rigid flapping blades, hinge at the centre (flap_inertia, flap_spring); false = rigid blades",
         }
     }
 }
@@ -299,7 +320,7 @@ impl OutScalar {
             OutScalar::Torque => "Rotor (aerodynamic) torque",
             OutScalar::Power => "Rotor power Omega * torque",
             OutScalar::InflowMean => "Mean induced inflow ratio lambda_m, positive down",
-            OutScalar::HubRoll => "Hub roll moment, positive for more lift on the advancing side",
+            OutScalar::HubRoll => "Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: spring moments), positive for more lift on the advancing side",
             OutScalar::HubPitch => "Hub pitch moment, positive nose-up",
             OutScalar::Azimuth => "Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q",
         }
@@ -311,8 +332,8 @@ impl OutScalar {
             OutScalar::Torque => o.totals.torque,
             OutScalar::Power => o.power,
             OutScalar::InflowMean => o.inflow_mean,
-            OutScalar::HubRoll => o.totals.hub_roll,
-            OutScalar::HubPitch => o.totals.hub_pitch,
+            OutScalar::HubRoll => o.hub_roll,
+            OutScalar::HubPitch => o.hub_pitch,
             OutScalar::Azimuth => o.azimuth,
         }
     }
@@ -387,6 +408,93 @@ impl SectionQty {
     }
 }
 
+id_enum!(BladeQty { FlapAngle });
+
+impl BladeQty {
+    pub fn name(self) -> &'static str {
+        match self {
+            BladeQty::FlapAngle => "flap_angle",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        "rad"
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            BladeQty::FlapAngle => "Flap angle beta, positive up (hinged_flap; 0 for rigid blades)",
+        }
+    }
+    pub fn get(self, o: &RotorOutputs, q: usize) -> f64 {
+        match self {
+            BladeQty::FlapAngle => o.flap.get(q).copied().unwrap_or(0.0),
+        }
+    }
+}
+
+id_enum!(ElasticQty {
+    TwistElastic,
+    TwistRate,
+    VNormal,
+    VInplane
+});
+
+impl ElasticQty {
+    pub fn name(self) -> &'static str {
+        match self {
+            ElasticQty::TwistElastic => "twist_elastic",
+            ElasticQty::TwistRate => "twist_rate",
+            ElasticQty::VNormal => "v_normal",
+            ElasticQty::VInplane => "v_inplane",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        match self {
+            ElasticQty::TwistElastic => "rad",
+            ElasticQty::TwistRate => "rad/s",
+            ElasticQty::VNormal | ElasticQty::VInplane => "m/s",
+        }
+    }
+    /// Declared bounds: generous physical limits (an elastic twist beyond ±60° or a section
+    /// velocity beyond 300 m/s is an error in the coupling, not a blade).
+    pub fn bounds(self) -> (f64, f64) {
+        match self {
+            ElasticQty::TwistElastic => ((-60f64).to_radians(), 60f64.to_radians()),
+            ElasticQty::TwistRate => (-1e4, 1e4),
+            ElasticQty::VNormal | ElasticQty::VInplane => (-300.0, 300.0),
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            ElasticQty::TwistElastic => "Elastic twist from the structural model, nose-up, added to the pitch",
+            ElasticQty::TwistRate => "Elastic twist rate, added to the pitch rate",
+            ElasticQty::VNormal => "Section velocity from blade deformation normal to the disk, positive up (along thrust)",
+            ElasticQty::VInplane => "Section velocity from blade deformation in the disk plane, positive in the direction of rotation",
+        }
+    }
+    fn slot<'a>(self, e: &'a mut ElasticInputs) -> &'a mut Vec<f64> {
+        match self {
+            ElasticQty::TwistElastic => &mut e.twist,
+            ElasticQty::TwistRate => &mut e.twist_rate,
+            ElasticQty::VNormal => &mut e.v_normal,
+            ElasticQty::VInplane => &mut e.v_inplane,
+        }
+    }
+    pub fn get(self, e: &ElasticInputs, i: usize) -> f64 {
+        let v = match self {
+            ElasticQty::TwistElastic => &e.twist,
+            ElasticQty::TwistRate => &e.twist_rate,
+            ElasticQty::VNormal => &e.v_normal,
+            ElasticQty::VInplane => &e.v_inplane,
+        };
+        v.get(i).copied().unwrap_or(0.0)
+    }
+    pub fn set(self, e: &mut ElasticInputs, i: usize, x: f64) {
+        if let Some(v) = self.slot(e).get_mut(i) {
+            *v = x;
+        }
+    }
+}
+
 /// Every FMU parameter, as a plain value.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FmuParams {
@@ -409,6 +517,11 @@ pub struct FmuParams {
     pub secondary_stall: bool,
     pub static_hysteresis: bool,
     pub sweep_stall_hooks: bool,
+    pub inflow_blade_passage: bool,
+    pub hinged_flap: bool,
+    pub flap_inertia: f64,
+    pub flap_spring: f64,
+    pub radial_coupling: i32,
     pub airfoil_file: String,
     pub stall_params_file: String,
 }
@@ -433,9 +546,8 @@ impl FmuParams {
             inflow_m11: crate::rotor::inflow::uniform::M11_PITT_PETERS,
             n_blades: c.n_blades as i32,
             n_segments: c.n_segments as i32,
-            // Peters–He (2) is implemented and selectable; the default stays the dynamic uniform
-            // model until the Peters–He rotor is validated (open issue on the 3-D rotor).
-            inflow_model: 0,
+            // Peters–He with 15 states (rotor-inflow.md §3).
+            inflow_model: 2,
             inflow_states: 15,
             unsteady_sections: p.unsteady_sections,
             dynamic_stall: true,
@@ -444,6 +556,13 @@ impl FmuParams {
             secondary_stall: true,
             static_hysteresis: true,
             sweep_stall_hooks: true,
+            inflow_blade_passage: false,
+            hinged_flap: false,
+            // Lock number γ = ρ a c R⁴ / I_b ≈ 8 with a = 5.73 on the default rotor
+            // (ρ a c R⁴ = 0.2542 kg m²); a literal, so that every build writes the same XML.
+            flap_inertia: 0.0318,
+            flap_spring: 0.0,
+            radial_coupling: 2,
             airfoil_file: DEFAULT_AIRFOIL.to_string(),
             stall_params_file: DEFAULT_STALL.to_string(),
         }
@@ -459,6 +578,8 @@ impl FmuParams {
             RealParamId::SpeedOfSound => self.speed_of_sound,
             RealParamId::MaxAzimuthStep => self.max_azimuth_step,
             RealParamId::InflowM11 => self.inflow_m11,
+            RealParamId::FlapInertia => self.flap_inertia,
+            RealParamId::FlapSpring => self.flap_spring,
         }
     }
 
@@ -472,6 +593,8 @@ impl FmuParams {
             RealParamId::SpeedOfSound => self.speed_of_sound = v,
             RealParamId::MaxAzimuthStep => self.max_azimuth_step = v,
             RealParamId::InflowM11 => self.inflow_m11 = v,
+            RealParamId::FlapInertia => self.flap_inertia = v,
+            RealParamId::FlapSpring => self.flap_spring = v,
         }
     }
 
@@ -481,6 +604,7 @@ impl FmuParams {
             IntParamId::NSegments => self.n_segments,
             IntParamId::InflowModel => self.inflow_model,
             IntParamId::InflowStates => self.inflow_states,
+            IntParamId::RadialCoupling => self.radial_coupling,
         }
     }
 
@@ -490,6 +614,7 @@ impl FmuParams {
             IntParamId::NSegments => self.n_segments = v,
             IntParamId::InflowModel => self.inflow_model = v,
             IntParamId::InflowStates => self.inflow_states = v,
+            IntParamId::RadialCoupling => self.radial_coupling = v,
         }
     }
 
@@ -502,6 +627,8 @@ impl FmuParams {
             BoolParamId::SecondaryStall => self.secondary_stall,
             BoolParamId::Hysteresis => self.static_hysteresis,
             BoolParamId::SweepHooks => self.sweep_stall_hooks,
+            BoolParamId::InflowBladePassage => self.inflow_blade_passage,
+            BoolParamId::HingedFlap => self.hinged_flap,
         }
     }
 
@@ -514,6 +641,8 @@ impl FmuParams {
             BoolParamId::SecondaryStall => self.secondary_stall = v,
             BoolParamId::Hysteresis => self.static_hysteresis = v,
             BoolParamId::SweepHooks => self.sweep_stall_hooks = v,
+            BoolParamId::InflowBladePassage => self.inflow_blade_passage = v,
+            BoolParamId::HingedFlap => self.hinged_flap = v,
         }
     }
 
@@ -560,7 +689,16 @@ impl FmuParams {
                 )),
             },
             unsteady_sections: self.unsteady_sections,
-            inflow_blade_passage: false,
+            inflow_blade_passage: self.inflow_blade_passage,
+            flap: self.hinged_flap.then_some(crate::rotor::FlapParams {
+                inertia: self.flap_inertia,
+                spring: self.flap_spring,
+            }),
+            radial_coupling: match self.radial_coupling {
+                0 => crate::rotor::RadialCoupling::Off,
+                1 => crate::rotor::RadialCoupling::SweepOnly,
+                _ => crate::rotor::RadialCoupling::Convect,
+            },
             stall: None,
         }
     }
@@ -597,6 +735,8 @@ pub struct Model {
     pub config: Config,
     pub params: FmuParams,
     pub inputs: RotorInputs,
+    /// Per-section structural inputs (`--structural-inputs` builds; empty otherwise).
+    pub elastic: ElasticInputs,
     pub rotor: Option<Rotor>,
     pub state: RotorState,
     pub outputs: RotorOutputs,
@@ -612,6 +752,11 @@ impl Model {
             config,
             params: FmuParams::defaults(config),
             inputs: RotorInputs::default(),
+            elastic: if config.structural_inputs {
+                ElasticInputs::zeros(config.n_blades * config.n_segments)
+            } else {
+                ElasticInputs::default()
+            },
             rotor: None,
             state: RotorState {
                 time: 0.0,
@@ -619,6 +764,7 @@ impl Model {
                 stall: Vec::new(),
                 events: Vec::new(),
                 history: Default::default(),
+                vortex: Vec::new(),
             },
             outputs: RotorOutputs::default(),
             outputs_valid: false,
@@ -683,6 +829,7 @@ impl Model {
         let (Some(r), Some(ws)) = (&self.rotor, &mut self.ws) else {
             return;
         };
+        ws.set_elastic(&self.elastic);
         self.state = r.initial_state(&self.inputs, time, ws);
         self.outputs_valid = false;
     }
@@ -696,6 +843,7 @@ impl Model {
             // A state restored from before initialisation has no state vector yet (found by the
             // property tests): keep the last outputs for debug reads until it is initialised.
             if self.state.x.len() == r.layout.len {
+                ws.set_elastic(&self.elastic);
                 r.outputs(&self.inputs, &self.state, ws, &mut self.outputs);
                 self.outputs_valid = true;
             }

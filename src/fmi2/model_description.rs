@@ -291,8 +291,14 @@ fn render(table: &VariableTable, guid: String, date: Option<String>) -> String {
         model_name: MODEL_IDENTIFIER,
         guid,
         description: format!(
-            "Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): {} blades x {} segments",
-            c.n_blades, c.n_segments
+            "Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): {} blades x {} segments{}",
+            c.n_blades,
+            c.n_segments,
+            if c.structural_inputs {
+                ", structural inputs"
+            } else {
+                ""
+            }
         ),
         version: env!("CARGO_PKG_VERSION"),
         license: "MIT",
@@ -481,7 +487,14 @@ mod tests {
             a,
             guid(Config {
                 n_blades: 3,
-                n_segments: 10
+                ..Config::DEFAULT
+            })
+        );
+        assert_ne!(
+            a,
+            guid(Config {
+                structural_inputs: true,
+                ..Config::DEFAULT
             })
         );
     }

@@ -3,24 +3,29 @@
 //! writes. Get/Set dispatch, the which-state-may-set-what checks, modelDescription.xml, the
 //! GUID and the documentation page are all generated from it.
 
+use crate::fmi2::model::{
+    BladeQty, ElasticQty, InputId, IntParamId, OutScalar, RealParamId, SectionQty, StrParamId,
+};
 use crate::fmi2::model::{BoolParamId, FmuParams};
-use crate::fmi2::model::{InputId, IntParamId, OutScalar, RealParamId, SectionQty, StrParamId};
 
 /// Outputs `inflow_state[1..28]`: the largest Peters–He set offered (Q_p = 6).
 pub const MAX_INFLOW_STATES: usize = 28;
 
-/// Blade and segment counts are fixed when packaging: `fmu-pack --blades N --segments M` builds
-/// the library with these environment variables set.
+/// Blade and segment counts, and whether the per-segment structural inputs exist, are fixed
+/// when packaging: `fmu-pack --blades N --segments M [--structural-inputs]` builds the library
+/// with these environment variables set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Config {
     pub n_blades: usize,
     pub n_segments: usize,
+    pub structural_inputs: bool,
 }
 
 impl Config {
     pub const DEFAULT: Config = Config {
         n_blades: 4,
         n_segments: 10,
+        structural_inputs: false,
     };
 
     /// The counts compiled into this library.
@@ -36,6 +41,7 @@ impl Config {
                 option_env!("ROTOR_AIRLOADS_SEGMENTS"),
                 Self::DEFAULT.n_segments,
             ),
+            structural_inputs: option_env!("ROTOR_AIRLOADS_STRUCTURAL") == Some("1"),
         }
     }
 }
@@ -135,6 +141,10 @@ pub enum Slot {
     Section(SectionQty, usize),
     /// Inflow state i (0-based), nondimensional by ΩR; 0 beyond the active count.
     InflowState(usize),
+    /// A per-blade output of blade q (0-based).
+    Blade(BladeQty, usize),
+    /// A per-section structural input at flat index q·K + j (`--structural-inputs` builds).
+    SectionInput(ElasticQty, usize),
 }
 
 /// A start value of the XML.
@@ -386,6 +396,27 @@ impl VariableTable {
                 Slot::Input(id),
             );
         }
+        if config.structural_inputs {
+            for &qty in ElasticQty::ALL {
+                let (lo, hi) = qty.bounds();
+                for q in 0..config.n_blades {
+                    for j in 0..config.n_segments {
+                        b.add(
+                            format!("{}[{},{}]", qty.name(), q + 1, j + 1),
+                            VarType::Real,
+                            C::Input,
+                            V::Continuous,
+                            Initial::Absent,
+                            Some(Start::Real(0.0)),
+                            Some(qty.unit()),
+                            (Some(lo), Some(hi)),
+                            format!("{}, blade {}, segment {}", qty.description(), q + 1, j + 1),
+                            Slot::SectionInput(qty, q * config.n_segments + j),
+                        );
+                    }
+                }
+            }
+        }
         for &id in RealParamId::ALL {
             let (lo, hi) = id.bounds();
             b.add(
@@ -488,6 +519,22 @@ impl VariableTable {
         }
         for i in 0..MAX_INFLOW_STATES {
             b.add(format!("inflow_state[{}]", i + 1), VarType::Real, C::Output, V::Continuous, Initial::Calculated, None, None, (None, None), format!("Inflow state {} over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)", i + 1), Slot::InflowState(i));
+        }
+        for &qty in BladeQty::ALL {
+            for q in 0..config.n_blades {
+                b.add(
+                    format!("{}[{}]", qty.name(), q + 1),
+                    VarType::Real,
+                    C::Output,
+                    V::Continuous,
+                    Initial::Calculated,
+                    None,
+                    Some(qty.unit()),
+                    (None, None),
+                    format!("{}, blade {}", qty.description(), q + 1),
+                    Slot::Blade(qty, q),
+                );
+            }
         }
         for &qty in SectionQty::ALL {
             for q in 0..config.n_blades {

@@ -70,6 +70,18 @@ pub struct SectionKinematics {
     pub mach: f64,
 }
 
+/// Section motion beyond the rigid blade: flap (U_P += r β̇ + V_x β cos ψ, §2.2) and structural
+/// deformation (elastic twist and rate, section velocity). Zero = the rigid blade.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Motion {
+    /// Added pitch (rad) and pitch rate (rad/s).
+    pub dtheta: f64,
+    pub dtheta_dot: f64,
+    /// Added normal (down through the disk) and tangential flow at the section (m/s).
+    pub dup: f64,
+    pub dut: f64,
+}
+
 impl SectionKinematics {
     /// Sweep angle Λ = atan2(U_R, |U_T|) (rad), §2.3 (the hot path uses cos Λ from the
     /// velocities instead).
@@ -92,13 +104,14 @@ pub fn section(
     twist: f64,
     v_induced: f64,
     speed_of_sound: f64,
+    motion: &Motion,
 ) -> SectionKinematics {
-    let ut = inp.omega * r + v_inplane * s;
-    let up = v_through + v_induced;
+    let ut = inp.omega * r + v_inplane * s + motion.dut;
+    let up = v_through + v_induced + motion.dup;
     let ur = v_inplane * c;
-    let theta = inp.collective + twist + inp.cyclic_cos * c + inp.cyclic_sin * s;
+    let theta = inp.collective + twist + inp.cyclic_cos * c + inp.cyclic_sin * s + motion.dtheta;
     // §2.1: θ* = −θ_1c sin ψ + θ_1s cos ψ with inputs held over the step; θ̇ = Ω θ*.
-    let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c);
+    let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c) + motion.dtheta_dot;
     // (no overflow concern at rotor speeds: plain square roots, not hypot)
     let speed = (ut * ut + up * up).sqrt();
     let phi = up.atan2(ut);
@@ -129,15 +142,45 @@ mod tests {
         };
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let r = 0.5;
-        let adv = section(&inp, vx, vz, (PI / 2.0).sin_cos(), r, 0.0, 2.0, 340.0);
-        let ret = section(&inp, vx, vz, (1.5 * PI).sin_cos(), r, 0.0, 2.0, 340.0);
+        let adv = section(
+            &inp,
+            vx,
+            vz,
+            (PI / 2.0).sin_cos(),
+            r,
+            0.0,
+            2.0,
+            340.0,
+            &Motion::default(),
+        );
+        let ret = section(
+            &inp,
+            vx,
+            vz,
+            (1.5 * PI).sin_cos(),
+            r,
+            0.0,
+            2.0,
+            340.0,
+            &Motion::default(),
+        );
         assert!((adv.ut - (inp.omega * r + 40.0)).abs() < 1e-9);
         assert!((ret.ut - (inp.omega * r - 40.0)).abs() < 1e-9);
         // θ_1s < 0 lowers pitch on the advancing side.
         assert!(adv.theta < ret.theta);
         assert!(ret.alpha > adv.alpha);
         // At ψ = 0 the radial flow is outboard (free stream blows towards the tail).
-        let tail = section(&inp, vx, vz, (0.0f64).sin_cos(), r, 0.0, 0.0, 340.0);
+        let tail = section(
+            &inp,
+            vx,
+            vz,
+            (0.0f64).sin_cos(),
+            r,
+            0.0,
+            0.0,
+            340.0,
+            &Motion::default(),
+        );
         assert!((tail.ur - 40.0).abs() < 1e-12 && tail.sweep() > 0.0);
     }
 
@@ -147,7 +190,17 @@ mod tests {
             v_inf: 80.0,
             ..RotorInputs::default()
         };
-        let k = section(&inp, 80.0, 0.0, (1.5 * PI).sin_cos(), 0.1, 0.0, 1.0, 340.0);
+        let k = section(
+            &inp,
+            80.0,
+            0.0,
+            (1.5 * PI).sin_cos(),
+            0.1,
+            0.0,
+            1.0,
+            340.0,
+            &Motion::default(),
+        );
         assert!(k.ut < 0.0);
         assert!(k.alpha.abs() > PI / 2.0, "{}", k.alpha);
     }

@@ -15,7 +15,7 @@ pub mod kinematics;
 pub mod loads;
 
 pub use geometry::{GeometryParams, Segments};
-pub use kinematics::{RotorInputs, SectionKinematics};
+pub use kinematics::{Motion, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 
 use crate::airfoil::{AirfoilTable, Coeffs, GridTable};
@@ -45,6 +45,13 @@ pub struct RotorParams {
     /// vortex, which the section model's lift theory already contains (docs/model.md §5).
     #[serde(default)]
     pub inflow_blade_passage: bool,
+    /// Optional rigid flapping blade, hinge at the centre (rotor-inflow.md §2.2); None = rigid.
+    #[serde(default)]
+    pub flap: Option<FlapParams>,
+    /// Spanwise coupling of the stall layer between neighbouring segments (rotor-inflow.md
+    /// §4.3, a reconstruction).
+    #[serde(default)]
+    pub radial_coupling: RadialCoupling,
     /// The dynamic stall layer of every segment (airloads-2d.md §5–6); None = quasi-static stall
     /// (the static table).
     pub stall: Option<StallParams>,
@@ -61,9 +68,34 @@ impl RotorParams {
             inflow: InflowModel::Uniform(UniformInflow::default()),
             unsteady_sections: true,
             inflow_blade_passage: false,
+            flap: None,
+            radial_coupling: RadialCoupling::default(),
             stall: None,
         }
     }
+}
+
+/// The minimal flap model of rotor-inflow.md §2.2: I_b (β̈ + ν_β² Ω² β) = ∫ r L dr with
+/// ν_β² = 1 + K_β/(I_b Ω²), hinge offset neglected, two states (β, β̇) per blade.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FlapParams {
+    /// Blade flap inertia about the hinge I_b (kg m²).
+    pub inertia: f64,
+    /// Flap spring K_β (N m/rad); 0 = articulated.
+    pub spring: f64,
+}
+
+/// Radial coupling options (rotor-inflow.md §4.3, reconstruction).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum RadialCoupling {
+    /// Independent strips: no yawed-flow effect on the stall layer.
+    Off,
+    /// Yawed-flow (independence) principle with the sweep stall-delay hooks of each section.
+    SweepOnly,
+    /// SweepOnly, and the shed stall vortex (the secondary-stall lift, airloads-2d.md §5.3)
+    /// convects spanwise with the radial flow U_R from segment to segment and decays.
+    #[default]
+    Convect,
 }
 
 /// Where each state lives in the flat state vector.
@@ -72,16 +104,50 @@ pub struct StateLayout {
     pub azimuth: usize,
     pub inflow: usize,
     pub n_inflow: usize,
+    /// Flap states (β_q, β̇_q) of blade q at flap + 2q, flap + 2q + 1 (n_flap = 0: rigid).
+    pub flap: usize,
+    pub n_flap: usize,
     pub len: usize,
 }
 
 impl StateLayout {
     pub fn new(n_inflow: usize) -> Self {
+        Self::with_flap(n_inflow, 0)
+    }
+
+    pub fn with_flap(n_inflow: usize, n_blades_flapping: usize) -> Self {
         StateLayout {
             azimuth: 0,
             inflow: 1,
             n_inflow,
-            len: 1 + n_inflow,
+            flap: 1 + n_inflow,
+            n_flap: 2 * n_blades_flapping,
+            len: 1 + n_inflow + 2 * n_blades_flapping,
+        }
+    }
+}
+
+/// Per-section structural motion (the `--structural-inputs` FMU inputs), added to the rigid
+/// kinematics exactly as rigid motion enters: elastic twist to the pitch, its rate to the pitch
+/// rate, the section's own velocity to the relative flow (rotor-inflow.md §2.2). Empty = rigid.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct ElasticInputs {
+    /// Elastic twist (rad, nose-up) and its rate (rad/s), per section q·K + j.
+    pub twist: Vec<f64>,
+    pub twist_rate: Vec<f64>,
+    /// Section velocity from the blade deformation (m/s): normal to the disk, positive up
+    /// (along thrust); in the disk plane, positive in the direction of the blade's rotation.
+    pub v_normal: Vec<f64>,
+    pub v_inplane: Vec<f64>,
+}
+
+impl ElasticInputs {
+    pub fn zeros(n: usize) -> Self {
+        ElasticInputs {
+            twist: vec![0.0; n],
+            twist_rate: vec![0.0; n],
+            v_normal: vec![0.0; n],
+            v_inplane: vec![0.0; n],
         }
     }
 }
@@ -103,6 +169,9 @@ pub struct RotorState {
     /// Multistep history of the integrator (empty at the start and after a change of inputs).
     #[serde(default)]
     pub history: History,
+    /// Radial coupling `Convect`: the convected stall-vortex lift g per section (empty when off).
+    #[serde(default)]
+    pub vortex: Vec<f64>,
 }
 
 /// What the second-order one-evaluation integrator remembers from the previous internal step:
@@ -149,6 +218,12 @@ pub struct RotorOutputs {
     /// Inflow states nondimensionalised by ΩR (α_j^r, β_j^r; λ_0, λ_s, λ_c; or λ).
     pub inflow_states: Vec<f64>,
     pub sections: Vec<SectionResult>,
+    /// Flap angle β_q per blade (rad, up; empty for rigid blades).
+    pub flap: Vec<f64>,
+    /// Moments transmitted to the hub (N m): roll positive for more lift on the advancing
+    /// side, pitch positive nose-up (rigid blades: the lift moments of `totals`).
+    pub hub_roll: f64,
+    pub hub_pitch: f64,
 }
 
 /// Why a step failed; the state is left at the last good value.
@@ -182,6 +257,74 @@ pub struct Workspace {
     inflow: InflowScratch,
     /// Number of right-hand-side evaluations at which the momentum closure hit its floor.
     pub clamp_events: u64,
+    /// Structural inputs per section, held (like the rotor inputs) over the next steps; empty
+    /// vectors = rigid blades. Set them with [`Workspace::set_elastic`].
+    elastic: ElasticInputs,
+    elastic_generation: u64,
+    /// What `sections` and `rate` were last evaluated at: a step that starts where the outputs
+    /// were just read (the usual co-simulation pattern) reuses that evaluation.
+    key: EvalKey,
+}
+
+#[derive(Debug, Clone, Default)]
+struct EvalKey {
+    valid: bool,
+    /// The parameters too: they are public and tunable (ρ, a∞) between steps.
+    params: Option<RotorParams>,
+    inputs: Option<RotorInputs>,
+    x: Vec<f64>,
+    stall: Vec<f64>,
+    events: Vec<StallEvents>,
+    vortex: Vec<f64>,
+    elastic_generation: u64,
+    clamped: bool,
+    totals: RotorTotals,
+}
+
+impl EvalKey {
+    fn matches(
+        &self,
+        p: &RotorParams,
+        inp: &RotorInputs,
+        st: &RotorState,
+        generation: u64,
+    ) -> bool {
+        self.valid
+            && self.inputs.as_ref() == Some(inp)
+            && self.params.as_ref() == Some(p)
+            && self.elastic_generation == generation
+            && self.x == st.x
+            && self.stall == st.stall
+            && self.events == st.events
+            && self.vortex == st.vortex
+    }
+
+    fn store(&mut self, p: &RotorParams, inp: &RotorInputs, st: &RotorState, generation: u64) {
+        self.valid = true;
+        if self.params.as_ref() != Some(p) {
+            self.params = Some(p.clone());
+        }
+        self.inputs = Some(*inp);
+        self.elastic_generation = generation;
+        self.x.clone_from(&st.x);
+        self.stall.clone_from(&st.stall);
+        self.events.clone_from(&st.events);
+        self.vortex.clone_from(&st.vortex);
+    }
+}
+
+impl Workspace {
+    /// Sets the per-section structural inputs (lengths Q·K, or empty for rigid blades).
+    pub fn set_elastic(&mut self, e: &ElasticInputs) {
+        if &self.elastic != e {
+            self.elastic.clone_from(e);
+            self.elastic_generation += 1;
+        }
+    }
+
+    pub fn elastic(&self) -> &ElasticInputs {
+        &self.elastic
+    }
 }
 
 /// Scratch of the inflow right-hand side (forcing vector, matrix for the L solve).
@@ -221,7 +364,14 @@ pub struct Rotor {
 
 impl Rotor {
     pub fn new(params: RotorParams, airfoil: AirfoilTable) -> Rotor {
-        let layout = StateLayout::new(params.inflow.n_states());
+        let layout = StateLayout::with_flap(
+            params.inflow.n_states(),
+            if params.flap.is_some() {
+                params.geometry.n_blades
+            } else {
+                0
+            },
+        );
         Rotor {
             segments: Segments::new(&params.geometry),
             params,
@@ -379,6 +529,9 @@ impl Rotor {
             rate2: vec![0.0; self.layout.len],
             x: vec![0.0; self.layout.len],
             trial: None,
+            elastic: ElasticInputs::default(),
+            elastic_generation: 0,
+            key: EvalKey::default(),
             inflow: InflowScratch {
                 tau: vec![0.0; self.layout.n_inflow],
                 mat: (
@@ -396,12 +549,15 @@ impl Rotor {
 
     /// Evaluates every section at state `x` (kinematics, coefficients, loads) into `sections`,
     /// and returns the rotor totals.
+    #[allow(clippy::too_many_arguments)]
     fn eval_sections(
         &self,
         inp: &RotorInputs,
         x: &[f64],
         stall: &[f64],
         events: &[StallEvents],
+        vortex: &[f64],
+        elastic: &ElasticInputs,
         sections: &mut [SectionResult],
     ) -> RotorTotals {
         let g = &self.params.geometry;
@@ -415,8 +571,25 @@ impl Rotor {
             let trig = Self::trig(psi);
             let mut w = [0.0; 64];
             self.blade_weights(si, &trig, &mut w);
+            let (beta, beta_dot) = if self.layout.n_flap > 0 {
+                (x[self.layout.flap + 2 * q], x[self.layout.flap + 2 * q + 1])
+            } else {
+                (0.0, 0.0)
+            };
+            let has_elastic = elastic.twist.len() == nq * nk;
             for j in 0..nk {
                 let i = q * nk + j;
+                // §2.2: U_P += r β̇ + V_x β cos ψ (flap); structural motion as given.
+                let mut motion = Motion {
+                    dup: self.segments.r[j] * beta_dot + vx * beta * trig[1].0,
+                    ..Motion::default()
+                };
+                if has_elastic {
+                    motion.dtheta = elastic.twist[i];
+                    motion.dtheta_dot = elastic.twist_rate[i];
+                    motion.dup += elastic.v_normal[i];
+                    motion.dut = elastic.v_inplane[i];
+                }
                 let s = &mut sections[i];
                 s.kin = kinematics::section(
                     inp,
@@ -427,6 +600,7 @@ impl Rotor {
                     self.segments.twist[j],
                     self.induced_w(&w, j, self.segments.rbar[j]),
                     self.params.speed_of_sound,
+                    &motion,
                 );
                 s.stall_active = false;
                 s.alpha_eff = s.kin.alpha;
@@ -463,7 +637,12 @@ impl Rotor {
                         // cos Λ = |U_T|/√(U_T² + U_R²) (Λ = atan2(U_R, |U_T|), §2.3).
                         let cos_sweep =
                             s.kin.ut / (s.kin.ut * s.kin.ut + s.kin.ur * s.kin.ur).sqrt();
-                        let (stretch, delay) = p.sweep_factors_cos(cos_sweep);
+                        let (stretch, delay) = if self.params.radial_coupling == RadialCoupling::Off
+                        {
+                            (1.0, 1.0)
+                        } else {
+                            p.sweep_factors_cos(cos_sweep)
+                        };
                         let st = self
                             .grid
                             .coeffs_at(d.alpha0 + (look - d.alpha0) / stretch, slot);
@@ -471,7 +650,13 @@ impl Rotor {
                             lift: 2.0 * PI * f_l * (look - d.alpha0) - st.cl,
                             moment: d.cm0 - st.cm,
                         };
-                        let (loss_l, loss_m) = p.losses(&stall[i * N_STALL..(i + 1) * N_STALL]);
+                        let xs = &stall[i * N_STALL..(i + 1) * N_STALL];
+                        // Radial coupling `Convect`: the convected vortex lift replaces the
+                        // section's own secondary-stall lift.
+                        let (loss_l, loss_m) = match vortex.get(i) {
+                            Some(&g) => p.losses_with_vortex(xs, g),
+                            None => p.losses(xs),
+                        };
                         s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l;
                         s.coeffs.cm = d.cm0 + d_cm - loss_m;
                         s.coeffs.cd = st.cd;
@@ -549,6 +734,45 @@ impl Rotor {
             p.update_events(ev, clock, s.alpha_eff, rate, s.alpha_ss);
             ev.pulse_clock += dsigma;
         }
+        if !state.vortex.is_empty() {
+            self.convect_vortex(p, state, dt, ws);
+        }
+    }
+
+    /// Radial coupling `Convect` (rotor-inflow.md §4.3, a reconstruction): the stall-vortex lift
+    /// g of each segment obeys ∂g/∂t + U_R ∂g/∂r = (Γ_s − g)/T_v, i.e. it relaxes to the
+    /// segment's own secondary-stall lift Γ_s with the vortex time T_v = b/(ω_s U) of the pulse
+    /// filter and is carried spanwise by the radial flow U_R. Discretised upwind on the segment
+    /// grid and advanced exactly over the step with the upwind value already updated (sweeping
+    /// from the upwind end, an implicit upwind scheme): stable for any step. At the upwind end no
+    /// vortex enters from outside the blade. Sections out of the stall layer (reverse flow, low
+    /// speed) carry g = Γ_s.
+    fn convect_vortex(&self, p: &StallParams, state: &mut RotorState, dt: f64, ws: &Workspace) {
+        let g = &self.params.geometry;
+        let (nq, nk) = (g.n_blades, g.n_segments);
+        let b = 0.5 * g.chord;
+        for q in 0..nq {
+            let outboard = ws.sections[q * nk].kin.ur >= 0.0;
+            let mut upwind: Option<f64> = None;
+            for step in 0..nk {
+                let k = if outboard { step } else { nk - 1 - step };
+                let i = q * nk + k;
+                let s = &ws.sections[i];
+                let source = state.stall[i * N_STALL + 4];
+                let gi = &mut state.vortex[i];
+                if !s.stall_active {
+                    *gi = source;
+                } else {
+                    let decay = p.pulse_omega * s.kin.speed / (b * s.slow_down);
+                    let carry = s.kin.ur.abs() / self.segments.dr[k];
+                    let g_up = upwind.unwrap_or(source);
+                    let rate = decay + carry;
+                    let eq = (decay * source + carry * g_up) / rate;
+                    *gi = eq + (*gi - eq) * (-rate * dt).exp();
+                }
+                upwind = Some(*gi);
+            }
+        }
     }
 
     /// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
@@ -590,19 +814,56 @@ impl Rotor {
     }
 
     /// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped.
+    #[allow(clippy::too_many_arguments)]
     fn rhs(
         &self,
         inp: &RotorInputs,
         x: &[f64],
         stall: &[f64],
         events: &[StallEvents],
+        vortex: &[f64],
+        elastic: &ElasticInputs,
         dx: &mut [f64],
         sections: &mut [SectionResult],
         scratch: &mut InflowScratch,
+    ) -> (bool, RotorTotals) {
+        let totals = self.eval_sections(inp, x, stall, events, vortex, elastic, sections);
+        (
+            self.inflow_rhs(inp, x, &totals, dx, sections, scratch),
+            totals,
+        )
+    }
+
+    /// The inflow part of the right-hand side, from the evaluated sections and totals.
+    fn inflow_rhs(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        totals: &RotorTotals,
+        dx: &mut [f64],
+        sections: &[SectionResult],
+        scratch: &mut InflowScratch,
     ) -> bool {
-        let totals = self.eval_sections(inp, x, stall, events, sections);
         let l = self.layout;
         dx[l.azimuth] = inp.omega;
+        if let Some(f) = &self.params.flap {
+            // §2.2: I_b β̈ = ∫ r L dr − (I_b Ω² + K_β) β, L the blade's disk-normal load.
+            let g = &self.params.geometry;
+            let nk = g.n_segments;
+            for q in 0..g.n_blades {
+                let m: f64 = (0..nk)
+                    .map(|k| {
+                        sections[q * nk + k].load.f_normal
+                            * self.segments.r[k]
+                            * self.segments.dr[k]
+                    })
+                    .sum();
+                let (b, bd) = (x[l.flap + 2 * q], x[l.flap + 2 * q + 1]);
+                dx[l.flap + 2 * q] = bd;
+                dx[l.flap + 2 * q + 1] =
+                    (m - (f.inertia * inp.omega * inp.omega + f.spring) * b) / f.inertia;
+            }
+        }
         let p = &self.params;
         let r = p.geometry.radius;
         let tip = self.tip_speed(inp);
@@ -656,7 +917,7 @@ impl Rotor {
         let mut tau = vec![0.0; n];
         for i in 0..N_PSI {
             xx[l.azimuth] = 2.0 * PI / q * i as f64 / N_PSI as f64;
-            let t = self.eval_sections(inp, &xx, &[], &[], &mut ws.sections);
+            let t = self.eval_sections(inp, &xx, &[], &[], &[], &ws.elastic, &mut ws.sections);
             match &p.inflow {
                 InflowModel::PetersHe(_) => {
                     self.ph_forcing(&xx, &ws.sections, &mut tau);
@@ -700,7 +961,7 @@ impl Rotor {
                 .inflow
                 .uniform_states(v, &mut x[self.layout.inflow..]);
             sum += self
-                .eval_sections(inp, &x, &[], &[], &mut ws.sections)
+                .eval_sections(inp, &x, &[], &[], &[], &ws.elastic, &mut ws.sections)
                 .thrust;
         }
         sum / N_PSI as f64
@@ -776,19 +1037,54 @@ impl Rotor {
                     .uniform_states(v, &mut x[self.layout.inflow..]);
             }
         }
+        if let Some(f) = &self.params.flap {
+            // Flap: start at the coning angle of the azimuth-averaged flap moment,
+            // β_0 = M̄/(I_b Ω² + K_β), no rate; the 1/rev flapping settles in a few
+            // revolutions (aerodynamic damping γ/8 per radian).
+            let nk = self.params.geometry.n_segments;
+            let mut m = 0.0;
+            const N_PSI: usize = 24;
+            let mut xx = x.clone();
+            for k in 0..N_PSI {
+                xx[self.layout.azimuth] = 2.0 * PI * k as f64 / N_PSI as f64;
+                self.eval_sections(inp, &xx, &[], &[], &[], &ws.elastic, &mut ws.sections);
+                m += (0..nk)
+                    .map(|j| {
+                        ws.sections[j].load.f_normal * self.segments.r[j] * self.segments.dr[j]
+                    })
+                    .sum::<f64>()
+                    / N_PSI as f64;
+            }
+            let beta0 = m / (f.inertia * inp.omega * inp.omega + f.spring);
+            for q in 0..self.params.geometry.n_blades {
+                x[self.layout.flap + 2 * q] = beta0;
+            }
+        }
         let mut st = RotorState {
             time,
             x,
             stall: Vec::new(),
             events: Vec::new(),
             history: History::default(),
+            vortex: Vec::new(),
         };
         if let Some(p) = &self.params.stall {
             // Stall filters at their quasi-static values for the initial kinematics.
             let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
             st.stall = vec![0.0; n * N_STALL];
             st.events = vec![StallEvents::default(); n];
-            self.eval_sections(inp, &st.x, &st.stall, &st.events, &mut ws.sections);
+            if self.params.radial_coupling == RadialCoupling::Convect && p.secondary_stall {
+                st.vortex = vec![0.0; n];
+            }
+            self.eval_sections(
+                inp,
+                &st.x,
+                &st.stall,
+                &st.events,
+                &[],
+                &ws.elastic,
+                &mut ws.sections,
+            );
             for (i, s) in ws.sections.iter().enumerate() {
                 let ev = &mut st.events[i];
                 ev.last_alpha = s.alpha_eff;
@@ -875,7 +1171,7 @@ impl Rotor {
         let len = self.layout.len;
         for i in 0..n {
             let t = state.time + i as f64 * dt;
-            if self.rhs_at(inp, &st.x, &st.stall, &st.events, ws, false) {
+            if self.evaluate(inp, &st, ws) {
                 clamps += 1;
             }
             let same_inputs = st.history.inputs.as_ref() == Some(inp);
@@ -896,7 +1192,7 @@ impl Rotor {
                 ws.x.clear();
                 ws.x.extend(st.x.iter().zip(&ws.rate).map(|(x, f)| x + dt * f));
                 let xp = std::mem::take(&mut ws.x);
-                if self.rhs_at(inp, &xp, &st.stall, &st.events, ws, true) {
+                if self.evaluate_predictor(inp, &xp, &st, ws) {
                     clamps += 1;
                 }
                 ws.x = xp;
@@ -933,41 +1229,61 @@ impl Rotor {
         Ok(())
     }
 
-    /// Evaluates the sections and the derivative of `x` into `ws.rate` (or `ws.rate2` for the
-    /// Heun predictor); returns whether the momentum closure was clamped.
-    fn rhs_at(
-        &self,
-        inp: &RotorInputs,
-        x: &[f64],
-        stall: &[f64],
-        events: &[StallEvents],
-        ws: &mut Workspace,
-        second: bool,
-    ) -> bool {
-        let dx = if second {
-            std::mem::take(&mut ws.rate2)
-        } else {
-            std::mem::take(&mut ws.rate)
-        };
-        let mut dx = dx;
-        let clamped = self.rhs(
+    /// Evaluates the sections and the derivative at `st` into `ws.sections` and `ws.rate`,
+    /// unless they already hold exactly that evaluation; returns whether the momentum closure
+    /// was clamped.
+    fn evaluate(&self, inp: &RotorInputs, st: &RotorState, ws: &mut Workspace) -> bool {
+        if ws.key.matches(&self.params, inp, st, ws.elastic_generation) {
+            return ws.key.clamped;
+        }
+        let mut dx = std::mem::take(&mut ws.rate);
+        let (clamped, totals) = self.rhs(
             inp,
-            x,
-            stall,
-            events,
+            &st.x,
+            &st.stall,
+            &st.events,
+            &st.vortex,
+            &ws.elastic,
             &mut dx,
             &mut ws.sections,
             &mut ws.inflow,
         );
-        if second {
-            ws.rate2 = dx;
-        } else {
-            ws.rate = dx;
-        }
+        ws.rate = dx;
+        let generation = ws.elastic_generation;
+        ws.key.store(&self.params, inp, st, generation);
+        ws.key.clamped = clamped;
+        ws.key.totals = totals;
         clamped
     }
 
-    /// Outputs at `state` (same evaluation as the right-hand side).
+    /// The derivative at the Heun predictor `x` (other states from `st`) into `ws.rate2`; the
+    /// section results then belong to no state of record.
+    fn evaluate_predictor(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        st: &RotorState,
+        ws: &mut Workspace,
+    ) -> bool {
+        ws.key.valid = false;
+        let mut dx = std::mem::take(&mut ws.rate2);
+        let (clamped, _) = self.rhs(
+            inp,
+            x,
+            &st.stall,
+            &st.events,
+            &st.vortex,
+            &ws.elastic,
+            &mut dx,
+            &mut ws.sections,
+            &mut ws.inflow,
+        );
+        ws.rate2 = dx;
+        clamped
+    }
+
+    /// Outputs at `state` (the evaluation of the right-hand side, reused by the next step when it
+    /// starts from this state with the same inputs).
     pub fn outputs(
         &self,
         inp: &RotorInputs,
@@ -975,21 +1291,45 @@ impl Rotor {
         ws: &mut Workspace,
         out: &mut RotorOutputs,
     ) {
-        let totals =
-            self.eval_sections(inp, &state.x, &state.stall, &state.events, &mut ws.sections);
+        self.evaluate(inp, state, ws);
+        let totals = ws.key.totals;
         let g = &self.params.geometry;
         let tip = self.tip_speed(inp);
         let area = PI * g.radius * g.radius;
         out.totals = totals;
         out.ct = totals.thrust / (self.params.rho * area * tip * tip);
         out.power = inp.omega * totals.torque;
-        let si = &state.x[self.layout.inflow..self.layout.inflow + self.layout.n_inflow];
+        let l = self.layout;
+        let si = &state.x[l.inflow..l.inflow + l.n_inflow];
         out.inflow_mean = self.params.inflow.mean(si) / tip;
         out.inflow_states.clear();
         out.inflow_states.extend(si.iter().map(|v| v / tip));
-        out.azimuth = state.x[self.layout.azimuth].rem_euclid(2.0 * PI);
+        out.azimuth = state.x[l.azimuth].rem_euclid(2.0 * PI);
         out.sections.clear();
         out.sections.extend_from_slice(&ws.sections);
+        out.flap.clear();
+        // Hub moments: rigid blades pass the lift moments to the hub; hinged blades only the
+        // hinge-spring moments K_β β_q (same signs: a blade held up on the advancing side rolls
+        // the hub like lift there).
+        match &self.params.flap {
+            None => {
+                out.hub_roll = totals.hub_roll;
+                out.hub_pitch = totals.hub_pitch;
+            }
+            Some(f) => {
+                let (mut roll, mut pitch) = (0.0, 0.0);
+                for q in 0..g.n_blades {
+                    let beta = state.x[l.flap + 2 * q];
+                    out.flap.push(beta);
+                    let psi = state.x[l.azimuth] + 2.0 * PI * q as f64 / g.n_blades as f64;
+                    let (sn, cs) = psi.sin_cos();
+                    roll += f.spring * beta * sn;
+                    pitch -= f.spring * beta * cs;
+                }
+                out.hub_roll = roll;
+                out.hub_pitch = pitch;
+            }
+        }
     }
 }
 
@@ -1185,11 +1525,13 @@ mod tests {
         let s = rotor.initial_state(&inp, 0.0, &mut ws);
         let mut dx = vec![0.0; rotor.layout.len];
         let mut scratch = ws.inflow.clone();
-        rotor.rhs(
+        let _ = rotor.rhs(
             &inp,
             &s.x,
             &s.stall,
             &s.events,
+            &s.vortex,
+            &ElasticInputs::default(),
             &mut dx,
             &mut ws.sections,
             &mut scratch,

@@ -281,6 +281,14 @@ impl StallParams {
         }
     }
 
+    /// [`Self::losses`] with the secondary-stall lift replaced by a convected vortex lift g
+    /// (the rotor's radial coupling, rotor-inflow.md §4.3).
+    #[inline]
+    pub fn losses_with_vortex(&self, x: &[f64], g: f64) -> (f64, f64) {
+        let gs = if self.secondary_stall { g } else { 0.0 };
+        (x[0] + gs, x[2] + self.kappa_ms * gs)
+    }
+
     /// Lift and moment stall losses (Γ_L + Γ_s, Γ_M + κ_Ms Γ_s) from the state.
     #[inline]
     pub fn losses(&self, x: &[f64]) -> (f64, f64) {

@@ -2,7 +2,7 @@
 //! writes modelDescription.xml and documentation/index.html from the variable table, copies
 //! resources/ and zips everything into an FMI 2.0 .fmu (fmi-conventions.md §8).
 //!
-//! `cargo run --release -p fmu-pack [-- --blades N --segments M --out PATH]`
+//! `cargo run --release -p fmu-pack [-- --blades N --segments M --structural-inputs --out PATH]`
 //! Same inputs give a byte-identical FMU: entries are sorted, timestamps and permissions fixed,
 //! and generationDateAndTime comes from SOURCE_DATE_EPOCH or the version's fixed date.
 
@@ -17,9 +17,12 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 const USAGE: &str =
-    "usage: fmu-pack [--blades N] [--segments M] [--out PATH] [--xml-only] [--no-build]
+    "usage: fmu-pack [--blades N] [--segments M] [--structural-inputs] [--out PATH] [--xml-only]
   --blades N      number of blades (default 4)
   --segments M    segments per blade (default 10)
+  --structural-inputs
+                  add the per-segment inputs twist_elastic[q,j], twist_rate[q,j], v_normal[q,j]
+                  and v_inplane[q,j] for coupling to a structural blade model
   --out PATH      output .fmu (default target/fmu/RotorAirloads.fmu)
   --xml-only      only (re)write modelDescription/modelDescription.xml of the default build
   --extra DIR     also copy the files of DIR into the FMU's documentation/ (regression files)";
@@ -55,6 +58,7 @@ fn parse_args() -> Result<Args, String> {
                     a.config.n_segments = n;
                 }
             }
+            "--structural-inputs" => a.config.structural_inputs = true,
             "--out" => a.out = Some(PathBuf::from(value("--out")?)),
             "--extra" => a.extra.push(PathBuf::from(value("--extra")?)),
             "--xml-only" => a.xml_only = true,
@@ -107,8 +111,14 @@ fn build_library(root: &Path, config: Config) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = root.join("target").join("fmu-build");
     eprintln!(
-        "fmu-pack: building the release library for {} blades x {} segments",
-        config.n_blades, config.n_segments
+        "fmu-pack: building the release library for {} blades x {} segments{}",
+        config.n_blades,
+        config.n_segments,
+        if config.structural_inputs {
+            " with structural inputs"
+        } else {
+            ""
+        }
     );
     let status = Command::new(cargo)
         .current_dir(root)
@@ -123,6 +133,10 @@ fn build_library(root: &Path, config: Config) -> Result<PathBuf, String> {
         .arg(&target)
         .env("ROTOR_AIRLOADS_BLADES", config.n_blades.to_string())
         .env("ROTOR_AIRLOADS_SEGMENTS", config.n_segments.to_string())
+        .env(
+            "ROTOR_AIRLOADS_STRUCTURAL",
+            if config.structural_inputs { "1" } else { "0" },
+        )
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
