@@ -77,7 +77,9 @@ fn hover_through_the_fmi_importer() {
         "{first:?} {last:?}"
     );
     assert!(last[0] > 100.0);
-    assert!((last[2] / (last[1] / 2.0).sqrt() - 1.0).abs() < 1e-9);
+    // Default Peters–He 15: λ_m/√(C_T/2) within 2 % (the finite radial expansion leaves
+    // 0.4–1.2 %, rotor-inflow.md §7.2).
+    assert!((last[2] / (last[1] / 2.0).sqrt() - 1.0).abs() < 0.02);
     // thrust = Σ_q Σ_j f_normal[q,j] dr[j]
     let mut sum = 0.0;
     for j in 1..=10 {
