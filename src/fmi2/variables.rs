@@ -294,6 +294,22 @@ pub const UNITS: &[UnitDef] = &[
         rad: 0,
         display: &[],
     },
+    UnitDef {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m/rad",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: -1,
+        display: &[],
+    },
 ];
 
 /// The variable table of one build configuration, with per-type value-reference indexes.
@@ -587,6 +603,23 @@ impl VariableTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every unit a variable names is declared in UnitDefinitions (importers reject the XML
+    /// otherwise), for every build configuration.
+    #[test]
+    fn every_unit_is_defined() {
+        for structural_inputs in [false, true] {
+            let t = VariableTable::new(Config {
+                structural_inputs,
+                ..Config::DEFAULT
+            });
+            for v in &t.vars {
+                if let Some(u) = v.unit {
+                    assert!(UNITS.iter().any(|d| d.name == u), "{}: unit {u}", v.name);
+                }
+            }
+        }
+    }
 
     #[test]
     fn names_are_unique_and_vrs_dense_per_type() {

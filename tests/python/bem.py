@@ -76,7 +76,7 @@ def hover_thrust_annular(p, theta0, table, n_seg, n_blades):
     """Hover thrust (N) of the classical blade-element / annulus-momentum theory: each annulus
     carries its own induced velocity v(r) from dT = 4 pi rho r v^2 dr = Q (1/2) rho c U^2
     (cl cos phi - cd sin phi) dr, solved per annulus by bisection (no tip loss, no swirl).
-    Returns the thrust and the thrust-weighted... the area-mean inflow ratio of the annuli."""
+    Returns the thrust and the area-mean inflow ratio of the annuli."""
     R, c, r0, tw = p["radius"], p["chord"], p["root_cutout"], p["twist"]
     rho, a, om = p["rho"], p["speed_of_sound"], p["Omega"]
     rb = r0 + (np.arange(n_seg) + 0.5) * (1 - r0) / n_seg

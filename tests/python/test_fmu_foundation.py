@@ -27,23 +27,38 @@ def seg_names(md, qty):
 
 
 def test_hover_against_blade_element_momentum(md, starts, unzipped, slave):
-    """Hover thrust within 2 % of an independent BEM with uniform momentum inflow, built here
-    from the FMU's own parameters and table. Both use the same table and uniform inflow, so the
-    residual is interpolation/quadrature round-off; 2 % is the acceptance bound of the issue."""
+    """Hover thrust of the default FMU (Peters-He, 15 states) within 3 % of an independent
+    blade-element / annulus-momentum calculation built here from the FMU's own parameters and
+    table (the issue's bound: Peters-He's radial inflow distribution is a finite expansion of the
+    actuator-disk solution, annulus momentum a different closure of the same physics; they
+    differ by about 1 %). Momentum theory for the FMU's own CT within 2 % (the radial expansion
+    leaves 0.4-1.2 %, rotor-inflow.md 7.2). The dynamic uniform model against the uniform-inflow
+    BEM is exact to quadrature round-off: asserted to 0.1 %."""
     theta0 = np.radians(8.0)
-    s = slave().init(collective=theta0)
-    s.run(0.02, 1e-3)
-    T, ct, lam = s.get("thrust", "CT", "inflow_mean")
     n_seg, n_bl = int(starts["n_segments"]), int(starts["n_blades"])
     table = bem.read_table(os.path.join(unzipped, "resources", starts["airfoil_file"]))
     p = {k: starts[k] for k in ("radius", "chord", "root_cutout", "twist", "rho", "speed_of_sound", "Omega")}
-    T_bem, lam_bem = bem.hover_thrust(p, theta0, table, n_seg, n_bl)
-    err = T / T_bem - 1
-    print(f"\nhover thrust: FMU {T:.3f} N, independent BEM {T_bem:.3f} N, error {100*err:+.4f} %")
-    assert abs(err) < 0.02
-    # Momentum theory for the FMU's own CT (2 %, the issue's bound; the uniform model is exact).
+    assert int(starts["inflow_model"]) == 2 and int(starts["inflow_states"]) == 15
+    s = slave().init(collective=theta0)
+    s.run(0.02, 1e-3)
+    T, ct, lam = s.get("thrust", "CT", "inflow_mean")
+    T_ann, _ = bem.hover_thrust_annular(p, theta0, table, n_seg, n_bl)
+    err = T / T_ann - 1
+    print(f"\nhover thrust: FMU (Peters-He 15) {T:.3f} N, annulus BEM {T_ann:.3f} N, error {100*err:+.3f} %")
+    assert abs(err) < 0.03
     assert abs(lam / np.sqrt(ct / 2) - 1) < 0.02
-    assert abs(lam / lam_bem - 1) < 0.02
+    # The dynamic uniform model against the uniform-inflow BEM.
+    u = slave(name="uniform")
+    u.fmu.enterInitializationMode()
+    u.fmu.setInteger([u.vr["inflow_model"]], [0])
+    u.set(collective=theta0)
+    u.fmu.exitInitializationMode()
+    u.run(0.02, 1e-3)
+    T_u, ct_u, lam_u = u.get("thrust", "CT", "inflow_mean")
+    T_bem, lam_bem = bem.hover_thrust(p, theta0, table, n_seg, n_bl)
+    print(f"hover thrust: FMU (uniform) {T_u:.3f} N, uniform BEM {T_bem:.3f} N, error {100*(T_u/T_bem-1):+.4f} %")
+    assert abs(T_u / T_bem - 1) < 1e-3
+    assert abs(lam_u / lam_bem - 1) < 1e-3
     # thrust = sum over blades and segments of f_normal[q,j] dr[j]
     f = s.get(*seg_names(md, "f_normal"))
     dr = s.get(*[f"dr[{j}]" for j in range(1, n_seg + 1)])
@@ -69,13 +84,15 @@ def test_forward_flight_collective_ramp_raises_thrust(fmu_path, starts):
     assert r["thrust"][last].mean() > 1.3 * r["thrust"][first].mean()
     assert r["power"][last].mean() > r["power"][first].mean()
     assert np.all(np.isfinite(r["thrust"]))
-    # Forward flight: Glauert's lambda_i = CT/(2 sqrt(mu^2 + lambda^2)) holds for the mean
-    # inflow state at equilibrium (uniform model: exact up to the 4/rev ripple of CT).
+    # Forward flight: Glauert's lambda_i = CT/(2 sqrt(mu^2 + lambda^2)) for the mean inflow at
+    # equilibrium. Default Peters-He with the test cyclic: lambda_0 also responds to the pitch
+    # moment of the rigid rotor (the skewed-wake coupling, rotor-inflow.md 3.6); at mu 0.23 that
+    # is small (the moment-trimmed comparison is tests/rotor_inflow.rs): 5 %.
     mu = 43.86 * np.cos(np.radians(-3.04)) / (om * starts["radius"])
     lf = -43.86 * np.sin(np.radians(-3.04)) / (om * starts["radius"])
     li, ct = r["inflow_mean"][last].mean(), r["CT"][last].mean()
     glauert = ct / (2 * np.sqrt(mu ** 2 + (lf + li) ** 2))
-    assert abs(li / glauert - 1) < 0.02, (li, glauert)
+    assert abs(li / glauert - 1) < 0.05, (li, glauert)
 
 
 def test_time_varying_free_stream(fmu_path):
