@@ -1567,4 +1567,72 @@ mod tests {
             out.ct
         );
     }
+
+    /// Radial coupling `Convect`: a stall vortex produced in one segment (Γ_s = 1 there, 0
+    /// elsewhere) is carried along the radial flow and decays — downstream segments see it,
+    /// upstream ones do not, and reversing U_R reverses the direction. The steady profile decays
+    /// downstream by the upwind ratio 1/(1 + Δr/L) per segment, the first-order approximation
+    /// of the continuous solution's exp(−Δr/L), L = |U_R| T_v (asserted to the upwind error
+    /// (Δr/L)²/2 of one segment).
+    #[test]
+    fn radial_coupling_convects_the_stall_vortex_downstream() {
+        let r = stall_rotor();
+        assert_eq!(r.params.radial_coupling, RadialCoupling::Convect);
+        let p = r.params.stall.clone().unwrap();
+        let inp = RotorInputs::default();
+        let mut ws = r.workspace();
+        let mut st = r.initial_state(&inp, 0.0, &mut ws);
+        assert_eq!(st.vortex.len(), 40);
+        let (u, b) = (150.0, 0.5 * r.params.geometry.chord);
+        let dr = r.segments.dr[0];
+        let decay = p.pulse_omega * u / b;
+        for sign in [1.0, -1.0] {
+            // U_R chosen so that Δr/L = 0.2 (L = U_R T_v, T_v = 1/decay).
+            let ur = sign * decay * dr / 0.2;
+            for s in ws.sections.iter_mut() {
+                s.stall_active = true;
+                s.kin.speed = u;
+                s.kin.ur = ur;
+                s.slow_down = 1.0;
+            }
+            st.stall.fill(0.0);
+            st.vortex.fill(0.0);
+            st.stall[4 * N_STALL + 4] = 1.0; // blade 1, segment 5
+            for _ in 0..2000 {
+                r.convect_vortex(&p, &mut st, 1e-5, &ws);
+            }
+            let g = &st.vortex[0..10];
+            println!("U_R {ur:+.0} m/s: g = {g:.4?}");
+            let (down, up): (Vec<usize>, Vec<usize>) = if sign > 0.0 {
+                ((5..10).collect(), (0..4).collect())
+            } else {
+                ((0..4).rev().collect(), (5..10).collect())
+            };
+            assert!(up.iter().all(|&k| g[k] == 0.0), "nothing upstream");
+            // In the source segment the balance of relaxation and outflow:
+            // g = (Δr/L)/(1 + Δr/L) = 1/6.
+            assert!((g[4] - 1.0 / 6.0).abs() < 1e-9);
+            let mut prev = g[4];
+            for &k in &down {
+                let ratio = g[k] / prev;
+                assert!((ratio - 1.0 / 1.2).abs() < 1e-9, "{ratio}");
+                assert!((ratio - (-0.2f64).exp()).abs() < 0.2f64.powi(2) / 2.0);
+                prev = g[k];
+            }
+            // The other blades carry nothing.
+            assert!(st.vortex[10..].iter().all(|&x| x == 0.0));
+        }
+    }
+
+    /// Without the convect option the rotor carries no vortex field and each section's own
+    /// secondary-stall lift is its loss (the strip model).
+    #[test]
+    fn no_vortex_field_without_convection() {
+        let mut r = stall_rotor();
+        r.params.radial_coupling = RadialCoupling::SweepOnly;
+        let inp = RotorInputs::default();
+        let mut ws = r.workspace();
+        let st = r.initial_state(&inp, 0.0, &mut ws);
+        assert!(st.vortex.is_empty());
+    }
 }
