@@ -103,3 +103,17 @@ def slave(md, unzipped):
     yield make
     for s in made:
         s.free()
+
+
+@pytest.fixture(scope="session")
+def structural_fmu(tmp_path_factory):
+    """The FMU packaged with `fmu-pack --structural-inputs` (per-segment twist_elastic,
+    twist_rate, v_normal, v_inplane inputs), unzipped."""
+    from fmpy import extract, read_model_description
+    out = str(tmp_path_factory.mktemp("structural") / "RotorAirloads_structural.fmu")
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--structural-inputs",
+                    "--out", out], cwd=ROOT, check=True, capture_output=True)
+    d = tempfile.mkdtemp(prefix="rotor_fmu_structural_")
+    extract(out, d)
+    yield out, read_model_description(out), d
+    shutil.rmtree(d, ignore_errors=True)
