@@ -2,7 +2,10 @@
 //! importer): microseconds per internal step and per rotor revolution, and the real-time factor
 //! (simulated seconds per wall second), for the default NASA model rotor and a UH-60A-size rotor
 //! (R = 8.18 m, c = 0.527 m, 4 blades, Ω = 27 rad/s, −16° twist, μ = 0.23), at 4 × 10 and 4 × 20
-//! segments, Peters–He with 15 states and the full stall model. `cargo bench --bench realtime`.
+//! segments, with the FMU defaults (Peters–He 15 states, full stall model with the secondary
+//! pulse, radial coupling), at the default 4° and at a 2° maximum azimuth step. Each
+//! communication step (rev/90) is a co-simulation step as an importer makes it: fmi2DoStep, then
+//! fmi2GetReal of the thrust, the hub moments and CL of every section. `cargo bench --bench realtime`.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -43,7 +46,7 @@ struct Case {
     omega: f64,
 }
 
-fn run(path: &PathBuf, case: &Case, sim_time: f64, h: f64) -> (f64, f64, usize) {
+fn run(path: &PathBuf, case: &Case, max_step: f64, sim_time: f64, h: f64) -> (f64, f64, usize) {
     let imp: Fmi2Import = fmi::import::from_path(path).expect("import");
     let md = imp.model_description();
     let vr = |n: &str| {
@@ -59,21 +62,29 @@ fn run(path: &PathBuf, case: &Case, sim_time: f64, h: f64) -> (f64, f64, usize) 
     for (n, v) in &case.reals {
         inst.set_real(&[vr(n)], &[*v]).unwrap();
     }
-    inst.set_integer(&[vr("inflow_model")], &[2]).unwrap();
-    inst.set_integer(&[vr("inflow_states")], &[15]).unwrap();
+    inst.set_real(&[vr("max_azimuth_step")], &[max_step])
+        .unwrap();
     inst.exit_initialization_mode().unwrap();
-    let max_step = case
-        .reals
+    let mut outs: Vec<u32> = ["thrust", "hub_roll_moment", "hub_pitch_moment"]
         .iter()
-        .find(|x| x.0 == "max_azimuth_step")
-        .map(|x| x.1)
-        .unwrap_or(2f64.to_radians());
+        .map(|n| vr(n))
+        .collect();
+    outs.extend(
+        md.model_variables
+            .variables
+            .iter()
+            .filter(|v| v.name.starts_with("CL["))
+            .map(|v| v.value_reference),
+    );
+    let mut values = vec![0.0; outs.len()];
     let n = (sim_time / h).round() as usize;
     let t0 = Instant::now();
     for k in 0..n {
         inst.do_step(k as f64 * h, h, true).unwrap();
+        inst.get_real(&outs, &mut values).unwrap();
     }
     let wall = t0.elapsed().as_secs_f64();
+    std::hint::black_box(&values);
     let mut thrust = [0.0];
     inst.get_real(&[vr("thrust")], &mut thrust).unwrap();
     let internal = ((case.omega * h / max_step).ceil() as usize).max(1) * n;
@@ -108,29 +119,33 @@ fn main() {
             omega: 27.0,
         },
     ];
-    println!("realtime benchmark (one core, release build, Peters-He 15 states, full stall model, 2 deg max azimuth step)");
+    println!("realtime benchmark (one core, release build; FMU defaults: Peters-He 15 states, full stall model, radial coupling; DoStep + GetReal of thrust, hub moments and all CL every rev/90)");
     println!(
-        "{:<48} {:>5} {:>10} {:>12} {:>14} {:>10}",
-        "case", "segs", "sim s", "us/step", "us/revolution", "RTF"
+        "{:<48} {:>5} {:>9} {:>10} {:>12} {:>14} {:>10}",
+        "case", "segs", "max step", "sim s", "us/step", "us/revolution", "RTF"
     );
     for segs in [10usize, 20] {
         let path = fmu(segs);
         for c in &cases {
-            let rev = 2.0 * std::f64::consts::PI / c.omega;
-            let sim = 20.0 * rev;
-            let h = rev / 90.0;
-            let _ = run(&path, c, 2.0 * rev, h); // warm-up
-            let (wall, thrust, steps) = run(&path, c, sim, h);
-            println!(
-                "{:<48} {:>5} {:>10.3} {:>12.2} {:>14.1} {:>10.1}   (thrust {:.0} N)",
-                c.name,
-                4 * segs,
-                sim,
-                wall / steps as f64 * 1e6,
-                wall / 20.0 * 1e6,
-                sim / wall,
-                thrust
-            );
+            for max_deg in [4.0f64, 2.0] {
+                let max_step = max_deg.to_radians();
+                let rev = 2.0 * std::f64::consts::PI / c.omega;
+                let sim = 20.0 * rev;
+                let h = rev / 90.0;
+                let _ = run(&path, c, max_step, 2.0 * rev, h); // warm-up
+                let (wall, thrust, steps) = run(&path, c, max_step, sim, h);
+                println!(
+                    "{:<48} {:>5} {:>7.0}° {:>10.3} {:>12.2} {:>14.1} {:>10.1}   (thrust {:.0} N)",
+                    c.name,
+                    4 * segs,
+                    max_deg,
+                    sim,
+                    wall / steps as f64 * 1e6,
+                    wall / 20.0 * 1e6,
+                    sim / wall,
+                    thrust
+                );
+            }
         }
     }
 }

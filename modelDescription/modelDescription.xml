@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{1014e32c-9a01-adaa-b030-37edfed7821b}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{ced35549-2737-9af9-ed22-e59af78f53e5}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -93,7 +93,7 @@
       <Real unit="m/s" min="100" max="500" start="340.3"/>
     </ScalarVariable>
     <ScalarVariable name="max_azimuth_step" valueReference="13" description="Largest internal integration step in azimuth (Omega dt)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0.0001" max="0.17453292519943295" start="0.03490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0001" max="0.17453292519943295" start="0.06981317007977318"/>
     </ScalarVariable>
     <ScalarVariable name="inflow_m11" valueReference="14" description="Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="0.5432488724203361"/>
@@ -150,7 +150,7 @@
       <String start="naca0012.csv"/>
     </ScalarVariable>
     <ScalarVariable name="stall_params_file" valueReference="1" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="naca0012_stall.json"/>
+      <String start="naca0012_rotor_stall.json"/>
     </ScalarVariable>
     <ScalarVariable name="r[1]" valueReference="17" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>

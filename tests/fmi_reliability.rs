@@ -397,7 +397,8 @@ fn debug_read_after_restoring_an_uninitialised_state() {
     f.free_state(s);
 }
 
-/// Results do not depend on the step: halving `max_azimuth_step` (2° → 1°) changes the
+/// Results do not depend on the step: halving `max_azimuth_step` (the default 4° → 2°, with 4°
+/// communication steps, so one against two internal steps) changes the
 /// revolution-averaged C_T by less than 0.1 %, and communication steps from 0.1 ms to 20 ms give
 /// the same answer at common times (the FMU sub-steps; the internal step is the same). Forward
 /// flight with retreating-side stall, full stall model.
@@ -413,7 +414,7 @@ fn results_are_independent_of_the_step() {
         }
         assert_eq!(f.set("max_azimuth_step", max_step), fmi2OK);
         assert_eq!(f.exit(), fmi2OK);
-        let n = 180;
+        let n = 90;
         let h = rev / n as f64;
         let mut sum = 0.0;
         for k in 0..6 * n {
@@ -424,9 +425,9 @@ fn results_are_independent_of_the_step() {
         }
         sum / (2 * n) as f64
     };
-    let (a, b) = (mean_ct(2f64.to_radians()), mean_ct(1f64.to_radians()));
+    let (a, b) = (mean_ct(4f64.to_radians()), mean_ct(2f64.to_radians()));
     println!(
-        "revolution-averaged CT: 2 deg steps {a:.6}, 1 deg steps {b:.6}, change {:.4} %",
+        "revolution-averaged CT: 4 deg steps (the default) {a:.8}, 2 deg steps {b:.8}, change {:.4} %",
         100.0 * (a / b - 1.0)
     );
     assert!((a / b - 1.0).abs() < 1e-3);
@@ -453,6 +454,8 @@ fn results_are_independent_of_the_step() {
         worst = worst.max((x.0 / y.0 - 1.0).abs()).max((x.1 - y.1).abs());
     }
     println!("communication step 0.1 ms vs 20 ms: worst difference {worst:.2e}");
-    // Both land on the same internal grid only up to round-off of the sub-step size.
-    assert!(worst < 2e-3, "{worst}");
+    // 0.1 ms steps integrate on a 1.3° grid, 20 ms steps on the default 4° grid: the difference
+    // is the second-order truncation error of the 4° step (1.5e-3 measured in CL and in relative
+    // thrust, in stall; with a 2° maximum step it is 3e-4). 5e-3 bounds it.
+    assert!(worst < 5e-3, "{worst}");
 }

@@ -30,3 +30,5 @@ $ID --airfoil tools/data/naca23012_glasgow_ramp.csv --loop $D/glasgow-naca23012/
     --alpha-mean-deg 10.26 --alpha-amp-deg 10.17 --k 0.174 --mach 0.117 --iters 600 --restarts 3 --out docs/fits/glasgow_23012_02010351.json
 $ID --airfoil tools/data/naca23012_glasgow_ramp.csv --loop $D/glasgow-naca23012/02010151_cn.csv --column CN \
     --alpha-mean-deg 10.37 --alpha-amp-deg 5.96 --k 0.125 --mach 0.116 --start docs/fits/glasgow_23012_02010351.json --evaluate-only
+
+python3 tools/data/make_rotor_stall.py   # the FMU default: McAlister primary + Glasgow pulse

@@ -569,7 +569,9 @@ impl Instance {
         let (Some(rotor), Some(ws)) = (&self.model.rotor, &mut self.model.ws) else {
             return self.fail(F, "the model is not initialised");
         };
-        let mut state = self.model.state.clone();
+        // Scratch copies with reused buffers: no allocation per step.
+        let mut state = std::mem::take(&mut self.model.spare_state);
+        state.clone_from(&self.model.state);
         ws.set_elastic(&self.model.elastic);
         let clamps_before = ws.clamp_events;
         let res = rotor.advance(&self.model.inputs, &mut state, h, ws);
@@ -577,7 +579,7 @@ impl Instance {
         match res {
             Ok(()) => {
                 // Never a NaN or infinite output: check them before accepting the step.
-                let mut out = self.model.outputs.clone();
+                let mut out = std::mem::take(&mut self.model.spare_outputs);
                 rotor.outputs(&self.model.inputs, &state, ws, &mut out);
                 let bad = out.sections.iter().any(|s| {
                     !(s.coeffs.cl.is_finite()
@@ -588,6 +590,8 @@ impl Instance {
                     && out.ct.is_finite()
                     && out.totals.torque.is_finite());
                 if bad {
+                    self.model.spare_state = state;
+                    self.model.spare_outputs = out;
                     return self.fail(
                         F,
                         &format!(
@@ -596,8 +600,8 @@ impl Instance {
                         ),
                     );
                 }
-                self.model.state = state;
-                self.model.outputs = out;
+                self.model.spare_state = std::mem::replace(&mut self.model.state, state);
+                self.model.spare_outputs = std::mem::replace(&mut self.model.outputs, out);
                 self.model.outputs_valid = true;
                 if clamps > 0 {
                     self.logger.log(
@@ -612,7 +616,10 @@ impl Instance {
                 }
                 fmi2OK
             }
-            Err(e) => self.fail(F, &format!("{e}; the state stays at t = {now}")),
+            Err(e) => {
+                self.model.spare_state = state;
+                self.fail(F, &format!("{e}; the state stays at t = {now}"))
+            }
         }
     }
 

@@ -528,8 +528,9 @@ pub struct FmuParams {
 
 /// The default airfoil table shipped in `resources/`.
 pub const DEFAULT_AIRFOIL: &str = "naca0012.csv";
-/// The default stall parameters shipped in `resources/` (identified on McAlister 10022).
-pub const DEFAULT_STALL: &str = "naca0012_stall.json";
+/// The default stall parameters shipped in `resources/` (McAlister 10022 primary constants with the
+/// Glasgow 05014061 secondary pulse, see resources/README.md).
+pub const DEFAULT_STALL: &str = "naca0012_rotor_stall.json";
 
 impl FmuParams {
     /// Defaults: the NASA Langley rotor (rotor-inflow.md §6.2).
@@ -742,6 +743,9 @@ pub struct Model {
     pub outputs: RotorOutputs,
     pub outputs_valid: bool,
     pub ws: Option<Workspace>,
+    /// Scratch state and outputs for a step (buffers reused, see `Instance::do_step`).
+    pub spare_state: RotorState,
+    pub spare_outputs: RotorOutputs,
     /// The fixed parameters the current `rotor` was built from.
     built_from: Option<FmuParams>,
 }
@@ -769,6 +773,8 @@ impl Model {
             outputs: RotorOutputs::default(),
             outputs_valid: false,
             ws: None,
+            spare_state: RotorState::default(),
+            spare_outputs: RotorOutputs::default(),
             built_from: None,
         }
     }

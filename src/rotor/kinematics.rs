@@ -114,7 +114,7 @@ pub fn section(
     let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c) + motion.dtheta_dot;
     // (no overflow concern at rotor speeds: plain square roots, not hypot)
     let speed = (ut * ut + up * up).sqrt();
-    let phi = up.atan2(ut);
+    let phi = super::fast_math::atan2(up, ut);
     SectionKinematics {
         ut,
         up,

@@ -9,6 +9,7 @@
 //! (second-order Adams–Bashforth on the inflow states, the stall filters advanced exactly with a
 //! mid-step forcing), see [`Rotor::advance`].
 
+pub mod fast_math;
 pub mod geometry;
 pub mod inflow;
 pub mod kinematics;
@@ -33,7 +34,9 @@ pub struct RotorParams {
     pub rho: f64,
     /// Speed of sound a∞ (m/s).
     pub speed_of_sound: f64,
-    /// Largest internal step in azimuth, Ω Δt (rad).
+    /// Largest internal step in azimuth, Ω Δt (rad). Default 4°: with one evaluation per step,
+    /// exact stall filters and stall crossings located inside the step, halving it changes the
+    /// revolution-averaged C_T by < 0.05 % even in deep stall (docs/model.md §6, measured).
     pub max_azimuth_step: f64,
     pub inflow: InflowModel,
     /// Add the attached-flow unsteady terms of the section model (pitch rate, apparent mass) to
@@ -64,7 +67,7 @@ impl RotorParams {
             geometry: GeometryParams::nasa_langley(n_blades, n_segments),
             rho: 1.225,
             speed_of_sound: 340.3,
-            max_azimuth_step: 2f64.to_radians(),
+            max_azimuth_step: 4f64.to_radians(),
             inflow: InflowModel::Uniform(UniformInflow::default()),
             unsteady_sections: true,
             inflow_blade_passage: false,
@@ -153,7 +156,7 @@ impl ElasticInputs {
 }
 
 /// The whole continuous state of the rotor model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct RotorState {
     /// Simulation time (s).
     pub time: f64,
@@ -177,13 +180,57 @@ pub struct RotorState {
 /// What the second-order one-evaluation integrator remembers from the previous internal step:
 /// the derivative of `x`, the step size, the inputs it was evaluated with and each section's
 /// stall deficiencies (for the mid-step extrapolation of the filter forcing).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct History {
     pub valid: bool,
     pub dt: f64,
     pub inputs: Option<RotorInputs>,
     pub rate: Vec<f64>,
     pub deficiency: Vec<Deficiency>,
+}
+
+// Clone by hand so that `clone_from` reuses the buffers (the derived one reallocates): the FMU
+// copies the state once per communication step.
+impl Clone for History {
+    fn clone(&self) -> Self {
+        History {
+            valid: self.valid,
+            dt: self.dt,
+            inputs: self.inputs,
+            rate: self.rate.clone(),
+            deficiency: self.deficiency.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, o: &Self) {
+        self.valid = o.valid;
+        self.dt = o.dt;
+        self.inputs = o.inputs;
+        self.rate.clone_from(&o.rate);
+        self.deficiency.clone_from(&o.deficiency);
+    }
+}
+
+impl Clone for RotorState {
+    fn clone(&self) -> Self {
+        RotorState {
+            time: self.time,
+            x: self.x.clone(),
+            stall: self.stall.clone(),
+            events: self.events.clone(),
+            history: self.history.clone(),
+            vortex: self.vortex.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, o: &Self) {
+        self.time = o.time;
+        self.x.clone_from(&o.x);
+        self.stall.clone_from(&o.stall);
+        self.events.clone_from(&o.events);
+        self.history.clone_from(&o.history);
+        self.vortex.clone_from(&o.vortex);
+    }
 }
 
 /// Everything evaluated at one section.
@@ -363,7 +410,12 @@ pub struct Rotor {
 }
 
 impl Rotor {
-    pub fn new(params: RotorParams, airfoil: AirfoilTable) -> Rotor {
+    pub fn new(mut params: RotorParams, airfoil: AirfoilTable) -> Rotor {
+        // The stall parameters' provenance record is documentation, not model input (and would
+        // make every parameter comparison of the evaluation cache compare JSON).
+        if let Some(s) = &mut params.stall {
+            s.provenance = None;
+        }
         let layout = StateLayout::with_flap(
             params.inflow.n_states(),
             if params.flap.is_some() {
@@ -650,12 +702,22 @@ impl Rotor {
                             lift: 2.0 * PI * f_l * (look - d.alpha0) - st.cl,
                             moment: d.cm0 - st.cm,
                         };
-                        let xs = &stall[i * N_STALL..(i + 1) * N_STALL];
+                        // A section just back from reverse flow or the low-speed zone restarts
+                        // its filters quasi-static at the next stall update (advance_stall);
+                        // until then its held filter values are stale: use the quasi-static
+                        // state it is about to get.
+                        let mut fresh = [0.0; N_STALL];
+                        let xs = if ev.reverse {
+                            p.quasi_static_state(def, 1.0, &mut fresh);
+                            &fresh[..]
+                        } else {
+                            &stall[i * N_STALL..(i + 1) * N_STALL]
+                        };
                         // Radial coupling `Convect`: the convected vortex lift replaces the
                         // section's own secondary-stall lift.
                         let (loss_l, loss_m) = match vortex.get(i) {
-                            Some(&g) => p.losses_with_vortex(xs, g),
-                            None => p.losses(xs),
+                            Some(&g) if !ev.reverse => p.losses_with_vortex(xs, g),
+                            _ => p.losses(xs),
                         };
                         s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l;
                         s.coeffs.cm = d.cm0 + d_cm - loss_m;
@@ -720,18 +782,27 @@ impl Rotor {
                 moment: s.deficiency.moment + ratio * (s.deficiency.moment - prev.moment),
             };
             let dsigma = s.kin.speed * dt / b;
-            // Pulse timing in semichords travelled, accumulated per section.
-            let f_s = p.pulse(ev, ev.pulse_clock);
-            p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
             let rate = if dsigma > 0.0 {
                 (s.alpha_eff - ev.last_alpha) / dsigma
             } else {
                 0.0
             };
+            // Events at the start of the step, with an upward crossing of α_ss located inside
+            // the last step by linear interpolation (second order in the step, like the rest);
+            // the pulse clock counts semichords travelled by this section.
+            let clock = ev.pulse_clock;
+            let tau_cross = if rate > 0.0 && s.alpha_eff >= s.alpha_ss && ev.last_alpha < s.alpha_ss
+            {
+                clock - ((s.alpha_eff - s.alpha_ss) / rate).clamp(0.0, dsigma)
+            } else {
+                clock
+            };
             ev.last_rate = rate;
             ev.last_alpha = s.alpha_eff;
-            let clock = ev.pulse_clock;
-            p.update_events(ev, clock, s.alpha_eff, rate, s.alpha_ss);
+            p.update_events_at(ev, clock, tau_cross, s.alpha_eff, rate, s.alpha_ss);
+            // The filters over [t, t + dt], with the pulse window's mean over the step.
+            let f_s = p.pulse_mean(ev, clock, dsigma);
+            p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
             ev.pulse_clock += dsigma;
         }
         if !state.vortex.is_empty() {
@@ -1427,7 +1498,8 @@ mod tests {
     fn stall_rotor() -> Rotor {
         let mut r = default_rotor();
         r.params.stall = Some(
-            serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap(),
+            serde_json::from_str(include_str!("../../resources/naca0012_rotor_stall.json"))
+                .unwrap(),
         );
         r
     }

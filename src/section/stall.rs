@@ -296,6 +296,26 @@ impl StallParams {
         (x[0] + gs, x[2] + self.kappa_ms * gs)
     }
 
+    /// Secondary-pulse forcing averaged over the step [τ, τ + Δσ): the exact mean of the
+    /// window function, so that a pulse that starts or ends inside a step acts for its share of
+    /// the step (the pulse timing is then not quantised to the step).
+    #[inline]
+    pub fn pulse_mean(&self, ev: &StallEvents, tau: f64, dsigma: f64) -> f64 {
+        if !self.secondary_stall || ev.pulse_end <= ev.pulse_start {
+            return 0.0;
+        }
+        if dsigma <= 0.0 {
+            return self.pulse(ev, tau);
+        }
+        let lo = tau.max(ev.pulse_start);
+        let hi = (tau + dsigma).min(ev.pulse_end);
+        if hi > lo {
+            ev.pulse_force * (hi - lo) / dsigma
+        } else {
+            0.0
+        }
+    }
+
     /// Updates the event state after an accepted step ending at τ with effective angle α_eff,
     /// pitch rate α' (per τ) and static stall angle α_ss (rad). Crossings are located to the
     /// step (first order in the step size).
@@ -307,13 +327,27 @@ impl StallParams {
         alpha_rate: f64,
         alpha_ss: f64,
     ) {
+        self.update_events_at(ev, tau, tau, alpha_eff, alpha_rate, alpha_ss)
+    }
+
+    /// [`Self::update_events`] with the time τ_c at which α_eff crossed α_ss, when the caller has
+    /// located it inside the step (the pulse window then starts from the crossing itself).
+    pub fn update_events_at(
+        &self,
+        ev: &mut StallEvents,
+        tau: f64,
+        tau_cross: f64,
+        alpha_eff: f64,
+        alpha_rate: f64,
+        alpha_ss: f64,
+    ) {
         let above = alpha_eff >= alpha_ss;
         if above && !ev.above && alpha_rate > 0.0 && ev.armed {
             // Upward stall crossing (§5.3 step 1).
             ev.q_star = alpha_rate;
             ev.armed = false;
             if self.secondary_stall && alpha_rate >= self.q_crit {
-                ev.pulse_start = tau + self.pulse_delay;
+                ev.pulse_start = tau_cross + self.pulse_delay;
                 ev.pulse_end = ev.pulse_start + self.pulse_length;
                 ev.pulse_force = self.pulse_height + self.pulse_gain * (alpha_rate - self.q_crit);
                 ev.pulses += 1;

@@ -1,0 +1,89 @@
+//! atan2 for the section inflow angle, the one transcendental function every section needs on
+//! every evaluation. The Cephes `atan` (S. L. Moshier, public domain): range reduction to
+//! |x| ≤ 0.66 and a (4, 5) rational approximation, peak relative error about 1.8e-16 — as
+//! accurate as the libm call (tested against it) and several times cheaper.
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+const P: [f64; 5] = [
+    -8.750_608_600_031_904_122_785E-1,
+    -1.615_753_718_733_365_076_637E1,
+    -7.500_855_792_314_704_667_340E1,
+    -1.228_866_684_490_136_173_410E2,
+    -6.485_021_904_942_025_371_773E1,
+];
+const Q: [f64; 5] = [
+    2.485_846_490_142_306_297_962E1,
+    1.650_270_098_316_988_542_046E2,
+    4.328_810_604_912_902_668_951E2,
+    4.853_903_996_359_136_964_868E2,
+    1.945_506_571_482_613_964_425E2,
+];
+const MOREBITS: f64 = 6.123_233_995_736_765_886_130E-17;
+const T3P8: f64 = 2.414_213_562_373_095_048_80;
+
+/// atan(x) for x ≥ 0.
+#[inline]
+fn atan_pos(x: f64) -> f64 {
+    let (y0, x, more) = if x > T3P8 {
+        (FRAC_PI_2, -1.0 / x, MOREBITS)
+    } else if x <= 0.66 {
+        (0.0, x, 0.0)
+    } else {
+        (FRAC_PI_4, (x - 1.0) / (x + 1.0), 0.5 * MOREBITS)
+    };
+    let z = x * x;
+    let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
+    let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
+    y0 + (x * z * p / q + x + more)
+}
+
+/// atan2(y, x) in (−π, π], as `f64::atan2` for finite arguments (signed zeros: atan2(±0, x ≥ 0)
+/// = ±0, atan2(±0, x < 0) = ±π).
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    if !(x.is_finite() && y.is_finite()) {
+        return y.atan2(x);
+    }
+    if x == 0.0 {
+        return if y == 0.0 {
+            y.atan2(x)
+        } else {
+            FRAC_PI_2.copysign(y)
+        };
+    }
+    let a = atan_pos((y / x).abs());
+    let a = if x > 0.0 { a } else { PI - a };
+    a.copysign(y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against libm over all quadrants and magnitudes: within 2 ulp of π.
+    #[test]
+    fn matches_libm() {
+        let mut worst: f64 = 0.0;
+        for k in 0..200_000 {
+            let t = k as f64;
+            let y =
+                ((t * 0.618_034).fract() - 0.5) * 10f64.powf(4.0 * (t * 0.414_214).fract() - 2.0);
+            let x =
+                ((t * 0.732_051).fract() - 0.5) * 10f64.powf(4.0 * (t * 0.236_068).fract() - 2.0);
+            worst = worst.max((atan2(y, x) - y.atan2(x)).abs());
+        }
+        assert!(worst <= 2.0 * f64::EPSILON * PI, "{worst}");
+        for (y, x) in [
+            (0.0, 1.0),
+            (-0.0, 1.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (1.0, 0.0),
+            (-1.0, 0.0),
+        ] {
+            assert_eq!(atan2(y, x).to_bits(), f64::atan2(y, x).to_bits(), "{y} {x}");
+        }
+        assert!(atan2(f64::NAN, 1.0).is_nan());
+    }
+}
