@@ -296,8 +296,17 @@ fn high_thrust_pitch_law_shows_secondary_peaks_on_the_retreating_side() {
     let mut s = r.initial_state(&inp, 0.0, &mut ws);
     let mut count: Vec<u32> = s.events.iter().map(|e| e.pulses).collect();
     let mut at = Vec::new();
+    // The secondary lift itself: the largest |Γ_s| (pulse filter) and where it occurs.
+    let (mut gs_max, mut gs_psi) = (0.0f64, 0.0f64);
     for k in 0..6 * n {
         r.advance(&inp, &mut s, h, &mut ws).unwrap();
+        for i in 0..40 {
+            let g = s.stall[i * 6 + 4].abs();
+            if k >= 2 * n && g > gs_max {
+                gs_max = g;
+                gs_psi = (s.x[0] + 2.0 * PI * (i / 10) as f64 / 4.0).rem_euclid(2.0 * PI);
+            }
+        }
         for (i, e) in s.events.iter().enumerate() {
             if e.pulses > count[i] {
                 count[i] = e.pulses;
@@ -319,9 +328,18 @@ fn high_thrust_pitch_law_shows_secondary_peaks_on_the_retreating_side() {
         "secondary-stall events in revolutions 3-6: {} at psi {lo:.0}-{hi:.0} deg, segments {segs:?}",
         at.len()
     );
+    println!(
+        "largest secondary lift |Gamma_s| {gs_max:.3} at psi {:.0} deg",
+        gs_psi.to_degrees()
+    );
     assert!(at.len() >= 4, "secondary-peak events");
     assert!(
         at.iter().all(|x| x.1 > 180.0),
         "all on the retreating side: {at:?}"
     );
+    // The pulse acts (the Glasgow pulse height is 0.36 in CL). Its delay and length are in
+    // semichords travelled, and the inboard retreating sections where it fires travel few
+    // (U_T = (r̄ + μ sin ψ) ΩR ≈ 0.1 ΩR: one semichord is ~20° of azimuth), so the second lift
+    // peak itself comes a quarter to half a revolution after the event, past the tail.
+    assert!(gs_max > 0.05, "{gs_max}");
 }
