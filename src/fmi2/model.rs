@@ -471,7 +471,7 @@ impl ElasticQty {
             ElasticQty::VInplane => "Section velocity from blade deformation in the disk plane, positive in the direction of rotation",
         }
     }
-    fn slot<'a>(self, e: &'a mut ElasticInputs) -> &'a mut Vec<f64> {
+    fn slot(self, e: &mut ElasticInputs) -> &mut Vec<f64> {
         match self {
             ElasticQty::TwistElastic => &mut e.twist,
             ElasticQty::TwistRate => &mut e.twist_rate,

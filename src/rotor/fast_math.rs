@@ -3,6 +3,9 @@
 //! |x| ≤ 0.66 and a (4, 5) rational approximation, peak relative error about 1.8e-16 — as
 //! accurate as the libm call (tested against it) and several times cheaper.
 
+// The constants as Cephes prints them (more digits than an f64 holds; they round to the same).
+#![allow(clippy::excessive_precision)]
+
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 const P: [f64; 5] = [
