@@ -4,8 +4,7 @@
 //! its own breakpoints and the union grid only refines them, the interpolation is exactly that of
 //! the table (to round-off; tested against [`AirfoilTable::coeffs`]).
 
-use super::{wrap_angle, AirfoilTable, Coeffs, Derived};
-use std::f64::consts::PI;
+use super::{bucket_index, locate, AirfoilTable, Coeffs, Derived};
 
 /// Uniform buckets over [−π, π] (0.25° each).
 const BUCKETS: usize = 1440;
@@ -50,16 +49,7 @@ impl GridTable {
                 values.push([m.cl.eval(a), m.cd.eval(a), m.cm.eval(a)]);
             }
         }
-        let width = 2.0 * PI / BUCKETS as f64;
-        let mut bucket = Vec::with_capacity(BUCKETS + 1);
-        let mut i = 0usize;
-        for c in 0..=BUCKETS {
-            let start = -PI + c as f64 * width;
-            while i + 2 < n && alpha[i + 1] <= start {
-                i += 1;
-            }
-            bucket.push(i as u32);
-        }
+        let bucket = bucket_index(&alpha, BUCKETS);
         GridTable {
             alpha,
             bucket,
@@ -130,16 +120,8 @@ impl GridTable {
 
     #[inline]
     fn coeffs_bracketed(&self, alpha: f64, mi: usize, mj: usize, w: f64) -> Coeffs {
-        let a = wrap_angle(alpha);
-        let width = 2.0 * PI / BUCKETS as f64;
-        let c = (((a + PI) / width) as usize).min(BUCKETS);
-        let mut k = self.bucket[c] as usize;
+        let (k, t) = locate(&self.alpha, &self.bucket, BUCKETS, alpha);
         let n = self.alpha.len();
-        while k + 2 < n && self.alpha[k + 1] < a {
-            k += 1;
-        }
-        let (a0, a1) = (self.alpha[k], self.alpha[k + 1]);
-        let t = ((a - a0) / (a1 - a0)).clamp(0.0, 1.0);
         let row = |m: usize| {
             let (p, q) = (self.values[m * n + k], self.values[m * n + k + 1]);
             [

@@ -40,16 +40,7 @@ impl Curve {
     /// the parser, which can name the line).
     pub fn new(alpha: Vec<f64>, value: Vec<f64>) -> Curve {
         assert!(alpha.len() >= 2 && alpha.len() == value.len());
-        let width = 2.0 * PI / BUCKETS as f64;
-        let mut bucket = Vec::with_capacity(BUCKETS + 1);
-        let mut i = 0usize;
-        for c in 0..=BUCKETS {
-            let start = -PI + c as f64 * width;
-            while i + 2 < alpha.len() && alpha[i + 1] <= start {
-                i += 1;
-            }
-            bucket.push(i as u32);
-        }
+        let bucket = bucket_index(&alpha, BUCKETS);
         Curve {
             alpha,
             value,
@@ -68,18 +59,41 @@ impl Curve {
     /// Linear interpolation at α (rad, any value: wrapped into [−π, π]).
     #[inline]
     pub fn eval(&self, alpha: f64) -> f64 {
-        let a = wrap_angle(alpha);
-        let width = 2.0 * PI / BUCKETS as f64;
-        let c = (((a + PI) / width) as usize).min(BUCKETS);
-        let mut i = self.bucket[c] as usize;
-        let n = self.alpha.len();
-        while i + 2 < n && self.alpha[i + 1] < a {
-            i += 1;
-        }
-        let (a0, a1) = (self.alpha[i], self.alpha[i + 1]);
-        let t = ((a - a0) / (a1 - a0)).clamp(0.0, 1.0);
+        let (i, t) = locate(&self.alpha, &self.bucket, BUCKETS, alpha);
         self.value[i] + t * (self.value[i + 1] - self.value[i])
     }
+}
+
+/// Uniform bucket index over [−π, π] for a strictly increasing breakpoint grid spanning it:
+/// entry c is the last breakpoint at or below the start of bucket c (`buckets` + 1 entries).
+pub(crate) fn bucket_index(alpha: &[f64], buckets: usize) -> Vec<u32> {
+    let width = 2.0 * PI / buckets as f64;
+    let mut bucket = Vec::with_capacity(buckets + 1);
+    let mut i = 0usize;
+    for c in 0..=buckets {
+        let start = -PI + c as f64 * width;
+        while i + 2 < alpha.len() && alpha[i + 1] <= start {
+            i += 1;
+        }
+        bucket.push(i as u32);
+    }
+    bucket
+}
+
+/// The grid interval i and the weight t ∈ [0, 1] of α (any value, wrapped into [−π, π]): O(1)
+/// through the bucket index, then at most a few steps forward.
+#[inline]
+pub(crate) fn locate(alpha: &[f64], bucket: &[u32], buckets: usize, a: f64) -> (usize, f64) {
+    let a = wrap_angle(a);
+    let width = 2.0 * PI / buckets as f64;
+    let c = (((a + PI) / width) as usize).min(buckets);
+    let mut i = bucket[c] as usize;
+    let n = alpha.len();
+    while i + 2 < n && alpha[i + 1] < a {
+        i += 1;
+    }
+    let (a0, a1) = (alpha[i], alpha[i + 1]);
+    (i, ((a - a0) / (a1 - a0)).clamp(0.0, 1.0))
 }
 
 /// Wraps an angle into [−π, π].

@@ -1307,19 +1307,7 @@ impl Rotor {
         if ws.key.matches(&self.params, inp, st, ws.elastic_generation) {
             return ws.key.clamped;
         }
-        let mut dx = std::mem::take(&mut ws.rate);
-        let (clamped, totals) = self.rhs(
-            inp,
-            &st.x,
-            &st.stall,
-            &st.events,
-            &st.vortex,
-            &ws.elastic,
-            &mut dx,
-            &mut ws.sections,
-            &mut ws.inflow,
-        );
-        ws.rate = dx;
+        let (clamped, totals) = self.rhs_into(inp, &st.x, st, ws, false);
         let generation = ws.elastic_generation;
         ws.key.store(&self.params, inp, st, generation);
         ws.key.clamped = clamped;
@@ -1337,8 +1325,20 @@ impl Rotor {
         ws: &mut Workspace,
     ) -> bool {
         ws.key.valid = false;
-        let mut dx = std::mem::take(&mut ws.rate2);
-        let (clamped, _) = self.rhs(
+        self.rhs_into(inp, x, st, ws, true).0
+    }
+
+    /// [`Self::rhs`] at `x` (other states from `st`) into `ws.rate`, or `ws.rate2` if `second`.
+    fn rhs_into(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        st: &RotorState,
+        ws: &mut Workspace,
+        second: bool,
+    ) -> (bool, RotorTotals) {
+        let mut dx = std::mem::take(if second { &mut ws.rate2 } else { &mut ws.rate });
+        let r = self.rhs(
             inp,
             x,
             &st.stall,
@@ -1349,8 +1349,8 @@ impl Rotor {
             &mut ws.sections,
             &mut ws.inflow,
         );
-        ws.rate2 = dx;
-        clamped
+        *(if second { &mut ws.rate2 } else { &mut ws.rate }) = dx;
+        r
     }
 
     /// Outputs at `state` (the evaluation of the right-hand side, reused by the next step when it

@@ -39,6 +39,16 @@ def coeff(table, c, alpha, mach):
     return out
 
 
+def section_normal_force(table, theta, ut, up, rho, c, a):
+    """Disk-normal force per span (N/m) of a section: table lift and drag at the inflow angle."""
+    phi = np.arctan2(up, ut)
+    u2 = ut ** 2 + up ** 2
+    m = np.sqrt(u2) / a
+    al = np.atleast_1d(theta - phi)
+    cl, cd = coeff(table, "cl", al, m), coeff(table, "cd", al, m)
+    return 0.5 * rho * c * u2 * (cl * np.cos(phi) - cd * np.sin(phi))
+
+
 def hover_thrust(p, theta0, table, n_seg, n_blades):
     """Hover thrust (N) and inflow ratio of Q blades of n_seg equal segments with uniform
     momentum inflow lambda = sqrt(CT/2), solved by bisection."""
@@ -50,13 +60,7 @@ def hover_thrust(p, theta0, table, n_seg, n_blades):
     tip = om * R
 
     def thrust(lam):
-        ut, up = om * R * rb, lam * tip
-        phi = np.arctan2(up, ut)
-        u2 = ut ** 2 + up ** 2
-        al = theta - phi
-        m = np.sqrt(u2) / a
-        cl, cd = coeff(table, "cl", al, m), coeff(table, "cd", al, m)
-        return n_blades * np.sum(0.5 * rho * c * u2 * (cl * np.cos(phi) - cd * np.sin(phi)) * dr)
+        return n_blades * np.sum(section_normal_force(table, theta, om * R * rb, lam * tip, rho, c, a) * dr)
 
     def g(lam):
         ct = thrust(lam) / (rho * np.pi * R ** 2 * tip ** 2)
@@ -88,14 +92,7 @@ def hover_thrust_annular(p, theta0, table, n_seg, n_blades):
         r = rb[k] * R
 
         def blade(v):
-            ut, up = om * r, v
-            phi = np.arctan2(up, ut)
-            u2 = ut ** 2 + up ** 2
-            m = np.sqrt(u2) / a
-            al = np.array([theta[k] - phi])
-            cl = coeff(table, "cl", al, m)[0]
-            cd = coeff(table, "cd", al, m)[0]
-            return n_blades * 0.5 * rho * c * u2 * (cl * np.cos(phi) - cd * np.sin(phi))
+            return n_blades * section_normal_force(table, theta[k], om * r, v, rho, c, a)[0]
 
         def g(v):
             return 4 * np.pi * rho * r * v * abs(v) - blade(v)
