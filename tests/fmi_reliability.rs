@@ -459,3 +459,47 @@ fn results_are_independent_of_the_step() {
     // thrust, in stall; with a 2° maximum step it is 3e-4). 5e-3 bounds it.
     assert!(worst < 5e-3, "{worst}");
 }
+
+/// Save/restore and serialisation stay bitwise with every optional state in use: hinged flap
+/// (flap states in the vector), the multistep history, the convected stall vortex, Pitt–Peters
+/// inflow. A state carries its parameters: an instance set up with rigid blades continues as the
+/// flapping rotor once given the flapping rotor's state.
+#[test]
+fn bitwise_state_with_flap_and_other_inflow() {
+    let setup = |name: &str, flap: bool| {
+        let f = Fmu::new(name);
+        assert_eq!(f.setup(Some(10.0)), fmi2OK);
+        assert_eq!(f.enter(), fmi2OK);
+        let b = f.table.by_name("hinged_flap").unwrap().vr;
+        let v: fmi2Boolean = flap as fmi2Boolean;
+        assert_eq!(fmi2SetBoolean(f.c, &b, 1, &v), fmi2OK);
+        let m = f.table.by_name("inflow_model").unwrap().vr;
+        let one = 1;
+        assert_eq!(fmi2SetInteger(f.c, &m, 1, &one), fmi2OK);
+        for (n, v) in FORWARD_FLIGHT {
+            assert_eq!(f.set(n, *v), fmi2OK);
+        }
+        assert_eq!(f.exit(), fmi2OK, "{:?}", f.messages());
+        f
+    };
+    let a = setup("flap", true);
+    run(&a, 0.0, 60);
+    assert!(a.get("flap_angle[1]").abs() > 1e-4, "the blades flap");
+    let s = a.get_state();
+    let bytes = a.serialize(s);
+    let first = run(&a, 60.0 * H, 40);
+    assert_eq!(a.set_state(s), fmi2OK);
+    let again = run(&a, 60.0 * H, 40);
+    assert_eq!(bits(&first), bits(&again));
+    let b = setup("flap2", true);
+    let s2 = b.deserialize(&bytes).expect("deserialize");
+    assert_eq!(b.set_state(s2), fmi2OK, "{:?}", b.messages());
+    assert_eq!(bits(&first), bits(&run(&b, 60.0 * H, 40)));
+    let c = setup("rigid", false);
+    let s3 = c.deserialize(&bytes).expect("deserialize");
+    assert_eq!(c.set_state(s3), fmi2OK, "{:?}", c.messages());
+    assert_eq!(bits(&first), bits(&run(&c, 60.0 * H, 40)));
+    a.free_state(s);
+    b.free_state(s2);
+    c.free_state(s3);
+}
