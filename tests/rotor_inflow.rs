@@ -218,7 +218,8 @@ fn forward_flight_mean_inflow_against_glauert() {
 /// a = 5.73/rad, C_d0 = 0.01, no stall or unsteady terms, 60 radial segments, steady solution of
 /// the azimuth-averaged loads (our initial state), Q_p = 4, collective at the oracle's trimmed
 /// value: C_T = 0.0064 within 2 % and λ_m within 1 % (the tolerance §7.2 gives) at μ = 0.15 and
-/// 0.23, 3 % at μ = 0.35 (see the comment below).
+/// 0.23, 3 % at μ = 0.35 (see the comment below); and §7.2's untrimmed check, case 1 at the test
+/// collective 9.37°: C_T = 0.00898 within 1 %.
 #[test]
 fn peters_he_reproduces_the_forward_flight_oracle() {
     let mut text = String::from("alpha_deg,CL,CD,CM\n");
@@ -242,6 +243,7 @@ fn peters_he_reproduces_the_forward_flight_oracle() {
         (28.50, -3.00, 7.025, 1.11, -3.23, 0.02148),
         (43.86, -3.04, 7.017, 1.52, -4.13, 0.01268),
         (66.75, -5.70, 9.530, 0.30, -6.80, 0.00981),
+        (28.50, -3.00, 9.37, 1.11, -3.23, f64::NAN),
     ];
     for (v, a_s, th0, th1c, th1s, lam_oracle) in cases {
         let inp = RotorInputs {
@@ -263,14 +265,20 @@ fn peters_he_reproduces_the_forward_flight_oracle() {
             r.outputs(&inp, &sk, &mut ws, &mut out);
             ct += out.ct / n as f64;
         }
+        let ct_oracle = if lam_oracle.is_nan() { 0.00898 } else { 0.0064 };
         println!(
-            "oracle V = {v}: CT {ct:.5} (0.0064), lambda_m {:.5} ({lam_oracle})",
+            "oracle V = {v}, theta0 {th0}: CT {ct:.5} ({ct_oracle}), lambda_m {:.5} ({lam_oracle})",
             out.inflow_mean
         );
         // μ = 0.35 has a reverse-flow region (r̄ < 0.35|sin ψ|) whose treatment the oracle does
         // not state (ours: the table's closure beyond ±30°, quasi-steady); it moves C_T by
         // 1.6 % and λ_m by 2 % there, so that case gets 3 %.
         let tol = if v > 60.0 { 0.03 } else { 0.01 };
+        if (th0 - 9.37).abs() < 1e-9 {
+            // §7.2's untrimmed check: case 1 at the test collective, C_T = 0.00898 within 1 %.
+            assert!((ct / 0.00898 - 1.0).abs() < 0.01, "untrimmed {ct}");
+            continue;
+        }
         assert!((ct / 0.0064 - 1.0).abs() < 0.02, "{ct}");
         assert!(
             (out.inflow_mean / lam_oracle - 1.0).abs() < tol,
