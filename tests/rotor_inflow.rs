@@ -214,6 +214,59 @@ fn forward_flight_mean_inflow_against_glauert() {
     }
 }
 
+/// The linear-lift table of the §7 oracles: a = 5.73/rad, C_d0 = 0.01 (a flat-plate-like closure
+/// beyond ±30°, not reached).
+fn linear_table() -> AirfoilTable {
+    let mut text = String::from("alpha_deg,CL,CD,CM\n");
+    for k in -180..=180 {
+        let a = k as f64;
+        let cl = if a.abs() <= 30.0 {
+            5.73 * a.to_radians()
+        } else {
+            5.73 * 30f64.to_radians() * a.signum() * ((180.0 - a.abs()) / 150.0)
+        };
+        text += &format!("{a},{cl},0.01,0\n");
+    }
+    AirfoilTable::from_str("linear.csv", &text).unwrap()
+}
+
+/// §7.2's coupled hover oracle (default rotor, θ0.75 = 8°, linear lift, 60 segments, steady
+/// state): Q_p = 1 gives λ_m = √(9/8)·√(C_T/2) exactly (0.1 %), and C_T, λ_m for Q_p = 1, 2, 4, 6
+/// as §7.2 lists them. They agree to every digit given; asserted to 0.5 % (§7.2 allows 2 %; a
+/// quarter of that still catches a wrong [V] assignment, which moves λ_m by 2–3 %).
+#[test]
+fn peters_he_reproduces_the_hover_oracle() {
+    for (qp, ct_o, lam_o) in [
+        (1, 0.00545, 0.05537),
+        (2, 0.00554, 0.05329),
+        (4, 0.00563, 0.05337),
+        (6, 0.00562, 0.05322),
+    ] {
+        let mut p = RotorParams::nasa_langley(4, 60);
+        p.inflow = InflowModel::PetersHe(PetersHe::new(qp));
+        p.unsteady_sections = false;
+        let r = Rotor::new(p, linear_table());
+        let inp = RotorInputs::default();
+        let mut ws = r.workspace();
+        let s = r.initial_state(&inp, 0.0, &mut ws);
+        let mut out = RotorOutputs::default();
+        r.outputs(&inp, &s, &mut ws, &mut out);
+        let ratio = out.inflow_mean / (out.ct / 2.0).sqrt();
+        println!(
+            "hover oracle Q_p = {qp}: CT {:.5} ({ct_o}), lambda_m {:.5} ({lam_o}), ratio {ratio:.4}",
+            out.ct, out.inflow_mean
+        );
+        assert!((out.ct / ct_o - 1.0).abs() < 0.005);
+        assert!((out.inflow_mean / lam_o - 1.0).abs() < 0.005);
+        if qp == 1 {
+            assert!(
+                (ratio / (9.0f64 / 8.0).sqrt() - 1.0).abs() < 1e-3,
+                "{ratio}"
+            );
+        }
+    }
+}
+
 /// The §7.2 forward-flight oracle, reproduced with the oracle's own assumptions: linear lift
 /// a = 5.73/rad, C_d0 = 0.01, no stall or unsteady terms, 60 radial segments, steady solution of
 /// the azimuth-averaged loads (our initial state), Q_p = 4, collective at the oracle's trimmed
@@ -222,18 +275,7 @@ fn forward_flight_mean_inflow_against_glauert() {
 /// collective 9.37°: C_T = 0.00898 within 1 %.
 #[test]
 fn peters_he_reproduces_the_forward_flight_oracle() {
-    let mut text = String::from("alpha_deg,CL,CD,CM\n");
-    for k in -180..=180 {
-        let a = k as f64;
-        // linear in the range the rotor uses, a flat-plate-like closure outside (not reached)
-        let cl = if a.abs() <= 30.0 {
-            5.73 * a.to_radians()
-        } else {
-            5.73 * 30f64.to_radians() * a.signum() * ((180.0 - a.abs()) / 150.0)
-        };
-        text += &format!("{a},{cl},0.01,0\n");
-    }
-    let t = AirfoilTable::from_str("linear.csv", &text).unwrap();
+    let t = linear_table();
     let mut p = RotorParams::nasa_langley(4, 60);
     p.inflow = InflowModel::PetersHe(PetersHe::new(4));
     p.unsteady_sections = false;
