@@ -541,3 +541,49 @@ fn retreating_blade_stall() {
     assert!(hist[ia].2 < attached - 0.3, "lift drop");
     assert!(hist[im].3 < -0.05, "nose-down moment spike");
 }
+
+/// rotor-inflow.md §7.4 blade-number invariance: for NASA case 1 the time-domain rotor with
+/// Q = 4 blades (discrete blade sum) and the steady solution of the azimuth-averaged forcing
+/// agree in C_T within 0.5 % (Peters–He 15, test inputs). With `inflow_blade_passage` (the m = Q
+/// harmonics forced by the raw blade sum) they do not: the blade-locked inflow of each blade's own
+/// bound vortex takes several per cent of the thrust (printed and asserted > 2 %, the reason for
+/// the default, docs/model.md §5).
+#[test]
+fn blade_number_invariance() {
+    let inp = RotorInputs {
+        v_inf: 28.50,
+        shaft_angle: (-3f64).to_radians(),
+        collective: 9.37f64.to_radians(),
+        cyclic_cos: 1.11f64.to_radians(),
+        cyclic_sin: (-3.23f64).to_radians(),
+        ..RotorInputs::default()
+    };
+    let mut errs = Vec::new();
+    for passage in [false, true] {
+        let t = AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv"))
+            .unwrap();
+        let mut p = RotorParams::nasa_langley(4, 10);
+        p.inflow = InflowModel::PetersHe(PetersHe::new(4));
+        p.inflow_blade_passage = passage;
+        let r = Rotor::new(p, t);
+        let mut ws = r.workspace();
+        let s = r.initial_state(&inp, 0.0, &mut ws);
+        let mut out = RotorOutputs::default();
+        let mut steady = 0.0;
+        for k in 0..24 {
+            let mut sk = s.clone();
+            sk.x[0] = 2.0 * PI / 4.0 * k as f64 / 24.0;
+            r.outputs(&inp, &sk, &mut ws, &mut out);
+            steady += out.ct / 24.0;
+        }
+        let (ct, _) = averages(&r, &inp, 8, 2);
+        let err = ct / steady - 1.0;
+        println!(
+            "case 1, inflow_blade_passage = {passage}: CT time domain {ct:.5}, steady (azimuth-averaged forcing) {steady:.5}, {:+.2} %",
+            100.0 * err
+        );
+        errs.push(err);
+    }
+    assert!(errs[0].abs() < 0.005, "{}", errs[0]);
+    assert!(errs[1] < -0.02, "{}", errs[1]);
+}
