@@ -152,17 +152,7 @@ impl GridTable {
         if i == j {
             return a;
         }
-        let b = self.derived[j];
-        let l = |x: f64, y: f64| x + w * (y - x);
-        Derived {
-            alpha0: l(a.alpha0, b.alpha0),
-            lift_slope: l(a.lift_slope, b.lift_slope),
-            alpha_stall: l(a.alpha_stall, b.alpha_stall),
-            cl_max: l(a.cl_max, b.cl_max),
-            alpha_stall_neg: l(a.alpha_stall_neg, b.alpha_stall_neg),
-            cl_min: l(a.cl_min, b.cl_min),
-            cm0: l(a.cm0, b.cm0),
-        }
+        a.lerp(&self.derived[j], w)
     }
 }
 

@@ -140,6 +140,23 @@ pub struct Derived {
     pub cm0: f64,
 }
 
+impl Derived {
+    /// Linear interpolation towards `b` by weight w (the Mach interpolation of the table).
+    #[inline]
+    pub fn lerp(&self, b: &Derived, w: f64) -> Derived {
+        let l = |x: f64, y: f64| x + w * (y - x);
+        Derived {
+            alpha0: l(self.alpha0, b.alpha0),
+            lift_slope: l(self.lift_slope, b.lift_slope),
+            alpha_stall: l(self.alpha_stall, b.alpha_stall),
+            cl_max: l(self.cl_max, b.cl_max),
+            alpha_stall_neg: l(self.alpha_stall_neg, b.alpha_stall_neg),
+            cl_min: l(self.cl_min, b.cl_min),
+            cm0: l(self.cm0, b.cm0),
+        }
+    }
+}
+
 /// Section coefficients from a table look-up.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Coeffs {
@@ -288,17 +305,7 @@ impl AirfoilTable {
         if i == j {
             return a;
         }
-        let b = self.tables[j].derived;
-        let l = |x: f64, y: f64| x + w * (y - x);
-        Derived {
-            alpha0: l(a.alpha0, b.alpha0),
-            lift_slope: l(a.lift_slope, b.lift_slope),
-            alpha_stall: l(a.alpha_stall, b.alpha_stall),
-            cl_max: l(a.cl_max, b.cl_max),
-            alpha_stall_neg: l(a.alpha_stall_neg, b.alpha_stall_neg),
-            cl_min: l(a.cl_min, b.cl_min),
-            cm0: l(a.cm0, b.cm0),
-        }
+        a.lerp(&self.tables[j].derived, w)
     }
 }
 

@@ -39,6 +39,17 @@ def coeff(table, c, alpha, mach):
     return out
 
 
+def bisect(g, lo, hi, n=100):
+    """Root of g on [lo, hi] (g(lo) <= 0 <= g(hi)) by bisection."""
+    for _ in range(n):
+        mid = 0.5 * (lo + hi)
+        if g(mid) > 0:
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi)
+
+
 def section_normal_force(table, theta, ut, up, rho, c, a):
     """Disk-normal force per span (N/m) of a section: table lift and drag at the inflow angle."""
     phi = np.arctan2(up, ut)
@@ -65,14 +76,7 @@ def hover_thrust(p, theta0, table, n_seg, n_blades):
     def g(lam):
         ct = thrust(lam) / (rho * np.pi * R ** 2 * tip ** 2)
         return lam - np.sqrt(max(ct, 0.0) / 2)
-    lo, hi = 1e-6, 0.3
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        if g(mid) > 0:
-            hi = mid
-        else:
-            lo = mid
-    lam = 0.5 * (lo + hi)
+    lam = bisect(g, 1e-6, 0.3)
     return thrust(lam), lam
 
 
@@ -96,14 +100,7 @@ def hover_thrust_annular(p, theta0, table, n_seg, n_blades):
 
         def g(v):
             return 4 * np.pi * rho * r * v * abs(v) - blade(v)
-        lo, hi = -0.3 * tip, 0.3 * tip
-        for _ in range(100):
-            mid = 0.5 * (lo + hi)
-            if g(mid) > 0:
-                hi = mid
-            else:
-                lo = mid
-        v = 0.5 * (lo + hi)
+        v = bisect(g, -0.3 * tip, 0.3 * tip)
         total += blade(v) * dr
         lam_area += v / tip * 2 * rb[k] * (1 - r0) / n_seg
     return total, lam_area / (1 - r0 ** 2)
