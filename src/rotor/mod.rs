@@ -1222,7 +1222,11 @@ impl Rotor {
     ///   second-order Adams–Bashforth formula x += dt[(1 + r/2) f_n − (r/2) f_{n−1}],
     ///   r = dt/dt_{n−1}, whose history lives in the state (so save/restore stays exact). With no
     ///   history — the first step, or inputs changed at a communication point — it takes a Heun
-    ///   step (two evaluations).
+    ///   step (two evaluations) and does not extrapolate the stall forcing across the change.
+    ///   Measured on a 2° collective step (hover and μ 0.23, 4° steps against 0.25°): the restart
+    ///   keeps the thrust within 0.1–0.6 % of the response, carrying the history across the jump
+    ///   gave 1.5–2 %. The price: a co-simulation whose inputs change at every communication point
+    ///   pays two evaluations for the first internal step of each.
     ///
     /// One evaluation per step instead of RK4's four: the section evaluation is the whole cost,
     /// and the inflow dynamics are slow on the step (rate·dt ≤ ½ is enforced in `substeps`).
