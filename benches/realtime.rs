@@ -46,7 +46,17 @@ struct Case {
     omega: f64,
 }
 
-fn run(path: &PathBuf, case: &Case, max_step: f64, sim_time: f64, h: f64) -> (f64, f64, usize) {
+/// One timed run; `moving`: the master sets the collective at every communication point (a
+/// small sinusoid about the case's value, as a pilot or controller would), so each step starts
+/// with changed inputs.
+fn run(
+    path: &PathBuf,
+    case: &Case,
+    max_step: f64,
+    moving: bool,
+    sim_time: f64,
+    h: f64,
+) -> (f64, f64, usize) {
     let imp: Fmi2Import = fmi::import::from_path(path).expect("import");
     let md = imp.model_description();
     let vr = |n: &str| {
@@ -78,8 +88,19 @@ fn run(path: &PathBuf, case: &Case, max_step: f64, sim_time: f64, h: f64) -> (f6
     );
     let mut values = vec![0.0; outs.len()];
     let n = (sim_time / h).round() as usize;
+    let collective = case
+        .reals
+        .iter()
+        .find(|x| x.0 == "collective")
+        .map(|x| x.1)
+        .unwrap_or(0.14);
+    let coll_vr = [vr("collective")];
     let t0 = Instant::now();
     for k in 0..n {
+        if moving {
+            let c = collective + 0.01 * (0.3 * k as f64).sin();
+            inst.set_real(&coll_vr, &[c]).unwrap();
+        }
         inst.do_step(k as f64 * h, h, true).unwrap();
         inst.get_real(&outs, &mut values).unwrap();
     }
@@ -121,24 +142,26 @@ fn main() {
     ];
     println!("realtime benchmark (one core, release build; FMU defaults: Peters-He 15 states, full stall model, radial coupling; DoStep + GetReal of thrust, hub moments and all CL every rev/90)");
     println!(
-        "{:<48} {:>5} {:>9} {:>10} {:>12} {:>14} {:>10}",
+        "{:<48} {:>5} {:>10} {:>10} {:>12} {:>14} {:>10}",
         "case", "segs", "max step", "sim s", "us/step", "us/revolution", "RTF"
     );
+    println!("(* = the collective changes at every communication point)");
     for segs in [10usize, 20] {
         let path = fmu(segs);
         for c in &cases {
-            for max_deg in [4.0f64, 2.0] {
+            for (max_deg, moving) in [(4.0f64, false), (2.0, false), (4.0, true)] {
                 let max_step = max_deg.to_radians();
                 let rev = 2.0 * std::f64::consts::PI / c.omega;
                 let sim = 20.0 * rev;
                 let h = rev / 90.0;
-                let _ = run(&path, c, max_step, 2.0 * rev, h); // warm-up
-                let (wall, thrust, steps) = run(&path, c, max_step, sim, h);
+                let _ = run(&path, c, max_step, moving, 2.0 * rev, h); // warm-up
+                let (wall, thrust, steps) = run(&path, c, max_step, moving, sim, h);
                 println!(
-                    "{:<48} {:>5} {:>7.0}° {:>10.3} {:>12.2} {:>14.1} {:>10.1}   (thrust {:.0} N)",
+                    "{:<48} {:>5} {:>7.0}°{} {:>10.3} {:>12.2} {:>14.1} {:>10.1}   (thrust {:.0} N)",
                     c.name,
                     4 * segs,
                     max_deg,
+                    if moving { "*" } else { " " },
                     sim,
                     wall / steps as f64 * 1e6,
                     wall / 20.0 * 1e6,
