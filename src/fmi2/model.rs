@@ -471,25 +471,25 @@ impl ElasticQty {
             ElasticQty::VInplane => "Section velocity from blade deformation in the disk plane, positive in the direction of rotation",
         }
     }
-    fn slot(self, e: &mut ElasticInputs) -> &mut Vec<f64> {
+    fn values(self, e: &ElasticInputs) -> &Vec<f64> {
         match self {
-            ElasticQty::TwistElastic => &mut e.twist,
-            ElasticQty::TwistRate => &mut e.twist_rate,
-            ElasticQty::VNormal => &mut e.v_normal,
-            ElasticQty::VInplane => &mut e.v_inplane,
-        }
-    }
-    pub fn get(self, e: &ElasticInputs, i: usize) -> f64 {
-        let v = match self {
             ElasticQty::TwistElastic => &e.twist,
             ElasticQty::TwistRate => &e.twist_rate,
             ElasticQty::VNormal => &e.v_normal,
             ElasticQty::VInplane => &e.v_inplane,
-        };
-        v.get(i).copied().unwrap_or(0.0)
+        }
+    }
+    pub fn get(self, e: &ElasticInputs, i: usize) -> f64 {
+        self.values(e).get(i).copied().unwrap_or(0.0)
     }
     pub fn set(self, e: &mut ElasticInputs, i: usize, x: f64) {
-        if let Some(v) = self.slot(e).get_mut(i) {
+        let v = match self {
+            ElasticQty::TwistElastic => &mut e.twist,
+            ElasticQty::TwistRate => &mut e.twist_rate,
+            ElasticQty::VNormal => &mut e.v_normal,
+            ElasticQty::VInplane => &mut e.v_inplane,
+        };
+        if let Some(v) = v.get_mut(i) {
             *v = x;
         }
     }

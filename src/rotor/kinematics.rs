@@ -90,7 +90,7 @@ impl SectionKinematics {
     }
 }
 
-/// Kinematics at blade azimuth ψ (given as (sin ψ, cos ψ), computed once per blade), station r (m,
+/// Kinematics at blade azimuth ψ (given as (cos ψ, sin ψ), computed once per blade), station r (m,
 /// with twist θ_tw at that station) and local induced velocity v_i (m/s, positive down). Rigid
 /// blade, zero flap (rotor-inflow.md §2.2).
 #[inline]
@@ -99,7 +99,7 @@ pub fn section(
     inp: &RotorInputs,
     v_inplane: f64,
     v_through: f64,
-    (s, c): (f64, f64),
+    (c, s): (f64, f64),
     r: f64,
     twist: f64,
     v_induced: f64,
@@ -133,6 +133,10 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
+    fn cos_sin(psi: f64) -> (f64, f64) {
+        (psi.cos(), psi.sin())
+    }
+
     #[test]
     fn advancing_and_retreating_side() {
         let inp = RotorInputs {
@@ -146,7 +150,7 @@ mod tests {
             &inp,
             vx,
             vz,
-            (PI / 2.0).sin_cos(),
+            cos_sin(PI / 2.0),
             r,
             0.0,
             2.0,
@@ -157,7 +161,7 @@ mod tests {
             &inp,
             vx,
             vz,
-            (1.5 * PI).sin_cos(),
+            cos_sin(1.5 * PI),
             r,
             0.0,
             2.0,
@@ -174,7 +178,7 @@ mod tests {
             &inp,
             vx,
             vz,
-            (0.0f64).sin_cos(),
+            cos_sin(0.0f64),
             r,
             0.0,
             0.0,
@@ -194,7 +198,7 @@ mod tests {
             &inp,
             80.0,
             0.0,
-            (1.5 * PI).sin_cos(),
+            cos_sin(1.5 * PI),
             0.1,
             0.0,
             1.0,

@@ -48,7 +48,7 @@ pub struct RotorTotals {
 
 impl RotorTotals {
     #[inline]
-    pub fn add(&mut self, l: &SectionLoad, r: f64, dr: f64, (s, c): (f64, f64)) {
+    pub fn add(&mut self, l: &SectionLoad, r: f64, dr: f64, (c, s): (f64, f64)) {
         self.thrust += l.f_normal * dr;
         self.torque += l.f_inplane * r * dr;
         self.hub_roll += l.f_normal * r * s * dr;

@@ -368,10 +368,6 @@ impl Workspace {
             self.elastic_generation += 1;
         }
     }
-
-    pub fn elastic(&self) -> &ElasticInputs {
-        &self.elastic
-    }
 }
 
 /// Scratch of the inflow right-hand side (forcing vector, matrix for the L solve).
@@ -486,7 +482,11 @@ impl Rotor {
                     inflow::peters_he::shape(r, j, rbar) * t * s[i]
                 })
                 .sum(),
-            _ => self.induced(s, 0, rbar, &trig),
+            _ => {
+                let mut w = [0.0; 64];
+                self.blade_weights(s, &trig, &mut w);
+                self.induced_w(&w, 0, rbar)
+            }
         }
     }
 
@@ -505,7 +505,7 @@ impl Rotor {
     /// Per-blade factors of the induced velocity at azimuth ψ (trig = Self::trig(ψ)): for
     /// Peters–He w_i = s_i cos/sin(m_i ψ), so that the induced velocity at segment k is the dot
     /// product of w with the precomputed shape row φ_i(r̄_k) (contiguous, no branch per state);
-    /// for the other models w holds (λ_0, λ_1-weight) as used by [`Self::induced`].
+    /// for the other models w holds (λ_0, λ_1-weight) as used by [`Self::induced_w`].
     #[inline]
     fn blade_weights(&self, s: &[f64], trig: &[(f64, f64); 9], w: &mut [f64; 64]) {
         match &self.params.inflow {
@@ -536,13 +536,6 @@ impl Rotor {
                 row.iter().zip(&w[..n]).map(|(a, b)| a * b).sum()
             }
         }
-    }
-
-    /// Induced velocity (m/s, down) at segment k of a blade at azimuth ψ (trig = Self::trig(ψ)).
-    fn induced(&self, s: &[f64], k: usize, rbar: f64, trig: &[(f64, f64); 9]) -> f64 {
-        let mut w = [0.0; 64];
-        self.blade_weights(s, trig, &mut w);
-        self.induced_w(&w, k, rbar)
     }
 
     /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k,
@@ -647,7 +640,7 @@ impl Rotor {
                     inp,
                     vx,
                     vz,
-                    (trig[1].1, trig[1].0),
+                    trig[1],
                     self.segments.r[j],
                     self.segments.twist[j],
                     self.induced_w(&w, j, self.segments.rbar[j]),
@@ -739,12 +732,7 @@ impl Rotor {
                     }
                 }
                 s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
-                totals.add(
-                    &s.load,
-                    self.segments.r[j],
-                    self.segments.dr[j],
-                    (trig[1].1, trig[1].0),
-                );
+                totals.add(&s.load, self.segments.r[j], self.segments.dr[j], trig[1]);
             }
         }
         totals
