@@ -9,7 +9,7 @@ use std::process::Command;
 
 fn data(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
+        .join("data")
         .join(p)
 }
 

@@ -350,7 +350,7 @@ fn lsq(points: &[(f64, f64, f64)]) -> [f64; 3] {
 
 fn nasa_points(file: &str) -> Vec<(f64, f64, f64)> {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data/nasa-inflow")
+        .join("data/nasa-inflow")
         .join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     text.lines()

@@ -3,7 +3,7 @@
 # Writes resources/naca0012_stall.json (the shipped NACA 0012 defaults) and docs/fits/*.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-D=../shared/data
+D=data
 cargo build --release --bin identify
 ID=target/release/identify
 # NACA 0012, McAlister frame 10022 (CL and CM), the shipped table at M 0.301.

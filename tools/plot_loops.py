@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-D = os.path.join(ROOT, "..", "shared", "data")
+D = os.path.join(ROOT, "data")
 SECTION = os.path.join(ROOT, "target", "release", "section")
 OUT = os.path.join(ROOT, "docs", "figures")
 

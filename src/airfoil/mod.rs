@@ -2,7 +2,7 @@
 //! where the data give several, Mach number.
 //!
 //! Two file forms are read (see [`parse`]):
-//! * the CSV form of `shared/data/`: `#` comment lines, a header with `alpha_deg,CL,CD,CM`
+//! * the CSV form of `data/`: `#` comment lines, a header with `alpha_deg,CL,CD,CM`
 //!   (and optionally `mach`), one row per angle; a blank cell means "not tabulated at that angle";
 //! * the standard C81 fixed-width format (one sub-table per coefficient, Mach numbers in columns).
 //!
@@ -184,7 +184,7 @@ impl AirfoilTable {
         Self::from_str(&path.display().to_string(), &text)
     }
 
-    /// Reads one CSV file per Mach number (the form of `shared/data/naca0012-static/`). Each
+    /// Reads one CSV file per Mach number (the form of `data/naca0012-static/`). Each
     /// file's Mach number is its `mach` column if it has one, else the `M<number>` in its file
     /// name (e.g. `naca0012_c81_M0.30.csv`); two files with the same Mach are an error.
     pub fn from_mach_files(paths: &[&Path]) -> Result<AirfoilTable, TableError> {
@@ -432,7 +432,7 @@ mod tests {
     #[test]
     fn derived_naca0012_m03() {
         // The shipped C81 deck at M 0.3: CL = 0.11/deg in the linear range (0.22 per 2°),
-        // CLmax 1.28 at 13° (shared/data/naca0012-static/README.md), symmetric so α_0 = 0.
+        // CLmax 1.28 at 13° (data/naca0012-static/README.md), symmetric so α_0 = 0.
         let t = table();
         let d = t.derived(0.3);
         assert!(d.alpha0.abs() < 1e-9);

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Builds a static NACA 23012A table for the stall identification from the Glasgow quasi-steady
-ramp 02000101 (k = 0.001, cn only, shared/data/glasgow-naca23012/), because the data set has no
+ramp 02000101 (k = 0.001, cn only, data/glasgow-naca23012/), because the data set has no
 static polar. Construction (documented in docs/model.md):
   * -1.2..29.7 deg: the measured upstroke cn; the chordwise force is not given, so the table puts
     the whole force normal to the chord: CL = cn cos(a), CD = cn sin(a). The model's normal force
@@ -9,7 +9,7 @@ static polar. Construction (documented in docs/model.md):
     cn = 2 sin(a) (symmetric flat plate), bridged linearly to the first measured point.
   * CM: not measured statically; 0 up to the cn break (static stall), then the centre-of-pressure
     law CM = -cn (0.25 - 0.175 (1 - 2|a|/pi)) of airloads-2d.md 8, faded in over 4 deg.
-Usage: python3 tools/data/make_naca23012_table.py ../shared/data/glasgow-naca23012/02000101_cn.csv > tools/data/naca23012_glasgow_ramp.csv
+Usage: python3 tools/data/make_naca23012_table.py data/glasgow-naca23012/02000101_cn.csv > tools/data/naca23012_glasgow_ramp.csv
 """
 import math
 import sys

@@ -4,8 +4,8 @@ constants of resources/naca0012_stall.json (McAlister 10022) with the secondary-
 docs/fits/glasgow_05014061.json (Glasgow 05014061), kappa_ms = 0. Run after tools/fit_all.sh;
 then check it on McAlister 10022 with
 
-    identify --airfoil resources/naca0012.csv --loop ../shared/data/mcalister-10022/frame10022_cl.csv \
-      --loop ../shared/data/mcalister-10022/frame10022_cm.csv --column CL --column CM \
+    identify --airfoil resources/naca0012.csv --loop data/mcalister-10022/frame10022_cl.csv \
+      --loop data/mcalister-10022/frame10022_cm.csv --column CL --column CM \
       --alpha-mean-deg 12 --alpha-amp-deg 9.9 --k 0.098 --mach 0.301 --cycles 5 --steps-per-cycle 720 \
       --start resources/naca0012_rotor_stall.json --evaluate-only
 """
