@@ -1030,6 +1030,11 @@ impl Rotor {
     /// (rotor-inflow.md §4.2), found by bisection on the momentum balance
     /// T̄(v)/(ρπR³) = 2 V_T(v) v / R.
     pub fn initial_state(&self, inp: &RotorInputs, time: f64, ws: &mut Workspace) -> RotorState {
+        // The solves below overwrite `ws.sections` with trial evaluations: whatever the cache
+        // key says, the sections no longer belong to the state it names (a master that reads
+        // outputs in initialization mode, re-sets a value and exits would otherwise read the
+        // last trial's section loads; issue 11 item 1).
+        ws.key.valid = false;
         let mut x = vec![0.0; self.layout.len];
         let tip = self.tip_speed(inp);
         let p = &self.params;
