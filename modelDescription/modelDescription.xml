@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{ced35549-2737-9af9-ed22-e59af78f53e5}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{c74dde61-aca2-d6ab-4b99-7889f41ce0ae}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -53,1368 +53,1366 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="0.5" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <ScalarVariable name="collective" valueReference="1" description="Collective pitch theta_0 at 0.75 R" causality="input" variability="continuous">
+    <ScalarVariable name="collective" valueReference="0" description="Collective pitch theta_0 at 0.75 R" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-0.3490658503988659" max="0.6981317007977318" start="0.13962634015954636"/>
     </ScalarVariable>
-    <ScalarVariable name="cyclic_cos" valueReference="2" description="Cyclic pitch theta_1c (pitch = ... + theta_1c cos psi)" causality="input" variability="continuous">
+    <ScalarVariable name="cyclic_cos" valueReference="1" description="Cyclic pitch theta_1c (pitch = ... + theta_1c cos psi)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-0.3490658503988659" max="0.3490658503988659" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="cyclic_sin" valueReference="3" description="Cyclic pitch theta_1s (pitch = ... + theta_1s sin psi)" causality="input" variability="continuous">
+    <ScalarVariable name="cyclic_sin" valueReference="2" description="Cyclic pitch theta_1s (pitch = ... + theta_1s sin psi)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-0.3490658503988659" max="0.3490658503988659" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="Omega" valueReference="4" description="Rotor speed (counter-clockwise seen from above)" causality="input" variability="continuous">
+    <ScalarVariable name="Omega" valueReference="3" description="Rotor speed (counter-clockwise seen from above)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="2000" start="221.27"/>
     </ScalarVariable>
-    <ScalarVariable name="V_inf" valueReference="5" description="Free-stream speed" causality="input" variability="continuous">
+    <ScalarVariable name="V_inf" valueReference="4" description="Free-stream speed" causality="input" variability="continuous">
       <Real unit="m/s" min="0" max="200" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft_angle" valueReference="6" description="Shaft angle, positive nose-up (aft tilt)" causality="input" variability="continuous">
+    <ScalarVariable name="shaft_angle" valueReference="5" description="Shaft angle, positive nose-up (aft tilt)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="radius" valueReference="7" description="Rotor radius R" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="radius" valueReference="6" description="Rotor radius R" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="50" start="0.860552"/>
     </ScalarVariable>
-    <ScalarVariable name="chord" valueReference="8" description="Blade chord (constant)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chord" valueReference="7" description="Blade chord (constant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="5" start="0.06604"/>
     </ScalarVariable>
-    <ScalarVariable name="root_cutout" valueReference="9" description="Root cutout as a fraction of R (the aerodynamic blade starts there)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="root_cutout" valueReference="8" description="Root cutout as a fraction of R (the aerodynamic blade starts there)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.9" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="twist" valueReference="10" description="Linear twist per unit r/R (tip minus hub-centre pitch), zero at 0.75 R" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="twist" valueReference="9" description="Linear twist per unit r/R (tip minus hub-centre pitch), zero at 0.75 R" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.0471975511965976" start="-0.13962634015954636"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="11" description="Air density" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="rho" valueReference="10" description="Air density" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg/m3" min="0.01" max="3" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_of_sound" valueReference="12" description="Speed of sound" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="speed_of_sound" valueReference="11" description="Speed of sound" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" min="100" max="500" start="340.3"/>
     </ScalarVariable>
-    <ScalarVariable name="max_azimuth_step" valueReference="13" description="Largest internal integration step in azimuth (Omega dt)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="max_azimuth_step" valueReference="12" description="Largest internal integration step in azimuth (Omega dt)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0001" max="0.17453292519943295" start="0.06981317007977318"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_m11" valueReference="14" description="Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_m11" valueReference="13" description="Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="2" start="0.5432488724203361"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_inertia" valueReference="15" description="Blade flap inertia about the hinge I_b (hinged_flap; the default gives Lock number 8 on the default rotor)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flap_inertia" valueReference="14" description="Blade flap inertia about the hinge I_b (hinged_flap; the default gives Lock number 8 on the default rotor)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.000001" max="100000" start="0.0318"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_spring" valueReference="16" description="Flap hinge spring K_beta (hinged_flap; 0 = articulated)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flap_spring" valueReference="15" description="Flap hinge spring K_beta (hinged_flap; 0 = articulated)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="100000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_blades" valueReference="0" description="Number of blades (fixed when the FMU is packaged: fmu-pack --blades)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_blades" valueReference="16" description="Number of blades (fixed when the FMU is packaged: fmu-pack --blades)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="4" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="n_segments" valueReference="1" description="Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_segments" valueReference="17" description="Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="10" max="10" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_model" valueReference="2" description="Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_model" valueReference="18" description="Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_states" valueReference="3" description="Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_states" valueReference="19" description="Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="28" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="radial_coupling" valueReference="4" description="Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="radial_coupling" valueReference="20" description="Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="unsteady_sections" valueReference="0" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="unsteady_sections" valueReference="21" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamic_stall" valueReference="1" description="Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamic_stall" valueReference="22" description="Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="lift_stall" valueReference="2" description="Primary lift stall filter (Ahaus-Peters / ONERA)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lift_stall" valueReference="23" description="Primary lift stall filter (Ahaus-Peters / ONERA)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="moment_stall" valueReference="3" description="Moment stall filter" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="moment_stall" valueReference="24" description="Moment stall filter" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="secondary_stall" valueReference="4" description="Pulse-driven secondary lift stall" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="secondary_stall" valueReference="25" description="Pulse-driven secondary lift stall" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="static_hysteresis" valueReference="5" description="Static hysteresis shift of the reattachment angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="static_hysteresis" valueReference="26" description="Static hysteresis shift of the reattachment angle" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_stall_hooks" valueReference="6" description="Sweep (yawed-flow) stall-delay hooks" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sweep_stall_hooks" valueReference="27" description="Sweep (yawed-flow) stall-delay hooks" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_blade_passage" valueReference="7" description="Peters-He: force the harmonics m &gt;= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_blade_passage" valueReference="28" description="Peters-He: force the harmonics m &gt;= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="hinged_flap" valueReference="8" description="Rigid flapping blades, hinge at the centre (flap_inertia, flap_spring); false = rigid blades" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hinged_flap" valueReference="29" description="Rigid flapping blades, hinge at the centre (flap_inertia, flap_spring); false = rigid blades" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="airfoil_file" valueReference="0" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="airfoil_file" valueReference="30" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="naca0012.csv"/>
     </ScalarVariable>
-    <ScalarVariable name="stall_params_file" valueReference="1" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stall_params_file" valueReference="31" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="naca0012_rotor_stall.json"/>
     </ScalarVariable>
-    <ScalarVariable name="r[1]" valueReference="17" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[1]" valueReference="32" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[2]" valueReference="18" description="Centre radius of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[2]" valueReference="33" description="Centre radius of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[3]" valueReference="19" description="Centre radius of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[3]" valueReference="34" description="Centre radius of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[4]" valueReference="20" description="Centre radius of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[4]" valueReference="35" description="Centre radius of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[5]" valueReference="21" description="Centre radius of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[5]" valueReference="36" description="Centre radius of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[6]" valueReference="22" description="Centre radius of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[6]" valueReference="37" description="Centre radius of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[7]" valueReference="23" description="Centre radius of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[7]" valueReference="38" description="Centre radius of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[8]" valueReference="24" description="Centre radius of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[8]" valueReference="39" description="Centre radius of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[9]" valueReference="25" description="Centre radius of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[9]" valueReference="40" description="Centre radius of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[10]" valueReference="26" description="Centre radius of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[10]" valueReference="41" description="Centre radius of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[1]" valueReference="27" description="Width of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[1]" valueReference="42" description="Width of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[2]" valueReference="28" description="Width of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[2]" valueReference="43" description="Width of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[3]" valueReference="29" description="Width of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[3]" valueReference="44" description="Width of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[4]" valueReference="30" description="Width of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[4]" valueReference="45" description="Width of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[5]" valueReference="31" description="Width of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[5]" valueReference="46" description="Width of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[6]" valueReference="32" description="Width of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[6]" valueReference="47" description="Width of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[7]" valueReference="33" description="Width of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[7]" valueReference="48" description="Width of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[8]" valueReference="34" description="Width of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[8]" valueReference="49" description="Width of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[9]" valueReference="35" description="Width of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[9]" valueReference="50" description="Width of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[10]" valueReference="36" description="Width of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[10]" valueReference="51" description="Width of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust" valueReference="37" description="Rotor thrust along the shaft (sum of f_normal dr)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust" valueReference="52" description="Rotor thrust along the shaft (sum of f_normal dr)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="CT" valueReference="38" description="Thrust coefficient T/(rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CT" valueReference="53" description="Thrust coefficient T/(rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="torque" valueReference="39" description="Rotor (aerodynamic) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque" valueReference="54" description="Rotor (aerodynamic) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="power" valueReference="40" description="Rotor power Omega * torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power" valueReference="55" description="Rotor power Omega * torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_mean" valueReference="41" description="Mean induced inflow ratio lambda_m, positive down" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_mean" valueReference="56" description="Mean induced inflow ratio lambda_m, positive down" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="hub_roll_moment" valueReference="42" description="Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: spring moments), positive for more lift on the advancing side" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub_roll_moment" valueReference="57" description="Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: spring moments), positive for more lift on the advancing side" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_pitch_moment" valueReference="43" description="Hub pitch moment, positive nose-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub_pitch_moment" valueReference="58" description="Hub pitch moment, positive nose-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="azimuth" valueReference="44" description="Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="azimuth" valueReference="59" description="Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[1]" valueReference="45" description="Inflow state 1 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[1]" valueReference="60" description="Inflow state 1 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[2]" valueReference="46" description="Inflow state 2 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[2]" valueReference="61" description="Inflow state 2 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[3]" valueReference="47" description="Inflow state 3 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[3]" valueReference="62" description="Inflow state 3 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[4]" valueReference="48" description="Inflow state 4 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[4]" valueReference="63" description="Inflow state 4 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[5]" valueReference="49" description="Inflow state 5 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[5]" valueReference="64" description="Inflow state 5 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[6]" valueReference="50" description="Inflow state 6 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[6]" valueReference="65" description="Inflow state 6 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[7]" valueReference="51" description="Inflow state 7 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[7]" valueReference="66" description="Inflow state 7 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[8]" valueReference="52" description="Inflow state 8 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[8]" valueReference="67" description="Inflow state 8 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[9]" valueReference="53" description="Inflow state 9 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[9]" valueReference="68" description="Inflow state 9 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[10]" valueReference="54" description="Inflow state 10 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[10]" valueReference="69" description="Inflow state 10 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[11]" valueReference="55" description="Inflow state 11 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[11]" valueReference="70" description="Inflow state 11 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[12]" valueReference="56" description="Inflow state 12 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[12]" valueReference="71" description="Inflow state 12 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[13]" valueReference="57" description="Inflow state 13 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[13]" valueReference="72" description="Inflow state 13 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[14]" valueReference="58" description="Inflow state 14 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[14]" valueReference="73" description="Inflow state 14 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[15]" valueReference="59" description="Inflow state 15 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[15]" valueReference="74" description="Inflow state 15 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[16]" valueReference="60" description="Inflow state 16 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[16]" valueReference="75" description="Inflow state 16 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[17]" valueReference="61" description="Inflow state 17 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[17]" valueReference="76" description="Inflow state 17 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[18]" valueReference="62" description="Inflow state 18 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[18]" valueReference="77" description="Inflow state 18 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[19]" valueReference="63" description="Inflow state 19 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[19]" valueReference="78" description="Inflow state 19 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[20]" valueReference="64" description="Inflow state 20 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[20]" valueReference="79" description="Inflow state 20 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[21]" valueReference="65" description="Inflow state 21 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[21]" valueReference="80" description="Inflow state 21 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[22]" valueReference="66" description="Inflow state 22 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[22]" valueReference="81" description="Inflow state 22 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[23]" valueReference="67" description="Inflow state 23 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[23]" valueReference="82" description="Inflow state 23 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[24]" valueReference="68" description="Inflow state 24 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[24]" valueReference="83" description="Inflow state 24 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[25]" valueReference="69" description="Inflow state 25 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[25]" valueReference="84" description="Inflow state 25 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[26]" valueReference="70" description="Inflow state 26 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[26]" valueReference="85" description="Inflow state 26 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[27]" valueReference="71" description="Inflow state 27 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[27]" valueReference="86" description="Inflow state 27 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[28]" valueReference="72" description="Inflow state 28 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[28]" valueReference="87" description="Inflow state 28 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[1]" valueReference="73" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[1]" valueReference="88" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[2]" valueReference="74" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[2]" valueReference="89" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[3]" valueReference="75" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[3]" valueReference="90" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[4]" valueReference="76" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[4]" valueReference="91" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,1]" valueReference="77" description="Section lift coefficient (local dynamic pressure), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,1]" valueReference="92" description="Section lift coefficient (local dynamic pressure), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,2]" valueReference="78" description="Section lift coefficient (local dynamic pressure), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,2]" valueReference="93" description="Section lift coefficient (local dynamic pressure), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,3]" valueReference="79" description="Section lift coefficient (local dynamic pressure), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,3]" valueReference="94" description="Section lift coefficient (local dynamic pressure), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,4]" valueReference="80" description="Section lift coefficient (local dynamic pressure), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,4]" valueReference="95" description="Section lift coefficient (local dynamic pressure), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,5]" valueReference="81" description="Section lift coefficient (local dynamic pressure), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,5]" valueReference="96" description="Section lift coefficient (local dynamic pressure), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,6]" valueReference="82" description="Section lift coefficient (local dynamic pressure), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,6]" valueReference="97" description="Section lift coefficient (local dynamic pressure), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,7]" valueReference="83" description="Section lift coefficient (local dynamic pressure), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,7]" valueReference="98" description="Section lift coefficient (local dynamic pressure), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,8]" valueReference="84" description="Section lift coefficient (local dynamic pressure), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,8]" valueReference="99" description="Section lift coefficient (local dynamic pressure), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,9]" valueReference="85" description="Section lift coefficient (local dynamic pressure), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,9]" valueReference="100" description="Section lift coefficient (local dynamic pressure), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,10]" valueReference="86" description="Section lift coefficient (local dynamic pressure), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,10]" valueReference="101" description="Section lift coefficient (local dynamic pressure), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,1]" valueReference="87" description="Section lift coefficient (local dynamic pressure), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,1]" valueReference="102" description="Section lift coefficient (local dynamic pressure), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,2]" valueReference="88" description="Section lift coefficient (local dynamic pressure), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,2]" valueReference="103" description="Section lift coefficient (local dynamic pressure), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,3]" valueReference="89" description="Section lift coefficient (local dynamic pressure), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,3]" valueReference="104" description="Section lift coefficient (local dynamic pressure), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,4]" valueReference="90" description="Section lift coefficient (local dynamic pressure), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,4]" valueReference="105" description="Section lift coefficient (local dynamic pressure), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,5]" valueReference="91" description="Section lift coefficient (local dynamic pressure), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,5]" valueReference="106" description="Section lift coefficient (local dynamic pressure), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,6]" valueReference="92" description="Section lift coefficient (local dynamic pressure), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,6]" valueReference="107" description="Section lift coefficient (local dynamic pressure), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,7]" valueReference="93" description="Section lift coefficient (local dynamic pressure), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,7]" valueReference="108" description="Section lift coefficient (local dynamic pressure), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,8]" valueReference="94" description="Section lift coefficient (local dynamic pressure), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,8]" valueReference="109" description="Section lift coefficient (local dynamic pressure), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,9]" valueReference="95" description="Section lift coefficient (local dynamic pressure), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,9]" valueReference="110" description="Section lift coefficient (local dynamic pressure), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,10]" valueReference="96" description="Section lift coefficient (local dynamic pressure), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,10]" valueReference="111" description="Section lift coefficient (local dynamic pressure), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,1]" valueReference="97" description="Section lift coefficient (local dynamic pressure), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,1]" valueReference="112" description="Section lift coefficient (local dynamic pressure), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,2]" valueReference="98" description="Section lift coefficient (local dynamic pressure), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,2]" valueReference="113" description="Section lift coefficient (local dynamic pressure), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,3]" valueReference="99" description="Section lift coefficient (local dynamic pressure), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,3]" valueReference="114" description="Section lift coefficient (local dynamic pressure), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,4]" valueReference="100" description="Section lift coefficient (local dynamic pressure), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,4]" valueReference="115" description="Section lift coefficient (local dynamic pressure), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,5]" valueReference="101" description="Section lift coefficient (local dynamic pressure), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,5]" valueReference="116" description="Section lift coefficient (local dynamic pressure), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,6]" valueReference="102" description="Section lift coefficient (local dynamic pressure), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,6]" valueReference="117" description="Section lift coefficient (local dynamic pressure), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,7]" valueReference="103" description="Section lift coefficient (local dynamic pressure), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,7]" valueReference="118" description="Section lift coefficient (local dynamic pressure), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,8]" valueReference="104" description="Section lift coefficient (local dynamic pressure), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,8]" valueReference="119" description="Section lift coefficient (local dynamic pressure), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,9]" valueReference="105" description="Section lift coefficient (local dynamic pressure), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,9]" valueReference="120" description="Section lift coefficient (local dynamic pressure), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,10]" valueReference="106" description="Section lift coefficient (local dynamic pressure), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,10]" valueReference="121" description="Section lift coefficient (local dynamic pressure), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,1]" valueReference="107" description="Section lift coefficient (local dynamic pressure), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,1]" valueReference="122" description="Section lift coefficient (local dynamic pressure), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,2]" valueReference="108" description="Section lift coefficient (local dynamic pressure), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,2]" valueReference="123" description="Section lift coefficient (local dynamic pressure), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,3]" valueReference="109" description="Section lift coefficient (local dynamic pressure), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,3]" valueReference="124" description="Section lift coefficient (local dynamic pressure), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,4]" valueReference="110" description="Section lift coefficient (local dynamic pressure), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,4]" valueReference="125" description="Section lift coefficient (local dynamic pressure), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,5]" valueReference="111" description="Section lift coefficient (local dynamic pressure), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,5]" valueReference="126" description="Section lift coefficient (local dynamic pressure), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,6]" valueReference="112" description="Section lift coefficient (local dynamic pressure), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,6]" valueReference="127" description="Section lift coefficient (local dynamic pressure), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,7]" valueReference="113" description="Section lift coefficient (local dynamic pressure), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,7]" valueReference="128" description="Section lift coefficient (local dynamic pressure), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,8]" valueReference="114" description="Section lift coefficient (local dynamic pressure), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,8]" valueReference="129" description="Section lift coefficient (local dynamic pressure), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,9]" valueReference="115" description="Section lift coefficient (local dynamic pressure), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,9]" valueReference="130" description="Section lift coefficient (local dynamic pressure), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,10]" valueReference="116" description="Section lift coefficient (local dynamic pressure), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,10]" valueReference="131" description="Section lift coefficient (local dynamic pressure), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,1]" valueReference="117" description="Section drag coefficient, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,1]" valueReference="132" description="Section drag coefficient, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,2]" valueReference="118" description="Section drag coefficient, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,2]" valueReference="133" description="Section drag coefficient, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,3]" valueReference="119" description="Section drag coefficient, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,3]" valueReference="134" description="Section drag coefficient, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,4]" valueReference="120" description="Section drag coefficient, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,4]" valueReference="135" description="Section drag coefficient, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,5]" valueReference="121" description="Section drag coefficient, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,5]" valueReference="136" description="Section drag coefficient, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,6]" valueReference="122" description="Section drag coefficient, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,6]" valueReference="137" description="Section drag coefficient, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,7]" valueReference="123" description="Section drag coefficient, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,7]" valueReference="138" description="Section drag coefficient, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,8]" valueReference="124" description="Section drag coefficient, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,8]" valueReference="139" description="Section drag coefficient, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,9]" valueReference="125" description="Section drag coefficient, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,9]" valueReference="140" description="Section drag coefficient, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,10]" valueReference="126" description="Section drag coefficient, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,10]" valueReference="141" description="Section drag coefficient, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,1]" valueReference="127" description="Section drag coefficient, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,1]" valueReference="142" description="Section drag coefficient, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,2]" valueReference="128" description="Section drag coefficient, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,2]" valueReference="143" description="Section drag coefficient, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,3]" valueReference="129" description="Section drag coefficient, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,3]" valueReference="144" description="Section drag coefficient, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,4]" valueReference="130" description="Section drag coefficient, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,4]" valueReference="145" description="Section drag coefficient, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,5]" valueReference="131" description="Section drag coefficient, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,5]" valueReference="146" description="Section drag coefficient, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,6]" valueReference="132" description="Section drag coefficient, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,6]" valueReference="147" description="Section drag coefficient, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,7]" valueReference="133" description="Section drag coefficient, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,7]" valueReference="148" description="Section drag coefficient, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,8]" valueReference="134" description="Section drag coefficient, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,8]" valueReference="149" description="Section drag coefficient, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,9]" valueReference="135" description="Section drag coefficient, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,9]" valueReference="150" description="Section drag coefficient, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,10]" valueReference="136" description="Section drag coefficient, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,10]" valueReference="151" description="Section drag coefficient, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,1]" valueReference="137" description="Section drag coefficient, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,1]" valueReference="152" description="Section drag coefficient, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,2]" valueReference="138" description="Section drag coefficient, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,2]" valueReference="153" description="Section drag coefficient, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,3]" valueReference="139" description="Section drag coefficient, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,3]" valueReference="154" description="Section drag coefficient, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,4]" valueReference="140" description="Section drag coefficient, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,4]" valueReference="155" description="Section drag coefficient, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,5]" valueReference="141" description="Section drag coefficient, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,5]" valueReference="156" description="Section drag coefficient, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,6]" valueReference="142" description="Section drag coefficient, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,6]" valueReference="157" description="Section drag coefficient, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,7]" valueReference="143" description="Section drag coefficient, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,7]" valueReference="158" description="Section drag coefficient, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,8]" valueReference="144" description="Section drag coefficient, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,8]" valueReference="159" description="Section drag coefficient, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,9]" valueReference="145" description="Section drag coefficient, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,9]" valueReference="160" description="Section drag coefficient, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,10]" valueReference="146" description="Section drag coefficient, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,10]" valueReference="161" description="Section drag coefficient, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,1]" valueReference="147" description="Section drag coefficient, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,1]" valueReference="162" description="Section drag coefficient, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,2]" valueReference="148" description="Section drag coefficient, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,2]" valueReference="163" description="Section drag coefficient, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,3]" valueReference="149" description="Section drag coefficient, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,3]" valueReference="164" description="Section drag coefficient, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,4]" valueReference="150" description="Section drag coefficient, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,4]" valueReference="165" description="Section drag coefficient, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,5]" valueReference="151" description="Section drag coefficient, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,5]" valueReference="166" description="Section drag coefficient, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,6]" valueReference="152" description="Section drag coefficient, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,6]" valueReference="167" description="Section drag coefficient, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,7]" valueReference="153" description="Section drag coefficient, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,7]" valueReference="168" description="Section drag coefficient, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,8]" valueReference="154" description="Section drag coefficient, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,8]" valueReference="169" description="Section drag coefficient, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,9]" valueReference="155" description="Section drag coefficient, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,9]" valueReference="170" description="Section drag coefficient, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,10]" valueReference="156" description="Section drag coefficient, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,10]" valueReference="171" description="Section drag coefficient, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,1]" valueReference="157" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,1]" valueReference="172" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,2]" valueReference="158" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,2]" valueReference="173" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,3]" valueReference="159" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,3]" valueReference="174" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,4]" valueReference="160" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,4]" valueReference="175" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,5]" valueReference="161" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,5]" valueReference="176" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,6]" valueReference="162" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,6]" valueReference="177" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,7]" valueReference="163" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,7]" valueReference="178" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,8]" valueReference="164" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,8]" valueReference="179" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,9]" valueReference="165" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,9]" valueReference="180" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,10]" valueReference="166" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,10]" valueReference="181" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,1]" valueReference="167" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,1]" valueReference="182" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,2]" valueReference="168" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,2]" valueReference="183" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,3]" valueReference="169" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,3]" valueReference="184" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,4]" valueReference="170" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,4]" valueReference="185" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,5]" valueReference="171" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,5]" valueReference="186" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,6]" valueReference="172" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,6]" valueReference="187" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,7]" valueReference="173" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,7]" valueReference="188" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,8]" valueReference="174" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,8]" valueReference="189" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,9]" valueReference="175" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,9]" valueReference="190" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,10]" valueReference="176" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,10]" valueReference="191" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,1]" valueReference="177" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,1]" valueReference="192" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,2]" valueReference="178" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,2]" valueReference="193" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,3]" valueReference="179" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,3]" valueReference="194" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,4]" valueReference="180" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,4]" valueReference="195" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,5]" valueReference="181" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,5]" valueReference="196" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,6]" valueReference="182" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,6]" valueReference="197" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,7]" valueReference="183" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,7]" valueReference="198" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,8]" valueReference="184" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,8]" valueReference="199" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,9]" valueReference="185" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,9]" valueReference="200" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,10]" valueReference="186" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,10]" valueReference="201" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,1]" valueReference="187" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,1]" valueReference="202" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,2]" valueReference="188" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,2]" valueReference="203" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,3]" valueReference="189" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,3]" valueReference="204" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,4]" valueReference="190" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,4]" valueReference="205" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,5]" valueReference="191" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,5]" valueReference="206" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,6]" valueReference="192" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,6]" valueReference="207" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,7]" valueReference="193" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,7]" valueReference="208" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,8]" valueReference="194" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,8]" valueReference="209" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,9]" valueReference="195" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,9]" valueReference="210" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,10]" valueReference="196" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,10]" valueReference="211" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,1]" valueReference="197" description="Section angle of attack, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,1]" valueReference="212" description="Section angle of attack, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,2]" valueReference="198" description="Section angle of attack, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,2]" valueReference="213" description="Section angle of attack, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,3]" valueReference="199" description="Section angle of attack, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,3]" valueReference="214" description="Section angle of attack, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,4]" valueReference="200" description="Section angle of attack, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,4]" valueReference="215" description="Section angle of attack, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,5]" valueReference="201" description="Section angle of attack, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,5]" valueReference="216" description="Section angle of attack, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,6]" valueReference="202" description="Section angle of attack, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,6]" valueReference="217" description="Section angle of attack, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,7]" valueReference="203" description="Section angle of attack, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,7]" valueReference="218" description="Section angle of attack, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,8]" valueReference="204" description="Section angle of attack, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,8]" valueReference="219" description="Section angle of attack, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,9]" valueReference="205" description="Section angle of attack, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,9]" valueReference="220" description="Section angle of attack, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,10]" valueReference="206" description="Section angle of attack, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,10]" valueReference="221" description="Section angle of attack, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,1]" valueReference="207" description="Section angle of attack, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,1]" valueReference="222" description="Section angle of attack, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,2]" valueReference="208" description="Section angle of attack, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,2]" valueReference="223" description="Section angle of attack, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,3]" valueReference="209" description="Section angle of attack, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,3]" valueReference="224" description="Section angle of attack, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,4]" valueReference="210" description="Section angle of attack, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,4]" valueReference="225" description="Section angle of attack, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,5]" valueReference="211" description="Section angle of attack, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,5]" valueReference="226" description="Section angle of attack, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,6]" valueReference="212" description="Section angle of attack, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,6]" valueReference="227" description="Section angle of attack, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,7]" valueReference="213" description="Section angle of attack, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,7]" valueReference="228" description="Section angle of attack, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,8]" valueReference="214" description="Section angle of attack, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,8]" valueReference="229" description="Section angle of attack, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,9]" valueReference="215" description="Section angle of attack, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,9]" valueReference="230" description="Section angle of attack, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,10]" valueReference="216" description="Section angle of attack, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,10]" valueReference="231" description="Section angle of attack, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,1]" valueReference="217" description="Section angle of attack, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,1]" valueReference="232" description="Section angle of attack, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,2]" valueReference="218" description="Section angle of attack, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,2]" valueReference="233" description="Section angle of attack, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,3]" valueReference="219" description="Section angle of attack, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,3]" valueReference="234" description="Section angle of attack, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,4]" valueReference="220" description="Section angle of attack, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,4]" valueReference="235" description="Section angle of attack, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,5]" valueReference="221" description="Section angle of attack, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,5]" valueReference="236" description="Section angle of attack, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,6]" valueReference="222" description="Section angle of attack, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,6]" valueReference="237" description="Section angle of attack, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,7]" valueReference="223" description="Section angle of attack, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,7]" valueReference="238" description="Section angle of attack, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,8]" valueReference="224" description="Section angle of attack, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,8]" valueReference="239" description="Section angle of attack, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,9]" valueReference="225" description="Section angle of attack, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,9]" valueReference="240" description="Section angle of attack, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,10]" valueReference="226" description="Section angle of attack, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,10]" valueReference="241" description="Section angle of attack, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,1]" valueReference="227" description="Section angle of attack, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,1]" valueReference="242" description="Section angle of attack, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,2]" valueReference="228" description="Section angle of attack, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,2]" valueReference="243" description="Section angle of attack, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,3]" valueReference="229" description="Section angle of attack, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,3]" valueReference="244" description="Section angle of attack, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,4]" valueReference="230" description="Section angle of attack, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,4]" valueReference="245" description="Section angle of attack, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,5]" valueReference="231" description="Section angle of attack, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,5]" valueReference="246" description="Section angle of attack, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,6]" valueReference="232" description="Section angle of attack, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,6]" valueReference="247" description="Section angle of attack, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,7]" valueReference="233" description="Section angle of attack, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,7]" valueReference="248" description="Section angle of attack, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,8]" valueReference="234" description="Section angle of attack, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,8]" valueReference="249" description="Section angle of attack, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,9]" valueReference="235" description="Section angle of attack, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,9]" valueReference="250" description="Section angle of attack, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,10]" valueReference="236" description="Section angle of attack, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,10]" valueReference="251" description="Section angle of attack, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,1]" valueReference="237" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,1]" valueReference="252" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,2]" valueReference="238" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,2]" valueReference="253" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,3]" valueReference="239" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,3]" valueReference="254" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,4]" valueReference="240" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,4]" valueReference="255" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,5]" valueReference="241" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,5]" valueReference="256" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,6]" valueReference="242" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,6]" valueReference="257" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,7]" valueReference="243" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,7]" valueReference="258" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,8]" valueReference="244" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,8]" valueReference="259" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,9]" valueReference="245" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,9]" valueReference="260" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,10]" valueReference="246" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,10]" valueReference="261" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,1]" valueReference="247" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,1]" valueReference="262" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,2]" valueReference="248" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,2]" valueReference="263" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,3]" valueReference="249" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,3]" valueReference="264" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,4]" valueReference="250" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,4]" valueReference="265" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,5]" valueReference="251" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,5]" valueReference="266" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,6]" valueReference="252" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,6]" valueReference="267" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,7]" valueReference="253" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,7]" valueReference="268" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,8]" valueReference="254" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,8]" valueReference="269" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,9]" valueReference="255" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,9]" valueReference="270" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,10]" valueReference="256" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,10]" valueReference="271" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,1]" valueReference="257" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,1]" valueReference="272" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,2]" valueReference="258" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,2]" valueReference="273" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,3]" valueReference="259" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,3]" valueReference="274" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,4]" valueReference="260" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,4]" valueReference="275" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,5]" valueReference="261" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,5]" valueReference="276" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,6]" valueReference="262" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,6]" valueReference="277" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,7]" valueReference="263" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,7]" valueReference="278" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,8]" valueReference="264" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,8]" valueReference="279" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,9]" valueReference="265" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,9]" valueReference="280" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,10]" valueReference="266" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,10]" valueReference="281" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,1]" valueReference="267" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,1]" valueReference="282" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,2]" valueReference="268" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,2]" valueReference="283" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,3]" valueReference="269" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,3]" valueReference="284" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,4]" valueReference="270" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,4]" valueReference="285" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,5]" valueReference="271" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,5]" valueReference="286" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,6]" valueReference="272" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,6]" valueReference="287" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,7]" valueReference="273" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,7]" valueReference="288" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,8]" valueReference="274" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,8]" valueReference="289" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,9]" valueReference="275" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,9]" valueReference="290" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,10]" valueReference="276" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,10]" valueReference="291" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,1]" valueReference="277" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,1]" valueReference="292" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,2]" valueReference="278" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,2]" valueReference="293" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,3]" valueReference="279" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,3]" valueReference="294" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,4]" valueReference="280" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,4]" valueReference="295" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,5]" valueReference="281" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,5]" valueReference="296" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,6]" valueReference="282" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,6]" valueReference="297" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,7]" valueReference="283" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,7]" valueReference="298" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,8]" valueReference="284" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,8]" valueReference="299" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,9]" valueReference="285" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,9]" valueReference="300" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,10]" valueReference="286" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,10]" valueReference="301" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,1]" valueReference="287" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,1]" valueReference="302" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,2]" valueReference="288" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,2]" valueReference="303" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,3]" valueReference="289" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,3]" valueReference="304" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,4]" valueReference="290" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,4]" valueReference="305" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,5]" valueReference="291" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,5]" valueReference="306" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,6]" valueReference="292" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,6]" valueReference="307" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,7]" valueReference="293" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,7]" valueReference="308" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,8]" valueReference="294" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,8]" valueReference="309" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,9]" valueReference="295" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,9]" valueReference="310" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,10]" valueReference="296" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,10]" valueReference="311" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,1]" valueReference="297" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,1]" valueReference="312" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,2]" valueReference="298" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,2]" valueReference="313" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,3]" valueReference="299" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,3]" valueReference="314" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,4]" valueReference="300" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,4]" valueReference="315" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,5]" valueReference="301" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,5]" valueReference="316" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,6]" valueReference="302" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,6]" valueReference="317" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,7]" valueReference="303" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,7]" valueReference="318" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,8]" valueReference="304" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,8]" valueReference="319" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,9]" valueReference="305" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,9]" valueReference="320" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,10]" valueReference="306" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,10]" valueReference="321" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,1]" valueReference="307" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,1]" valueReference="322" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,2]" valueReference="308" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,2]" valueReference="323" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,3]" valueReference="309" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,3]" valueReference="324" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,4]" valueReference="310" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,4]" valueReference="325" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,5]" valueReference="311" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,5]" valueReference="326" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,6]" valueReference="312" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,6]" valueReference="327" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,7]" valueReference="313" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,7]" valueReference="328" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,8]" valueReference="314" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,8]" valueReference="329" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,9]" valueReference="315" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,9]" valueReference="330" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,10]" valueReference="316" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,10]" valueReference="331" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,1]" valueReference="317" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,1]" valueReference="332" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,2]" valueReference="318" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,2]" valueReference="333" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,3]" valueReference="319" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,3]" valueReference="334" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,4]" valueReference="320" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,4]" valueReference="335" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,5]" valueReference="321" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,5]" valueReference="336" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,6]" valueReference="322" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,6]" valueReference="337" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,7]" valueReference="323" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,7]" valueReference="338" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,8]" valueReference="324" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,8]" valueReference="339" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,9]" valueReference="325" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,9]" valueReference="340" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,10]" valueReference="326" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,10]" valueReference="341" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,1]" valueReference="327" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,1]" valueReference="342" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,2]" valueReference="328" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,2]" valueReference="343" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,3]" valueReference="329" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,3]" valueReference="344" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,4]" valueReference="330" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,4]" valueReference="345" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,5]" valueReference="331" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,5]" valueReference="346" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,6]" valueReference="332" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,6]" valueReference="347" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,7]" valueReference="333" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,7]" valueReference="348" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,8]" valueReference="334" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,8]" valueReference="349" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,9]" valueReference="335" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,9]" valueReference="350" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,10]" valueReference="336" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,10]" valueReference="351" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,1]" valueReference="337" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,1]" valueReference="352" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,2]" valueReference="338" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,2]" valueReference="353" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,3]" valueReference="339" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,3]" valueReference="354" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,4]" valueReference="340" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,4]" valueReference="355" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,5]" valueReference="341" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,5]" valueReference="356" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,6]" valueReference="342" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,6]" valueReference="357" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,7]" valueReference="343" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,7]" valueReference="358" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,8]" valueReference="344" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,8]" valueReference="359" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,9]" valueReference="345" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,9]" valueReference="360" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,10]" valueReference="346" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,10]" valueReference="361" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,1]" valueReference="347" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,1]" valueReference="362" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,2]" valueReference="348" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,2]" valueReference="363" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,3]" valueReference="349" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,3]" valueReference="364" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,4]" valueReference="350" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,4]" valueReference="365" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,5]" valueReference="351" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,5]" valueReference="366" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,6]" valueReference="352" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,6]" valueReference="367" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,7]" valueReference="353" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,7]" valueReference="368" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,8]" valueReference="354" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,8]" valueReference="369" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,9]" valueReference="355" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,9]" valueReference="370" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,10]" valueReference="356" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,10]" valueReference="371" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,1]" valueReference="357" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,1]" valueReference="372" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,2]" valueReference="358" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,2]" valueReference="373" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,3]" valueReference="359" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,3]" valueReference="374" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,4]" valueReference="360" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,4]" valueReference="375" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,5]" valueReference="361" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,5]" valueReference="376" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,6]" valueReference="362" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,6]" valueReference="377" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,7]" valueReference="363" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,7]" valueReference="378" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,8]" valueReference="364" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,8]" valueReference="379" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,9]" valueReference="365" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,9]" valueReference="380" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,10]" valueReference="366" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,10]" valueReference="381" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,1]" valueReference="367" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,1]" valueReference="382" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,2]" valueReference="368" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,2]" valueReference="383" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,3]" valueReference="369" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,3]" valueReference="384" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,4]" valueReference="370" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,4]" valueReference="385" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,5]" valueReference="371" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,5]" valueReference="386" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,6]" valueReference="372" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,6]" valueReference="387" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,7]" valueReference="373" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,7]" valueReference="388" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,8]" valueReference="374" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,8]" valueReference="389" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,9]" valueReference="375" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,9]" valueReference="390" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,10]" valueReference="376" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,10]" valueReference="391" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,1]" valueReference="377" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,1]" valueReference="392" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,2]" valueReference="378" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,2]" valueReference="393" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,3]" valueReference="379" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,3]" valueReference="394" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,4]" valueReference="380" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,4]" valueReference="395" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,5]" valueReference="381" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,5]" valueReference="396" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,6]" valueReference="382" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,6]" valueReference="397" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,7]" valueReference="383" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,7]" valueReference="398" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,8]" valueReference="384" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,8]" valueReference="399" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,9]" valueReference="385" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,9]" valueReference="400" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,10]" valueReference="386" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,10]" valueReference="401" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,1]" valueReference="387" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,1]" valueReference="402" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,2]" valueReference="388" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,2]" valueReference="403" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,3]" valueReference="389" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,3]" valueReference="404" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,4]" valueReference="390" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,4]" valueReference="405" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,5]" valueReference="391" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,5]" valueReference="406" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,6]" valueReference="392" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,6]" valueReference="407" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,7]" valueReference="393" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,7]" valueReference="408" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,8]" valueReference="394" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,8]" valueReference="409" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,9]" valueReference="395" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,9]" valueReference="410" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,10]" valueReference="396" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,10]" valueReference="411" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,1]" valueReference="397" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,1]" valueReference="412" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,2]" valueReference="398" description="Section Mach number, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,2]" valueReference="413" description="Section Mach number, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,3]" valueReference="399" description="Section Mach number, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,3]" valueReference="414" description="Section Mach number, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,4]" valueReference="400" description="Section Mach number, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,4]" valueReference="415" description="Section Mach number, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,5]" valueReference="401" description="Section Mach number, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,5]" valueReference="416" description="Section Mach number, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,6]" valueReference="402" description="Section Mach number, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,6]" valueReference="417" description="Section Mach number, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,7]" valueReference="403" description="Section Mach number, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,7]" valueReference="418" description="Section Mach number, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,8]" valueReference="404" description="Section Mach number, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,8]" valueReference="419" description="Section Mach number, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,9]" valueReference="405" description="Section Mach number, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,9]" valueReference="420" description="Section Mach number, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,10]" valueReference="406" description="Section Mach number, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,10]" valueReference="421" description="Section Mach number, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,1]" valueReference="407" description="Section Mach number, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,1]" valueReference="422" description="Section Mach number, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,2]" valueReference="408" description="Section Mach number, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,2]" valueReference="423" description="Section Mach number, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,3]" valueReference="409" description="Section Mach number, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,3]" valueReference="424" description="Section Mach number, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,4]" valueReference="410" description="Section Mach number, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,4]" valueReference="425" description="Section Mach number, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,5]" valueReference="411" description="Section Mach number, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,5]" valueReference="426" description="Section Mach number, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,6]" valueReference="412" description="Section Mach number, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,6]" valueReference="427" description="Section Mach number, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,7]" valueReference="413" description="Section Mach number, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,7]" valueReference="428" description="Section Mach number, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,8]" valueReference="414" description="Section Mach number, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,8]" valueReference="429" description="Section Mach number, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,9]" valueReference="415" description="Section Mach number, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,9]" valueReference="430" description="Section Mach number, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,10]" valueReference="416" description="Section Mach number, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,10]" valueReference="431" description="Section Mach number, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,1]" valueReference="417" description="Section Mach number, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,1]" valueReference="432" description="Section Mach number, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,2]" valueReference="418" description="Section Mach number, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,2]" valueReference="433" description="Section Mach number, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,3]" valueReference="419" description="Section Mach number, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,3]" valueReference="434" description="Section Mach number, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,4]" valueReference="420" description="Section Mach number, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,4]" valueReference="435" description="Section Mach number, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,5]" valueReference="421" description="Section Mach number, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,5]" valueReference="436" description="Section Mach number, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,6]" valueReference="422" description="Section Mach number, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,6]" valueReference="437" description="Section Mach number, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,7]" valueReference="423" description="Section Mach number, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,7]" valueReference="438" description="Section Mach number, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,8]" valueReference="424" description="Section Mach number, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,8]" valueReference="439" description="Section Mach number, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,9]" valueReference="425" description="Section Mach number, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,9]" valueReference="440" description="Section Mach number, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,10]" valueReference="426" description="Section Mach number, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,10]" valueReference="441" description="Section Mach number, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,1]" valueReference="427" description="Section Mach number, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,1]" valueReference="442" description="Section Mach number, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,2]" valueReference="428" description="Section Mach number, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,2]" valueReference="443" description="Section Mach number, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,3]" valueReference="429" description="Section Mach number, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,3]" valueReference="444" description="Section Mach number, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,4]" valueReference="430" description="Section Mach number, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,4]" valueReference="445" description="Section Mach number, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,5]" valueReference="431" description="Section Mach number, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,5]" valueReference="446" description="Section Mach number, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,6]" valueReference="432" description="Section Mach number, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,6]" valueReference="447" description="Section Mach number, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,7]" valueReference="433" description="Section Mach number, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,7]" valueReference="448" description="Section Mach number, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,8]" valueReference="434" description="Section Mach number, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,8]" valueReference="449" description="Section Mach number, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,9]" valueReference="435" description="Section Mach number, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,9]" valueReference="450" description="Section Mach number, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,10]" valueReference="436" description="Section Mach number, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,10]" valueReference="451" description="Section Mach number, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
@@ -1814,9 +1812,9 @@
       <Unknown index="450"/>
       <Unknown index="451"/>
       <Unknown index="452"/>
-      <Unknown index="453"/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
@@ -2236,7 +2234,6 @@
       <Unknown index="450"/>
       <Unknown index="451"/>
       <Unknown index="452"/>
-      <Unknown index="453"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

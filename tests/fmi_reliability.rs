@@ -164,22 +164,22 @@ fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
         ),
         (
             "h = 0",
-            |f| f.step(f.get("time"), 0.0),
+            |f| f.step(f.time(), 0.0),
             "communicationStepSize",
         ),
         (
             "h < 0",
-            |f| f.step(f.get("time"), -1e-3),
+            |f| f.step(f.time(), -1e-3),
             "communicationStepSize",
         ),
         (
             "wrong communication point",
-            |f| f.step(f.get("time") + 0.5, 1e-3),
+            |f| f.step(f.time() + 0.5, 1e-3),
             "does not match",
         ),
         (
             "past the stop time",
-            |f| f.step(f.get("time"), 20.0),
+            |f| f.step(f.time(), 20.0),
             "stop time",
         ),
         (
@@ -278,7 +278,7 @@ fn state_machine_refuses_wrong_calls() {
         assert_eq!(f.step(t, h), fmi2OK);
         t += h;
     }
-    assert_eq!(f.get("time"), t);
+    assert_eq!(f.time(), t);
 }
 
 #[test]
@@ -386,7 +386,7 @@ fn debug_read_after_restoring_an_uninitialised_state() {
     let s = f.get_state();
     assert_eq!(f.exit(), fmi2OK);
     assert_eq!(f.set_state(s), fmi2OK);
-    assert_eq!(f.set("time", 0.0), fmi2Error);
+    assert_eq!(f.set("thrust", 0.0), fmi2Error);
     f.clear_log();
     let _ = f.get("thrust");
     assert!(

@@ -196,7 +196,7 @@ proptest! {
             Ok(st) => {
                 let r = f.set_state(st);
                 prop_assert!(r == fmi2OK || r == fmi2Error);
-                if r == fmi2OK && f.step(f.get("time"), 1e-3) == fmi2OK {
+                if r == fmi2OK && f.step(f.time(), 1e-3) == fmi2OK {
                     for x in f.all_reals() { prop_assert!(x.is_finite()); }
                 }
                 f.free_state(st);

@@ -335,6 +335,42 @@ pub extern "C" fn fmi2SetString(
     })
 }
 
+/// Writes a state into the importer's out-pointer `state`: overwrites the state `*state` in place
+/// if it is one of ours (FMI 2.0 §2.1.8 allows it), otherwise issues a new handle. Whatever else
+/// `*state` holds is never dereferenced.
+///
+/// # Safety
+/// `state` is a valid, writable `fmi2FMUstate*` (checked non-NULL by the caller).
+unsafe fn store_state(i: &mut Instance, func: &str, state: *mut fmi2FMUstate, snap: Snapshot) {
+    // SAFETY: see the function contract; we read and write only the pointer cell itself.
+    let old = unsafe { *state };
+    let Err(snap) = i.saved_states.replace(old, snap) else {
+        return;
+    };
+    if !old.is_null() {
+        i.logger.log(
+            fmi2Warning,
+            "logStatusWarning",
+            &format!("{func}: *FMUstate {old:p} is not a state of this instance; a new state was allocated and the old value left alone"),
+        );
+    }
+    let h = i.saved_states.issue(snap);
+    // SAFETY: as above.
+    unsafe { *state = h };
+}
+
+/// The state behind `handle`, or a logged error naming the handle.
+fn lookup_state(i: &mut Instance, func: &str, handle: fmi2FMUstate) -> Result<Snapshot, fmi2Status> {
+    match i.saved_states.get(handle) {
+        Some(s) => Ok(s.clone()),
+        None if handle.is_null() => Err(i.fail(func, "NULL FMUstate")),
+        None => Err(i.fail(
+            func,
+            &format!("FMUstate {handle:p} was not issued by this instance (or was already freed); nothing was read"),
+        )),
+    }
+}
+
 #[no_mangle]
 pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     guard(c, "fmi2GetFMUstate", ANY, |i| {
@@ -342,16 +378,8 @@ pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) ->
             return i.fail("fmi2GetFMUstate", "NULL FMUstate pointer");
         }
         let snap = i.snapshot();
-        // SAFETY: `state` is a valid out-pointer (checked non-NULL). If it already holds a state
-        // of ours, the standard lets us overwrite that state in place.
-        unsafe {
-            let old = *state as *mut Snapshot;
-            if old.is_null() {
-                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-            } else {
-                *old = snap;
-            }
-        }
+        // SAFETY: `state` is the importer's non-NULL out-pointer.
+        unsafe { store_state(i, "fmi2GetFMUstate", state, snap) };
         fmi2OK
     })
 }
@@ -359,33 +387,49 @@ pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) ->
 #[no_mangle]
 pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     guard(c, "fmi2SetFMUstate", ANY, |i| {
-        // SAFETY: a non-NULL FMUstate is one we created in fmi2GetFMUstate or
-        // fmi2DeSerializeFMUstate and that has not been freed.
-        match unsafe { (state as *const Snapshot).as_ref() } {
-            Some(s) => {
-                let s = s.clone();
-                i.restore(&s)
-            }
-            None => i.fail("fmi2SetFMUstate", "NULL FMUstate"),
+        match lookup_state(i, "fmi2SetFMUstate", state) {
+            Ok(s) => i.restore(&s),
+            Err(e) => e,
         }
     })
 }
 
+/// Frees `*state`. Two importer mistakes are caught without touching foreign memory: a handle
+/// this instance did not issue (logged fmi2Error, nothing freed), and the handle itself passed
+/// instead of a pointer to it (fmusim 0.0.39's `FMIUtil.c`): the registry recognises the
+/// address, frees that state and logs a warning (fmi2Warning), since what was meant is certain.
 #[no_mangle]
 pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guard(c, "fmi2FreeFMUstate", ANY, |_| {
+    const F: &str = "fmi2FreeFMUstate";
+    guard(c, F, ANY, |i| {
         if state.is_null() {
             return fmi2OK;
         }
-        // SAFETY: `*state` is NULL or a Box<Snapshot> we created; we free it once and clear it.
-        unsafe {
-            let p = *state as *mut Snapshot;
-            if !p.is_null() {
-                drop(Box::from_raw(p));
-            }
-            *state = std::ptr::null_mut();
+        let as_handle = state as fmi2FMUstate;
+        if i.saved_states.free(as_handle) {
+            i.logger.log(
+                fmi2Warning,
+                "logStatusWarning",
+                &format!("{F}: called with the FMUstate {as_handle:p} itself instead of a pointer to it (FMI 2.0 expects fmi2FMUstate*); that state was freed"),
+            );
+            return fmi2Warning;
         }
-        fmi2OK
+        // SAFETY: `state` is not one of our handles, so it is the importer's fmi2FMUstate*
+        // (non-NULL): we read the cell and, on success, clear it.
+        let h = unsafe { *state };
+        if h.is_null() {
+            return fmi2OK;
+        }
+        if i.saved_states.free(h) {
+            // SAFETY: as above.
+            unsafe { *state = std::ptr::null_mut() };
+            fmi2OK
+        } else {
+            i.fail(
+                F,
+                &format!("FMUstate {h:p} was not issued by this instance (or was already freed); nothing was freed"),
+            )
+        }
     })
 }
 
@@ -395,17 +439,19 @@ pub extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SerializedFMUstateSize", ANY, |i| {
-        // SAFETY: as in fmi2SetFMUstate; `size` is checked non-NULL before the write.
-        match unsafe { ((state as *const Snapshot).as_ref(), size.as_mut()) } {
-            (Some(s), Some(out)) => {
-                *out = i.serialize_snapshot(s).len();
+    const F: &str = "fmi2SerializedFMUstateSize";
+    guard(c, F, ANY, |i| {
+        let s = match lookup_state(i, F, state) {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        // SAFETY: `size` is NULL or the importer's writable out-pointer.
+        match unsafe { size.as_mut() } {
+            Some(out) => {
+                *out = i.serialize_snapshot(&s).len();
                 fmi2OK
             }
-            _ => i.fail(
-                "fmi2SerializedFMUstateSize",
-                "NULL FMUstate or size pointer",
-            ),
+            None => i.fail(F, "NULL size pointer"),
         }
     })
 }
@@ -417,21 +463,20 @@ pub extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SerializeFMUstate", ANY, |i| {
-        // SAFETY: as in fmi2SetFMUstate; `bytes` points to `size` writable bytes.
-        let (s, buf) = unsafe {
-            (
-                (state as *const Snapshot).as_ref(),
-                slice_mut(bytes as *mut u8, size),
-            )
+    const F: &str = "fmi2SerializeFMUstate";
+    guard(c, F, ANY, |i| {
+        let s = match lookup_state(i, F, state) {
+            Ok(s) => s,
+            Err(e) => return e,
         };
-        let (Some(s), Some(buf)) = (s, buf) else {
-            return i.fail("fmi2SerializeFMUstate", "NULL FMUstate or byte buffer");
+        // SAFETY: `bytes` is NULL or points to `size` writable bytes (the importer's obligation).
+        let Some(buf) = (unsafe { slice_mut(bytes as *mut u8, size) }) else {
+            return i.fail(F, "NULL byte buffer");
         };
-        let data = i.serialize_snapshot(s);
+        let data = i.serialize_snapshot(&s);
         if buf.len() != data.len() {
             return i.fail(
-                "fmi2SerializeFMUstate",
+                F,
                 &format!(
                     "buffer of {} bytes; fmi2SerializedFMUstateSize gives {}",
                     buf.len(),
@@ -462,15 +507,8 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
         }
         match i.deserialize_snapshot(buf) {
             Ok(s) => {
-                // SAFETY: `state` is a valid out-pointer (checked above).
-                unsafe {
-                    let old = *state as *mut Snapshot;
-                    if old.is_null() {
-                        *state = Box::into_raw(Box::new(s)) as fmi2FMUstate;
-                    } else {
-                        *old = s;
-                    }
-                }
+                // SAFETY: `state` is the importer's non-NULL out-pointer.
+                unsafe { store_state(i, "fmi2DeSerializeFMUstate", state, s) };
                 fmi2OK
             }
             Err(e) => i.fail("fmi2DeSerializeFMUstate", &e),

@@ -3,35 +3,15 @@
 //! `exports.rs` only convert pointers into slices and call in here.
 
 use super::ffi::*;
-use super::model::{resolve_resource, FmuParams, Model};
-use super::variables::{Causality, Config, Slot, VarType, Variable, VariableTable};
+use super::model::{load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, StrParamId};
+pub use super::state_machine::FmiState;
+use super::attributes::{Causality, Config, VarType};
+use super::state_registry::StateRegistry;
+use super::variables::{Slot, Variable, VariableTable};
 use crate::rotor::{RotorInputs, RotorState};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::PathBuf;
-
-/// FMI 2.0 Co-Simulation states (spec 4.2.4); we are synchronous, so StepInProgress, StepFailed
-/// and StepCanceled never occur.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum FmiState {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-}
-
-impl FmiState {
-    pub fn name(self) -> &'static str {
-        match self {
-            FmiState::Instantiated => "Instantiated",
-            FmiState::InitializationMode => "InitializationMode",
-            FmiState::StepComplete => "StepComplete",
-            FmiState::Terminated => "Terminated",
-            FmiState::Error => "Error",
-        }
-    }
-}
 
 /// The importer's logger (fmi-conventions.md §6).
 pub struct Logger {
@@ -115,6 +95,8 @@ pub struct Instance {
     needs_init: bool,
     /// Strings returned by fmi2GetString stay valid until the next call on this instance.
     strings: Vec<CString>,
+    /// The FMU states this instance handed out; handles are only ever looked up here.
+    pub saved_states: StateRegistry,
 }
 
 /// Tolerance when comparing a communication point with the FMU time (relative, with a floor).
@@ -141,6 +123,7 @@ impl Instance {
             stop_time: None,
             needs_init: true,
             strings: Vec::new(),
+            saved_states: StateRegistry::default(),
         }
     }
 
@@ -287,7 +270,6 @@ impl Instance {
         let m = &self.model;
         let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
         match slot {
-            Slot::Time => m.state.time,
             Slot::Input(id) => id.get(&m.inputs),
             Slot::RealParam(id) => m.params.real(id),
             Slot::SegmentRadius(j) => {
@@ -518,17 +500,34 @@ impl Instance {
     pub fn set_string(&mut self, vrs: &[u32], vals: &[Option<String>]) -> fmi2Status {
         const F: &str = "fmi2SetString";
         let idx: Vec<usize> = (0..vals.len()).collect();
+        let resources = self.resources.clone();
+        let resources = resources.as_deref();
         let check = |v: &Variable, k: usize| match &vals[k] {
             None => Err(format!(
                 "{F}: the value for '{}' (vr {}) is NULL or not UTF-8",
                 v.name, v.vr
             )),
-            Some(s) if matches!(v.slot, Slot::StrParam(_)) => {
-                resolve_resource(Some(std::path::Path::new(".")), s)
+            // The file is checked here, where it is set (inside resources/, readable, parses),
+            // so the call that names a bad file fails with the reason; a master that only learns
+            // of it at ExitInitializationMode may abort the whole process (libcosim does).
+            // Without a usable resource location only the path is checked now and the load
+            // error comes at initialisation.
+            Some(s) => match (v.slot, resources) {
+                (Slot::StrParam(StrParamId::AirfoilFile), Some(dir)) => load_airfoil(Some(dir), s)
                     .map(|_| ())
-                    .map_err(|e| format!("{F}: {e}"))
-            }
-            Some(_) => Ok(()),
+                    .map_err(|e| format!("{F}: '{}': {e}", v.name)),
+                (Slot::StrParam(StrParamId::StallParamsFile), Some(dir)) => {
+                    load_stall_params(Some(dir), s)
+                        .map(|_| ())
+                        .map_err(|e| format!("{F}: '{}': {e}", v.name))
+                }
+                (Slot::StrParam(id), _) => {
+                    resolve_resource(Some(std::path::Path::new(".")), id.name(), s)
+                        .map(|_| ())
+                        .map_err(|e| format!("{F}: {e}"))
+                }
+                _ => Ok(()),
+            },
         };
         let slots = match self.validate_set(F, VarType::String, vrs, &idx, check) {
             Ok(s) => s,
@@ -656,7 +655,7 @@ impl Instance {
             Self::check_bounds("fmi2SetFMUstate", v, x)
                 .map_err(|e| format!("invalid FMU state: {e}"))?;
         }
-        resolve_resource(Some(std::path::Path::new(".")), &s.params.airfoil_file)
+        resolve_resource(Some(std::path::Path::new(".")), "airfoil_file", &s.params.airfoil_file)
             .map_err(|e| format!("invalid FMU state: {e}"))?;
         let times_ok = s.start_time.is_finite()
             && s.state.time.is_finite()

@@ -3,7 +3,7 @@
 //! is `unsafe` or knows about C.
 
 use crate::airfoil::AirfoilTable;
-use crate::fmi2::variables::{Config, Variability};
+use super::attributes::{Config, Variability};
 use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
     ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState,
@@ -709,25 +709,41 @@ impl FmuParams {
 /// parameter cannot reach outside the FMU.
 pub fn resolve_resource(
     resources: Option<&Path>,
+    variable: &str,
     file: &str,
 ) -> Result<std::path::PathBuf, String> {
     let rel = Path::new(file);
     if file.trim().is_empty() {
-        return Err("airfoil_file is empty".into());
+        return Err(format!("{variable} is empty"));
     }
     if rel.is_absolute()
         || rel
             .components()
             .any(|c| !matches!(c, Component::Normal(_) | Component::CurDir))
     {
-        return Err(format!("airfoil_file '{file}' must be a relative path inside the resources folder (no '..', not absolute)"));
+        return Err(format!("{variable} '{file}' must be a relative path inside the resources folder (no '..', not absolute)"));
     }
     let dir = resources.ok_or_else(|| {
         format!(
-            "cannot load airfoil_file '{file}': the importer gave no usable fmuResourceLocation"
+            "cannot load {variable} '{file}': the importer gave no usable fmuResourceLocation"
         )
     })?;
     Ok(dir.join(rel))
+}
+
+/// Loads and validates the airfoil table `file` of the resources folder.
+pub fn load_airfoil(resources: Option<&Path>, file: &str) -> Result<AirfoilTable, String> {
+    let path = resolve_resource(resources, "airfoil_file", file)?;
+    AirfoilTable::from_file(&path).map_err(|e| format!("airfoil table: {e}"))
+}
+
+/// Loads and parses the stall parameter file `file` of the resources folder.
+pub fn load_stall_params(resources: Option<&Path>, file: &str) -> Result<StallParams, String> {
+    let sp = resolve_resource(resources, "stall_params_file", file)?;
+    let text = std::fs::read_to_string(&sp)
+        .map_err(|e| format!("stall parameters {}: {e}", sp.display()))?;
+    serde_json::from_str(&text)
+        .map_err(|e| format!("stall parameters {}: line {}: {e}", sp.display(), e.line()))
 }
 
 /// The model behind one FMU instance.
@@ -793,16 +809,10 @@ impl Model {
             self.apply_tunables();
             return Ok(());
         }
-        let path = resolve_resource(resources, &self.params.airfoil_file)?;
-        let table = AirfoilTable::from_file(&path).map_err(|e| format!("airfoil table: {e}"))?;
+        let table = load_airfoil(resources, &self.params.airfoil_file)?;
         let mut rp = self.params.rotor_params();
         if self.params.dynamic_stall {
-            let sp = resolve_resource(resources, &self.params.stall_params_file)?;
-            let text = std::fs::read_to_string(&sp)
-                .map_err(|e| format!("stall parameters {}: {e}", sp.display()))?;
-            let mut stall: StallParams = serde_json::from_str(&text).map_err(|e| {
-                format!("stall parameters {}: line {}: {e}", sp.display(), e.line())
-            })?;
+            let mut stall = load_stall_params(resources, &self.params.stall_params_file)?;
             stall.provenance = None;
             // The FMU switches override the file's.
             stall.lift_stall &= self.params.lift_stall;

@@ -3,130 +3,19 @@
 //! writes. Get/Set dispatch, the which-state-may-set-what checks, modelDescription.xml, the
 //! GUID and the documentation page are all generated from it.
 
-use crate::fmi2::model::{
-    BladeQty, ElasticQty, InputId, IntParamId, OutScalar, RealParamId, SectionQty, StrParamId,
+pub use super::attributes::{Causality, Config, Initial, VarType, Variability};
+use super::model::{
+    BladeQty, BoolParamId, ElasticQty, FmuParams, InputId, IntParamId, OutScalar, RealParamId,
+    SectionQty, StrParamId,
 };
-use crate::fmi2::model::{BoolParamId, FmuParams};
+use super::state_machine::FmiState;
 
 /// Outputs `inflow_state[1..28]`: the largest Peters–He set offered (Q_p = 6).
 pub const MAX_INFLOW_STATES: usize = 28;
 
-/// Blade and segment counts, and whether the per-segment structural inputs exist, are fixed
-/// when packaging: `fmu-pack --blades N --segments M [--structural-inputs]` builds the library
-/// with these environment variables set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Config {
-    pub n_blades: usize,
-    pub n_segments: usize,
-    pub structural_inputs: bool,
-}
-
-impl Config {
-    pub const DEFAULT: Config = Config {
-        n_blades: 4,
-        n_segments: 10,
-        structural_inputs: false,
-    };
-
-    /// The counts compiled into this library.
-    pub fn built_in() -> Config {
-        fn parse(s: Option<&str>, d: usize) -> usize {
-            s.and_then(|v| v.parse().ok())
-                .filter(|&n| n >= 1)
-                .unwrap_or(d)
-        }
-        Config {
-            n_blades: parse(option_env!("ROTOR_AIRLOADS_BLADES"), Self::DEFAULT.n_blades),
-            n_segments: parse(
-                option_env!("ROTOR_AIRLOADS_SEGMENTS"),
-                Self::DEFAULT.n_segments,
-            ),
-            structural_inputs: option_env!("ROTOR_AIRLOADS_STRUCTURAL") == Some("1"),
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-impl VarType {
-    pub fn name(self) -> &'static str {
-        match self {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Independent,
-}
-
-impl Causality {
-    pub fn xml(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Independent => "independent",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-impl Variability {
-    pub fn xml(self) -> &'static str {
-        match self {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    /// No `initial` attribute (inputs, independent).
-    Absent,
-    Exact,
-    Calculated,
-}
-
-impl Initial {
-    pub fn xml(self) -> Option<&'static str> {
-        match self {
-            Initial::Absent => None,
-            Initial::Exact => Some("exact"),
-            Initial::Calculated => Some("calculated"),
-        }
-    }
-}
-
 /// Where a variable's value lives in the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Slot {
-    Time,
     Input(InputId),
     RealParam(RealParamId),
     IntParam(IntParamId),
@@ -175,8 +64,8 @@ pub struct Variable {
 
 impl Variable {
     /// FMI 2.0 §2.2.7 / fmi-conventions.md §3: may this variable be set in `state`?
-    pub fn settable_in(&self, state: super::instance::FmiState) -> bool {
-        use super::instance::FmiState as S;
+    pub fn settable_in(&self, state: FmiState) -> bool {
+        use FmiState as S;
         match self.causality {
             Causality::Independent | Causality::Output | Causality::CalculatedParameter => false,
             // Inputs are also accepted before initialisation (the compliance checker sets them
@@ -317,22 +206,16 @@ pub const UNITS: &[UnitDef] = &[
 pub struct VariableTable {
     pub config: Config,
     pub vars: Vec<Variable>,
-    /// by_vr[type][vr] = index into `vars`.
-    by_vr: [Vec<usize>; 4],
-}
-
-fn ty_index(t: VarType) -> usize {
-    match t {
-        VarType::Real => 0,
-        VarType::Integer => 1,
-        VarType::Boolean => 2,
-        VarType::String => 3,
-    }
+    /// by_vr[vr] = index into `vars`. Value references are unique across all types (one counter
+    /// in table order): FMI 2.0 allows each type its own numbering, but a master that sets a value
+    /// through the wrong type's function (cofmpy sets every start value with fmi2SetReal) would
+    /// then silently write another variable; with one numbering it gets "is not of type Real".
+    by_vr: Vec<usize>,
 }
 
 struct Builder {
     vars: Vec<Variable>,
-    next_vr: [u32; 4],
+    next_vr: u32,
 }
 
 impl Builder {
@@ -350,9 +233,8 @@ impl Builder {
         description: String,
         slot: Slot,
     ) {
-        let t = ty_index(ty);
-        let vr = self.next_vr[t];
-        self.next_vr[t] += 1;
+        let vr = self.next_vr;
+        self.next_vr += 1;
         let display_unit = match unit {
             Some("rad") => Some("deg"),
             Some("rad/s") if matches!(slot, Slot::Input(InputId::Omega)) => Some("rpm"),
@@ -383,20 +265,11 @@ impl VariableTable {
         let d = FmuParams::defaults(config);
         let mut b = Builder {
             vars: Vec::new(),
-            next_vr: [0; 4],
+            next_vr: 0,
         };
-        b.add(
-            "time".into(),
-            VarType::Real,
-            C::Independent,
-            V::Continuous,
-            Initial::Absent,
-            None,
-            Some("s"),
-            (None, None),
-            "Simulation time".into(),
-            Slot::Time,
-        );
+        // No `time` variable: it is optional in FMI 2.0 (§2.2.7), and FMI Library (libcosim,
+        // OMSimulator and other FMIL-based masters) warns on every load that an independent
+        // variable has no start value, which the standard forbids it to have.
         for &id in InputId::ALL {
             let (lo, hi) = id.bounds();
             b.add(
@@ -570,12 +443,8 @@ impl VariableTable {
                 }
             }
         }
-        let mut by_vr: [Vec<usize>; 4] = Default::default();
-        for (i, v) in b.vars.iter().enumerate() {
-            let t = ty_index(v.ty);
-            debug_assert_eq!(by_vr[t].len(), v.vr as usize);
-            by_vr[t].push(i);
-        }
+        let by_vr: Vec<usize> = (0..b.vars.len()).collect();
+        debug_assert!(b.vars.iter().enumerate().all(|(i, v)| v.vr as usize == i));
         VariableTable {
             config,
             vars: b.vars,
@@ -585,9 +454,10 @@ impl VariableTable {
 
     /// The variable with value reference `vr` of type `ty`.
     pub fn lookup(&self, ty: VarType, vr: u32) -> Option<&Variable> {
-        self.by_vr[ty_index(ty)]
+        self.by_vr
             .get(vr as usize)
             .map(|&i| &self.vars[i])
+            .filter(|v| v.ty == ty)
     }
 
     /// The variable of any type with value reference `vr` (for error messages).
@@ -621,21 +491,36 @@ mod tests {
         }
     }
 
+    /// Names unique; value references unique across ALL types and dense (issue 11 item 3:
+    /// a Set of the wrong type must hit "is not of type", never another variable).
     #[test]
-    fn names_are_unique_and_vrs_dense_per_type() {
-        let t = VariableTable::new(Config::DEFAULT);
-        let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
-        names.sort();
-        let n = names.len();
-        names.dedup();
-        assert_eq!(n, names.len());
-        for ty in [VarType::Real, VarType::Integer, VarType::String] {
-            let vrs: Vec<u32> = t.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
-            assert_eq!(vrs, (0..vrs.len() as u32).collect::<Vec<_>>());
-            for v in &vrs {
-                assert_eq!(t.lookup(ty, *v).unwrap().vr, *v);
+    fn names_are_unique_and_vrs_unique_across_types() {
+        for structural_inputs in [false, true] {
+            let t = VariableTable::new(Config {
+                structural_inputs,
+                ..Config::DEFAULT
+            });
+            let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
+            names.sort();
+            let n = names.len();
+            names.dedup();
+            assert_eq!(n, names.len());
+            let mut vrs: Vec<u32> = t.vars.iter().map(|v| v.vr).collect();
+            vrs.sort();
+            assert_eq!(vrs, (0..t.vars.len() as u32).collect::<Vec<_>>());
+            for v in &t.vars {
+                assert_eq!(t.lookup(v.ty, v.vr).unwrap().name, v.name);
+                for other in [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String] {
+                    if other != v.ty {
+                        assert!(t.lookup(other, v.vr).is_none(), "{} found as {:?}", v.name, other);
+                    }
+                }
             }
+            // The `time` variable is gone (FMIL warns on an independent variable; optional).
+            assert!(t.by_name("time").is_none());
+            assert!(t.vars.iter().all(|v| v.causality != Causality::Independent));
         }
+        let t = VariableTable::new(Config::DEFAULT);
         // 4 blades × 10 segments × each per-section quantity.
         assert_eq!(
             t.vars.iter().filter(|v| v.name.starts_with("CL[")).count(),

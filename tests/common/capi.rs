@@ -146,6 +146,18 @@ impl Fmu {
         v
     }
 
+    /// The FMU time (fmi2LastSuccessfulTime; the model has no `time` variable, issue 11 item 4).
+    pub fn time(&self) -> f64 {
+        let mut v = f64::NAN;
+        assert_eq!(
+            fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut v),
+            fmi2OK,
+            "{:?}",
+            self.messages()
+        );
+        v
+    }
+
     /// Every Real variable, in VR order.
     pub fn all_reals(&self) -> Vec<f64> {
         let vrs: Vec<u32> = self
