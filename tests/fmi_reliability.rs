@@ -162,11 +162,7 @@ fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
             |f| fmi2SetReal(f.c, std::ptr::null(), 1, std::ptr::null()),
             "NULL array",
         ),
-        (
-            "h = 0",
-            |f| f.step(f.time(), 0.0),
-            "communicationStepSize",
-        ),
+        ("h = 0", |f| f.step(f.time(), 0.0), "communicationStepSize"),
         (
             "h < 0",
             |f| f.step(f.time(), -1e-3),

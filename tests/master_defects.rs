@@ -55,7 +55,12 @@ fn init_read_then_same_value_set_gives_current_section_outputs() {
             .filter(|(a, b)| a.1.to_bits() != b.1.to_bits())
             .map(|(a, b)| format!("{} {} vs {}", a.0, a.1, b.1))
             .collect();
-        assert!(differ.is_empty(), "V_inf {v_inf}: {} stale: {:?}", differ.len(), &differ[..differ.len().min(5)]);
+        assert!(
+            differ.is_empty(),
+            "V_inf {v_inf}: {} stale: {:?}",
+            differ.len(),
+            &differ[..differ.len().min(5)]
+        );
         assert_eq!(f.get("thrust").to_bits(), fresh.get("thrust").to_bits());
     }
 }
@@ -76,7 +81,9 @@ fn free_fmu_state_with_the_handle_instead_of_a_pointer_is_caught() {
     f.clear_log();
     assert_eq!(fmi2FreeFMUstate(f.c, s as *mut fmi2FMUstate), fmi2Warning);
     assert!(
-        f.messages().iter().any(|m| m.0 == fmi2Warning && m.1.contains("instead of a pointer")),
+        f.messages()
+            .iter()
+            .any(|m| m.0 == fmi2Warning && m.1.contains("instead of a pointer")),
         "{:?}",
         f.messages()
     );
@@ -84,7 +91,11 @@ fn free_fmu_state_with_the_handle_instead_of_a_pointer_is_caught() {
     let f2 = initialised();
     let s2 = f2.get_state();
     assert_eq!(f.set_state(s), fmi2Error);
-    assert!(f.last_error().contains("not issued by this instance"), "{}", f.last_error());
+    assert!(
+        f.last_error().contains("not issued by this instance"),
+        "{}",
+        f.last_error()
+    );
     f2.free_state(s2);
 }
 
@@ -100,7 +111,11 @@ fn foreign_fmu_state_handles_are_refused_without_touching_them() {
     let pointer_to_handle = &mut cell as *mut fmi2FMUstate as fmi2FMUstate;
     let mut block = Box::new([0xA5u8; 256]);
     let heap = block.as_mut_ptr() as fmi2FMUstate;
-    for (what, h) in [("other instance", sb), ("pointer to handle", pointer_to_handle), ("heap block", heap)] {
+    for (what, h) in [
+        ("other instance", sb),
+        ("pointer to handle", pointer_to_handle),
+        ("heap block", heap),
+    ] {
         for call in 0..4 {
             let mut n = 0usize;
             let mut buf = vec![0u8; 64];
@@ -112,14 +127,21 @@ fn foreign_fmu_state_handles_are_refused_without_touching_them() {
                 _ => fmi2FreeFMUstate(a.c, &mut hh),
             };
             assert_eq!(st, fmi2Error, "{what}, call {call}");
-            assert!(a.last_error().contains("not issued by this instance"), "{what}: {}", a.last_error());
+            assert!(
+                a.last_error().contains("not issued by this instance"),
+                "{what}: {}",
+                a.last_error()
+            );
             assert_eq!(hh, h, "{what}: the importer's cell is left alone");
             // Error state: recover with a state of a's own.
             assert_eq!(fmi2Reset(a.c), fmi2OK);
             a.init(&[]);
         }
     }
-    assert!(block.iter().all(|&x| x == 0xA5), "foreign memory was written");
+    assert!(
+        block.iter().all(|&x| x == 0xA5),
+        "foreign memory was written"
+    );
     assert_eq!(cell, sb);
     // b's state is intact and usable by b.
     assert_eq!(b.set_state(sb), fmi2OK);
@@ -155,18 +177,31 @@ fn set_real_on_an_integer_value_reference_is_an_error() {
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
     let before = f.all_reals();
-    for name in ["inflow_model", "inflow_states", "hinged_flap", "airfoil_file"] {
+    for name in [
+        "inflow_model",
+        "inflow_states",
+        "hinged_flap",
+        "airfoil_file",
+    ] {
         let vr = f.vr(name);
         let v = 0.0;
         assert_eq!(fmi2SetReal(f.c, &vr, 1, &v), fmi2Error, "{name}");
         let e = f.last_error();
-        assert!(e.contains("is not of type Real") && e.contains(name), "{name}: {e}");
+        assert!(
+            e.contains("is not of type Real") && e.contains(name),
+            "{name}: {e}"
+        );
         assert_eq!(fmi2Reset(f.c), fmi2OK);
         assert_eq!(f.setup(None), fmi2OK);
         assert_eq!(f.enter(), fmi2OK);
     }
-    assert_eq!(f.all_reals().iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-               before.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        f.all_reals()
+            .iter()
+            .map(|x| x.to_bits())
+            .collect::<Vec<_>>(),
+        before.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
 }
 
 /// A resources folder with the shipped files plus broken ones.
@@ -177,7 +212,11 @@ fn broken_resources() -> (tempdir::Dir, String) {
         let e = e.unwrap();
         std::fs::copy(e.path(), d.path.join(e.file_name())).unwrap();
     }
-    std::fs::write(d.path.join("broken.csv"), "alpha_deg,CL,CD,CM\n0,0.1,0.01,0\nten,1,0.02,0\n").unwrap();
+    std::fs::write(
+        d.path.join("broken.csv"),
+        "alpha_deg,CL,CD,CM\n0,0.1,0.01,0\nten,1,0.02,0\n",
+    )
+    .unwrap();
     std::fs::write(d.path.join("broken.json"), "{ \"r0\": 0.1, ").unwrap();
     let uri = url::Url::from_directory_path(&d.path).unwrap().to_string();
     (d, uri)
@@ -216,7 +255,11 @@ fn bad_resource_files_fail_at_set_string() {
     for (var, file, why) in [
         ("airfoil_file", "missing.csv", "missing.csv"),
         ("airfoil_file", "broken.csv", "broken.csv:3"),
-        ("airfoil_file", "../naca0012.csv", "inside the resources folder"),
+        (
+            "airfoil_file",
+            "../naca0012.csv",
+            "inside the resources folder",
+        ),
         ("stall_params_file", "missing.json", "missing.json"),
         ("stall_params_file", "broken.json", "line 1"),
         ("stall_params_file", "naca0012.csv", "stall parameters"),
@@ -225,27 +268,48 @@ fn bad_resource_files_fail_at_set_string() {
         assert_eq!(f.setup(None), fmi2OK);
         let vr = f.vr(var);
         let s = CString::new(file).unwrap();
-        assert_eq!(fmi2SetString(f.c, &vr, 1, &s.as_ptr()), fmi2Error, "{var} = {file}");
+        assert_eq!(
+            fmi2SetString(f.c, &vr, 1, &s.as_ptr()),
+            fmi2Error,
+            "{var} = {file}"
+        );
         let e = f.last_error();
-        assert!(e.contains("fmi2SetString") && e.contains(var) && e.contains(why), "{var} = {file}: {e}");
+        assert!(
+            e.contains("fmi2SetString") && e.contains(var) && e.contains(why),
+            "{var} = {file}: {e}"
+        );
     }
-    for (var, file) in [("airfoil_file", "naca0012.csv"), ("stall_params_file", "naca0012_stall.json")] {
+    for (var, file) in [
+        ("airfoil_file", "naca0012.csv"),
+        ("stall_params_file", "naca0012_stall.json"),
+    ] {
         let f = Fmu::with("files", &g, Some(&uri)).unwrap();
         assert_eq!(f.setup(None), fmi2OK);
         assert_eq!(f.enter(), fmi2OK);
         let vr = f.vr(var);
         let s = CString::new(file).unwrap();
-        assert_eq!(fmi2SetString(f.c, &vr, 1, &s.as_ptr()), fmi2OK, "{:?}", f.messages());
+        assert_eq!(
+            fmi2SetString(f.c, &vr, 1, &s.as_ptr()),
+            fmi2OK,
+            "{:?}",
+            f.messages()
+        );
         assert_eq!(f.exit(), fmi2OK, "{:?}", f.messages());
         assert!(f.get("thrust") > 0.0);
     }
     // The default file is still checked at initialisation: a resources folder without it.
     let empty = tempdir::Dir::new();
-    let uri = url::Url::from_directory_path(&empty.path).unwrap().to_string();
+    let uri = url::Url::from_directory_path(&empty.path)
+        .unwrap()
+        .to_string();
     let f = Fmu::with("nofile", &g, Some(&uri)).unwrap();
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
     assert_eq!(f.exit(), fmi2Error);
-    assert!(f.last_error().contains("naca0012.csv"), "{}", f.last_error());
+    assert!(
+        f.last_error().contains("naca0012.csv"),
+        "{}",
+        f.last_error()
+    );
     let _ = resource_uri();
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Creates .venv with the pinned Python packages of tests/requirements.txt (fmpy, ecospy,
-# numpy, matplotlib, pytest). Idempotent: reinstalls only when the requirements changed.
+# Creates .venv with the pinned Python packages of tests/requirements.txt (fmpy, ecospy, libcosimpy,
+# numpy, matplotlib, pytest, and ziglang + cargo-zigbuild with which fmu-pack links the FMU binary
+# against glibc 2.17). Idempotent: reinstalls only when the requirements changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}

@@ -360,7 +360,11 @@ unsafe fn store_state(i: &mut Instance, func: &str, state: *mut fmi2FMUstate, sn
 }
 
 /// The state behind `handle`, or a logged error naming the handle.
-fn lookup_state(i: &mut Instance, func: &str, handle: fmi2FMUstate) -> Result<Snapshot, fmi2Status> {
+fn lookup_state(
+    i: &mut Instance,
+    func: &str,
+    handle: fmi2FMUstate,
+) -> Result<Snapshot, fmi2Status> {
     match i.saved_states.get(handle) {
         Some(s) => Ok(s.clone()),
         None if handle.is_null() => Err(i.fail(func, "NULL FMUstate")),

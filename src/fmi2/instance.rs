@@ -2,10 +2,12 @@
 //! through the model, and the FMU state (save, restore, serialise). Safe Rust; the C exports in
 //! `exports.rs` only convert pointers into slices and call in here.
 
-use super::ffi::*;
-use super::model::{load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, StrParamId};
-pub use super::state_machine::FmiState;
 use super::attributes::{Causality, Config, VarType};
+use super::ffi::*;
+use super::model::{
+    load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, StrParamId,
+};
+pub use super::state_machine::FmiState;
 use super::state_registry::StateRegistry;
 use super::variables::{Slot, Variable, VariableTable};
 use crate::rotor::{RotorInputs, RotorState};
@@ -655,8 +657,12 @@ impl Instance {
             Self::check_bounds("fmi2SetFMUstate", v, x)
                 .map_err(|e| format!("invalid FMU state: {e}"))?;
         }
-        resolve_resource(Some(std::path::Path::new(".")), "airfoil_file", &s.params.airfoil_file)
-            .map_err(|e| format!("invalid FMU state: {e}"))?;
+        resolve_resource(
+            Some(std::path::Path::new(".")),
+            "airfoil_file",
+            &s.params.airfoil_file,
+        )
+        .map_err(|e| format!("invalid FMU state: {e}"))?;
         let times_ok = s.start_time.is_finite()
             && s.state.time.is_finite()
             && s.stop_time

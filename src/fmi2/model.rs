@@ -2,8 +2,8 @@
 //! variable table points at, and the model (rotor, state, outputs) behind the C API. Nothing here
 //! is `unsafe` or knows about C.
 
-use crate::airfoil::AirfoilTable;
 use super::attributes::{Config, Variability};
+use crate::airfoil::AirfoilTable;
 use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
     ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState,
@@ -724,9 +724,7 @@ pub fn resolve_resource(
         return Err(format!("{variable} '{file}' must be a relative path inside the resources folder (no '..', not absolute)"));
     }
     let dir = resources.ok_or_else(|| {
-        format!(
-            "cannot load {variable} '{file}': the importer gave no usable fmuResourceLocation"
-        )
+        format!("cannot load {variable} '{file}': the importer gave no usable fmuResourceLocation")
     })?;
     Ok(dir.join(rel))
 }

@@ -8,8 +8,8 @@
 //! States still registered when the instance is freed are freed with it (FMI 2.0 §2.1.8: a
 //! state belongs to the instance that made it).
 
-use super::instance::Snapshot;
 use super::ffi::fmi2FMUstate;
+use super::instance::Snapshot;
 use std::collections::HashMap;
 
 #[derive(Default)]

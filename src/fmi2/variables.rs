@@ -510,9 +510,19 @@ mod tests {
             assert_eq!(vrs, (0..t.vars.len() as u32).collect::<Vec<_>>());
             for v in &t.vars {
                 assert_eq!(t.lookup(v.ty, v.vr).unwrap().name, v.name);
-                for other in [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String] {
+                for other in [
+                    VarType::Real,
+                    VarType::Integer,
+                    VarType::Boolean,
+                    VarType::String,
+                ] {
                     if other != v.ty {
-                        assert!(t.lookup(other, v.vr).is_none(), "{} found as {:?}", v.name, other);
+                        assert!(
+                            t.lookup(other, v.vr).is_none(),
+                            "{} found as {:?}",
+                            v.name,
+                            other
+                        );
                     }
                 }
             }

@@ -3,6 +3,7 @@
 //! target also runs with RUST_BACKTRACE to spot panics in the fuzzer's logs.
 use rotor_airloads::fmi2::exports::*;
 use rotor_airloads::fmi2::ffi::*;
+use rotor_airloads::fmi2::variables::{Config, VarType, VariableTable};
 use rotor_airloads_fuzz::{check, instantiate};
 
 fn main() {
@@ -19,7 +20,15 @@ fn main() {
             let mut t = 0.0;
             fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t);
             if fmi2DoStep(c, t, 1e-3, 1) == fmi2OK {
-                let vrs: Vec<u32> = (0..60).collect();
+                // Value references are unique across types: take the first 60 Real ones.
+                let table = VariableTable::new(Config::built_in());
+                let vrs: Vec<u32> = table
+                    .vars
+                    .iter()
+                    .filter(|v| v.ty == VarType::Real)
+                    .map(|v| v.vr)
+                    .take(60)
+                    .collect();
                 let mut out = vec![0.0; vrs.len()];
                 check(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()));
                 assert!(out.iter().all(|x| x.is_finite()));

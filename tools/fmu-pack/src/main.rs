@@ -16,6 +16,10 @@ use std::process::{Command, ExitCode};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+/// The glibc an FMU binary should load on: 2.17 covers RHEL/CentOS 7 onwards, Ubuntu 14.04
+/// onwards and the HIL and simulation hosts on long-term distributions.
+const DEFAULT_GLIBC: &str = "2.17";
+
 const USAGE: &str =
     "usage: fmu-pack [--blades N] [--segments M] [--structural-inputs] [--out PATH] [--xml-only]
   --blades N      number of blades (default 4)
@@ -25,6 +29,10 @@ const USAGE: &str =
                   and v_inplane[q,j] for coupling to a structural blade model
   --out PATH      output .fmu (default target/fmu/RotorAirloads.fmu)
   --xml-only      only (re)write modelDescription/modelDescription.xml of the default build
+  --glibc X.Y     oldest glibc the Linux x86-64 binary must load on (default 2.17: RHEL 7/8/9,
+                  Ubuntu 18.04+); built with cargo-zigbuild (tools/setup-venv.sh installs it)
+  --native        build with this machine's linker instead (the binary then needs this
+                  machine's glibc or newer)
   --extra DIR     also copy the files of DIR into the FMU's documentation/ (regression files)";
 
 struct Args {
@@ -32,6 +40,15 @@ struct Args {
     out: Option<PathBuf>,
     xml_only: bool,
     extra: Vec<PathBuf>,
+    linker: Linker,
+}
+
+/// How the Linux library is linked: against an old glibc baseline with zig (portable), or with
+/// the host toolchain.
+#[derive(Debug, Clone)]
+enum Linker {
+    Zig { glibc: String },
+    Native,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -40,6 +57,9 @@ fn parse_args() -> Result<Args, String> {
         out: None,
         xml_only: false,
         extra: Vec::new(),
+        linker: Linker::Zig {
+            glibc: DEFAULT_GLIBC.to_string(),
+        },
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -62,6 +82,17 @@ fn parse_args() -> Result<Args, String> {
             "--out" => a.out = Some(PathBuf::from(value("--out")?)),
             "--extra" => a.extra.push(PathBuf::from(value("--extra")?)),
             "--xml-only" => a.xml_only = true,
+            "--native" => a.linker = Linker::Native,
+            "--glibc" => {
+                let v = value("--glibc")?;
+                let ok = v.split_once('.').is_some_and(|(a, b)| {
+                    a == "2" && !b.is_empty() && b.chars().all(|c| c.is_ascii_digit())
+                });
+                if !ok {
+                    return Err(format!("--glibc {v}: expected a version 2.N, e.g. 2.17"));
+                }
+                a.linker = Linker::Zig { glibc: v };
+            }
             "-h" | "--help" => return Err(USAGE.to_string()),
             other => return Err(format!("unknown argument '{other}'\n{USAGE}")),
         }
@@ -105,9 +136,27 @@ fn workspace_root() -> PathBuf {
         .expect("workspace root")
 }
 
+/// `cargo-zigbuild` on PATH or in the project venv (`tools/setup-venv.sh` installs it with the
+/// `ziglang` package, both from PyPI).
+fn find_zigbuild(root: &Path) -> Option<PathBuf> {
+    let venv = root.join(".venv").join("bin");
+    std::env::var_os("PATH")
+        .map(|p| std::env::split_paths(&p).collect::<Vec<_>>())
+        .unwrap_or_default()
+        .into_iter()
+        .chain([venv])
+        .map(|d| d.join("cargo-zigbuild"))
+        .find(|p| p.is_file())
+}
+
 /// Builds the cdylib for `config` in its own target directory (the counts are compile-time
 /// constants of the library), returns the path of the shared library.
-fn build_library(root: &Path, config: Config) -> Result<PathBuf, String> {
+///
+/// On Linux x86-64 the library is linked with zig against an old glibc (`--glibc`, default
+/// 2.17), so the FMU loads on the long-term distributions where Simulink, Dymola and HIL rigs
+/// run; a native link would require this machine's glibc (2.35 here). Without cargo-zigbuild it
+/// falls back to the native link and says so.
+fn build_library(root: &Path, config: Config, linker: &Linker) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = root.join("target").join("fmu-build");
     eprintln!(
@@ -120,16 +169,53 @@ fn build_library(root: &Path, config: Config) -> Result<PathBuf, String> {
             ""
         }
     );
-    let status = Command::new(cargo)
+    let portable = cfg!(all(target_os = "linux", target_arch = "x86_64"));
+    let zig = match linker {
+        Linker::Zig { glibc } if portable => match find_zigbuild(root) {
+            Some(z) => Some((z, glibc.clone())),
+            None => {
+                eprintln!(
+                    "fmu-pack: WARNING: cargo-zigbuild not found (on PATH or in .venv/bin; \
+                     tools/setup-venv.sh installs it). Falling back to the native linker: the \
+                     FMU binary will need this machine's glibc or newer and will not load on \
+                     older distributions (RHEL 8, Ubuntu 20.04). Pass --native to build this \
+                     way on purpose."
+                );
+                None
+            }
+        },
+        _ => None,
+    };
+    let mut cmd = match &zig {
+        Some((z, glibc)) => {
+            let mut c = Command::new(z);
+            c.arg("zigbuild");
+            // zig itself comes from the `ziglang` package of the same venv (`python3 -m
+            // ziglang`): put that venv first on PATH.
+            let bin = z.parent().unwrap_or(Path::new(".")).to_path_buf();
+            let path = std::env::var_os("PATH").unwrap_or_default();
+            let paths = std::iter::once(bin).chain(std::env::split_paths(&path));
+            c.env(
+                "PATH",
+                std::env::join_paths(paths).map_err(|e| e.to_string())?,
+            );
+            c.env("CARGO", &cargo);
+            c.args(["--target", &format!("x86_64-unknown-linux-gnu.{glibc}")]);
+            eprintln!(
+                "fmu-pack: linking with zig against glibc {glibc} ({})",
+                z.display()
+            );
+            c
+        }
+        None => {
+            let mut c = Command::new(&cargo);
+            c.arg("build");
+            c
+        }
+    };
+    let status = cmd
         .current_dir(root)
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "-p",
-            "rotor-airloads",
-            "--target-dir",
-        ])
+        .args(["--release", "--lib", "-p", "rotor-airloads", "--target-dir"])
         .arg(&target)
         .env("ROTOR_AIRLOADS_BLADES", config.n_blades.to_string())
         .env("ROTOR_AIRLOADS_SEGMENTS", config.n_segments.to_string())
@@ -143,9 +229,11 @@ fn build_library(root: &Path, config: Config) -> Result<PathBuf, String> {
         return Err("cargo build of the library failed".into());
     }
     let (prefix, ext) = platform_lib();
-    let lib = target
-        .join("release")
-        .join(format!("{prefix}rotor_airloads.{ext}"));
+    let dir = match zig {
+        Some(_) => target.join("x86_64-unknown-linux-gnu").join("release"),
+        None => target.join("release"),
+    };
+    let lib = dir.join(format!("{prefix}rotor_airloads.{ext}"));
     if !lib.exists() {
         return Err(format!("built library not found at {}", lib.display()));
     }
@@ -217,7 +305,7 @@ fn pack(args: &Args) -> Result<PathBuf, String> {
         eprintln!("fmu-pack: wrote {}", p.display());
         return Ok(p);
     }
-    let lib = build_library(&root, args.config)?;
+    let lib = build_library(&root, args.config, &args.linker)?;
     let out = args.out.clone().unwrap_or_else(|| {
         root.join("target/fmu")
             .join(format!("{MODEL_IDENTIFIER}.fmu"))
