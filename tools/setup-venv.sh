@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Creates .venv with the pinned Python packages of tests/requirements.txt (fmpy, ecospy,
-# numpy, matplotlib, pytest). Idempotent: reinstalls only when the requirements changed.
+# numpy, matplotlib, pytest, dask/distributed...) and the sweep package tools/rotor_sweep (editable).
+# Idempotent: reinstalls only when the requirements or the package's pyproject.toml changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
@@ -8,8 +9,12 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
 stamp=.venv/.requirements.sha
-want=$(sha256sum tests/requirements.txt | cut -d' ' -f1)
+want=$(cat tests/requirements.txt tools/rotor_sweep/pyproject.toml | sha256sum | cut -d' ' -f1)
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   .venv/bin/python -m pip install -q --disable-pip-version-check -r tests/requirements.txt
+  # --no-deps: its dependencies are the pins above; --no-build-isolation: builds with the
+  # venv's own setuptools (no download)
+  .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation \
+    -e tools/rotor_sweep
   echo "$want" > "$stamp"
 fi
