@@ -1,0 +1,265 @@
+"""rotor_sweep (tools/rotor_sweep): trim against independent oracles (annulus blade-element /
+momentum for the hover collective, momentum theory plus profile power for the hover power) and
+the sweep's guarantees (serial = 2-worker LocalCluster bitwise, a killed worker costs no case and
+duplicates none, reruns skip finished cases, a failing case is reported in its row).
+
+Kept short for CI: each case is at most a few dozen revolutions of the 4 x 10 default FMU
+(about 1 ms per revolution), and one LocalCluster of two workers serves the Dask tests."""
+import math
+import os
+import signal
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import bem
+from rotor_sweep import RotorFMU, SweepOptions, TrimFailed, run_case, sweep, trim
+from rotor_sweep.sweep import RESULT_COLUMNS
+
+CT = 0.0064
+# The NASA Langley laser-velocimeter cases (rotor-inflow.md 6.2): mu, V_inf (m/s), shaft (deg)
+FORWARD = [(0.15, 28.50, -3.00), (0.23, 43.86, -3.04), (0.35, 66.75, -5.70)]
+
+
+def trim_cases():
+    rows = [{"case": "hover", "V_inf": "0", "CT_target": str(CT)}]
+    for mu, v, a in FORWARD:
+        rows.append({"case": f"mu{mu}", "V_inf": str(v), "shaft_angle": repr(math.radians(a)),
+                     "CT_target": str(CT)})
+    rows.append({"case": "hinged_mu0.23", "V_inf": "43.86", "shaft_angle": repr(math.radians(-3.04)),
+                 "CT_target": str(CT), "hinged_flap": "true"})
+    return rows
+
+
+def mixed_cases():
+    """Trimmed, flown (given controls, Pitt-Peters inflow, another radius) and one that fails
+    (V_inf above its declared maximum of 200 m/s)."""
+    return trim_cases()[1:3] + [
+        {"case": "flown", "V_inf": "43.86", "collective": "0.15", "cyclic_sin": "-0.05",
+         "inflow_model": "1", "radius": "0.9"},
+        {"case": "too_fast", "V_inf": "250", "CT_target": str(CT)},
+    ]
+
+
+@pytest.fixture(scope="module")
+def trimmed(fmu_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("trimmed")
+    rep = sweep(trim_cases(), str(out), fmu_path, workers=0, progress=False)
+    df = pd.read_csv(rep.results_csv).set_index("case")
+    print("\n" + df[["CT", "CMx", "CMy", "beta_1c", "beta_1s", "collective", "cyclic_cos",
+                     "cyclic_sin", "trim_iterations", "trim_revolutions"]].to_string())
+    return df
+
+
+def test_results_have_the_contract_columns(trimmed):
+    for c in RESULT_COLUMNS:
+        assert c in trimmed.columns or c == "case"
+    assert list(trimmed.index) == ["hover", "mu0.15", "mu0.23", "mu0.35", "hinged_mu0.23"]
+
+
+def test_forward_flight_trim_meets_the_targets(trimmed):
+    """mu 0.15 / 0.23 / 0.35 (and hover): recorded over 4 revolutions after the trim and 4
+    settling revolutions, |C_T - target| < 1e-5 and both hub moment coefficients < 1e-6 (the
+    trim's own tolerances are 1e-6 and 1e-7, so the margin is what the record may drift)."""
+    for case in ["hover", "mu0.15", "mu0.23", "mu0.35"]:
+        r = trimmed.loc[case]
+        assert bool(r["trim_converged"]), case
+        assert abs(r["CT"] - CT) < 1e-5, (case, r["CT"])
+        assert abs(r["CMx"]) < 1e-6 and abs(r["CMy"]) < 1e-6, (case, r["CMx"], r["CMy"])
+        assert r["trim_iterations"] <= 8
+    # the hub-moment trim needs cyclic in forward flight: aft/lateral stick grows with mu
+    assert abs(trimmed.loc["mu0.35", "cyclic_sin"]) > abs(trimmed.loc["mu0.15", "cyclic_sin"])
+
+
+def test_hinged_flap_trim_zero_first_harmonic_flapping(trimmed):
+    """hinged_flap: collective and cyclic to C_T with beta_1c = beta_1s = 0 within 0.01 deg
+    (blade 1's flap angle over the 4 recorded revolutions); the blade cones (beta_0 > 0)."""
+    r = trimmed.loc["hinged_mu0.23"]
+    assert bool(r["trim_converged"])
+    assert abs(r["CT"] - CT) < 1e-5
+    assert abs(r["beta_1c"]) < 0.01 and abs(r["beta_1s"]) < 0.01, (r["beta_1c"], r["beta_1s"])
+    # Coning from the Lock number 8: beta_0 = gamma/8 (theta_75 - 4/3 lambda) ~ 3-4 deg
+    assert 1.0 < r["beta_0"] < 8.0
+
+
+def _bem_collective(p, table, n_seg, n_bl, ct_target):
+    """Collective of the annulus BEM for C_T = target (secant on the BEM thrust) and the BEM's
+    dC_T/dtheta there."""
+    ref = p["rho"] * math.pi * p["radius"] ** 2 * (p["Omega"] * p["radius"]) ** 2
+
+    def ct(th):
+        return bem.hover_thrust_annular(p, th, table, n_seg, n_bl)[0] / ref
+    a, b = math.radians(7.0), math.radians(9.0)
+    fa, fb = ct(a) - ct_target, ct(b) - ct_target
+    for _ in range(20):
+        c = b - fb * (b - a) / (fb - fa)
+        a, fa, b, fb = b, fb, c, ct(c) - ct_target
+        if abs(fb) < 1e-9:
+            break
+    h = 1e-3
+    return b, (ct(b + h) - ct(b - h)) / (2 * h)
+
+
+def test_hover_trim_collective_against_annulus_bem(trimmed, unzipped, starts):
+    """The trimmed hover collective against the independent annulus blade-element / momentum
+    theory of bem.py at the same C_T. The BEM's own agreement with the FMU is 3 % in thrust at a
+    given collective (test_fmu_foundation: Peters-He's finite radial expansion against annulus
+    momentum, measured 0.6 %); through the BEM's slope dC_T/dtheta that is a collective
+    tolerance of 0.03 C_T / (dC_T/dtheta)."""
+    n_seg, n_bl = int(starts["n_segments"]), int(starts["n_blades"])
+    table = bem.read_table(os.path.join(unzipped, "resources", starts["airfoil_file"]))
+    p = {k: starts[k] for k in ("radius", "chord", "root_cutout", "twist", "rho", "speed_of_sound",
+                                "Omega")}
+    theta_bem, slope = _bem_collective(p, table, n_seg, n_bl, CT)
+    theta = trimmed.loc["hover", "collective"]
+    tol = 0.03 * CT / slope
+    print(f"\nhover trim: collective {math.degrees(theta):.4f} deg, annulus BEM "
+          f"{math.degrees(theta_bem):.4f} deg, difference {math.degrees(theta - theta_bem):+.4f} "
+          f"deg (tolerance {math.degrees(tol):.3f} deg)")
+    assert abs(theta - theta_bem) < tol
+
+
+def test_hover_power_against_momentum_plus_profile(trimmed, unzipped, starts):
+    """Trimmed hover C_P = kappa C_T^1.5/sqrt(2) + sigma C_d0/8 (Leishman, Principles of
+    Helicopter Aerodynamics, 3.4). kappa in [1.0, 1.15]: 1 is ideal uniform inflow; the
+    Peters-He radial inflow of this twisted blade is near uniform (lambda_m/sqrt(C_T/2) = 1.003)
+    and the model has no tip loss, which is most of the usual 1.15. C_d0 from the FMU's own
+    table: from CD at alpha = 0 (lowest over the blade's Mach range) to CD at the largest
+    angle of attack of the case (highest over the Mach range): the blade's sections run between
+    the two."""
+    r = trimmed.loc["hover"]
+    table = bem.read_table(os.path.join(unzipped, "resources", starts["airfoil_file"]))
+    tip_mach = starts["Omega"] * starts["radius"] / starts["speed_of_sound"]
+    machs = [m for m in table if m <= tip_mach + 0.1]
+    cd_lo = min(bem.coeff(table, "cd", np.array([0.0]), m)[0] for m in machs)
+    cd_hi = max(bem.coeff(table, "cd", np.array([math.radians(r["alpha_max"])]), m)[0] for m in machs)
+    sigma = r["sigma"]
+    lo = 1.0 * r["CT"] ** 1.5 / math.sqrt(2) + sigma * cd_lo / 8
+    hi = 1.15 * r["CT"] ** 1.5 / math.sqrt(2) + sigma * cd_hi / 8
+    kappa = (r["CP"] - sigma * 0.5 * (cd_lo + cd_hi) / 8) / (r["CT"] ** 1.5 / math.sqrt(2))
+    print(f"\nhover power: C_P {r['CP']:.6f}, momentum + profile [{lo:.6f}, {hi:.6f}] "
+          f"(C_d0 {cd_lo:.4f}..{cd_hi:.4f}); kappa at the mid C_d0 {kappa:.3f}")
+    assert lo < r["CP"] < hi
+
+
+def test_trim_fails_clearly_beyond_the_thrust_limit(fmu_path):
+    """mu 0.35 at C_T/sigma 0.1 with zero hub moments on the rigid rotor is beyond its
+    trimmable thrust in this model (moment-trimmed C_T tops out near 0.0094 at the NASA shaft
+    angle, retreating-side stall): TrimFailed with the residuals, not a silent best effort."""
+    with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
+        sigma = rotor.reference()["sigma"]
+        with pytest.raises(TrimFailed) as e:
+            trim(rotor, 0.1 * sigma, max_iter=6)
+    assert "did not converge in 6 iterations" in str(e.value)
+    assert not e.value.result.converged and e.value.result.residuals["CT_error"] < -1e-4
+
+
+# ---------------------------------------------------------------------------------------------
+# the sweep on Dask distributed
+# ---------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def cluster():
+    from distributed import Client, LocalCluster
+    lc = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    client = Client(lc)
+    yield client
+    client.close()
+    lc.close()
+
+
+def _results(path):
+    return pd.read_csv(path, keep_default_na=False).drop(columns=["wall_s"])
+
+
+@pytest.fixture(scope="module")
+def serial_mixed(fmu_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("serial")
+    rep = sweep(mixed_cases(), str(out), fmu_path, workers=0, progress=False)
+    return out, rep
+
+
+def test_failing_case_reported_in_its_row(serial_mixed):
+    """V_inf = 250 m/s is outside the FMU's declared range: its row carries the FMU's message
+    (naming the variable and the range) and the other cases are complete."""
+    _, rep = serial_mixed
+    df = pd.read_csv(rep.results_csv, keep_default_na=False).set_index("case")
+    assert rep.failed == 1
+    msg = df.loc["too_fast", "error"]
+    assert "V_inf" in msg and "outside its declared range" in msg, msg
+    for c in ["mu0.15", "mu0.23", "flown"]:
+        assert df.loc[c, "error"] == "", df.loc[c, "error"]
+        assert np.isfinite(float(df.loc[c, "CT"]))
+    # the flown case keeps its given controls and is not trimmed
+    assert float(df.loc["flown", "collective"]) == 0.15
+    assert df.loc["flown", "trim_iterations"] == 0
+
+
+def test_two_workers_bitwise_equal_to_serial(serial_mixed, fmu_path, cluster, tmp_path):
+    """The same cases on a 2-worker LocalCluster give the same results, bit for bit (the FMU is
+    deterministic and every case starts from a fresh instance): all columns but wall_s."""
+    _, rep = serial_mixed
+    par = sweep(mixed_cases(), str(tmp_path), fmu_path, client=cluster, progress=False)
+    a, b = _results(rep.results_csv), _results(par.results_csv)
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+
+
+def test_rerun_skips_finished_cases(serial_mixed, fmu_path):
+    """Rerunning into the same folder finds every case's file (same row, FMU and options) and
+    runs nothing; a changed row is the only case run again."""
+    out, rep = serial_mixed
+    before = {f: os.path.getmtime(os.path.join(out, "cases", f)) for f in os.listdir(out / "cases")}
+    again = sweep(mixed_cases(), str(out), fmu_path, workers=0, progress=False)
+    assert (again.skipped, again.computed) == (len(mixed_cases()), 0)
+    after = {f: os.path.getmtime(os.path.join(out, "cases", f)) for f in os.listdir(out / "cases")}
+    assert before == after
+    changed = mixed_cases()
+    changed[2]["collective"] = "0.16"
+    third = sweep(changed, str(out), fmu_path, workers=0, progress=False)
+    assert (third.skipped, third.computed) == (len(changed) - 1, 1)
+    df = pd.read_csv(third.results_csv).set_index("case")
+    assert df.loc["flown", "collective"] == 0.16 and len(df) == len(changed)
+
+
+def test_killed_worker_costs_no_case(fmu_path, cluster, tmp_path):
+    """SIGKILL one of the two workers while it runs a case: Dask reschedules its tasks on the
+    survivor and the nanny's restarted worker; every case is in results.csv exactly once, equal
+    to a serial run. The cases are made long enough (60 recorded revolutions, ~0.1-0.2 s) that
+    both workers are busy when the first result arrives."""
+    opts = SweepOptions(revs=60)
+    cases = [{"case": f"c{k}", "V_inf": str(20 + 4 * k), "collective": str(0.12 + 0.004 * k)}
+             for k in range(10)]
+    killed = []
+
+    def kill_one(row, client):
+        if killed:
+            return
+        busy = {w: ks for w, ks in client.processing().items() if ks}
+        assert busy, "no worker busy when the first case finished"
+        addr = sorted(busy)[0]
+        pid = client.run(os.getpid, workers=[addr])[addr]
+        os.kill(pid, signal.SIGKILL)
+        killed.append((addr, list(busy[addr])))
+
+    rep = sweep(cases, str(tmp_path / "par"), fmu_path, opts, client=cluster, progress=False,
+                on_result=kill_one)
+    assert killed and killed[0][1], "the killed worker had no case in flight"
+    df = pd.read_csv(rep.results_csv, keep_default_na=False)
+    assert sorted(df["case"]) == sorted(c["case"] for c in cases)  # each once
+    assert (df["error"] == "").all()
+    assert len(os.listdir(tmp_path / "par" / "cases")) == len(cases)
+    ser = sweep(cases, str(tmp_path / "ser"), fmu_path, opts, workers=0, progress=False)
+    pd.testing.assert_frame_equal(_results(rep.results_csv), _results(ser.results_csv),
+                                  check_exact=True)
+
+
+def test_run_case_history_matches_its_row(fmu_path):
+    """With history on, the recorded time history gives back the row's averages (the row is
+    the revolution average of exactly these samples)."""
+    row = run_case({"case": "h", "V_inf": "30", "collective": "0.14"}, fmu_path,
+                   SweepOptions(revs=2, settle_revs=1, history=True))
+    h = row["_history"]
+    assert len(h["time"]) == 2 * 72
+    assert np.mean(h["CT"]) == row["CT"]
+    assert max(np.max(h[k]) for k in h if k.startswith("CL[")) == row["CL_max"]
