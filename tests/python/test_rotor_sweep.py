@@ -207,7 +207,7 @@ def test_two_workers_bitwise_equal_to_serial(serial_mixed, fmu_path, cluster, tm
 
 def test_rerun_skips_finished_cases(serial_mixed, fmu_path):
     """Rerunning into the same folder finds every case's file (same row, FMU and options) and
-    runs nothing; a changed row is the only case run again."""
+    runs nothing; a changed row is the only case run again; retry_failed reruns the failed one."""
     out, rep = serial_mixed
     before = {f: os.path.getmtime(os.path.join(out, "cases", f)) for f in os.listdir(out / "cases")}
     again = sweep(mixed_cases(), str(out), fmu_path, workers=0, progress=False)
@@ -220,6 +220,9 @@ def test_rerun_skips_finished_cases(serial_mixed, fmu_path):
     assert (third.skipped, third.computed) == (len(changed) - 1, 1)
     df = pd.read_csv(third.results_csv).set_index("case")
     assert df.loc["flown", "collective"] == 0.16 and len(df) == len(changed)
+    # --retry-failed runs again only the case whose row has an error
+    retry = sweep(changed, str(out), fmu_path, workers=0, progress=False, retry_failed=True)
+    assert (retry.computed, retry.failed) == (1, 1)
 
 
 def test_killed_worker_costs_no_case(fmu_path, cluster, tmp_path):
@@ -263,3 +266,31 @@ def test_run_case_history_matches_its_row(fmu_path):
     assert len(h["time"]) == 2 * 72
     assert np.mean(h["CT"]) == row["CT"]
     assert max(np.max(h[k]) for k in h if k.startswith("CL[")) == row["CL_max"]
+
+
+def test_cli_contract(fmu_path, tmp_path):
+    """`tools/sweep.sh CASES.csv --out DIR --workers N --revs N --fmu PATH --plots` (run here as
+    `python -m rotor_sweep`, what sweep.sh execs): DIR/results.csv has the case columns then the
+    contract columns, equal to the API's serial result for the same options, and the three maps."""
+    import subprocess
+    import sys
+    cases = tmp_path / "cases.csv"
+    cases.write_text("case,V_inf,shaft_angle,CT_target\nh,0,0,0.0064\nf,43.86,-0.053,0.0064\n")
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, "-m", "rotor_sweep", str(cases), "--out", str(out),
+                        "--workers", "1", "--revs", "2", "--fmu", fmu_path, "--plots",
+                        "--no-progress"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    df = pd.read_csv(out / "results.csv", keep_default_na=False)
+    assert list(df.columns) == ["case", "V_inf", "shaft_angle", "CT_target"] + RESULT_COLUMNS
+    api = sweep(str(cases), str(tmp_path / "api"), fmu_path, SweepOptions(revs=2), workers=0,
+                progress=False)
+    pd.testing.assert_frame_equal(df.drop(columns="wall_s"), _results(api.results_csv),
+                                  check_exact=True)
+    for name in ("performance_map", "stall_map", "disk_CL", "sweep_maps"):
+        assert (out / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    again = subprocess.run([sys.executable, "-m", "rotor_sweep", str(cases), "--out", str(out),
+                            "--fmu", fmu_path, "--workers", "0", "--revs", "2", "--no-progress"],
+                           capture_output=True, text=True, timeout=120)
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert "0 run, 2 already done" in again.stdout

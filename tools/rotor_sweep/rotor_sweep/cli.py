@@ -72,6 +72,8 @@ def main(argv=None) -> int:
     ap.add_argument("--samples-per-rev", type=int, default=72)
     ap.add_argument("--history", action="store_true", help="time histories DIR/history/*.parquet")
     ap.add_argument("--disk-case", help="case id of the CL-over-the-disk plot")
+    ap.add_argument("--retry-failed", action="store_true",
+                    help="run again the finished cases whose row has an error")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     if a.example:
@@ -88,7 +90,7 @@ def main(argv=None) -> int:
     try:
         cases = read_cases(a.cases)
         rep = sweep(cases, a.out, a.fmu, opts, workers=a.workers, scheduler=a.scheduler,
-                    progress=not a.no_progress)
+                    progress=not a.no_progress, retry_failed=a.retry_failed)
     except ValueError as e:
         print(f"sweep: {e}", file=sys.stderr)
         return 2

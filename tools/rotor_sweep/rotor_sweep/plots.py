@@ -49,9 +49,9 @@ def performance_map(ax, df):
     for level in sorted(lv[ok].unique()):
         s = df[ok & (lv == level)].sort_values("mu")
         ax.plot(s["mu"], s["CP"] * 1e4, "o-", ms=4, label=f"{level:.3f}")
-    bad = ~ok
-    if bad.any():
-        ax.plot(df.loc[bad, "mu"], np.zeros(bad.sum()), "kx", label="no trim")
+    bad = ~ok & df["CP"].notna()
+    if bad.any():  # flown but not trimmed (the row's error says why): at their last iterate
+        ax.plot(df.loc[bad, "mu"], df.loc[bad, "CP"] * 1e4, "kx", ms=8, label="not trimmed")
     ax.set_xlabel("advance ratio μ")
     ax.set_ylabel("power coefficient C_P × 10⁴")
     ax.set_title("Performance map (trimmed)")
@@ -66,10 +66,9 @@ def stall_map(ax, df, stall_deg=None, stall_mach=None):
     for level in sorted(lv[ok].unique()):
         s = df[ok & (lv == level)].sort_values("mu")
         ax.plot(s["mu"], s[col], "o-", ms=4, label=f"{level:.3f}")
-    bad = ~ok & df["mu"].notna()
+    bad = ~ok & df[col].notna()
     if bad.any():
-        ax.plot(df.loc[bad, "mu"], [stall_deg or 0] * int(bad.sum()), "kx", ms=8,
-                label="trim failed")
+        ax.plot(df.loc[bad, "mu"], df.loc[bad, col], "kx", ms=8, label="not trimmed")
     if stall_deg is not None:
         ax.axhline(stall_deg, color="k", ls="--", lw=1)
         ax.text(0.01, stall_deg + 0.2, f"static stall {stall_deg:g}° (M {stall_mach:g})",
@@ -103,6 +102,8 @@ def disk_map(ax, fig, history: dict, n_blades: int, n_segments: int, r_over_R, t
     ax.text(0, 1.0, "ψ = 180°", ha="center", va="bottom", fontsize=8)
     ax.text(1.0, 0, "90°", ha="left", va="center", fontsize=8)
     ax.text(0, -1.0, "ψ = 0 (aft)", ha="center", va="top", fontsize=8)
+    ax.annotate("flight", xy=(-0.95, 0.9), xytext=(-0.95, 0.55), ha="center", fontsize=8,
+                arrowprops={"arrowstyle": "->"})
     ax.set_title(title, fontsize=10)
     ax.set_xticks([])
     ax.set_yticks([])

@@ -262,6 +262,16 @@ def _store(out_dir: str, key: str, row: dict):
                   json.dumps({k: _jsonable(v) for k, v in row.items()}, sort_keys=True))
 
 
+def _finished(out_dir: str, case_id: str, key: str, retry_failed: bool) -> bool:
+    path = _case_path(out_dir, case_id, key)
+    if not os.path.exists(path):
+        return False
+    if retry_failed:
+        with open(path) as f:
+            return not json.load(f).get("error")
+    return True
+
+
 def _case_path(out_dir: str, case_id: str, key: str) -> str:
     return os.path.join(out_dir, "cases", f"{safe_name(case_id)}.{key}.json")
 
@@ -278,13 +288,15 @@ class SweepReport:
 
 def sweep(cases, out_dir: str, fmu_path: str, options: SweepOptions = SweepOptions(), *,
           workers: int = 2, scheduler: str | None = None, client=None, progress: bool = True,
-          on_result=None) -> SweepReport:
+          on_result=None, retry_failed: bool = False) -> SweepReport:
     """Run `cases` (a CSV path or a list of dicts of strings) into `out_dir`.
 
     workers = 0: serially in this process (no Dask). Otherwise on Dask distributed: `client`
     (an existing distributed.Client), else `scheduler` (address of a running scheduler), else a
     LocalCluster of `workers` single-threaded worker processes made here and closed after.
-    `on_result(row, client)` is called in this process after each finished case is written."""
+    `on_result(row, client)` is called in this process after each finished case is written.
+    A case whose stored row has an error is finished too (its failure is deterministic: an
+    input out of range, a trim past the stall limit); `retry_failed` runs those again."""
     t_start = time.perf_counter()
     if isinstance(cases, str):
         cases = read_cases(cases)
@@ -296,7 +308,7 @@ def sweep(cases, out_dir: str, fmu_path: str, options: SweepOptions = SweepOptio
     os.makedirs(os.path.join(out_dir, "cases"), exist_ok=True)
     keys = [case_key(c, fmu_sha, options) for c in cases]
     todo = [(c, k) for c, k in zip(cases, keys)
-            if not os.path.exists(_case_path(out_dir, c[CASE_ID], k))]
+            if not _finished(out_dir, c[CASE_ID], k, retry_failed)]
     skipped = len(cases) - len(todo)
     failed = 0
     bar = None
@@ -335,8 +347,20 @@ def sweep(cases, out_dir: str, fmu_path: str, options: SweepOptions = SweepOptio
                     fmu_arg = client.scatter((fmu_sha, f.read()), broadcast=True)
             futures = {client.submit(run_case, c, fmu_arg, options, key=f"case-{k}",
                                      pure=False): k for c, k in todo}
+            by_key = {k: c for c, k in todo}
             for fut in as_completed(futures):
-                done(fut.result(), futures[fut], client)
+                key = futures[fut]
+                try:
+                    row = fut.result()
+                except Exception as e:
+                    # run_case reports a case's own failures in its row; what arrives here is
+                    # the task itself lost, e.g. KilledWorker after the case took down
+                    # distributed.scheduler.allowed-failures workers (a crash in the FMU)
+                    row = dict(by_key[key])
+                    for c in RESULT_COLUMNS:
+                        row.setdefault(c, math.nan)
+                    row.update(trim_converged=False, error=f"{type(e).__name__}: {e}")
+                done(row, key, client)
         finally:
             if own_client is not None:
                 own_client.close()
