@@ -29,6 +29,7 @@ def main():
                               mus=(0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35),
                               levels=(0.04, 0.0525, 0.065, 0.0775, 0.09))
         opts = SweepOptions()
+        load = os.getloadavg()
         runs = {}
         for label, workers in (("serial", 0), (f"{a.workers} workers", a.workers)):
             t0 = time.perf_counter()
@@ -48,7 +49,8 @@ def main():
             runs[label] = (rep, time.perf_counter() - t0)
         df = pd.read_csv(runs["serial"][0].results_csv)
         print(f"FMU {a.fmu}; {len(df)} trimmed cases, {opts.settle_revs} settle + {opts.revs} "
-              f"recorded revolutions each, {opts.samples_per_rev} samples per revolution")
+              f"recorded revolutions each, {opts.samples_per_rev} samples per revolution; "
+              f"{os.cpu_count()} cores, load average before {load[0]:.1f}")
         for label, (rep, wall) in runs.items():
             print(f"{label:>24}: {wall:6.2f} s wall ({rep.wall_s:6.2f} s in sweep()), "
                   f"{60 * rep.total / wall:7.1f} cases/min")
