@@ -30,14 +30,22 @@ def file_sha256(path: str) -> str:
 
 
 def _unpacked(fmu_path: str):
-    """Unzipped folder and model description of an FMU, extracted once per process (keyed by
-    the file's hash, so a rebuilt FMU at the same path is extracted again)."""
+    """Unzipped folder and model description of an FMU. Extracted once per machine into
+    TMPDIR/rotor_sweep_fmu_<hash> (keyed by the file's hash, so a rebuilt FMU at the same path
+    is extracted again, and the workers of a sweep share one copy): each process extracts into
+    its own folder and renames it into place, so concurrent workers never see a partial one."""
     from fmpy import extract, read_model_description
     key = file_sha256(fmu_path)
     with _EXTRACT_LOCK:
         if key not in _EXTRACTED:
-            d = tempfile.mkdtemp(prefix="rotor_sweep_fmu_")
-            extract(fmu_path, d)
+            d = os.path.join(tempfile.gettempdir(), f"rotor_sweep_fmu_{key[:16]}")
+            if not os.path.isdir(d):
+                tmp = tempfile.mkdtemp(prefix=f"rotor_sweep_fmu_{key[:16]}.", suffix=".tmp")
+                extract(fmu_path, tmp)
+                try:
+                    os.rename(tmp, d)
+                except OSError:  # another process won the race: use its copy
+                    shutil.rmtree(tmp, ignore_errors=True)
             _EXTRACTED[key] = (d, read_model_description(fmu_path))
         return _EXTRACTED[key]
 
@@ -231,11 +239,3 @@ def parse_bool(name, value) -> bool:
     if s in ("0", "0.0", "false", "no", "off"):
         return False
     raise FMUError(f"{name}: Boolean expected (true/false/1/0), got {value!r}")
-
-
-def cleanup_extracted():
-    """Remove the extracted FMUs of this process (tests call it at the end)."""
-    with _EXTRACT_LOCK:
-        for d, _ in _EXTRACTED.values():
-            shutil.rmtree(d, ignore_errors=True)
-        _EXTRACTED.clear()

@@ -7,7 +7,8 @@ Method (damped quasi-Newton):
     revolutions at the new controls, continuing from the previous state (no restart);
   * the Jacobian is a forward difference taken from ONE settled state: fmi2GetFMUstate once,
     then for each control restore that state, perturb the control by `fd_step` and fly the same
-    settle + average revolutions as the base run;
+    settle + average revolutions as the base run (whose end state is kept as well, so that the
+    iteration continues from the unperturbed flight);
   * between Jacobians, Broyden's rank-one update (Broyden 1965, "good" form);
   * the step is limited to `max_step` rad per control and halved (from the saved state) while
     it does not reduce the tolerance-weighted residual norm; after a failed step search the
