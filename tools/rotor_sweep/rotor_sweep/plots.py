@@ -98,10 +98,10 @@ def disk_map(ax, fig, history: dict, n_blades: int, n_segments: int, r_over_R, t
     fig.colorbar(m, ax=ax, label="CL (blade 1)")
     ax.set_aspect("equal")
     ax.set_xlim(-1.05, 1.05)
-    ax.set_ylim(-1.05, 1.05)
-    ax.text(0, 1.0, "ψ = 180°", ha="center", va="bottom", fontsize=8)
+    ax.set_ylim(-1.15, 1.15)
+    ax.text(0, 1.01, "ψ = 180°", ha="center", va="bottom", fontsize=8)
     ax.text(1.0, 0, "90°", ha="left", va="center", fontsize=8)
-    ax.text(0, -1.0, "ψ = 0 (aft)", ha="center", va="top", fontsize=8)
+    ax.text(0, -1.01, "ψ = 0 (aft)", ha="center", va="top", fontsize=8)
     ax.annotate("flight", xy=(-0.95, 0.9), xytext=(-0.95, 0.55), ha="center", fontsize=8,
                 arrowprops={"arrowstyle": "->"})
     ax.set_title(title, fontsize=10)
