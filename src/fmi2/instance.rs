@@ -98,7 +98,7 @@ pub struct Instance {
     /// Strings returned by fmi2GetString stay valid until the next call on this instance.
     strings: Vec<CString>,
     /// The FMU states this instance handed out; handles are only ever looked up here.
-    pub saved_states: StateRegistry,
+    pub saved_states: StateRegistry<Snapshot>,
 }
 
 /// Tolerance when comparing a communication point with the FMU time (relative, with a floor).

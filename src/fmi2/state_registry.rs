@@ -9,15 +9,23 @@
 //! state belongs to the instance that made it).
 
 use super::ffi::fmi2FMUstate;
-use super::instance::Snapshot;
 use std::collections::HashMap;
 
-#[derive(Default)]
-pub struct StateRegistry {
+/// Generic over the saved type (the instance's `Snapshot`) so that this file sits below the
+/// instance in the layers.
+pub struct StateRegistry<Snapshot> {
     states: HashMap<usize, Box<Snapshot>>,
 }
 
-impl StateRegistry {
+impl<Snapshot> Default for StateRegistry<Snapshot> {
+    fn default() -> Self {
+        StateRegistry {
+            states: HashMap::new(),
+        }
+    }
+}
+
+impl<Snapshot> StateRegistry<Snapshot> {
     fn key(handle: fmi2FMUstate) -> usize {
         handle as usize
     }
@@ -69,6 +77,8 @@ impl StateRegistry {
 mod tests {
     use super::*;
 
+    use crate::fmi2::instance::Snapshot;
+
     fn snap() -> Snapshot {
         use crate::fmi2::instance::{Instance, Logger};
         let logger = Logger::new(None, std::ptr::null_mut(), "registry", false);
@@ -77,7 +87,7 @@ mod tests {
 
     #[test]
     fn only_issued_handles_are_known() {
-        let mut r = StateRegistry::default();
+        let mut r = StateRegistry::<Snapshot>::default();
         let h = r.issue(snap());
         assert!(r.contains(h) && r.get(h).is_some());
         assert!(!r.contains(std::ptr::null_mut()));
