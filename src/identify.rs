@@ -183,10 +183,21 @@ pub fn stroke_errors(
 }
 
 /// A parameter that can be fitted, with its physical bounds.
+///
+/// The attached-flow filter constants are bounded through the filter's eigenvalues at Δ_L = 0
+/// (ω_0 = r_0, damping ratio ζ_0 = a_0/(2 r_0)), not independently: with r_0 ≥ 0.2 (Petot's
+/// literature value) and ζ_0 ∈ [0.5, 1.2] ([`ZETA0_BOUNDS`]; `a0` is bounded to
+/// [2 ζ_min r_0, 2 ζ_max r_0]) the slowest attached-flow decay rate is at least
+/// r_0 (ζ − √(ζ² − 1)) ≥ 0.107 per semichord, so the loads return to the static table within
+/// ten semichords of reattachment (e-fold) for any set inside the bounds. The earlier box
+/// (r_0 ≥ 0.02, a_0 free) let a fit park the moment filter at r_0 = 0.02, a_0 = 0.1, whose
+/// slow eigenvalue r_0²/a_0 ≈ 0.004 per semichord stores the stall forcing E_M through the
+/// whole attached part of the cycle (docs/model.md, "Well-posedness").
 pub const FITTABLE: &[(&str, f64, f64)] = &[
-    ("r0", 0.02, 1.5),
+    ("r0", 0.2, 1.5),
     ("r2", 0.0, 2.0),
-    ("a0", 0.02, 3.0),
+    // Nominal only: the effective bounds are 2 ZETA0_BOUNDS · r0 (see above).
+    ("a0", 0.2, 3.6),
     ("a2", 0.0, 3.0),
     ("e2", -3.0, 3.0),
     ("e_m2", -3.0, 3.0),
@@ -199,6 +210,67 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     ("q_crit", 0.0, 0.05),
     ("hysteresis_deg", 0.0, 4.0),
 ];
+
+/// Damping-ratio bounds of the attached-flow filter, ζ_0 = a_0/(2 r_0) (see [`FITTABLE`]).
+pub const ZETA0_BOUNDS: (f64, f64) = (0.5, 1.2);
+
+/// Bounds of parameter `name` given the other values in `p` (a0 depends on r0).
+pub fn bounds_in(p: &StallParams, name: &str) -> (f64, f64) {
+    if name == "a0" {
+        return (2.0 * ZETA0_BOUNDS.0 * p.r0, 2.0 * ZETA0_BOUNDS.1 * p.r0);
+    }
+    FITTABLE
+        .iter()
+        .find(|f| f.0 == name)
+        .map(|f| (f.1, f.2))
+        .unwrap_or((f64::MIN, f64::MAX))
+}
+
+/// The parameters of `names` that sit at (within 0.1 % of the range of) a bound, with the bound.
+pub fn at_bounds(p: &StallParams, names: &[String]) -> Vec<(String, f64, f64)> {
+    let mut out = Vec::new();
+    for n in names {
+        let (lo, hi) = bounds_in(p, n);
+        let v = get_param(p, n);
+        let tol = 1e-3 * (hi - lo);
+        if (v - lo).abs() <= tol {
+            out.push((n.clone(), v, lo));
+        } else if (v - hi).abs() <= tol {
+            out.push((n.clone(), v, hi));
+        }
+    }
+    out
+}
+
+/// The fittable parameters of `p` outside the identification bounds, as messages: such a set
+/// is not covered by the well-posedness guarantee (tests/stall_well_posed.rs).
+pub fn outside_bounds(p: &StallParams) -> Vec<String> {
+    let mut out = Vec::new();
+    for (n, _, _) in FITTABLE {
+        let (lo, hi) = bounds_in(p, n);
+        let v = get_param(p, n);
+        if v < lo - 1e-9 * (hi - lo).abs() || v > hi + 1e-9 * (hi - lo).abs() {
+            out.push(format!(
+                "{n} = {v} is outside the identification bounds [{lo}, {hi}] (attached-flow decay rate {:.4} per semichord; the well-posedness guarantee holds inside the bounds)",
+                attached_decay_rate(p)
+            ));
+        }
+    }
+    out
+}
+
+/// Slowest decay rate (per semichord) of the stall filters in attached flow (Δ_L = 0): the
+/// least |Re λ| of λ² + a_0 λ + r_0² = 0. The loads return to the static table after
+/// reattachment as e^{−rate·σ}.
+pub fn attached_decay_rate(p: &StallParams) -> f64 {
+    let (r, a) = (p.r0 * p.r0, p.a0);
+    let disc = 0.25 * a * a - r;
+    if disc > 0.0 {
+        0.5 * a - disc.sqrt()
+    } else {
+        0.5 * a
+    }
+}
 
 pub fn get_param(p: &StallParams, name: &str) -> f64 {
     match name {
@@ -265,29 +337,27 @@ pub fn combined(up: f64, down: f64) -> f64 {
 }
 
 impl Problem {
-    fn bounds(&self, name: &str) -> (f64, f64) {
-        FITTABLE
-            .iter()
-            .find(|f| f.0 == name)
-            .map(|f| (f.1, f.2))
-            .unwrap_or((f64::MIN, f64::MAX))
-    }
-
-    /// Unconstrained y → bounded parameter (sine map).
-    fn to_params(&self, y: &[f64]) -> StallParams {
+    /// Unconstrained y → bounded parameter (sine map). a0's bounds follow r0, so a0 is
+    /// mapped after every other parameter.
+    pub fn to_params(&self, y: &[f64]) -> StallParams {
         let mut p = self.start.clone();
-        for (n, v) in self.names.iter().zip(y) {
-            let (lo, hi) = self.bounds(n);
-            set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+        for pass in 0..2 {
+            for (n, v) in self.names.iter().zip(y) {
+                if (n == "a0") != (pass == 1) {
+                    continue;
+                }
+                let (lo, hi) = bounds_in(&p, n);
+                set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+            }
         }
         p
     }
 
-    fn from_params(&self, p: &StallParams) -> Vec<f64> {
+    pub fn from_params(&self, p: &StallParams) -> Vec<f64> {
         self.names
             .iter()
             .map(|n| {
-                let (lo, hi) = self.bounds(n);
+                let (lo, hi) = bounds_in(p, n);
                 let x = ((get_param(p, n) - lo) / (hi - lo)).clamp(1e-6, 1.0 - 1e-6);
                 (2.0 * x - 1.0).asin()
             })

@@ -8,9 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn data(p: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("data")
-        .join(p)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("data").join(p)
 }
 
 fn read_rows(path: &Path) -> Vec<Row> {

@@ -6,7 +6,8 @@
 use clap::Parser;
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::identify::{
-    alpha_span, combined, get_param, read_loops, section_for, Problem, FITTABLE,
+    alpha_span, at_bounds, attached_decay_rate, combined, get_param, read_loops, section_for,
+    Problem, FITTABLE,
 };
 use rotor_airloads::section::oscillating::Motion;
 use rotor_airloads::section::StallParams;
@@ -186,6 +187,13 @@ fn run(c: &Cli) -> Result<(), String> {
     for n in &names {
         println!("  {n} = {:.6}", get_param(&fit.params, n));
     }
+    for (n, v, b) in at_bounds(&fit.params, &names) {
+        eprintln!("identify: warning: {n} = {v:.6} ended at its bound {b:.6} (the data want more than the model's physical range allows)");
+    }
+    println!(
+        "  attached-flow decay rate of the filters {:.4} per semichord",
+        attached_decay_rate(&fit.params)
+    );
     let mut out = fit.params.clone();
     out.provenance = Some(serde_json::json!({
         "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),

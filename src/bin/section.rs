@@ -189,6 +189,9 @@ fn main_inner(c: &Cli) -> Result<(), String> {
         let text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
         let params: StallParams =
             serde_json::from_str(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+        for w in rotor_airloads::identify::outside_bounds(&params) {
+            eprintln!("section: warning: {}: {w}", p.display());
+        }
         sec.stall = Some(params);
     }
     let motion = Motion {
