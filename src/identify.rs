@@ -209,6 +209,16 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     ("kappa_ms", -1.0, 1.0),
     ("q_crit", 0.0, 0.05),
     ("hysteresis_deg", 0.0, 4.0),
+    // Leading-edge vortex (docs/model.md, a reconstruction): lift per unit pitch rate q*
+    // (q* ≈ 0.01–0.02 per semichord in the measured loops: up to ≈ 1.2 of vortex lift), the
+    // delay and passage time of the vortex (Beddoes–Leishman's T_vl ≈ 11 semichords for NACA
+    // 0012), the filter frequency (ζ_v 0.7 fixed: the decay rate ≥ 0.21 per semichord) and the
+    // centre-of-pressure travel (B-L: 0.4 of the chord; at most the trailing edge, 0.75).
+    ("lev_gain", 0.0, 60.0),
+    ("lev_delay", 0.0, 10.0),
+    ("lev_length", 3.0, 15.0),
+    ("lev_omega", 0.3, 2.0),
+    ("lev_cp", 0.1, 0.75),
 ];
 
 /// Damping-ratio bounds of the attached-flow filter, ζ_0 = a_0/(2 r_0) (see [`FITTABLE`]).
@@ -287,6 +297,11 @@ pub fn get_param(p: &StallParams, name: &str) -> f64 {
         "kappa_ms" => p.kappa_ms,
         "hysteresis_deg" => p.hysteresis_deg,
         "q_crit" => p.q_crit,
+        "lev_gain" => p.lev_gain,
+        "lev_delay" => p.lev_delay,
+        "lev_length" => p.lev_length,
+        "lev_omega" => p.lev_omega,
+        "lev_cp" => p.lev_cp,
         _ => f64::NAN,
     }
 }
@@ -306,6 +321,11 @@ pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
         "kappa_ms" => p.kappa_ms = v,
         "hysteresis_deg" => p.hysteresis_deg = v,
         "q_crit" => p.q_crit = v,
+        "lev_gain" => p.lev_gain = v,
+        "lev_delay" => p.lev_delay = v,
+        "lev_length" => p.lev_length = v,
+        "lev_omega" => p.lev_omega = v,
+        "lev_cp" => p.lev_cp = v,
         _ => {}
     }
 }
@@ -341,6 +361,10 @@ impl Problem {
     /// mapped after every other parameter.
     pub fn to_params(&self, y: &[f64]) -> StallParams {
         let mut p = self.start.clone();
+        // Fitting a vortex constant switches the vortex on.
+        if self.names.iter().any(|n| n.starts_with("lev_")) {
+            p.lev = true;
+        }
         for pass in 0..2 {
             for (n, v) in self.names.iter().zip(y) {
                 if (n == "a0") != (pass == 1) {
@@ -360,6 +384,27 @@ impl Problem {
                 let (lo, hi) = bounds_in(p, n);
                 let x = ((get_param(p, n) - lo) / (hi - lo)).clamp(1e-6, 1.0 - 1e-6);
                 (2.0 * x - 1.0).asin()
+            })
+            .collect()
+    }
+
+    /// Extremes of each column over the last simulated cycle and in the measurement:
+    /// (column, model min, model max, measured min, measured max).
+    pub fn extremes(&self, p: &StallParams) -> Vec<(String, f64, f64, f64, f64)> {
+        let mut s = self.section.clone();
+        s.stall = Some(p.clone());
+        let rows = run(&s, &self.motion, self.cycles, self.steps_per_cycle);
+        let last = &rows[rows.len() - 1 - self.steps_per_cycle..];
+        let span = |v: &mut dyn Iterator<Item = f64>| {
+            v.fold((f64::MAX, f64::MIN), |a, x| (a.0.min(x), a.1.max(x)))
+        };
+        self.meas
+            .columns
+            .iter()
+            .map(|(c, _, vals)| {
+                let (lo, hi) = span(&mut last.iter().map(|r| model_value(r, c)));
+                let (mlo, mhi) = span(&mut vals.iter().copied());
+                (c.clone(), lo, hi, mlo, mhi)
             })
             .collect()
     }

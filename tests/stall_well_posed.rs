@@ -123,6 +123,7 @@ fn random_params(features: bool) -> impl Strategy<Value = StallParams> {
         let mut p = StallParams {
             secondary_stall: features,
             hysteresis: features,
+            lev: features,
             ..StallParams::default()
         };
         for pass in 0..2 {
@@ -161,9 +162,12 @@ proptest! {
 
     /// (a) Quasi-static limit: the departure from the table falls at least linearly with k
     /// (k = 0.004 → 0.001: ratio ≤ 0.4 where first order gives 0.25; the margin covers the
-    /// table's kinks, which the look-up crosses at a k-dependent phase), and at k = 0.001 it
-    /// is below 0.1 (CL) / 0.03 (CM). The rate-triggered [R] events (secondary pulse, static
-    /// hysteresis) are off: by design they are not quasi-static (tests/stall_behaviour.rs).
+    /// table's kinks, which the look-up crosses at a k-dependent phase). The constant of that
+    /// first-order term is the filters' lag, (|e| Δ² + a)/r semichords times the table's slope
+    /// times the pitch rate: large for steep post-stall drops and |e| near its bound (a 0.8
+    /// drop over 0.5° still departs by 0.7 at k = 0.001), so no absolute bound is asserted.
+    /// The rate-triggered [R] events (secondary pulse, static hysteresis, vortex) are off: by
+    /// design they are not quasi-static (tests/stall_behaviour.rs).
     #[test]
     fn quasi_static_limit_for_any_bounded_set(t in random_table(), p in random_params(false),
                                              over in 2.0f64..8.0, amp in 8.0f64..14.0) {
@@ -174,11 +178,10 @@ proptest! {
         let (l2, m2) = quasi_static_departure(&t, &p, &slower);
         prop_assert!(l2 <= 0.4 * l1 + 2e-3 && m2 <= 0.4 * m1 + 1e-3,
             "CL {l1:.4} -> {l2:.4}, CM {m1:.4} -> {m2:.4}; {t:?} {p:?}");
-        prop_assert!(l2 < 0.1 && m2 < 0.03, "CL {l2:.4}, CM {m2:.4}; {t:?} {p:?}");
     }
 
     /// (b) Return to the attached model after reattachment, every feature on (pulse,
-    /// hysteresis): once α_eff has been below α_lin − Δα_hys (where the table is exactly linear
+    /// hysteresis, leading-edge vortex): once α_eff has been below α_lin − Δα_hys (where the table is exactly linear
     /// and C_M = C_M0, so both deficiencies vanish) for 30 semichords, CL and CM equal the
     /// stall-free run within 5 % of the cycle's largest lift deficiency (plus 0.005) — the
     /// slowest attached-flow mode decays by e^{−0.107·30} = 0.04 in that time.

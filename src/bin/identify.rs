@@ -169,6 +169,9 @@ fn run(c: &Cli) -> Result<(), String> {
                 combined(*u, *d)
             );
         }
+        for (col, lo, hi, mlo, mhi) in problem.extremes(&start) {
+            println!("  {col}: model range [{lo:.3}, {hi:.3}], measured [{mlo:.3}, {mhi:.3}]");
+        }
         return Ok(());
     }
     let fit = problem
@@ -186,6 +189,9 @@ fn run(c: &Cli) -> Result<(), String> {
     }
     for n in &names {
         println!("  {n} = {:.6}", get_param(&fit.params, n));
+    }
+    for (col, lo, hi, mlo, mhi) in problem.extremes(&fit.params) {
+        println!("  {col}: model range [{lo:.3}, {hi:.3}], measured [{mlo:.3}, {mhi:.3}]");
     }
     for (n, v, b) in at_bounds(&fit.params, &names) {
         eprintln!("identify: warning: {n} = {v:.6} ended at its bound {b:.6} (the data want more than the model's physical range allows)");

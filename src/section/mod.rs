@@ -78,14 +78,21 @@ impl Section {
         }
     }
 
-    /// Wake states, then (with stall) [Γ_L, ψ_L, Γ_M, ψ_M].
+    /// Wake states, then (with stall) the six stall states of [`stall::StallParams::rhs`],
+    /// then (with the leading-edge vortex on) the [`stall::N_LEV`] vortex states.
     pub fn n_states(&self) -> usize {
         self.wake.n
-            + if self.stall.is_some() {
-                stall::N_STALL
-            } else {
-                0
+            + match &self.stall {
+                Some(p) if p.lev => stall::N_STALL + stall::N_LEV,
+                Some(_) => stall::N_STALL,
+                None => 0,
             }
+    }
+
+    /// Offset of the leading-edge-vortex states (with the vortex on).
+    #[inline]
+    fn lev_offset(&self) -> usize {
+        self.wake.n + stall::N_STALL
     }
 
     /// Attached loads and the static deficiencies at state `x` (look-up angle with the
@@ -130,6 +137,10 @@ impl Section {
         if let Some(p) = &self.stall {
             let (_, d, _) = self.attached_and_deficiency(&x, i, &stall::StallEvents::default());
             p.quasi_static_state(d, i.u, &mut x[self.wake.n..]);
+            if p.lev {
+                let o = self.lev_offset();
+                p.lev_rest(&mut x[o..]);
+            }
         }
         x
     }
@@ -187,6 +198,10 @@ impl Section {
                 f_d,
                 &mut dx[n..],
             );
+            if p.lev {
+                let o = self.lev_offset();
+                p.lev_rhs(&x[o..], i.u, f_d, &mut dx[o..]);
+            }
         }
     }
 
@@ -205,6 +220,10 @@ impl Section {
         if ev.reverse && !reverse {
             let (_, d, _) = self.attached_and_deficiency(x, i, ev);
             p.quasi_static_state(d, i.u, &mut x[self.wake.n..]);
+            if p.lev {
+                let o = self.lev_offset();
+                p.lev_rest(&mut x[o..]);
+            }
         }
         ev.reverse = reverse;
         if reverse {
@@ -214,7 +233,13 @@ impl Section {
         let (stretch, _) = p.sweep_factors(i.sweep);
         let d = self.table.derived(self.mach_ref * i.u);
         let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
+        let armed = ev.armed;
         p.update_events(ev, tau, l.alpha_eff, i.alpha_rate, alpha_ss);
+        if p.lev && armed && !ev.armed {
+            // The upward stall crossing just happened: a leading-edge vortex starts.
+            let o = self.lev_offset();
+            p.lev_onset(&mut x[o..], ev.q_star);
+        }
     }
 
     /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
@@ -236,6 +261,11 @@ impl Section {
         let cd = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u).cd;
         let n = self.wake.n;
         let (g_l, g_m) = match &self.stall {
+            Some(p) if p.lev => {
+                let (gl, gm) = p.losses(&x[n..]);
+                let (vl, vm) = p.lev_loads(&x[self.lev_offset()..]);
+                (gl - vl, gm - vm)
+            }
             Some(p) => p.losses(&x[n..]),
             None => (0.0, 0.0),
         };

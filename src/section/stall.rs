@@ -70,6 +70,22 @@ pub struct StallParams {
     // Sweep hooks (§6).
     pub k_sweep_stall: f64,
     pub k_sweep_delay: f64,
+    // Leading-edge vortex at primary stall onset (a reconstruction, docs/model.md; off by
+    // default so that older parameter files keep their meaning).
+    /// Switch of the leading-edge-vortex lift and moment pulse.
+    pub lev: bool,
+    /// Vortex lift per unit pitch rate at the stall crossing, F_v = lev_gain · q*.
+    pub lev_gain: f64,
+    /// Semichords from the stall crossing to the vortex's start over the chord.
+    pub lev_delay: f64,
+    /// Semichords the vortex takes to cross the chord (Beddoes–Leishman's T_vl).
+    pub lev_length: f64,
+    /// Natural frequency (per semichord) and damping ratio of the vortex-lift filter.
+    pub lev_omega: f64,
+    pub lev_zeta: f64,
+    /// Centre-of-pressure travel of the vortex lift, aft of the quarter chord, as a fraction
+    /// of the chord at the end of its passage (Beddoes–Leishman's 0.2(1 − cos) has 0.4).
+    pub lev_cp: f64,
     /// How the values were obtained (identification record); not used by the model.
     pub provenance: Option<serde_json::Value>,
 }
@@ -105,6 +121,13 @@ impl Default for StallParams {
             q_up: 0.01,
             k_sweep_stall: 0.0,
             k_sweep_delay: 0.0,
+            lev: false,
+            lev_gain: 0.0,
+            lev_delay: 0.0,
+            lev_length: 11.0,
+            lev_omega: 0.5,
+            lev_zeta: 0.7,
+            lev_cp: 0.4,
             provenance: None,
         }
     }
@@ -112,6 +135,11 @@ impl Default for StallParams {
 
 /// Continuous stall states: [Γ_L, φ_L, Γ_M, φ_M, Γ_s, χ_s] (see [`StallParams::rhs`]).
 pub const N_STALL: usize = 6;
+
+/// Leading-edge-vortex states (section model only): [Γ_v, χ_v, ξ_v, F_v] — the vortex lift,
+/// its distance derivative, the vortex clock (semichords since the vortex started over the
+/// chord; negative during the delay) and the forcing recorded at the stall crossing.
+pub const N_LEV: usize = 4;
 
 /// Static deficiencies (Δ_L, Δ_M) at the look-up angle.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -409,7 +437,65 @@ impl StallParams {
     /// Largest filter rate (per unit τ), for explicit step limits.
     pub fn rate_bound(&self, d: Deficiency, u: f64) -> f64 {
         let (r, a) = self.rates(d.lift, 1.0);
-        (r.sqrt() + a).max(self.pulse_omega * (1.0 + self.pulse_zeta)) * u.abs()
+        let lev = if self.lev {
+            self.lev_omega * (1.0 + self.lev_zeta)
+        } else {
+            0.0
+        };
+        (r.sqrt() + a)
+            .max(self.pulse_omega * (1.0 + self.pulse_zeta))
+            .max(lev)
+            * u.abs()
+    }
+
+    /// The leading-edge-vortex states at rest (no vortex over the chord).
+    pub fn lev_rest(&self, x: &mut [f64]) {
+        x[0] = 0.0;
+        x[1] = 0.0;
+        x[2] = self.lev_length;
+        x[3] = 0.0;
+    }
+
+    /// Starts a vortex at the primary stall crossing with pitch rate q* (per τ): its clock at
+    /// −delay and its forcing F_v = lev_gain · q* (zero in the quasi-static limit, so the
+    /// vortex cannot move the loads off the static table there).
+    pub fn lev_onset(&self, x: &mut [f64], q_star: f64) {
+        if self.lev {
+            x[2] = -self.lev_delay;
+            x[3] = self.lev_gain * q_star.max(0.0);
+        }
+    }
+
+    /// d/dτ of the vortex states: the clock runs at u while the vortex is on the chord or
+    /// waiting; Γ_v'' = u²ω_v²(F_v w(ξ) − Γ_v) − 2ζ_v ω_v u Γ_v', with the window
+    /// w = 1 for 0 ≤ ξ < T_vl (the vortex feeds lift while it is over the chord).
+    #[inline]
+    pub fn lev_rhs(&self, x: &[f64], u: f64, f_d: f64, dx: &mut [f64]) {
+        if !self.lev {
+            dx[..N_LEV].fill(0.0);
+            return;
+        }
+        let xi = x[2];
+        let on = xi >= 0.0 && xi < self.lev_length;
+        let f = if on { x[3] } else { 0.0 };
+        let w = self.lev_omega / f_d;
+        dx[0] = u * x[1];
+        dx[1] = u * (w * w * (f - x[0]) - 2.0 * self.lev_zeta * w * x[1]);
+        dx[2] = if xi < self.lev_length { u } else { 0.0 };
+        dx[3] = 0.0;
+    }
+
+    /// Lift gain and moment of the vortex: (Γ_v, −x_cp Γ_v) with the centre of pressure
+    /// x_cp = lev_cp · ½(1 − cos(π ξ/T_vl)) aft of the quarter chord (Beddoes–Leishman's
+    /// C_P,v form), held at lev_cp once the vortex has passed the trailing edge.
+    #[inline]
+    pub fn lev_loads(&self, x: &[f64]) -> (f64, f64) {
+        if !self.lev {
+            return (0.0, 0.0);
+        }
+        let s = (x[2] / self.lev_length).clamp(0.0, 1.0);
+        let x_cp = self.lev_cp * 0.5 * (1.0 - (std::f64::consts::PI * s).cos());
+        (x[0], -x_cp * x[0])
     }
 }
 
@@ -578,5 +664,58 @@ mod tests {
             assert_eq!(p.hysteresis_shift(&ev, 0.01), 0.0);
             assert!((p.hysteresis_shift(&ev, -0.01) - w * 2f64.to_radians()).abs() < 1e-15);
         }
+    }
+
+    /// The vortex filter is the textbook second-order step response to F_v while the vortex is
+    /// over the chord (ω_v, ζ_v), and its centre of pressure follows ½ lev_cp (1 − cos πξ/T_vl).
+    #[test]
+    fn vortex_step_response_and_centre_of_pressure() {
+        let p = StallParams {
+            lev: true,
+            lev_gain: 40.0,
+            lev_delay: 0.0,
+            lev_length: 1e9,
+            lev_omega: 0.8,
+            lev_zeta: 0.6,
+            lev_cp: 0.4,
+            ..StallParams::default()
+        };
+        let mut x = [0.0; N_LEV];
+        p.lev_rest(&mut x);
+        p.lev_onset(&mut x, 0.01);
+        assert_eq!(x[3], 0.4);
+        let h = 1e-3;
+        for n in 1..=20_000 {
+            // RK4 on the vortex states (u = 1).
+            let f = |x: &[f64; N_LEV]| {
+                let mut d = [0.0; N_LEV];
+                p.lev_rhs(x, 1.0, 1.0, &mut d);
+                d
+            };
+            let k1 = f(&x);
+            let mut t = x;
+            (0..N_LEV).for_each(|i| t[i] = x[i] + 0.5 * h * k1[i]);
+            let k2 = f(&t);
+            (0..N_LEV).for_each(|i| t[i] = x[i] + 0.5 * h * k2[i]);
+            let k3 = f(&t);
+            (0..N_LEV).for_each(|i| t[i] = x[i] + h * k3[i]);
+            let k4 = f(&t);
+            (0..N_LEV).for_each(|i| x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+            if n % 5000 == 0 {
+                let want = 0.4 * step_response(0.8, 0.6, n as f64 * h);
+                assert!((x[0] - want).abs() < 1e-9, "{} vs {want}", x[0]);
+            }
+        }
+        let q = StallParams {
+            lev_length: 8.0,
+            ..p.clone()
+        };
+        let (l, m) = q.lev_loads(&[0.5, 0.0, 4.0, 0.4]);
+        assert!(
+            (l - 0.5).abs() < 1e-15 && (m + 0.5 * 0.2).abs() < 1e-15,
+            "{l} {m}"
+        );
+        let (_, m_end) = q.lev_loads(&[0.5, 0.0, 20.0, 0.4]);
+        assert!((m_end + 0.5 * 0.4).abs() < 1e-15);
     }
 }
