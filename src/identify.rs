@@ -330,17 +330,30 @@ pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
     }
 }
 
-/// The identification problem.
+/// One measured loop of an identification: its section (table, Mach number, pitch axis), its
+/// motion, its measured columns and its weight in the mean cost.
 #[derive(Clone)]
-pub struct Problem {
+pub struct Case {
+    pub label: String,
     pub section: Section,
     pub motion: Motion,
     pub meas: MeasuredLoop,
+    pub weight: f64,
+}
+
+/// The identification problem: one parameter set for every case, cost = weighted mean of the
+/// per-case costs (each the mean over its columns of the per-stroke error).
+#[derive(Clone)]
+pub struct Problem {
+    pub cases: Vec<Case>,
     pub start: StallParams,
     pub names: Vec<String>,
     pub cycles: usize,
     pub steps_per_cycle: usize,
 }
+
+/// Errors of one case: label, cost, per-column (column, up, down).
+pub type CaseErrors = (String, f64, Vec<(String, f64, f64)>);
 
 /// Fit result: parameters, per-column (up, down) errors and the combined cost.
 #[derive(Debug, Clone)]
@@ -356,7 +369,48 @@ pub fn combined(up: f64, down: f64) -> f64 {
     ((up * up + down * down) / 2.0).sqrt()
 }
 
+/// The stages of the default fit (see [`Problem::fit_staged`]).
+pub const PRIMARY: &[&str] = &["r0", "r2", "a0", "a2", "e2", "e_m2"];
+pub const VORTEX: &[&str] = &["lev_gain", "lev_delay", "lev_length", "lev_omega", "lev_cp"];
+pub const PULSE: &[&str] = &[
+    "pulse_height",
+    "pulse_delay",
+    "pulse_length",
+    "pulse_omega",
+    "kappa_ms",
+    "q_crit",
+];
+
+/// Parameters that only act on the pitching moment (dropped when no case fits CM).
+const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
+
 impl Problem {
+    /// A one-loop problem (the `identify` contract flags).
+    #[allow(clippy::too_many_arguments)]
+    pub fn single(
+        section: Section,
+        motion: Motion,
+        meas: MeasuredLoop,
+        start: StallParams,
+        names: Vec<String>,
+        cycles: usize,
+        steps_per_cycle: usize,
+    ) -> Problem {
+        Problem {
+            cases: vec![Case {
+                label: "loop".into(),
+                section,
+                motion,
+                meas,
+                weight: 1.0,
+            }],
+            start,
+            names,
+            cycles,
+            steps_per_cycle,
+        }
+    }
+
     /// Unconstrained y → bounded parameter (sine map). a0's bounds follow r0, so a0 is
     /// mapped after every other parameter.
     pub fn to_params(&self, y: &[f64]) -> StallParams {
@@ -388,50 +442,113 @@ impl Problem {
             .collect()
     }
 
-    /// Extremes of each column over the last simulated cycle and in the measurement:
-    /// (column, model min, model max, measured min, measured max).
-    pub fn extremes(&self, p: &StallParams) -> Vec<(String, f64, f64, f64, f64)> {
-        let mut s = self.section.clone();
-        s.stall = Some(p.clone());
-        let rows = run(&s, &self.motion, self.cycles, self.steps_per_cycle);
-        let last = &rows[rows.len() - 1 - self.steps_per_cycle..];
-        let span = |v: &mut dyn Iterator<Item = f64>| {
-            v.fold((f64::MAX, f64::MIN), |a, x| (a.0.min(x), a.1.max(x)))
-        };
-        self.meas
-            .columns
+    /// Whether any case fits a moment column.
+    pub fn fits_moment(&self) -> bool {
+        self.cases
             .iter()
-            .map(|(c, _, vals)| {
-                let (lo, hi) = span(&mut last.iter().map(|r| model_value(r, c)));
-                let (mlo, mhi) = span(&mut vals.iter().copied());
-                (c.clone(), lo, hi, mlo, mhi)
+            .any(|c| c.meas.columns.iter().any(|m| m.0 == "cm"))
+    }
+
+    /// The last cycle of one case's run with parameters `p` (None: unstable).
+    fn case_rows(&self, c: &Case, p: &StallParams) -> Option<Vec<Row>> {
+        let mut s = c.section.clone();
+        s.stall = Some(p.clone());
+        let rows = run(&s, &c.motion, self.cycles, self.steps_per_cycle);
+        if rows.iter().any(|r| !r.cl.is_finite() || !r.cm.is_finite()) {
+            None
+        } else {
+            Some(rows)
+        }
+    }
+
+    /// Per-case errors of a parameter set.
+    pub fn evaluate_cases(&self, p: &StallParams) -> Vec<CaseErrors> {
+        self.cases
+            .iter()
+            .map(|c| match self.case_rows(c, p) {
+                None => (c.label.clone(), 1e3, vec![]),
+                Some(rows) => {
+                    let mut errs = Vec::new();
+                    let mut cost = 0.0;
+                    for (col, _, _) in &c.meas.columns {
+                        let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &c.meas, col);
+                        cost += combined(u, d);
+                        errs.push((col.clone(), u, d));
+                    }
+                    (c.label.clone(), cost / c.meas.columns.len() as f64, errs)
+                }
             })
             .collect()
     }
 
-    /// Errors of a parameter set.
+    /// Errors of a parameter set: the weighted mean cost, and every column's (up, down) error
+    /// (named `label:column` when there are several cases).
     pub fn evaluate(&self, p: &StallParams) -> (f64, Vec<(String, f64, f64)>) {
-        let mut s = self.section.clone();
-        s.stall = Some(p.clone());
-        let rows = run(&s, &self.motion, self.cycles, self.steps_per_cycle);
-        if rows.iter().any(|r| !r.cl.is_finite() || !r.cm.is_finite()) {
-            return (1e3, vec![]);
+        let per = self.evaluate_cases(p);
+        let wsum: f64 = self.cases.iter().map(|c| c.weight).sum::<f64>().max(1e-300);
+        let cost = per
+            .iter()
+            .zip(&self.cases)
+            .map(|(e, c)| c.weight * e.1)
+            .sum::<f64>()
+            / wsum;
+        let many = self.cases.len() > 1;
+        let errs = per
+            .into_iter()
+            .flat_map(|(label, _, errs)| {
+                errs.into_iter().map(move |(col, u, d)| {
+                    let name = if many { format!("{label}:{col}") } else { col };
+                    (name, u, d)
+                })
+            })
+            .collect();
+        (cost, errs)
+    }
+
+    /// Extremes of each column over the last simulated cycle and in the measurement, per case:
+    /// (label, column, model min, model max, measured min, measured max).
+    pub fn extremes(&self, p: &StallParams) -> Vec<(String, String, f64, f64, f64, f64)> {
+        let span = |v: &mut dyn Iterator<Item = f64>| {
+            v.fold((f64::MAX, f64::MIN), |a, x| (a.0.min(x), a.1.max(x)))
+        };
+        let mut out = Vec::new();
+        for c in &self.cases {
+            let Some(rows) = self.case_rows(c, p) else {
+                continue;
+            };
+            let last = &rows[rows.len() - 1 - self.steps_per_cycle..];
+            for (col, _, vals) in &c.meas.columns {
+                let (lo, hi) = span(&mut last.iter().map(|r| model_value(r, col)));
+                let (mlo, mhi) = span(&mut vals.iter().copied());
+                out.push((c.label.clone(), col.clone(), lo, hi, mlo, mhi));
+            }
         }
-        let mut errs = Vec::new();
-        let mut cost = 0.0;
-        for (c, _, _) in &self.meas.columns {
-            let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &self.meas, c);
-            cost += combined(u, d);
-            errs.push((c.clone(), u, d));
-        }
-        (cost / self.meas.columns.len() as f64, errs)
+        out
     }
 
     /// Nelder–Mead from the start parameters, `restarts` times from the last best point.
     pub fn fit(&self, max_iters: u64, restarts: usize) -> Result<Fit, Error> {
-        let mut y0 = self.from_params(&self.start);
+        self.fit_from(&self.start, max_iters, restarts, &mut |_| {})
+    }
+
+    /// [`Self::fit`] from `from` (the fixed values and the start point), reporting the best
+    /// cost to `progress` every 50 evaluations.
+    pub fn fit_from(
+        &self,
+        from: &StallParams,
+        max_iters: u64,
+        restarts: usize,
+        progress: &mut dyn FnMut(&str),
+    ) -> Result<Fit, Error> {
+        let mut me = self.clone();
+        me.start = from.clone();
+        if me.names.iter().any(|n| n.starts_with("lev_")) {
+            me.start.lev = true;
+        }
+        let mut y0 = me.from_params(&me.start);
         let mut evals = 0;
-        for _ in 0..=restarts {
+        let mut best = f64::INFINITY;
+        for round in 0..=restarts {
             let mut simplex = vec![y0.clone()];
             for i in 0..y0.len() {
                 let mut v = y0.clone();
@@ -439,14 +556,22 @@ impl Problem {
                 simplex.push(v);
             }
             let solver = NelderMead::new(simplex).with_sd_tolerance(1e-7)?;
-            let res = Executor::new(self.clone(), solver)
+            let objective = Objective {
+                problem: &me,
+                evals: std::cell::Cell::new(0),
+                best: std::cell::Cell::new(best),
+                report: std::cell::RefCell::new(&mut *progress),
+                round,
+            };
+            let res = Executor::new(objective, solver)
                 .configure(|s| s.max_iters(max_iters))
                 .run()?;
             evals += res.state().get_func_counts().values().sum::<u64>();
+            best = best.min(res.state().get_best_cost());
             y0 = res.state().get_best_param().cloned().unwrap_or(y0);
         }
-        let params = self.to_params(&y0);
-        let (cost, errors) = self.evaluate(&params);
+        let params = me.to_params(&y0);
+        let (cost, errors) = me.evaluate(&params);
         Ok(Fit {
             params,
             errors,
@@ -454,13 +579,197 @@ impl Problem {
             evaluations: evals,
         })
     }
+
+    /// The default fit, the whole model, staged and multi-started inside the bounds:
+    ///
+    /// 1. primary lift and moment constants ([`PRIMARY`]) from three starts (the given start,
+    ///    a slow and a fast filter), the best polished;
+    /// 2. the leading-edge vortex ([`VORTEX`]) with the primary constants, from two vortex
+    ///    starts (a strong short and a weak long vortex); kept if it lowers the cost;
+    /// 3. the secondary pulse ([`PULSE`]) from a lift gain and a lift loss start; kept if it
+    ///    lowers the cost;
+    /// 4. everything kept, polished together.
+    ///
+    /// `effort` scales every stage's iterations (1 = the default, about 3000 evaluations).
+    /// Progress lines go to `progress`.
+    pub fn fit_staged(&self, effort: f64, progress: &mut dyn FnMut(&str)) -> Result<Fit, Error> {
+        let moment = self.fits_moment();
+        let keep = |list: &[&str]| -> Vec<String> {
+            list.iter()
+                .filter(|n| moment || !MOMENT_ONLY.contains(n))
+                .map(|n| n.to_string())
+                .collect()
+        };
+        let iters = |n: f64| ((n * effort).round() as u64).max(10);
+        let mut evals = 0;
+        let stage = |names: Vec<String>| Problem {
+            names,
+            ..self.clone()
+        };
+        // Stage 1: primary.
+        let primary = stage(keep(PRIMARY));
+        let mut base = self.start.clone();
+        base.lev = false;
+        base.secondary_stall = self.start.secondary_stall;
+        let starts = [
+            base.clone(),
+            StallParams {
+                r0: 0.25,
+                r2: 0.1,
+                a0: 0.3,
+                a2: 0.1,
+                e2: -0.6,
+                e_m2: -0.6,
+                ..base.clone()
+            },
+            StallParams {
+                r0: 0.5,
+                r2: 0.3,
+                a0: 0.8,
+                a2: 0.5,
+                e2: 1.0,
+                e_m2: 1.0,
+                ..base.clone()
+            },
+        ];
+        let mut best: Option<Fit> = None;
+        for (i, s) in starts.iter().enumerate() {
+            let mut rep = |m: &str| progress(&format!("stage 1 primary, start {}: {m}", i + 1));
+            let f = primary.fit_from(s, iters(150.0), 0, &mut rep)?;
+            evals += f.evaluations;
+            if best.as_ref().is_none_or(|b| f.cost < b.cost) {
+                best = Some(f);
+            }
+        }
+        let mut rep = |m: &str| progress(&format!("stage 1 primary, polish: {m}"));
+        let f = primary.fit_from(&best.as_ref().unwrap().params, iters(250.0), 0, &mut rep)?;
+        evals += f.evaluations;
+        let mut best = if f.cost <= best.as_ref().unwrap().cost {
+            f
+        } else {
+            best.unwrap()
+        };
+        progress(&format!("stage 1 primary: cost {:.4}", best.cost));
+        let mut names = keep(PRIMARY);
+        // Stage 2: leading-edge vortex.
+        let mut with_vortex = names.clone();
+        with_vortex.extend(keep(VORTEX));
+        let vortex = stage(with_vortex.clone());
+        let mut improved: Option<Fit> = None;
+        for (i, (g, d, l, w, cp)) in [(25.0, 2.0, 6.0, 1.0, 0.4), (10.0, 5.0, 11.0, 0.5, 0.3)]
+            .into_iter()
+            .enumerate()
+        {
+            let s = StallParams {
+                lev: true,
+                lev_gain: g,
+                lev_delay: d,
+                lev_length: l,
+                lev_omega: w,
+                lev_cp: cp,
+                ..best.params.clone()
+            };
+            let mut rep = |m: &str| progress(&format!("stage 2 vortex, start {}: {m}", i + 1));
+            let f = vortex.fit_from(&s, iters(300.0), 0, &mut rep)?;
+            evals += f.evaluations;
+            if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
+                improved = Some(f);
+            }
+        }
+        if let Some(f) = improved {
+            best = f;
+            names = with_vortex;
+        }
+        progress(&format!(
+            "stage 2 vortex: cost {:.4} (vortex {})",
+            best.cost,
+            if best.params.lev { "kept" } else { "dropped" }
+        ));
+        // Stage 3: secondary pulse.
+        let mut with_pulse = names.clone();
+        with_pulse.extend(keep(PULSE));
+        let pulse = stage(with_pulse.clone());
+        let mut improved: Option<Fit> = None;
+        for (i, h) in [-0.4, 0.3].into_iter().enumerate() {
+            let s = StallParams {
+                secondary_stall: true,
+                pulse_height: h,
+                pulse_delay: 4.0,
+                pulse_length: 6.0,
+                pulse_omega: 0.5,
+                kappa_ms: 0.0,
+                q_crit: 0.005,
+                ..best.params.clone()
+            };
+            let mut rep = |m: &str| progress(&format!("stage 3 pulse, start {}: {m}", i + 1));
+            let f = pulse.fit_from(&s, iters(250.0), 0, &mut rep)?;
+            evals += f.evaluations;
+            if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
+                improved = Some(f);
+            }
+        }
+        if let Some(f) = improved {
+            best = f;
+            names = with_pulse;
+        }
+        progress(&format!("stage 3 pulse: cost {:.4}", best.cost));
+        // Stage 4: polish everything kept.
+        let all = stage(names);
+        let mut rep = |m: &str| progress(&format!("stage 4 polish: {m}"));
+        let f = all.fit_from(&best.params, iters(400.0), 0, &mut rep)?;
+        evals += f.evaluations;
+        if f.cost < best.cost {
+            best = f;
+        }
+        progress(&format!("stage 4 polish: cost {:.4}", best.cost));
+        best.evaluations = evals;
+        Ok(best)
+    }
+
+    /// The names a staged fit ended up fitting (for the provenance record).
+    pub fn staged_names(&self, p: &StallParams) -> Vec<String> {
+        let moment = self.fits_moment();
+        let mut v: Vec<&str> = PRIMARY.to_vec();
+        if p.lev {
+            v.extend(VORTEX);
+        }
+        if p.secondary_stall && p.pulse_height != 0.0 {
+            v.extend(PULSE);
+        }
+        v.into_iter()
+            .filter(|n| moment || !MOMENT_ONLY.contains(n))
+            .map(String::from)
+            .collect()
+    }
 }
 
-impl CostFunction for Problem {
+/// The cost function handed to argmin: counts evaluations and reports the best cost.
+struct Objective<'a, 'b> {
+    problem: &'a Problem,
+    evals: std::cell::Cell<u64>,
+    best: std::cell::Cell<f64>,
+    report: std::cell::RefCell<&'b mut dyn FnMut(&str)>,
+    round: usize,
+}
+
+impl CostFunction for Objective<'_, '_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, y: &Vec<f64>) -> Result<f64, Error> {
-        Ok(self.evaluate(&self.to_params(y)).0)
+        let c = self.problem.evaluate(&self.problem.to_params(y)).0;
+        let n = self.evals.get() + 1;
+        self.evals.set(n);
+        if c < self.best.get() {
+            self.best.set(c);
+        }
+        if n % 50 == 0 {
+            (self.report.borrow_mut())(&format!(
+                "round {}, evaluation {n}, best cost {:.4}",
+                self.round,
+                self.best.get()
+            ));
+        }
+        Ok(c)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The identification tool and the shipped NACA 0012 stall defaults against measured loops.
 
 use rotor_airloads::airfoil::AirfoilTable;
-use rotor_airloads::identify::{combined, read_loops, stroke_errors, Problem};
+use rotor_airloads::identify::{combined, get_param, read_loops, stroke_errors, Case, Problem};
 use rotor_airloads::section::oscillating::{run, Motion, Row};
 use rotor_airloads::section::{Section, StallParams};
 use std::path::{Path, PathBuf};
@@ -73,52 +73,160 @@ fn shipped_defaults_reproduce_mcalister_10022() {
     std::fs::remove_file(&out).ok();
 }
 
-/// Identification recovers known parameters (within 5 %) from a loop made by the model itself:
-/// deep stall of NACA 0012 at M 0.3, CL and CM, three constants fitted from a perturbed start.
-#[test]
-fn identification_recovers_known_parameters() {
-    let table =
-        AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
-    let truth: StallParams =
-        serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap();
-    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
-    let mut sec = Section::from_table(table, 0.3, 0.25, 8);
-    sec.stall = Some(truth.clone());
+/// Writes the last cycle of a model run as a loop file (every 4th row: 90 points).
+fn synthetic_loop(sec: &Section, motion: &Motion, path: &Path) {
     let spc = 360;
-    let rows = run(&sec, &motion, 5, spc);
-    let last = &rows[4 * spc..];
-    let dir = std::env::temp_dir().join(format!("synth_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let f = dir.join("loop.csv");
+    let rows = run(sec, motion, 5, spc);
     let mut text = String::from("# synthetic loop from the model\nalpha_deg,cl,cm\n");
-    for r in last.iter().step_by(4) {
+    for r in rows[4 * spc..].iter().step_by(4) {
         text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
     }
-    std::fs::write(&f, text).unwrap();
-    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
+    std::fs::write(path, text).unwrap();
+}
+
+/// Multi-case identification recovers known parameters (within 5 %) from two loops made by the
+/// model itself (NACA 0012, M 0.3, CL and CM; deep stall at k 0.1 and a lighter, slower loop
+/// at k 0.07), with the leading-edge vortex on: four constants — filter rate, lift forcing,
+/// vortex strength and centre-of-pressure travel — from a perturbed start, one parameter set
+/// for both loops (cost = mean of the two).
+#[test]
+fn multi_case_identification_recovers_known_parameters() {
+    let table =
+        AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
+    let mut truth: StallParams =
+        serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap();
+    truth.lev = true;
+    truth.lev_gain = 20.0;
+    truth.lev_delay = 3.0;
+    truth.lev_length = 6.0;
+    truth.lev_omega = 1.0;
+    truth.lev_cp = 0.4;
+    truth.pulse_height = 0.0;
+    let dir = std::env::temp_dir().join(format!("synth_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut cases = Vec::new();
+    for (i, (a0, a1, k)) in [(15.0f64, 10.0f64, 0.1), (12.0, 8.0, 0.07)]
+        .into_iter()
+        .enumerate()
+    {
+        let motion = Motion::pitch(a0.to_radians(), a1.to_radians(), k);
+        let mut sec = Section::from_table(table.clone(), 0.3, 0.25, 8);
+        sec.stall = Some(truth.clone());
+        let f = dir.join(format!("loop{i}.csv"));
+        synthetic_loop(&sec, &motion, &f);
+        let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
+        sec.stall = None;
+        cases.push(Case {
+            label: format!("synthetic {i}"),
+            section: sec,
+            motion,
+            meas,
+            weight: 1.0,
+        });
+    }
     let mut start = truth.clone();
-    start.r0 *= 1.3;
-    start.a0 *= 0.75;
+    start.r0 *= 1.2;
     start.e2 *= 0.7;
-    sec.stall = None;
+    start.lev_gain *= 1.3;
+    start.lev_cp *= 0.8;
+    let names: Vec<String> = ["r0", "e2", "lev_gain", "lev_cp"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     let problem = Problem {
-        section: sec,
-        motion,
-        meas,
+        cases,
         start,
-        names: vec!["r0".into(), "a0".into(), "e2".into()],
+        names: names.clone(),
         cycles: 5,
-        steps_per_cycle: spc,
+        steps_per_cycle: 360,
     };
-    let fit = problem.fit(400, 3).unwrap();
-    for (n, got, want) in [
-        ("r0", fit.params.r0, truth.r0),
-        ("a0", fit.params.a0, truth.a0),
-        ("e2", fit.params.e2, truth.e2),
-    ] {
+    let fit = problem.fit(200, 1).unwrap();
+    println!(
+        "cost {:.2e} after {} evaluations",
+        fit.cost, fit.evaluations
+    );
+    for n in &names {
+        let (got, want) = (get_param(&fit.params, n), get_param(&truth, n));
         println!("{n}: fitted {got:.5}, true {want:.5}");
         assert!((got / want - 1.0).abs() < 0.05, "{n}: {got} vs {want}");
     }
+    // Each case is reported on its own, and the cost is their mean.
+    let per = problem.evaluate_cases(&fit.params);
+    assert_eq!(per.len(), 2);
+    assert!((fit.cost - 0.5 * (per[0].1 + per[1].1)).abs() < 1e-12);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A case file gives the same per-case errors as the flags, and the two together are the mean.
+#[test]
+fn case_file_equals_the_flags() {
+    let dir = std::env::temp_dir().join(format!("cases_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cases = dir.join("cases.json");
+    std::fs::write(
+        &cases,
+        serde_json::json!([{
+            "label": "mc10022",
+            "airfoil": root.join("resources/naca0012.csv"),
+            "loops": [data("mcalister-10022/frame10022_cl.csv"), data("mcalister-10022/frame10022_cm.csv")],
+            "columns": ["CL", "CM"],
+            "alpha_mean_deg": 12.0, "alpha_amp_deg": 9.9, "k": 0.098, "mach": 0.301,
+        }])
+        .to_string(),
+    )
+    .unwrap();
+    let start = root.join("resources/naca0012_stall.json");
+    let cost = |args: &[&std::ffi::OsStr]| -> f64 {
+        let o = Command::new(env!("CARGO_BIN_EXE_identify"))
+            .args(args)
+            .arg("--start")
+            .arg(&start)
+            .arg("--evaluate-only")
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = String::from_utf8_lossy(&o.stdout).to_string();
+        let line = text.lines().next().unwrap();
+        line.rsplit(' ').next().unwrap().parse().unwrap()
+    };
+    let cl = data("mcalister-10022/frame10022_cl.csv");
+    let cm = data("mcalister-10022/frame10022_cm.csv");
+    let table = root.join("resources/naca0012.csv");
+    let flags: Vec<&std::ffi::OsStr> = vec![
+        "--airfoil".as_ref(),
+        table.as_os_str(),
+        "--loop".as_ref(),
+        cl.as_os_str(),
+        "--loop".as_ref(),
+        cm.as_os_str(),
+        "--column".as_ref(),
+        "CL".as_ref(),
+        "--column".as_ref(),
+        "CM".as_ref(),
+        "--alpha-mean-deg".as_ref(),
+        "12".as_ref(),
+        "--alpha-amp-deg".as_ref(),
+        "9.9".as_ref(),
+        "--k".as_ref(),
+        "0.098".as_ref(),
+        "--mach".as_ref(),
+        "0.301".as_ref(),
+    ];
+    let by_flags = cost(&flags);
+    let by_file = cost(&["--cases".as_ref(), cases.as_os_str()]);
+    assert_eq!(by_flags, by_file);
+    let mut both = flags.clone();
+    both.extend(["--cases".as_ref(), cases.as_os_str()]);
+    assert_eq!(cost(&both), by_flags);
+    // A loop given by flags must be complete.
+    let o = Command::new(env!("CARGO_BIN_EXE_identify"))
+        .args(&flags[..4])
+        .arg("--evaluate-only")
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("lacks --column"));
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -141,15 +249,15 @@ fn stored_fits_reach_the_reported_errors() {
         let refs: Vec<&Path> = loops.iter().map(|p| p.as_path()).collect();
         let cols: Vec<String> = cols.iter().map(|s| s.to_string()).collect();
         let meas = read_loops(&refs, &cols).unwrap();
-        let problem = Problem {
-            section: Section::from_table(t, m, 0.25, 8),
-            motion: Motion::pitch(a0.to_radians(), a1.to_radians(), k),
+        let problem = Problem::single(
+            Section::from_table(t, m, 0.25, 8),
+            Motion::pitch(a0.to_radians(), a1.to_radians(), k),
             meas,
-            start: p.clone(),
-            names: vec![],
-            cycles: 4,
-            steps_per_cycle: 360,
-        };
+            p.clone(),
+            vec![],
+            4,
+            360,
+        );
         problem
             .evaluate(&p)
             .1

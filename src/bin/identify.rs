@@ -1,52 +1,60 @@
-//! `identify`: fits the stall parameters of the section model to a measured oscillating-airfoil
-//! loop (per-stroke RMS error normalised by the measured range, Nelder–Mead within physical
-//! bounds) and writes a parameter file that `section --params` and the FMU read. The flags are a
-//! contract (README).
+//! `identify`: fits the stall parameters of the section model to one or several measured
+//! oscillating-airfoil loops (per-stroke RMS error normalised by the measured range, mean over
+//! the loops; Nelder–Mead within physical bounds, staged and multi-started by default) and
+//! writes a parameter file that `section --params` and the FMU read. The flags are a contract
+//! (README).
 
 use clap::Parser;
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::identify::{
-    alpha_span, at_bounds, attached_decay_rate, combined, get_param, read_loops, section_for,
+    alpha_span, at_bounds, attached_decay_rate, combined, get_param, read_loops, section_for, Case,
     Problem, FITTABLE,
 };
 use rotor_airloads::section::oscillating::Motion;
 use rotor_airloads::section::StallParams;
-use std::path::PathBuf;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// Stall-parameter identification from a measured loop.
+/// Stall-parameter identification from measured loops.
 #[derive(Parser, Debug)]
 #[command(name = "identify", version, about)]
 struct Cli {
     /// Static airfoil table (CSV or C81; several CSV files, one per Mach, separated by commas).
     #[arg(long)]
-    airfoil: String,
+    airfoil: Option<String>,
     /// Measured loop: `#` comments, a header with alpha_deg and the named columns, loop order.
     /// Repeat for columns measured in separate files (e.g. CL and CM of one frame).
-    #[arg(long = "loop", required = true)]
+    #[arg(long = "loop")]
     loop_files: Vec<PathBuf>,
     /// Column(s) to fit: CL, CM, CN (normal force) or CD; repeat for several.
-    #[arg(long = "column", required = true)]
+    #[arg(long = "column")]
     columns: Vec<String>,
     /// Mean angle of attack (deg).
     #[arg(long, allow_negative_numbers = true)]
-    alpha_mean_deg: f64,
+    alpha_mean_deg: Option<f64>,
     /// Pitch amplitude (deg).
     #[arg(long, allow_negative_numbers = true)]
-    alpha_amp_deg: f64,
+    alpha_amp_deg: Option<f64>,
     /// Reduced frequency k = ω b / U.
     #[arg(long, allow_negative_numbers = true)]
-    k: f64,
+    k: Option<f64>,
     /// Mach number (the table is read there).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     mach: f64,
     /// Pitch axis x/c.
     #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     pivot: f64,
+    /// Case file (JSON list; repeatable): further loops fitted with the same parameters, each
+    /// {"label", "airfoil", "loops": [..], "columns": [..], "alpha_mean_deg", "alpha_amp_deg",
+    /// "k", "mach", "pivot", "weight"}; paths relative to the case file.
+    #[arg(long = "cases")]
+    case_files: Vec<PathBuf>,
     /// Output parameter file (JSON).
     #[arg(long, required_unless_present = "evaluate_only")]
     out: Option<PathBuf>,
-    /// Parameters to fit (comma-separated; default: r0,r2,a0,a2,e2 and e_m2 with a CM column).
+    /// Parameters to fit (comma-separated). Default: the whole model, staged (primary, then
+    /// the leading-edge vortex, then the secondary pulse, then all together), multi-started.
     #[arg(long)]
     fit: Option<String>,
     /// Start (and fixed) values: a parameter file; default: the literature values.
@@ -58,14 +66,45 @@ struct Cli {
     /// Steps per cycle.
     #[arg(long, default_value_t = 360)]
     steps_per_cycle: usize,
-    /// Nelder–Mead iterations per restart, and restarts.
+    /// With --fit: Nelder–Mead iterations per restart, and restarts.
     #[arg(long, default_value_t = 400)]
     iters: u64,
     #[arg(long, default_value_t = 2)]
     restarts: usize,
-    /// Only evaluate the --start parameters on this loop (a prediction); write nothing.
+    /// Default (staged) fit: scale of every stage's iterations.
+    #[arg(long, default_value_t = 1.0)]
+    effort: f64,
+    /// Only evaluate the --start parameters on the loops (a prediction); write nothing.
     #[arg(long)]
     evaluate_only: bool,
+}
+
+/// One entry of a case file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CaseSpec {
+    #[serde(default)]
+    label: Option<String>,
+    airfoil: String,
+    loops: Vec<String>,
+    columns: Vec<String>,
+    alpha_mean_deg: f64,
+    alpha_amp_deg: f64,
+    k: f64,
+    #[serde(default)]
+    mach: f64,
+    #[serde(default = "quarter")]
+    pivot: f64,
+    #[serde(default = "one")]
+    weight: f64,
+}
+
+fn quarter() -> f64 {
+    0.25
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 fn main() -> ExitCode {
@@ -82,41 +121,180 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(c: &Cli) -> Result<(), String> {
+/// Builds one case, checking the motion and the columns (`what` names the case in messages).
+#[allow(clippy::too_many_arguments)]
+fn make_case(
+    what: &str,
+    label: String,
+    airfoil: &[PathBuf],
+    loops: &[PathBuf],
+    columns: &[String],
+    (a0, a1, k, mach, pivot, weight): (f64, f64, f64, f64, f64, f64),
+) -> Result<Case, String> {
     for (n, v) in [
-        ("alpha-mean-deg", c.alpha_mean_deg),
-        ("alpha-amp-deg", c.alpha_amp_deg),
-        ("k", c.k),
-        ("mach", c.mach),
-        ("pivot", c.pivot),
+        ("alpha-mean-deg", a0),
+        ("alpha-amp-deg", a1),
+        ("k", k),
+        ("mach", mach),
+        ("pivot", pivot),
+        ("weight", weight),
     ] {
         if !v.is_finite() {
-            return Err(format!("--{n} must be finite"));
+            return Err(format!("{what}: {n} must be finite"));
         }
     }
-    if c.k <= 0.0 || c.k > 10.0 {
-        return Err(format!("--k must be in (0, 10], got {}", c.k));
+    if k <= 0.0 || k > 10.0 {
+        return Err(format!("{what}: k must be in (0, 10], got {k}"));
     }
-    if !(0.0..0.95).contains(&c.mach) {
-        return Err(format!("--mach must be in [0, 0.95), got {}", c.mach));
+    if !(0.0..0.95).contains(&mach) {
+        return Err(format!("{what}: mach must be in [0, 0.95), got {mach}"));
     }
+    if weight <= 0.0 {
+        return Err(format!("{what}: weight must be > 0, got {weight}"));
+    }
+    if loops.is_empty() || columns.is_empty() {
+        return Err(format!(
+            "{what}: needs at least one loop file and one column"
+        ));
+    }
+    let cols: Vec<String> = columns.iter().map(|s| s.to_ascii_lowercase()).collect();
+    for col in &cols {
+        if !["cl", "cm", "cn", "cd"].contains(&col.as_str()) {
+            return Err(format!("{what}: column {col}: expected CL, CM, CN or CD"));
+        }
+    }
+    let refs: Vec<&Path> = airfoil.iter().map(|p| p.as_path()).collect();
+    let table = AirfoilTable::from_mach_files(&refs).map_err(|e| e.to_string())?;
+    let lrefs: Vec<&Path> = loops.iter().map(|p| p.as_path()).collect();
+    let meas = read_loops(&lrefs, &cols)?;
+    let (mean, amp) = alpha_span(&meas);
+    if (mean - a0).abs() > 0.25 * a1.abs().max(1.0) + 1.0 {
+        eprintln!("identify: warning: {what}: the measured alpha spans {mean:.2} +- {amp:.2} deg, the motion says {a0} +- {a1}");
+    }
+    Ok(Case {
+        label,
+        section: section_for(table, mach, pivot),
+        motion: Motion::pitch(a0.to_radians(), a1.to_radians(), k),
+        meas,
+        weight,
+    })
+}
+
+fn read_case_file(path: &Path) -> Result<Vec<Case>, String> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
+    let specs: Vec<CaseSpec> = serde_json::from_str(&text).map_err(|e| format!("{file}: {e}"))?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let rel = |p: &str| -> PathBuf {
+        let q = PathBuf::from(p);
+        if q.is_absolute() {
+            q
+        } else {
+            dir.join(q)
+        }
+    };
+    specs
+        .into_iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let label = c.label.clone().unwrap_or_else(|| format!("case{}", i + 1));
+            let airfoil: Vec<PathBuf> = c.airfoil.split(',').map(rel).collect();
+            let loops: Vec<PathBuf> = c.loops.iter().map(|l| rel(l)).collect();
+            make_case(
+                &format!("{file}: {label}"),
+                label,
+                &airfoil,
+                &loops,
+                &c.columns,
+                (
+                    c.alpha_mean_deg,
+                    c.alpha_amp_deg,
+                    c.k,
+                    c.mach,
+                    c.pivot,
+                    c.weight,
+                ),
+            )
+        })
+        .collect()
+}
+
+fn print_errors(problem: &Problem, p: &StallParams) {
+    for (label, cost, errs) in problem.evaluate_cases(p) {
+        println!("  {label}: cost {cost:.4}");
+        for (col, u, d) in &errs {
+            println!(
+                "    {col}: per-stroke normalised RMS up {u:.4}, down {d:.4}, combined {:.4}",
+                combined(*u, *d)
+            );
+        }
+    }
+    for (label, col, lo, hi, mlo, mhi) in problem.extremes(p) {
+        println!("  {label}: {col} model range [{lo:.3}, {hi:.3}], measured [{mlo:.3}, {mhi:.3}]");
+    }
+}
+
+fn run(c: &Cli) -> Result<(), String> {
     if c.cycles < 2 || c.steps_per_cycle < 36 {
         return Err("--cycles must be >= 2 and --steps-per-cycle >= 36".into());
     }
-    let cols: Vec<String> = c.columns.iter().map(|s| s.to_ascii_lowercase()).collect();
-    for col in &cols {
-        if !["cl", "cm", "cn", "cd"].contains(&col.as_str()) {
-            return Err(format!("--column {col}: expected CL, CM, CN or CD"));
-        }
+    if !(c.effort > 0.0 && c.effort <= 100.0) {
+        return Err(format!("--effort must be in (0, 100], got {}", c.effort));
     }
-    let paths: Vec<PathBuf> = c.airfoil.split(',').map(PathBuf::from).collect();
-    let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
-    let table = AirfoilTable::from_mach_files(&refs).map_err(|e| e.to_string())?;
-    let lrefs: Vec<&std::path::Path> = c.loop_files.iter().map(|p| p.as_path()).collect();
-    let meas = read_loops(&lrefs, &cols)?;
-    let (mean, amp) = alpha_span(&meas);
-    if (mean - c.alpha_mean_deg).abs() > 0.25 * c.alpha_amp_deg.abs().max(1.0) + 1.0 {
-        eprintln!("identify: warning: the measured alpha spans {mean:.2} +- {amp:.2} deg, the motion says {} +- {}", c.alpha_mean_deg, c.alpha_amp_deg);
+    let mut cases = Vec::new();
+    let flags_given = c.airfoil.is_some()
+        || !c.loop_files.is_empty()
+        || !c.columns.is_empty()
+        || c.alpha_mean_deg.is_some()
+        || c.alpha_amp_deg.is_some()
+        || c.k.is_some();
+    if flags_given {
+        let missing: Vec<&str> = [
+            ("--airfoil", c.airfoil.is_none()),
+            ("--loop", c.loop_files.is_empty()),
+            ("--column", c.columns.is_empty()),
+            ("--alpha-mean-deg", c.alpha_mean_deg.is_none()),
+            ("--alpha-amp-deg", c.alpha_amp_deg.is_none()),
+            ("--k", c.k.is_none()),
+        ]
+        .into_iter()
+        .filter(|m| m.1)
+        .map(|m| m.0)
+        .collect();
+        if !missing.is_empty() {
+            return Err(format!(
+                "the loop given by flags lacks {}",
+                missing.join(", ")
+            ));
+        }
+        let airfoil: Vec<PathBuf> = c
+            .airfoil
+            .as_ref()
+            .unwrap()
+            .split(',')
+            .map(PathBuf::from)
+            .collect();
+        cases.push(make_case(
+            "the loop given by flags",
+            "loop".into(),
+            &airfoil,
+            &c.loop_files,
+            &c.columns,
+            (
+                c.alpha_mean_deg.unwrap(),
+                c.alpha_amp_deg.unwrap(),
+                c.k.unwrap(),
+                c.mach,
+                c.pivot,
+                1.0,
+            ),
+        )?);
+    }
+    for f in &c.case_files {
+        cases.extend(read_case_file(f)?);
+    }
+    if cases.is_empty() {
+        return Err("no loop: give --airfoil, --loop, --column and the motion, or --cases".into());
     }
     let start = match &c.start {
         Some(p) => {
@@ -125,20 +303,11 @@ fn run(c: &Cli) -> Result<(), String> {
         }
         None => StallParams::default(),
     };
-    let names: Vec<String> = match &c.fit {
-        Some(list) => list.split(',').map(|s| s.trim().to_string()).collect(),
-        None => {
-            let mut v: Vec<String> = ["r0", "r2", "a0", "a2", "e2"]
-                .iter()
-                .map(|s| s.to_string())
-                .collect();
-            if cols.iter().any(|c| c == "cm") {
-                v.push("e_m2".into());
-            }
-            v
-        }
-    };
-    for n in &names {
+    let names: Option<Vec<String>> = c
+        .fit
+        .as_ref()
+        .map(|list| list.split(',').map(|s| s.trim().to_string()).collect());
+    for n in names.iter().flatten() {
         if !FITTABLE.iter().any(|f| f.0 == n) {
             return Err(format!(
                 "--fit {n}: not a fittable parameter ({})",
@@ -146,54 +315,39 @@ fn run(c: &Cli) -> Result<(), String> {
             ));
         }
     }
-    let motion = Motion::pitch(
-        c.alpha_mean_deg.to_radians(),
-        c.alpha_amp_deg.to_radians(),
-        c.k,
-    );
     let problem = Problem {
-        section: section_for(table, c.mach, c.pivot),
-        motion,
-        meas,
+        cases,
         start: start.clone(),
-        names: names.clone(),
+        names: names.clone().unwrap_or_default(),
         cycles: c.cycles,
         steps_per_cycle: c.steps_per_cycle,
     };
-    let (cost0, errs0) = problem.evaluate(&start);
+    let (cost0, _) = problem.evaluate(&start);
     if c.evaluate_only {
         println!("identify: evaluation of the start parameters, cost {cost0:.4}");
-        for (col, u, d) in &errs0 {
-            println!(
-                "  {col}: per-stroke normalised RMS up {u:.4}, down {d:.4}, combined {:.4}",
-                combined(*u, *d)
-            );
-        }
-        for (col, lo, hi, mlo, mhi) in problem.extremes(&start) {
-            println!("  {col}: model range [{lo:.3}, {hi:.3}], measured [{mlo:.3}, {mhi:.3}]");
-        }
+        print_errors(&problem, &start);
         return Ok(());
     }
-    let fit = problem
-        .fit(c.iters, c.restarts)
-        .map_err(|e| format!("optimiser: {e}"))?;
-    println!(
-        "identify: start cost {cost0:.4}, fitted cost {:.4} ({} evaluations)",
-        fit.cost, fit.evaluations
-    );
-    for (col, u, d) in &fit.errors {
-        println!(
-            "  {col}: per-stroke normalised RMS up {u:.4}, down {d:.4}, combined {:.4}",
-            combined(*u, *d)
-        );
+    let mut progress = |m: &str| eprintln!("identify: {m}");
+    let timer = std::time::Instant::now();
+    let fit = match &names {
+        Some(_) => problem.fit_from(&start, c.iters, c.restarts, &mut progress),
+        None => problem.fit_staged(c.effort, &mut progress),
     }
-    for n in &names {
+    .map_err(|e| format!("optimiser: {e}"))?;
+    let fitted = names.unwrap_or_else(|| problem.staged_names(&fit.params));
+    println!(
+        "identify: start cost {cost0:.4}, fitted cost {:.4} ({} evaluations, {:.1} s)",
+        fit.cost,
+        fit.evaluations,
+        timer.elapsed().as_secs_f64()
+    );
+    print_errors(&problem, &fit.params);
+    for n in &fitted {
         println!("  {n} = {:.6}", get_param(&fit.params, n));
     }
-    for (col, lo, hi, mlo, mhi) in problem.extremes(&fit.params) {
-        println!("  {col}: model range [{lo:.3}, {hi:.3}], measured [{mlo:.3}, {mhi:.3}]");
-    }
-    for (n, v, b) in at_bounds(&fit.params, &names) {
+    let bounded = at_bounds(&fit.params, &fitted);
+    for (n, v, b) in &bounded {
         eprintln!("identify: warning: {n} = {v:.6} ended at its bound {b:.6} (the data want more than the model's physical range allows)");
     }
     println!(
@@ -201,16 +355,20 @@ fn run(c: &Cli) -> Result<(), String> {
         attached_decay_rate(&fit.params)
     );
     let mut out = fit.params.clone();
+    let per_case = problem.evaluate_cases(&fit.params);
     out.provenance = Some(serde_json::json!({
         "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
         "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
-        "airfoil": c.airfoil,
-        "loop": c.loop_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
-        "columns": cols,
-        "motion": {"alpha_mean_deg": c.alpha_mean_deg, "alpha_amp_deg": c.alpha_amp_deg, "k": c.k, "mach": c.mach, "pivot": c.pivot},
-        "fitted": names,
-        "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke",
-        "errors": fit.errors.iter().map(|(c, u, d)| serde_json::json!({"column": c, "up": u, "down": d, "combined": combined(*u, *d)})).collect::<Vec<_>>(),
+        "cases": problem.cases.iter().zip(&per_case).map(|(k, (label, cost, errs))| serde_json::json!({
+            "label": label,
+            "motion": {"alpha_mean_deg": k.motion.alpha_mean.to_degrees(), "alpha_amp_deg": k.motion.alpha_amp.to_degrees(), "k": k.motion.k, "mach": k.section.mach_ref, "pivot_a": k.section.attached.pivot_a},
+            "weight": k.weight,
+            "cost": cost,
+            "errors": errs.iter().map(|(c, u, d)| serde_json::json!({"column": c, "up": u, "down": d, "combined": combined(*u, *d)})).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "fitted": fitted,
+        "at_bounds": bounded.iter().map(|(n, v, b)| serde_json::json!({"parameter": n, "value": v, "bound": b})).collect::<Vec<_>>(),
+        "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke; cost = mean over columns, weighted mean over cases",
         "start_cost": cost0,
         "cost": fit.cost,
     }));
