@@ -202,6 +202,9 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     ("e2", -3.0, 3.0),
     ("e_m2", -3.0, 3.0),
     ("pulse_height", -2.0, 1.0),
+    // F_s = h_s + K (q* − q_crit): the default fit uses h_s = q_crit = 0 and K, a pulse in
+    // proportion to the pitch rate like the vortex (F_s from −2 to +1 at q* = 0.02).
+    ("pulse_gain", -100.0, 50.0),
     // Bounded as airloads-2d.md §8.1 advises, so a fit cannot move the primary peak.
     ("pulse_omega", 0.3, 2.0),
     ("pulse_length", 1.0, 8.0),
@@ -291,6 +294,7 @@ pub fn get_param(p: &StallParams, name: &str) -> f64 {
         "e2" => p.e2,
         "e_m2" => p.e_m2,
         "pulse_height" => p.pulse_height,
+        "pulse_gain" => p.pulse_gain,
         "pulse_omega" => p.pulse_omega,
         "pulse_length" => p.pulse_length,
         "pulse_delay" => p.pulse_delay,
@@ -315,6 +319,7 @@ pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
         "e2" => p.e2 = v,
         "e_m2" => p.e_m2 = v,
         "pulse_height" => p.pulse_height = v,
+        "pulse_gain" => p.pulse_gain = v,
         "pulse_omega" => p.pulse_omega = v,
         "pulse_length" => p.pulse_length = v,
         "pulse_delay" => p.pulse_delay = v,
@@ -373,13 +378,18 @@ pub fn combined(up: f64, down: f64) -> f64 {
 pub const PRIMARY: &[&str] = &["r0", "r2", "a0", "a2", "e2", "e_m2"];
 pub const VORTEX: &[&str] = &["lev_gain", "lev_delay", "lev_length", "lev_omega", "lev_cp"];
 pub const PULSE: &[&str] = &[
-    "pulse_height",
+    "pulse_gain",
     "pulse_delay",
     "pulse_length",
     "pulse_omega",
     "kappa_ms",
-    "q_crit",
 ];
+
+/// Relative cost reduction an optional stage (vortex, pulse) must bring to be kept: each adds
+/// five constants, and a term the data barely need is one that extrapolates badly (measured:
+/// a secondary pulse that lowered the NACA 23012A 02010351 cost by 10 % doubled the error of
+/// the prediction of 02010151).
+pub const STAGE_GAIN: f64 = 0.05;
 
 /// Parameters that only act on the pitching moment (dropped when no case fits CM).
 const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
@@ -585,9 +595,10 @@ impl Problem {
     /// 1. primary lift and moment constants ([`PRIMARY`]) from three starts (the given start,
     ///    a slow and a fast filter), the best polished;
     /// 2. the leading-edge vortex ([`VORTEX`]) with the primary constants, from two vortex
-    ///    starts (a strong short and a weak long vortex); kept if it lowers the cost;
-    /// 3. the secondary pulse ([`PULSE`]) from a lift gain and a lift loss start; kept if it
-    ///    lowers the cost;
+    ///    starts (a strong short and a weak long vortex); kept if it lowers the cost by
+    ///    [`STAGE_GAIN`];
+    /// 3. the secondary pulse ([`PULSE`]: F_s = K q*, in proportion to the pitch rate) from a
+    ///    lift gain and a lift loss start; kept if it lowers the cost by [`STAGE_GAIN`];
     /// 4. everything kept, polished together.
     ///
     /// `effort` scales every stage's iterations (1 = the default, about 3000 evaluations).
@@ -676,9 +687,12 @@ impl Problem {
                 improved = Some(f);
             }
         }
-        if let Some(f) = improved {
-            best = f;
-            names = with_vortex;
+        match improved {
+            Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
+                best = f;
+                names = with_vortex;
+            }
+            _ => best.params.lev = false,
         }
         progress(&format!(
             "stage 2 vortex: cost {:.4} (vortex {})",
@@ -690,15 +704,16 @@ impl Problem {
         with_pulse.extend(keep(PULSE));
         let pulse = stage(with_pulse.clone());
         let mut improved: Option<Fit> = None;
-        for (i, h) in [-0.4, 0.3].into_iter().enumerate() {
+        for (i, gain) in [-20.0, 15.0].into_iter().enumerate() {
             let s = StallParams {
                 secondary_stall: true,
-                pulse_height: h,
+                pulse_height: 0.0,
+                pulse_gain: gain,
                 pulse_delay: 4.0,
                 pulse_length: 6.0,
                 pulse_omega: 0.5,
                 kappa_ms: 0.0,
-                q_crit: 0.005,
+                q_crit: 0.0,
                 ..best.params.clone()
             };
             let mut rep = |m: &str| progress(&format!("stage 3 pulse, start {}: {m}", i + 1));
@@ -708,11 +723,25 @@ impl Problem {
                 improved = Some(f);
             }
         }
-        if let Some(f) = improved {
-            best = f;
-            names = with_pulse;
+        match improved {
+            Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
+                best = f;
+                names = with_pulse;
+            }
+            _ => {
+                best.params.pulse_height = 0.0;
+                best.params.pulse_gain = 0.0;
+            }
         }
-        progress(&format!("stage 3 pulse: cost {:.4}", best.cost));
+        progress(&format!(
+            "stage 3 pulse: cost {:.4} (pulse {})",
+            best.cost,
+            if best.params.pulse_gain != 0.0 || best.params.pulse_height != 0.0 {
+                "kept"
+            } else {
+                "dropped"
+            }
+        ));
         // Stage 4: polish everything kept.
         let all = stage(names);
         let mut rep = |m: &str| progress(&format!("stage 4 polish: {m}"));
@@ -733,7 +762,7 @@ impl Problem {
         if p.lev {
             v.extend(VORTEX);
         }
-        if p.secondary_stall && p.pulse_height != 0.0 {
+        if p.secondary_stall && (p.pulse_height != 0.0 || p.pulse_gain != 0.0) {
             v.extend(PULSE);
         }
         v.into_iter()

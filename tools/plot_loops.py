@@ -46,38 +46,61 @@ def panel(ax, m, key, meas, title, ylabel):
     ax.legend(fontsize=8)
 
 
+def loop_figure(name, title, a0, a1, k, mach, airfoil, params, loops, cols=("cl", "cm"), what="fit"):
+    """Measured vs model for one loop: one panel per column; `loops` maps column -> file."""
+    m = model(a0, a1, k, mach, airfoil, params)
+    r = np.radians(m["alpha_deg"])
+    m["cn"] = m["CL"] * np.cos(r) + m["CD"] * np.sin(r)
+    key = {"cl": "CL", "cm": "CM", "cn": "cn"}
+    fig, ax = plt.subplots(1, len(cols), figsize=(5.5 * len(cols), 4.2))
+    for a, c in zip(np.atleast_1d(ax), cols):
+        panel(a, m, key[c], measured(loops[c], c), f"{title} ({what})", c.upper() + (" (c/4)" if c == "cm" else ""))
+        if c == "cl":
+            a.plot(m["alpha_deg"], m["CL_static"], ":", color="gray", label="static table")
+        if c == "cm":
+            a.plot(m["alpha_deg"], m["CM_static"], ":", color="gray", label="static table")
+        a.legend(fontsize=8)
+    np.atleast_1d(ax)[-1].text(0.02, 0.02, os.path.relpath(params, ROOT), transform=np.atleast_1d(ax)[-1].transAxes, fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, name), dpi=100)
+    plt.close(fig)
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     res = os.path.join(ROOT, "resources")
-    # McAlister 10022, shipped defaults.
-    m = model(12, 9.9, 0.098, 0.301, os.path.join(res, "naca0012.csv"), os.path.join(res, "naca0012_stall.json"))
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    panel(ax[0], m, "CL", measured(os.path.join(D, "mcalister-10022/frame10022_cl.csv"), "cl"), "NACA 0012, McAlister 10022: 12 + 9.9 sin, k = 0.098, M 0.3", "CL")
-    ax[0].plot(m["alpha_deg"], m["CL_static"], ":", color="gray", label="static table")
-    panel(ax[1], m, "CM", measured(os.path.join(D, "mcalister-10022/frame10022_cm.csv"), "cm"), "shipped defaults (resources/naca0012_stall.json)", "CM (c/4)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(OUT, "mcalister_10022.png"), dpi=100)
-    # Glasgow 05014061 with the fitted pulse.
+    fits = os.path.join(ROOT, "docs", "fits")
+    mc = os.path.join(D, "mcalister-10022")
+    loop_figure("mcalister_10022.png", "NACA 0012, McAlister 10022: 12 + 9.9 sin, k 0.098, M 0.3", 12, 9.9, 0.098, 0.301,
+                os.path.join(res, "naca0012.csv"), os.path.join(res, "naca0012_stall.json"),
+                {"cl": os.path.join(mc, "frame10022_cl.csv"), "cm": os.path.join(mc, "frame10022_cm.csv")})
     g = os.path.join(D, "glasgow-0501")
-    m = model(20.035, 9.665, 0.077, 0.119, os.path.join(g, "static_polar.csv"), os.path.join(ROOT, "docs/fits/glasgow_05014061.json"))
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    panel(ax[0], m, "CL", measured(os.path.join(g, "05014061_measured.csv"), "cl"), "Glasgow 05014061: 20 + 9.7 sin, k = 0.077 (fit, with secondary pulse)", "CL")
-    panel(ax[1], m, "CM", measured(os.path.join(g, "05014061_measured.csv"), "cm"), "docs/fits/glasgow_05014061.json", "CM (c/4)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(OUT, "glasgow_05014061.png"), dpi=100)
-    # Glasgow NACA 23012A: fit on 02010351, prediction of 02010151 (normal force).
+    loop_figure("glasgow_05014061.png", "Glasgow 05014061: 20 + 9.7 sin, k 0.077", 20.035, 9.665, 0.077, 0.119,
+                os.path.join(g, "static_polar.csv"), os.path.join(fits, "glasgow_05014061.json"),
+                {"cl": os.path.join(g, "05014061_measured.csv"), "cm": os.path.join(g, "05014061_measured.csv")})
+    s = os.path.join(D, "osu-s809")
+    loop_figure("osu_s809_C10l100AM20.png", "OSU S809 C10l100AM20: 18.8 + 10.7 sin, k 0.025", 18.812, 10.686, 0.0254, 0.101,
+                os.path.join(s, "S809_AD15_static.csv"), os.path.join(fits, "osu_s809_C10l100AM20.json"),
+                {"cl": os.path.join(s, "C10l100AM20_s809_measured.csv"), "cm": os.path.join(s, "C10l100AM20_s809_measured.csv")})
+    ls = os.path.join(D, "osu-ls417")
+    lsm = os.path.join(ls, "C10m100AM14_l417_measured.csv")
+    loop_figure("osu_ls417_C10m100AM14.png", "OSU LS417 C10m100AM14: 14.2 + 10.9 sin, k 0.053", 14.1777, 10.8836, 0.0527, 0.0958,
+                os.path.join(ls, "L417_C100_AD15_static.csv"), os.path.join(fits, "osu_ls417_C10m100AM14.json"),
+                {"cl": lsm, "cm": lsm})
+    # The same parameters with the Re 1.5e6 polar (the well-posedness case of docs/model.md;
+    # measured points are the Re 1.0e6 loop, for orientation only).
+    loop_figure("osu_ls417_C10m100AM14_re15polar.png", "LS417 loop motion, Re 1.5e6 polar", 14.1777, 10.8836, 0.0527, 0.0958,
+                os.path.join(ls, "L417_C150_AD15_static.csv"), os.path.join(fits, "osu_ls417_C10m100AM14.json"),
+                {"cl": lsm, "cm": lsm}, what="Re 1.0e6 fit, Re 1.5e6 table")
     t = os.path.join(ROOT, "tools/data/naca23012_glasgow_ramp.csv")
-    p = os.path.join(ROOT, "docs/fits/glasgow_23012_02010351.json")
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    for a, (case, a0, a1, k, mach, what) in zip(ax, [("02010351", 10.26, 10.17, 0.174, 0.117, "fit"),
-                                                    ("02010151", 10.37, 5.96, 0.125, 0.116, "prediction")]):
-        m = model(a0, a1, k, mach, t, p)
-        r = np.radians(m["alpha_deg"])
-        m["cn"] = m["CL"] * np.cos(r) + m["CD"] * np.sin(r)
-        panel(a, m, "cn", measured(os.path.join(D, f"glasgow-naca23012/{case}_cn.csv"), "cn"),
-              f"NACA 23012A {case}: {a0} + {a1} sin, k = {k} ({what})", "cn")
-    fig.tight_layout()
-    fig.savefig(os.path.join(OUT, "glasgow_23012.png"), dpi=100)
+    gd = os.path.join(D, "glasgow-naca23012")
+    for case, a0, a1, k, mach in [("02010351", 10.26, 10.17, 0.174, 0.117), ("02010151", 10.37, 5.96, 0.125, 0.116)]:
+        other = "02010151" if case == "02010351" else "02010351"
+        files = {"cn": os.path.join(gd, f"{case}_cn.csv"), "cm": os.path.join(gd, f"{case}_cm.csv")}
+        loop_figure(f"glasgow_23012_{case}.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
+                    os.path.join(fits, f"glasgow_23012_{case}.json"), files, cols=("cn", "cm"))
+        loop_figure(f"glasgow_23012_{case}_predicted.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
+                    os.path.join(fits, f"glasgow_23012_{other}.json"), files, cols=("cn", "cm"), what=f"prediction from {other}")
     print("wrote", ", ".join(sorted(os.listdir(OUT))))
 
 
