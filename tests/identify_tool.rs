@@ -37,7 +37,7 @@ fn read_rows(path: &Path) -> Vec<Row> {
 }
 
 /// The issue's acceptance command: `section ... --stall on` with the shipped defaults
-/// reproduces McAlister frame 10022 with per-stroke normalised RMS ≤ 0.09 (CL) and ≤ 0.12 (CM).
+/// reproduces McAlister frame 10022 with per-stroke normalised RMS ≤ 0.06 (CL) and ≤ 0.08 (CM).
 #[test]
 fn shipped_defaults_reproduce_mcalister_10022() {
     let out = std::env::temp_dir().join(format!("mc10022_{}.csv", std::process::id()));
@@ -68,8 +68,9 @@ fn shipped_defaults_reproduce_mcalister_10022() {
     let (u2, d2) = stroke_errors(&rows, 720, &meas, "cm");
     let e_cm = combined(u2, d2);
     println!("McAlister 10022, shipped defaults: CL {e_cl:.4} (up {u:.4}, down {d:.4}), CM {e_cm:.4} (up {u2:.4}, down {d2:.4})");
-    assert!(e_cl <= 0.09, "CL {e_cl}");
-    assert!(e_cm <= 0.12, "CM {e_cm}");
+    // The issue-10 targets (contract fit: CL 0.028, CM 0.030 on 4 cycles x 360 steps).
+    assert!(e_cl <= 0.06, "CL {e_cl}");
+    assert!(e_cm <= 0.08, "CM {e_cm}");
     std::fs::remove_file(&out).ok();
 }
 
@@ -230,75 +231,101 @@ fn case_file_equals_the_flags() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// The stored fits reach the errors reported in docs/model.md on their measured loops, and the
-/// NACA 23012A fit on 02010351 predicts 02010151 (not used in the fit) within the target 0.12.
-#[test]
-fn stored_fits_reach_the_reported_errors() {
+/// Rebuilds the one-loop problem of a stored fit from the command in its provenance (the
+/// contract flags; paths relative to the repository root).
+fn problem_from_provenance(file: &str) -> (Problem, StallParams, serde_json::Value) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let eval = |table: &Path,
-                params: &str,
-                loops: &[PathBuf],
-                cols: &[&str],
-                a0: f64,
-                a1: f64,
-                k: f64,
-                m: f64| {
-        let t = AirfoilTable::from_mach_files(&[table]).unwrap();
-        let p: StallParams =
-            serde_json::from_str(&std::fs::read_to_string(root.join(params)).unwrap()).unwrap();
-        let refs: Vec<&Path> = loops.iter().map(|p| p.as_path()).collect();
-        let cols: Vec<String> = cols.iter().map(|s| s.to_string()).collect();
-        let meas = read_loops(&refs, &cols).unwrap();
-        let problem = Problem::single(
-            Section::from_table(t, m, 0.25, 8),
-            Motion::pitch(a0.to_radians(), a1.to_radians(), k),
-            meas,
-            p.clone(),
-            vec![],
-            4,
-            360,
-        );
-        problem
-            .evaluate(&p)
-            .1
-            .into_iter()
-            .map(|(c, u, d)| (c, combined(u, d)))
-            .collect::<Vec<_>>()
+    let p: StallParams =
+        serde_json::from_str(&std::fs::read_to_string(root.join(file)).unwrap()).unwrap();
+    let prov = p.provenance.clone().unwrap();
+    let cmd = prov["command"].as_str().unwrap().to_string();
+    let args: Vec<&str> = cmd.split_whitespace().collect();
+    let all = |flag: &str| -> Vec<String> {
+        args.windows(2)
+            .filter(|w| w[0] == flag)
+            .map(|w| w[1].to_string())
+            .collect()
     };
-    let g = eval(
-        &data("glasgow-0501/static_polar.csv"),
-        "docs/fits/glasgow_05014061.json",
-        &[data("glasgow-0501/05014061_measured.csv")],
-        &["cl", "cm"],
-        20.035,
-        9.665,
-        0.077,
-        0.119,
+    let num = |flag: &str, default: f64| -> f64 {
+        all(flag).first().map_or(default, |v| v.parse().unwrap())
+    };
+    let tables: Vec<PathBuf> = all("--airfoil")[0]
+        .split(',')
+        .map(|t| root.join(t))
+        .collect();
+    let trefs: Vec<&Path> = tables.iter().map(|t| t.as_path()).collect();
+    let table = AirfoilTable::from_mach_files(&trefs).unwrap();
+    let loops: Vec<PathBuf> = all("--loop").iter().map(|l| root.join(l)).collect();
+    let lrefs: Vec<&Path> = loops.iter().map(|l| l.as_path()).collect();
+    let cols: Vec<String> = all("--column").iter().map(|c| c.to_lowercase()).collect();
+    let meas = read_loops(&lrefs, &cols).unwrap();
+    let problem = Problem::single(
+        Section::from_table(table, num("--mach", 0.0), num("--pivot", 0.25), 8),
+        Motion::pitch(
+            num("--alpha-mean-deg", f64::NAN).to_radians(),
+            num("--alpha-amp-deg", f64::NAN).to_radians(),
+            num("--k", f64::NAN),
+        ),
+        meas,
+        p.clone(),
+        vec![],
+        num("--cycles", 4.0) as usize,
+        num("--steps-per-cycle", 360.0) as usize,
     );
-    println!("Glasgow 05014061 fit: {g:?}");
-    assert!(g[0].1 <= 0.075 && g[1].1 <= 0.082, "{g:?}");
-    let table = root.join("tools/data/naca23012_glasgow_ramp.csv");
-    let f = eval(
-        &table,
-        "docs/fits/glasgow_23012_02010351.json",
-        &[data("glasgow-naca23012/02010351_cn.csv")],
-        &["cn"],
-        10.26,
-        10.17,
-        0.174,
-        0.117,
-    );
-    let p = eval(
-        &table,
-        "docs/fits/glasgow_23012_02010351.json",
-        &[data("glasgow-naca23012/02010151_cn.csv")],
-        &["cn"],
-        10.37,
-        5.96,
-        0.125,
-        0.116,
-    );
-    println!("Glasgow 23012A: fit 02010351 {f:?}, prediction 02010151 {p:?}");
-    assert!(f[0].1 <= 0.058, "{f:?}");
-    assert!(p[0].1 <= 0.12, "{p:?}");
+    (problem, p, prov)
+}
+
+/// Every stored fit reproduces the errors its provenance records (the same deterministic
+/// evaluation: to 1e-9), and the contract fits reach the levels reported in docs/model.md §4
+/// (the issue's targets where they are met; the misses — Glasgow CM 0.082 vs 0.08, S809 — are
+/// asserted at their measured level so that a regression shows).
+#[test]
+fn stored_fits_reproduce_their_errors() {
+    let files = [
+        ("resources/naca0012_stall.json", [0.06, 0.08]),
+        ("docs/fits/glasgow_05014061.json", [0.07, 0.085]),
+        ("docs/fits/osu_s809_C10l100AM20.json", [0.125, 0.085]),
+        ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
+        ("docs/fits/glasgow_23012_02010351.json", [0.06, 0.07]),
+        // Light stall: the CM range is 0.11, and the slow filter the previous fit used (r0 0.05)
+        // is outside the well-posedness bounds.
+        ("docs/fits/glasgow_23012_02010151.json", [0.05, 0.30]),
+    ];
+    for (file, limits) in files {
+        let (problem, p, prov) = problem_from_provenance(file);
+        let (_, errs) = problem.evaluate(&p);
+        let stored = prov["cases"][0]["errors"].as_array().unwrap();
+        for ((col, u, d), (s, limit)) in errs.iter().zip(stored.iter().zip(limits)) {
+            let e = combined(*u, *d);
+            println!("{file}: {col} {e:.4}");
+            assert_eq!(s["column"].as_str().unwrap(), col);
+            assert!(
+                (e - s["combined"].as_f64().unwrap()).abs() < 1e-9,
+                "{file} {col}"
+            );
+            assert!(e <= limit, "{file} {col}: {e} > {limit}");
+        }
+    }
+    // McAlister 10022: the moment stall as deep as measured (CM min within 0.05 of -0.30).
+    let (problem, p, _) = problem_from_provenance("resources/naca0012_stall.json");
+    let ext = problem.extremes(&p);
+    let cm = ext.iter().find(|e| e.1 == "cm").unwrap();
+    println!("McAlister 10022: CM min {:.3} (measured {:.3})", cm.2, cm.4);
+    assert!((cm.2 - cm.4).abs() < 0.05 && (cm.2 + 0.30).abs() < 0.05);
+}
+
+/// Predictions on loops not used in the fit: NACA 23012A 02010151 (light stall, k 0.125) with
+/// the parameters fitted on 02010351 (deep stall, k 0.174), normal force within 0.07.
+#[test]
+fn naca23012_prediction_of_the_light_stall_loop() {
+    let (target, _, _) = problem_from_provenance("docs/fits/glasgow_23012_02010151.json");
+    let (_, fitted, _) = problem_from_provenance("docs/fits/glasgow_23012_02010351.json");
+    let (_, errs) = target.evaluate(&fitted);
+    for (col, u, d) in &errs {
+        println!(
+            "02010151 predicted from 02010351: {col} {:.4}",
+            combined(*u, *d)
+        );
+    }
+    assert!(combined(errs[0].1, errs[0].2) <= 0.07, "{errs:?}");
 }

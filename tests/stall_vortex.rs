@@ -7,8 +7,16 @@ use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::section::oscillating::{run, Motion, Row};
 use rotor_airloads::section::{Section, StallParams};
 
+/// The primary constants of the shipped file, vortex and secondary pulse off.
 fn shipped() -> StallParams {
-    serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap()
+    let p: StallParams =
+        serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap();
+    StallParams {
+        lev: false,
+        pulse_gain: 0.0,
+        pulse_height: 0.0,
+        ..p
+    }
 }
 
 fn rows(p: StallParams, k: f64, spc: usize) -> Vec<Row> {
@@ -37,8 +45,12 @@ fn with_vortex(gain: f64) -> StallParams {
 /// off the vortex constants change nothing (bitwise).
 #[test]
 fn off_by_default_and_behind_its_switch() {
+    // The rotor default predates the vortex: no vortex fields in the file.
+    let legacy = include_str!("../resources/naca0012_rotor_stall.json");
+    assert!(!legacy.contains("lev"));
+    let old: StallParams = serde_json::from_str(legacy).unwrap();
+    assert!(!old.lev && old.lev_gain == 0.0);
     let old = shipped();
-    assert!(!old.lev);
     let base = rows(old.clone(), 0.098, 360);
     let switched_off = rows(
         StallParams {

@@ -222,3 +222,38 @@ proptest! {
         prop_assert!(checked > 0, "no point attached for 30 semichords (k {k})");
     }
 }
+
+/// The case that exposed the ill-posed bounds (docs/model.md §3, "Well-posedness"): the
+/// parameters identified on LS417 C10m100AM14 (Re 1.0e6 polar) run at that loop's motion with
+/// the Re 1.5e6 polar. With the earlier fit (r0 = 0.020 at its old bound) attached-flow CM
+/// (α < 8°) left the attached model by 0.364 and reached +0.29; inside the new bounds the
+/// departure is that of the filters' finite return rate a few semichords after reattachment
+/// (measured 0.036), and CM stays nose-down like every tabulated CM between 0° and 30°.
+#[test]
+fn ls417_parameters_keep_the_attached_moment_with_the_re15_polar() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let p: StallParams = serde_json::from_str(
+        &std::fs::read_to_string(root.join("docs/fits/osu_ls417_C10m100AM14.json")).unwrap(),
+    )
+    .unwrap();
+    assert!(rotor_airloads::identify::outside_bounds(&p).is_empty());
+    let table =
+        AirfoilTable::from_mach_files(&[&root.join("data/osu-ls417/L417_C150_AD15_static.csv")])
+            .unwrap();
+    let m = Motion::pitch(14.1777f64.to_radians(), 10.8836f64.to_radians(), 0.0527);
+    let spc = 360;
+    let mut s = Section::from_table(table, 0.0958, 0.25, 8);
+    let attached = run(&s, &m, 4, spc);
+    s.stall = Some(p);
+    let stalled = run(&s, &m, 4, spc);
+    let (mut dep, mut cm_max) = (0.0f64, f64::MIN);
+    for (r, a) in stalled[3 * spc..].iter().zip(&attached[3 * spc..]) {
+        if r.alpha.to_degrees() < 8.0 {
+            dep = dep.max((r.cm - a.cm).abs());
+        }
+        cm_max = cm_max.max(r.cm);
+    }
+    println!("LS417, Re 1.5e6 polar: attached-flow CM departure {dep:.4}, CM max {cm_max:.4}");
+    assert!(dep < 0.06, "{dep}");
+    assert!(cm_max < 0.02, "{cm_max}");
+}
