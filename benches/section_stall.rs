@@ -14,7 +14,9 @@ fn main() {
         serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap();
     let motion = Motion::pitch(12f64.to_radians(), 9.9f64.to_radians(), 0.098);
     let (cycles, spc) = (5, 720);
-    println!("section --stall on, McAlister 10022 motion, {cycles} cycles x {spc} steps, 8 wake states");
+    println!(
+        "section --stall on, McAlister 10022 motion, {cycles} cycles x {spc} steps, 8 wake states"
+    );
     for (what, p) in [
         ("shipped parameters", shipped.clone()),
         (

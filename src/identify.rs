@@ -208,7 +208,9 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     // Bounded as airloads-2d.md §8.1 advises, so a fit cannot move the primary peak.
     ("pulse_omega", 0.3, 2.0),
     ("pulse_length", 1.0, 8.0),
-    ("pulse_delay", 0.0, 10.0),
+    // Up to 20 semichords: the secondary vortex of Glasgow 05014061 lifts about 22 semichords
+    // after the α_ss crossing (the pulse filter adds its own lag of 1/(ζ_s ω_s) ≥ 2).
+    ("pulse_delay", 0.0, 20.0),
     ("kappa_ms", -1.0, 1.0),
     ("q_crit", 0.0, 0.05),
     ("hysteresis_deg", 0.0, 4.0),
@@ -704,12 +706,15 @@ impl Problem {
         with_pulse.extend(keep(PULSE));
         let pulse = stage(with_pulse.clone());
         let mut improved: Option<Fit> = None;
-        for (i, gain) in [-20.0, 15.0].into_iter().enumerate() {
+        for (i, (gain, delay)) in [(-20.0, 4.0), (15.0, 4.0), (-40.0, 14.0)]
+            .into_iter()
+            .enumerate()
+        {
             let s = StallParams {
                 secondary_stall: true,
                 pulse_height: 0.0,
                 pulse_gain: gain,
-                pulse_delay: 4.0,
+                pulse_delay: delay,
                 pulse_length: 6.0,
                 pulse_omega: 0.5,
                 kappa_ms: 0.0,
