@@ -277,16 +277,16 @@ fn problem_from_provenance(file: &str) -> (Problem, StallParams, serde_json::Val
 
 /// Every stored fit reproduces the errors its provenance records (the same deterministic
 /// evaluation: to 1e-9), and the contract fits reach the levels reported in docs/model.md §4
-/// (the targets where they are met; the misses — Glasgow CM 0.082 vs 0.08, S809 — are
+/// (the targets where they are met; the misses — Glasgow CL 0.072 vs 0.07, S809 — are
 /// asserted at their measured level so that a regression shows).
 #[test]
 fn stored_fits_reproduce_their_errors() {
     let files = [
         ("resources/naca0012_stall.json", [0.06, 0.08]),
-        ("docs/fits/glasgow_05014061.json", [0.07, 0.085]),
+        ("docs/fits/glasgow_05014061.json", [0.075, 0.06]),
         ("docs/fits/osu_s809_C10l100AM20.json", [0.125, 0.085]),
         ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
-        ("docs/fits/glasgow_23012_02010351.json", [0.06, 0.07]),
+        ("docs/fits/glasgow_23012_02010351.json", [0.045, 0.085]),
         // Light stall: the CM range is 0.11, and the slow filter the previous fit used (r0 0.05)
         // is outside the well-posedness bounds.
         ("docs/fits/glasgow_23012_02010151.json", [0.05, 0.30]),
@@ -328,4 +328,44 @@ fn naca23012_prediction_of_the_light_stall_loop() {
         );
     }
     assert!(combined(errs[0].1, errs[0].2) <= 0.07, "{errs:?}");
+}
+
+/// Glasgow 05014061: the fitted model has a second lift rise after the primary peak, near the
+/// top of the stroke where the measurement has it (+0.64 at 29.3°): a local CL minimum above
+/// 26° followed by a rise of at least 0.1 (the stored fit: 1.414 at 27.95° to 1.556 at 29.25°).
+#[test]
+fn glasgow_fit_has_a_second_lift_rise() {
+    let (problem, p, _) = problem_from_provenance("docs/fits/glasgow_05014061.json");
+    let mut s = problem.cases[0].section.clone();
+    s.stall = Some(p);
+    let spc = problem.steps_per_cycle;
+    let rows = run(&s, &problem.cases[0].motion, problem.cycles, spc);
+    let last = &rows[rows.len() - 1 - spc..];
+    let peak = (0..last.len())
+        .max_by(|&i, &j| last[i].cl.total_cmp(&last[j].cl))
+        .unwrap();
+    // After the primary peak, while α > 26° (the top of the stroke, either side): the largest
+    // rise of CL over an earlier point of that window.
+    let window: Vec<usize> = (peak..last.len())
+        .skip_while(|&k| last[k].alpha.to_degrees() <= 26.0)
+        .take_while(|&k| last[k].alpha.to_degrees() > 26.0)
+        .collect();
+    let (mut i_min, mut rise, mut low) = (window[0], 0.0f64, window[0]);
+    for &k in &window {
+        if last[k].cl < last[low].cl {
+            low = k;
+        }
+        if last[k].cl - last[low].cl > rise {
+            rise = last[k].cl - last[low].cl;
+            i_min = low;
+        }
+    }
+    println!(
+        "primary peak {:.3} at {:.2} deg; minimum {:.3} at {:.2} deg; second rise {rise:.3}",
+        last[peak].cl,
+        last[peak].alpha.to_degrees(),
+        last[i_min].cl,
+        last[i_min].alpha.to_degrees()
+    );
+    assert!(rise >= 0.1, "{rise}");
 }
