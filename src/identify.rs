@@ -650,7 +650,7 @@ impl Problem {
             let mut rep = |m: &str| progress(&format!("stage 1 primary, start {}: {m}", i + 1));
             let f = primary.fit_from(s, iters(150.0), 0, &mut rep)?;
             evals += f.evaluations;
-            if best.as_ref().is_none_or(|b| f.cost < b.cost) {
+            if best.as_ref().map_or(true, |b| f.cost < b.cost) {
                 best = Some(f);
             }
         }
