@@ -485,6 +485,39 @@ impl StallParams {
         dx[3] = 0.0;
     }
 
+    /// Advances the vortex states over a distance dσ exactly (for a caller with large steps,
+    /// like the rotor's [`Self::advance_exact`]): the forcing is piecewise constant in σ, so
+    /// the step is split where the vortex clock passes 0 and T_vl and each piece is the exact
+    /// 2 × 2 transition.
+    pub fn lev_advance_exact(&self, x: &mut [f64], dsigma: f64, f_d: f64) {
+        if !self.lev {
+            return;
+        }
+        let w = self.lev_omega / f_d;
+        let (r, a) = (w * w, 2.0 * self.lev_zeta * w);
+        let len = self.lev_length;
+        let mut left = dsigma;
+        while left > 0.0 {
+            let xi = x[2];
+            let (f, seg) = if xi < 0.0 {
+                (0.0, left.min(-xi))
+            } else if xi < len {
+                (x[3], left.min(len - xi))
+            } else {
+                (0.0, left)
+            };
+            let (g, c) = exact_pair(x[0] - f, x[1], r, a, seg);
+            x[0] = g + f;
+            x[1] = c;
+            if xi < 0.0 && seg >= -xi {
+                x[2] = 0.0;
+            } else if xi < len {
+                x[2] = if seg >= len - xi { len } else { xi + seg };
+            }
+            left -= seg;
+        }
+    }
+
     /// Lift gain and moment of the vortex: (Γ_v, −x_cp Γ_v) with the centre of pressure
     /// x_cp = lev_cp · ½(1 − cos(π ξ/T_vl)) aft of the quarter chord (Beddoes–Leishman's
     /// C_P,v form), held at lev_cp once the vortex has passed the trailing edge.
@@ -717,5 +750,55 @@ mod tests {
         );
         let (_, m_end) = q.lev_loads(&[0.5, 0.0, 20.0, 0.4]);
         assert!((m_end + 0.5 * 0.4).abs() < 1e-15);
+    }
+
+    /// The exact vortex step over a distance that spans the delay, the passage and the decay
+    /// agrees with fine RK4 of the vortex right-hand side.
+    #[test]
+    fn vortex_exact_step_matches_fine_integration() {
+        let p = StallParams {
+            lev: true,
+            lev_gain: 30.0,
+            lev_delay: 1.5,
+            lev_length: 4.0,
+            lev_omega: 0.9,
+            lev_zeta: 0.7,
+            ..StallParams::default()
+        };
+        let mut exact = [0.0; N_LEV];
+        p.lev_rest(&mut exact);
+        p.lev_onset(&mut exact, 0.02);
+        let mut fine = exact;
+        p.lev_advance_exact(&mut exact, 9.0, 1.3);
+        let n = 900_000;
+        let h = 9.0 / n as f64;
+        for _ in 0..n {
+            // RK4 at a fixed step (the forcing switches at the window edges, inside a step).
+            let f = |x: &[f64; N_LEV]| {
+                let mut d = [0.0; N_LEV];
+                p.lev_rhs(x, 1.0, 1.3, &mut d);
+                d
+            };
+            let k1 = f(&fine);
+            let mut t = fine;
+            (0..N_LEV).for_each(|i| t[i] = fine[i] + 0.5 * h * k1[i]);
+            let k2 = f(&t);
+            (0..N_LEV).for_each(|i| t[i] = fine[i] + 0.5 * h * k2[i]);
+            let k3 = f(&t);
+            (0..N_LEV).for_each(|i| t[i] = fine[i] + h * k3[i]);
+            let k4 = f(&t);
+            (0..N_LEV)
+                .for_each(|i| fine[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        }
+        // RK4 with the clock crossing the window edges inside a sub-step: first order there,
+        // O(h) = 1e-5.
+        for i in 0..N_LEV {
+            assert!(
+                (exact[i] - fine[i]).abs() < 1e-4,
+                "{i}: {exact:?} vs {fine:?}"
+            );
+        }
+        assert_eq!(exact[2], 4.0);
+        assert!(exact[0] > 0.1, "{exact:?}");
     }
 }
