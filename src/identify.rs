@@ -183,22 +183,109 @@ pub fn stroke_errors(
 }
 
 /// A parameter that can be fitted, with its physical bounds.
+///
+/// The attached-flow filter constants are bounded through the filter's eigenvalues at Δ_L = 0
+/// (ω_0 = r_0, damping ratio ζ_0 = a_0/(2 r_0)), not independently: with r_0 ≥ 0.2 (Petot's
+/// literature value) and ζ_0 ∈ [0.5, 1.2] ([`ZETA0_BOUNDS`]; `a0` is bounded to
+/// [2 ζ_min r_0, 2 ζ_max r_0]) the slowest attached-flow decay rate is at least
+/// r_0 (ζ − √(ζ² − 1)) ≥ 0.107 per semichord, so the loads return to the static table within
+/// ten semichords of reattachment (e-fold) for any set inside the bounds. The earlier box
+/// (r_0 ≥ 0.02, a_0 free) let a fit park the moment filter at r_0 = 0.02, a_0 = 0.1, whose
+/// slow eigenvalue r_0²/a_0 ≈ 0.004 per semichord stores the stall forcing E_M through the
+/// whole attached part of the cycle (docs/model.md, "Well-posedness").
 pub const FITTABLE: &[(&str, f64, f64)] = &[
-    ("r0", 0.02, 1.5),
+    ("r0", 0.2, 1.5),
     ("r2", 0.0, 2.0),
-    ("a0", 0.02, 3.0),
+    // Nominal only: the effective bounds are 2 ZETA0_BOUNDS · r0 (see above).
+    ("a0", 0.2, 3.6),
     ("a2", 0.0, 3.0),
     ("e2", -3.0, 3.0),
     ("e_m2", -3.0, 3.0),
     ("pulse_height", -2.0, 1.0),
+    // F_s = h_s + K (q* − q_crit): the default fit uses h_s = q_crit = 0 and K, a pulse in
+    // proportion to the pitch rate like the vortex (F_s from −2 to +1 at q* = 0.02).
+    ("pulse_gain", -100.0, 50.0),
     // Bounded as airloads-2d.md §8.1 advises, so a fit cannot move the primary peak.
     ("pulse_omega", 0.3, 2.0),
     ("pulse_length", 1.0, 8.0),
-    ("pulse_delay", 0.0, 10.0),
+    // Up to 20 semichords: the secondary vortex of Glasgow 05014061 lifts about 22 semichords
+    // after the α_ss crossing (the pulse filter adds its own lag of 1/(ζ_s ω_s) ≥ 2).
+    ("pulse_delay", 0.0, 20.0),
     ("kappa_ms", -1.0, 1.0),
     ("q_crit", 0.0, 0.05),
     ("hysteresis_deg", 0.0, 4.0),
+    // Leading-edge vortex (docs/model.md, a reconstruction): lift per unit pitch rate q*
+    // (q* ≈ 0.01–0.02 per semichord in the measured loops: up to ≈ 1.2 of vortex lift), the
+    // delay and passage time of the vortex (Beddoes–Leishman's T_vl ≈ 11 semichords for NACA
+    // 0012), the filter frequency (ζ_v 0.7 fixed: the decay rate ≥ 0.21 per semichord) and the
+    // centre-of-pressure travel (B-L: 0.4 of the chord; at most the trailing edge, 0.75).
+    ("lev_gain", 0.0, 60.0),
+    ("lev_delay", 0.0, 10.0),
+    ("lev_length", 3.0, 15.0),
+    ("lev_omega", 0.3, 2.0),
+    ("lev_cp", 0.1, 0.75),
 ];
+
+/// Damping-ratio bounds of the attached-flow filter, ζ_0 = a_0/(2 r_0) (see [`FITTABLE`]).
+pub const ZETA0_BOUNDS: (f64, f64) = (0.5, 1.2);
+
+/// Bounds of parameter `name` given the other values in `p` (a0 depends on r0).
+pub fn bounds_in(p: &StallParams, name: &str) -> (f64, f64) {
+    if name == "a0" {
+        return (2.0 * ZETA0_BOUNDS.0 * p.r0, 2.0 * ZETA0_BOUNDS.1 * p.r0);
+    }
+    FITTABLE
+        .iter()
+        .find(|f| f.0 == name)
+        .map(|f| (f.1, f.2))
+        .unwrap_or((f64::MIN, f64::MAX))
+}
+
+/// The parameters of `names` that sit at (within 0.1 % of the range of) a bound, with the bound.
+pub fn at_bounds(p: &StallParams, names: &[String]) -> Vec<(String, f64, f64)> {
+    let mut out = Vec::new();
+    for n in names {
+        let (lo, hi) = bounds_in(p, n);
+        let v = get_param(p, n);
+        let tol = 1e-3 * (hi - lo);
+        if (v - lo).abs() <= tol {
+            out.push((n.clone(), v, lo));
+        } else if (v - hi).abs() <= tol {
+            out.push((n.clone(), v, hi));
+        }
+    }
+    out
+}
+
+/// The fittable parameters of `p` outside the identification bounds, as messages: such a set
+/// is not covered by the well-posedness guarantee (tests/stall_well_posed.rs).
+pub fn outside_bounds(p: &StallParams) -> Vec<String> {
+    let mut out = Vec::new();
+    for (n, _, _) in FITTABLE {
+        let (lo, hi) = bounds_in(p, n);
+        let v = get_param(p, n);
+        if v < lo - 1e-9 * (hi - lo).abs() || v > hi + 1e-9 * (hi - lo).abs() {
+            out.push(format!(
+                "{n} = {v} is outside the identification bounds [{lo}, {hi}] (attached-flow decay rate {:.4} per semichord; the well-posedness guarantee holds inside the bounds)",
+                attached_decay_rate(p)
+            ));
+        }
+    }
+    out
+}
+
+/// Slowest decay rate (per semichord) of the stall filters in attached flow (Δ_L = 0): the
+/// least |Re λ| of λ² + a_0 λ + r_0² = 0. The loads return to the static table after
+/// reattachment as e^{−rate·σ}.
+pub fn attached_decay_rate(p: &StallParams) -> f64 {
+    let (r, a) = (p.r0 * p.r0, p.a0);
+    let disc = 0.25 * a * a - r;
+    if disc > 0.0 {
+        0.5 * a - disc.sqrt()
+    } else {
+        0.5 * a
+    }
+}
 
 pub fn get_param(p: &StallParams, name: &str) -> f64 {
     match name {
@@ -209,12 +296,18 @@ pub fn get_param(p: &StallParams, name: &str) -> f64 {
         "e2" => p.e2,
         "e_m2" => p.e_m2,
         "pulse_height" => p.pulse_height,
+        "pulse_gain" => p.pulse_gain,
         "pulse_omega" => p.pulse_omega,
         "pulse_length" => p.pulse_length,
         "pulse_delay" => p.pulse_delay,
         "kappa_ms" => p.kappa_ms,
         "hysteresis_deg" => p.hysteresis_deg,
         "q_crit" => p.q_crit,
+        "lev_gain" => p.lev_gain,
+        "lev_delay" => p.lev_delay,
+        "lev_length" => p.lev_length,
+        "lev_omega" => p.lev_omega,
+        "lev_cp" => p.lev_cp,
         _ => f64::NAN,
     }
 }
@@ -228,27 +321,46 @@ pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
         "e2" => p.e2 = v,
         "e_m2" => p.e_m2 = v,
         "pulse_height" => p.pulse_height = v,
+        "pulse_gain" => p.pulse_gain = v,
         "pulse_omega" => p.pulse_omega = v,
         "pulse_length" => p.pulse_length = v,
         "pulse_delay" => p.pulse_delay = v,
         "kappa_ms" => p.kappa_ms = v,
         "hysteresis_deg" => p.hysteresis_deg = v,
         "q_crit" => p.q_crit = v,
+        "lev_gain" => p.lev_gain = v,
+        "lev_delay" => p.lev_delay = v,
+        "lev_length" => p.lev_length = v,
+        "lev_omega" => p.lev_omega = v,
+        "lev_cp" => p.lev_cp = v,
         _ => {}
     }
 }
 
-/// The identification problem.
+/// One measured loop of an identification: its section (table, Mach number, pitch axis), its
+/// motion, its measured columns and its weight in the mean cost.
 #[derive(Clone)]
-pub struct Problem {
+pub struct Case {
+    pub label: String,
     pub section: Section,
     pub motion: Motion,
     pub meas: MeasuredLoop,
+    pub weight: f64,
+}
+
+/// The identification problem: one parameter set for every case, cost = weighted mean of the
+/// per-case costs (each the mean over its columns of the per-stroke error).
+#[derive(Clone)]
+pub struct Problem {
+    pub cases: Vec<Case>,
     pub start: StallParams,
     pub names: Vec<String>,
     pub cycles: usize,
     pub steps_per_cycle: usize,
 }
+
+/// Errors of one case: label, cost, per-column (column, up, down).
+pub type CaseErrors = (String, f64, Vec<(String, f64, f64)>);
 
 /// Fit result: parameters, per-column (up, down) errors and the combined cost.
 #[derive(Debug, Clone)]
@@ -264,59 +376,191 @@ pub fn combined(up: f64, down: f64) -> f64 {
     ((up * up + down * down) / 2.0).sqrt()
 }
 
+/// The stages of the default fit (see [`Problem::fit_staged`]).
+pub const PRIMARY: &[&str] = &["r0", "r2", "a0", "a2", "e2", "e_m2"];
+pub const VORTEX: &[&str] = &["lev_gain", "lev_delay", "lev_length", "lev_omega", "lev_cp"];
+pub const PULSE: &[&str] = &[
+    "pulse_gain",
+    "pulse_delay",
+    "pulse_length",
+    "pulse_omega",
+    "kappa_ms",
+];
+
+/// Relative cost reduction an optional stage (vortex, pulse) must bring to be kept: each adds
+/// five constants, and a term the data barely need is one that extrapolates badly (measured:
+/// a secondary pulse that lowered the NACA 23012A 02010351 cost by 10 % doubled the error of
+/// the prediction of 02010151).
+pub const STAGE_GAIN: f64 = 0.05;
+
+/// Parameters that only act on the pitching moment (dropped when no case fits CM).
+const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
+
 impl Problem {
-    fn bounds(&self, name: &str) -> (f64, f64) {
-        FITTABLE
-            .iter()
-            .find(|f| f.0 == name)
-            .map(|f| (f.1, f.2))
-            .unwrap_or((f64::MIN, f64::MAX))
+    /// A one-loop problem (the `identify` contract flags).
+    #[allow(clippy::too_many_arguments)]
+    pub fn single(
+        section: Section,
+        motion: Motion,
+        meas: MeasuredLoop,
+        start: StallParams,
+        names: Vec<String>,
+        cycles: usize,
+        steps_per_cycle: usize,
+    ) -> Problem {
+        Problem {
+            cases: vec![Case {
+                label: "loop".into(),
+                section,
+                motion,
+                meas,
+                weight: 1.0,
+            }],
+            start,
+            names,
+            cycles,
+            steps_per_cycle,
+        }
     }
 
-    /// Unconstrained y → bounded parameter (sine map).
-    fn to_params(&self, y: &[f64]) -> StallParams {
+    /// Unconstrained y → bounded parameter (sine map). a0's bounds follow r0, so a0 is
+    /// mapped after every other parameter.
+    pub fn to_params(&self, y: &[f64]) -> StallParams {
         let mut p = self.start.clone();
-        for (n, v) in self.names.iter().zip(y) {
-            let (lo, hi) = self.bounds(n);
-            set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+        // Fitting a vortex constant switches the vortex on.
+        if self.names.iter().any(|n| n.starts_with("lev_")) {
+            p.lev = true;
+        }
+        for pass in 0..2 {
+            for (n, v) in self.names.iter().zip(y) {
+                if (n == "a0") != (pass == 1) {
+                    continue;
+                }
+                let (lo, hi) = bounds_in(&p, n);
+                set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+            }
         }
         p
     }
 
-    fn from_params(&self, p: &StallParams) -> Vec<f64> {
+    pub fn from_params(&self, p: &StallParams) -> Vec<f64> {
         self.names
             .iter()
             .map(|n| {
-                let (lo, hi) = self.bounds(n);
+                let (lo, hi) = bounds_in(p, n);
                 let x = ((get_param(p, n) - lo) / (hi - lo)).clamp(1e-6, 1.0 - 1e-6);
                 (2.0 * x - 1.0).asin()
             })
             .collect()
     }
 
-    /// Errors of a parameter set.
-    pub fn evaluate(&self, p: &StallParams) -> (f64, Vec<(String, f64, f64)>) {
-        let mut s = self.section.clone();
+    /// Whether any case fits a moment column.
+    pub fn fits_moment(&self) -> bool {
+        self.cases
+            .iter()
+            .any(|c| c.meas.columns.iter().any(|m| m.0 == "cm"))
+    }
+
+    /// The last cycle of one case's run with parameters `p` (None: unstable).
+    fn case_rows(&self, c: &Case, p: &StallParams) -> Option<Vec<Row>> {
+        let mut s = c.section.clone();
         s.stall = Some(p.clone());
-        let rows = run(&s, &self.motion, self.cycles, self.steps_per_cycle);
+        let rows = run(&s, &c.motion, self.cycles, self.steps_per_cycle);
         if rows.iter().any(|r| !r.cl.is_finite() || !r.cm.is_finite()) {
-            return (1e3, vec![]);
+            None
+        } else {
+            Some(rows)
         }
-        let mut errs = Vec::new();
-        let mut cost = 0.0;
-        for (c, _, _) in &self.meas.columns {
-            let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &self.meas, c);
-            cost += combined(u, d);
-            errs.push((c.clone(), u, d));
+    }
+
+    /// Per-case errors of a parameter set.
+    pub fn evaluate_cases(&self, p: &StallParams) -> Vec<CaseErrors> {
+        self.cases
+            .iter()
+            .map(|c| match self.case_rows(c, p) {
+                None => (c.label.clone(), 1e3, vec![]),
+                Some(rows) => {
+                    let mut errs = Vec::new();
+                    let mut cost = 0.0;
+                    for (col, _, _) in &c.meas.columns {
+                        let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &c.meas, col);
+                        cost += combined(u, d);
+                        errs.push((col.clone(), u, d));
+                    }
+                    (c.label.clone(), cost / c.meas.columns.len() as f64, errs)
+                }
+            })
+            .collect()
+    }
+
+    /// Errors of a parameter set: the weighted mean cost, and every column's (up, down) error
+    /// (named `label:column` when there are several cases).
+    pub fn evaluate(&self, p: &StallParams) -> (f64, Vec<(String, f64, f64)>) {
+        let per = self.evaluate_cases(p);
+        let wsum: f64 = self.cases.iter().map(|c| c.weight).sum::<f64>().max(1e-300);
+        let cost = per
+            .iter()
+            .zip(&self.cases)
+            .map(|(e, c)| c.weight * e.1)
+            .sum::<f64>()
+            / wsum;
+        let many = self.cases.len() > 1;
+        let errs = per
+            .into_iter()
+            .flat_map(|(label, _, errs)| {
+                errs.into_iter().map(move |(col, u, d)| {
+                    let name = if many { format!("{label}:{col}") } else { col };
+                    (name, u, d)
+                })
+            })
+            .collect();
+        (cost, errs)
+    }
+
+    /// Extremes of each column over the last simulated cycle and in the measurement, per case:
+    /// (label, column, model min, model max, measured min, measured max).
+    pub fn extremes(&self, p: &StallParams) -> Vec<(String, String, f64, f64, f64, f64)> {
+        let span = |v: &mut dyn Iterator<Item = f64>| {
+            v.fold((f64::MAX, f64::MIN), |a, x| (a.0.min(x), a.1.max(x)))
+        };
+        let mut out = Vec::new();
+        for c in &self.cases {
+            let Some(rows) = self.case_rows(c, p) else {
+                continue;
+            };
+            let last = &rows[rows.len() - 1 - self.steps_per_cycle..];
+            for (col, _, vals) in &c.meas.columns {
+                let (lo, hi) = span(&mut last.iter().map(|r| model_value(r, col)));
+                let (mlo, mhi) = span(&mut vals.iter().copied());
+                out.push((c.label.clone(), col.clone(), lo, hi, mlo, mhi));
+            }
         }
-        (cost / self.meas.columns.len() as f64, errs)
+        out
     }
 
     /// Nelder–Mead from the start parameters, `restarts` times from the last best point.
     pub fn fit(&self, max_iters: u64, restarts: usize) -> Result<Fit, Error> {
-        let mut y0 = self.from_params(&self.start);
+        self.fit_from(&self.start, max_iters, restarts, &mut |_| {})
+    }
+
+    /// [`Self::fit`] from `from` (the fixed values and the start point), reporting the best
+    /// cost to `progress` every 50 evaluations.
+    pub fn fit_from(
+        &self,
+        from: &StallParams,
+        max_iters: u64,
+        restarts: usize,
+        progress: &mut dyn FnMut(&str),
+    ) -> Result<Fit, Error> {
+        let mut me = self.clone();
+        me.start = from.clone();
+        if me.names.iter().any(|n| n.starts_with("lev_")) {
+            me.start.lev = true;
+        }
+        let mut y0 = me.from_params(&me.start);
         let mut evals = 0;
-        for _ in 0..=restarts {
+        let mut best = f64::INFINITY;
+        for round in 0..=restarts {
             let mut simplex = vec![y0.clone()];
             for i in 0..y0.len() {
                 let mut v = y0.clone();
@@ -324,14 +568,22 @@ impl Problem {
                 simplex.push(v);
             }
             let solver = NelderMead::new(simplex).with_sd_tolerance(1e-7)?;
-            let res = Executor::new(self.clone(), solver)
+            let objective = Objective {
+                problem: &me,
+                evals: std::cell::Cell::new(0),
+                best: std::cell::Cell::new(best),
+                report: std::cell::RefCell::new(&mut *progress),
+                round,
+            };
+            let res = Executor::new(objective, solver)
                 .configure(|s| s.max_iters(max_iters))
                 .run()?;
             evals += res.state().get_func_counts().values().sum::<u64>();
+            best = best.min(res.state().get_best_cost());
             y0 = res.state().get_best_param().cloned().unwrap_or(y0);
         }
-        let params = self.to_params(&y0);
-        let (cost, errors) = self.evaluate(&params);
+        let params = me.to_params(&y0);
+        let (cost, errors) = me.evaluate(&params);
         Ok(Fit {
             params,
             errors,
@@ -339,13 +591,219 @@ impl Problem {
             evaluations: evals,
         })
     }
+
+    /// The default fit, the whole model, staged and multi-started inside the bounds:
+    ///
+    /// 1. primary lift and moment constants ([`PRIMARY`]) from three starts (the given start,
+    ///    a slow and a fast filter), the best polished;
+    /// 2. the leading-edge vortex ([`VORTEX`]) with the primary constants, from two vortex
+    ///    starts (a strong short and a weak long vortex); kept if it lowers the cost by
+    ///    [`STAGE_GAIN`];
+    /// 3. the secondary pulse ([`PULSE`]: F_s = K q*, in proportion to the pitch rate) from a
+    ///    lift gain and a lift loss start; kept if it lowers the cost by [`STAGE_GAIN`];
+    /// 4. everything kept, polished together.
+    ///
+    /// `effort` scales every stage's iterations (1 = the default, about 3000 evaluations).
+    /// Progress lines go to `progress`.
+    pub fn fit_staged(&self, effort: f64, progress: &mut dyn FnMut(&str)) -> Result<Fit, Error> {
+        let moment = self.fits_moment();
+        let keep = |list: &[&str]| -> Vec<String> {
+            list.iter()
+                .filter(|n| moment || !MOMENT_ONLY.contains(n))
+                .map(|n| n.to_string())
+                .collect()
+        };
+        let iters = |n: f64| ((n * effort).round() as u64).max(10);
+        let mut evals = 0;
+        let stage = |names: Vec<String>| Problem {
+            names,
+            ..self.clone()
+        };
+        // Stage 1: primary.
+        let primary = stage(keep(PRIMARY));
+        let mut base = self.start.clone();
+        base.lev = false;
+        base.secondary_stall = self.start.secondary_stall;
+        let starts = [
+            base.clone(),
+            StallParams {
+                r0: 0.25,
+                r2: 0.1,
+                a0: 0.3,
+                a2: 0.1,
+                e2: -0.6,
+                e_m2: -0.6,
+                ..base.clone()
+            },
+            StallParams {
+                r0: 0.5,
+                r2: 0.3,
+                a0: 0.8,
+                a2: 0.5,
+                e2: 1.0,
+                e_m2: 1.0,
+                ..base.clone()
+            },
+        ];
+        let mut best: Option<Fit> = None;
+        for (i, s) in starts.iter().enumerate() {
+            let mut rep = |m: &str| progress(&format!("stage 1 primary, start {}: {m}", i + 1));
+            let f = primary.fit_from(s, iters(150.0), 0, &mut rep)?;
+            evals += f.evaluations;
+            if best.as_ref().map_or(true, |b| f.cost < b.cost) {
+                best = Some(f);
+            }
+        }
+        let mut rep = |m: &str| progress(&format!("stage 1 primary, polish: {m}"));
+        let f = primary.fit_from(&best.as_ref().unwrap().params, iters(250.0), 0, &mut rep)?;
+        evals += f.evaluations;
+        let mut best = if f.cost <= best.as_ref().unwrap().cost {
+            f
+        } else {
+            best.unwrap()
+        };
+        progress(&format!("stage 1 primary: cost {:.4}", best.cost));
+        let mut names = keep(PRIMARY);
+        // Stage 2: leading-edge vortex.
+        let mut with_vortex = names.clone();
+        with_vortex.extend(keep(VORTEX));
+        let vortex = stage(with_vortex.clone());
+        let mut improved: Option<Fit> = None;
+        for (i, (g, d, l, w, cp)) in [(25.0, 2.0, 6.0, 1.0, 0.4), (10.0, 5.0, 11.0, 0.5, 0.3)]
+            .into_iter()
+            .enumerate()
+        {
+            let s = StallParams {
+                lev: true,
+                lev_gain: g,
+                lev_delay: d,
+                lev_length: l,
+                lev_omega: w,
+                lev_cp: cp,
+                ..best.params.clone()
+            };
+            let mut rep = |m: &str| progress(&format!("stage 2 vortex, start {}: {m}", i + 1));
+            let f = vortex.fit_from(&s, iters(300.0), 0, &mut rep)?;
+            evals += f.evaluations;
+            if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
+                improved = Some(f);
+            }
+        }
+        match improved {
+            Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
+                best = f;
+                names = with_vortex;
+            }
+            _ => best.params.lev = false,
+        }
+        progress(&format!(
+            "stage 2 vortex: cost {:.4} (vortex {})",
+            best.cost,
+            if best.params.lev { "kept" } else { "dropped" }
+        ));
+        // Stage 3: secondary pulse.
+        let mut with_pulse = names.clone();
+        with_pulse.extend(keep(PULSE));
+        let pulse = stage(with_pulse.clone());
+        let mut improved: Option<Fit> = None;
+        for (i, (gain, delay)) in [(-20.0, 4.0), (15.0, 4.0), (-40.0, 14.0)]
+            .into_iter()
+            .enumerate()
+        {
+            let s = StallParams {
+                secondary_stall: true,
+                pulse_height: 0.0,
+                pulse_gain: gain,
+                pulse_delay: delay,
+                pulse_length: 6.0,
+                pulse_omega: 0.5,
+                kappa_ms: 0.0,
+                q_crit: 0.0,
+                ..best.params.clone()
+            };
+            let mut rep = |m: &str| progress(&format!("stage 3 pulse, start {}: {m}", i + 1));
+            let f = pulse.fit_from(&s, iters(250.0), 0, &mut rep)?;
+            evals += f.evaluations;
+            if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
+                improved = Some(f);
+            }
+        }
+        match improved {
+            Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
+                best = f;
+                names = with_pulse;
+            }
+            _ => {
+                best.params.pulse_height = 0.0;
+                best.params.pulse_gain = 0.0;
+            }
+        }
+        progress(&format!(
+            "stage 3 pulse: cost {:.4} (pulse {})",
+            best.cost,
+            if best.params.pulse_gain != 0.0 || best.params.pulse_height != 0.0 {
+                "kept"
+            } else {
+                "dropped"
+            }
+        ));
+        // Stage 4: polish everything kept.
+        let all = stage(names);
+        let mut rep = |m: &str| progress(&format!("stage 4 polish: {m}"));
+        let f = all.fit_from(&best.params, iters(400.0), 0, &mut rep)?;
+        evals += f.evaluations;
+        if f.cost < best.cost {
+            best = f;
+        }
+        progress(&format!("stage 4 polish: cost {:.4}", best.cost));
+        best.evaluations = evals;
+        Ok(best)
+    }
+
+    /// The names a staged fit ended up fitting (for the provenance record).
+    pub fn staged_names(&self, p: &StallParams) -> Vec<String> {
+        let moment = self.fits_moment();
+        let mut v: Vec<&str> = PRIMARY.to_vec();
+        if p.lev {
+            v.extend(VORTEX);
+        }
+        if p.secondary_stall && (p.pulse_height != 0.0 || p.pulse_gain != 0.0) {
+            v.extend(PULSE);
+        }
+        v.into_iter()
+            .filter(|n| moment || !MOMENT_ONLY.contains(n))
+            .map(String::from)
+            .collect()
+    }
 }
 
-impl CostFunction for Problem {
+/// The cost function handed to argmin: counts evaluations and reports the best cost.
+struct Objective<'a, 'b> {
+    problem: &'a Problem,
+    evals: std::cell::Cell<u64>,
+    best: std::cell::Cell<f64>,
+    report: std::cell::RefCell<&'b mut dyn FnMut(&str)>,
+    round: usize,
+}
+
+impl CostFunction for Objective<'_, '_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, y: &Vec<f64>) -> Result<f64, Error> {
-        Ok(self.evaluate(&self.to_params(y)).0)
+        let c = self.problem.evaluate(&self.problem.to_params(y)).0;
+        let n = self.evals.get() + 1;
+        self.evals.set(n);
+        if c < self.best.get() {
+            self.best.set(c);
+        }
+        if n % 50 == 0 {
+            (self.report.borrow_mut())(&format!(
+                "round {}, evaluation {n}, best cost {:.4}",
+                self.round,
+                self.best.get()
+            ));
+        }
+        Ok(c)
     }
 }
 
