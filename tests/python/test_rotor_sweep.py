@@ -143,16 +143,62 @@ def test_hover_power_against_momentum_plus_profile(trimmed, unzipped, starts):
     assert lo < r["CP"] < hi
 
 
+#: The model's moment-trimmed thrust limit at mu 0.35, NASA shaft angle -5.7 deg (measured by
+#: tools/rotor_sweep/diagnostics/thrust_limit.py: the first maximum of C_T over theta_75 with the
+#: cyclics trimmed to zero hub moments, C_T 0.009412 at theta_75 = 12.0 deg).
+CT_SIGMA_LIMIT_MU035 = 0.0964
+
+
 def test_trim_fails_clearly_beyond_the_thrust_limit(fmu_path):
     """mu 0.35 at C_T/sigma 0.1 with zero hub moments on the rigid rotor is beyond its
-    trimmable thrust in this model (moment-trimmed C_T tops out near 0.0094 at the NASA shaft
+    trimmable thrust in this model (moment-trimmed C_T/sigma tops out at 0.0964 at the NASA shaft
     angle, retreating-side stall): TrimFailed with the residuals, not a silent best effort."""
     with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
         sigma = rotor.reference()["sigma"]
         with pytest.raises(TrimFailed) as e:
             trim(rotor, 0.1 * sigma, max_iter=6)
     assert "did not converge in 6 iterations" in str(e.value)
+    # the shortfall is the distance to the limit: C_T 0.00977 wanted, at most 0.00941 reachable
     assert not e.value.result.converged and e.value.result.residuals["CT_error"] < -1e-4
+
+
+def test_trim_converges_just_below_the_thrust_limit(fmu_path):
+    """1.5 % below the measured limit (C_T/sigma 0.095 against 0.0964) the trim from the
+    default start meets the forward-flight targets: the trim is not what limits the thrust."""
+    with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
+        sigma = rotor.reference()["sigma"]
+        res = trim(rotor, 0.095 * sigma)
+    assert res.converged
+    assert abs(res.residuals["CT_error"]) < 1e-5
+    assert abs(res.residuals["CMx"]) < 1e-6 and abs(res.residuals["CMy"]) < 1e-6
+    # just below the limit, the collective approaches the limit's 12.0 deg
+    assert 11.0 < math.degrees(res.controls["collective"]) < 12.0
+
+
+def test_thrust_limit_is_the_quasi_static_rotor_limit(fmu_path):
+    """The thrust limit is the rotor's, not an artefact of the FMU: reduced to quasi-static
+    sections and uniform inflow (inflow_model 0, dynamic_stall and unsteady_sections off), the
+    FMU's moment-trimmed C_T(theta_75) at mu 0.35 matches an independent blade-element model
+    with Glauert inflow and the same static table (diagnostics/qs_bem.py, no shared code), and
+    both peak below C_T/sigma 0.1 at theta_75 = 12 deg. Tolerance 0.3 %: the two share segments
+    and table, what differs is the FMU's time integration (0.03 % on C_T in stall for a halved
+    step) and its 72-sample revolution average against 144 azimuths; measured 0.06 %."""
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools", "rotor_sweep",
+                                    "diagnostics"))
+    from qs_bem import trimmed_curve
+    from thrust_limit import moment_trimmed_curve
+    thetas = [11.0, 12.0, 13.0]
+    quasi_static = {"inflow_model": 0, "dynamic_stall": False, "unsteady_sections": False}
+    fmu = moment_trimmed_curve(fmu_path, 0.35, -5.7, thetas, quasi_static)
+    oracle = trimmed_curve(0.35, -5.7, thetas)
+    for f, o in zip(fmu, oracle):
+        print(f"theta_75 {f[0]:.0f}: C_T/sigma FMU {f[2]:.5f}, blade element {o[2]:.5f}")
+        assert f[-1] and o[-1]
+        assert abs(f[1] - o[1]) < 3e-3 * o[1]
+    for curve in (fmu, oracle):
+        assert curve[1][2] > max(curve[0][2], curve[2][2])  # the maximum is at 12 deg
+        assert curve[1][2] < 0.1
 
 
 # ---------------------------------------------------------------------------------------------

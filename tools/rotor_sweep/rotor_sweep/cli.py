@@ -26,8 +26,11 @@ def default_fmu() -> str | None:
 
 
 #: The example grid: advance ratio x thrust coefficient over solidity on the default rotor.
+#: The top level stays below the model's moment-trimmed thrust limit at mu 0.35, C_T/sigma =
+#: 0.0963 at this shaft angle (0.105 at mu 0.3, 0.115 at mu 0.25; README "Trim and sweeps",
+#: measured by diagnostics/thrust_limit.py), so that every point of the example trims.
 EXAMPLE_MU = (0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35)
-EXAMPLE_CT_SIGMA = (0.05, 0.075, 0.1)
+EXAMPLE_CT_SIGMA = (0.05, 0.075, 0.095)
 #: Shaft angle of the example: propulsive trim of a fuselage with equivalent flat-plate area
 #: f = 0.01 A, alpha_s = -atan(f/A mu^2 / (2 C_T)) (the rotor's force tilted forward to
 #: balance the drag; the NASA Langley cases of the model document have -3 to -5.7 deg).
