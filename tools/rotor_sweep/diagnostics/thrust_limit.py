@@ -13,7 +13,8 @@ theta_75 > 17 deg is the deep-stall branch (retreating side fully separated).
 what: variants (mu 0.35 with dynamic_stall / secondary_stall / radial_coupling / inflow_model /
 unsteady_sections changed), mu (the limit against mu at the example's propulsive shaft angle),
 shaft (mu 0.35 at shaft angles -10..+4 deg), offset (mu 0.35 with the roll moment held at a
-lift offset instead of zero), oracle (the FMU's quasi-static uniform-inflow reduction against
+lift offset instead of zero), hinged (the articulated rotor trimmed to zero first-harmonic
+flapping), oracle (the FMU's quasi-static uniform-inflow reduction against
 qs_bem.py). Default: all. CPU: about 2 s per curve.
 """
 from __future__ import annotations
@@ -44,15 +45,20 @@ def moment_trimmed_curve(fmu, mu, shaft_deg, thetas_deg, params=None, cm_target=
     vals = condition(mu, shaft_deg)
     vals.update(params or {})
     target = np.asarray(cm_target, float)
+    hinged = bool(vals.get("hinged_flap", False))
     out = []
     with RotorFMU(fmu, vals) as r:
         m = r.reference()["moment_ref"]
-        vr = r.vrs(["CT", "hub_roll_moment", "hub_pitch_moment"])
+        vr = r.vrs(["CT", "hub_roll_moment", "hub_pitch_moment", "azimuth", "flap_angle[1]"])
 
         def ev(u):
             r.set(collective=u[0], cyclic_cos=u[1], cyclic_sin=u[2])
             r.run(settle)
             x = r.run(1, vr)
+            if hinged:  # zero first-harmonic flapping of blade 1 (rad), the articulated trim
+                psi, beta = x[:, 3], x[:, 4]
+                return np.array([x[:, 0].mean(), 2 * np.mean(beta * np.cos(psi)) - target[0],
+                                 2 * np.mean(beta * np.sin(psi)) - target[1]])
             return np.array([x[:, 0].mean(), x[:, 1].mean() / m - target[0],
                              x[:, 2].mean() / m - target[1]])
 
@@ -113,7 +119,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=default_fmu())
-    ap.add_argument("what", nargs="*", default=["variants", "mu", "shaft", "offset", "oracle"])
+    ap.add_argument("what", nargs="*", default=["variants", "mu", "shaft", "offset", "hinged", "oracle"])
     a = ap.parse_args(argv)
     th = np.arange(9, 16.01, 0.5)
     if "variants" in a.what:
@@ -144,6 +150,14 @@ def main(argv=None):
             b = first_peak(rows)
             print(f"  C_Mx {cmx:.0e} (lift offset ~{cmx / 0.0095:.2f} R): {b[2]:.4f} at "
                   f"theta_75 {b[0]:.1f}", flush=True)
+    if "hinged" in a.what:
+        print("hinged_flap, zero first-harmonic flapping (settle 4 revolutions)")
+        for mu, sh in ((0.3, -2.71), (0.35, -5.7), (0.35, -3.69)):
+            rows = moment_trimmed_curve(a.fmu, mu, sh, th, {"hinged_flap": True}, settle=4,
+                                        tol=1e-6)
+            b = first_peak(rows)
+            print(f"  mu {mu} shaft {sh}: {b[2]:.4f} at theta_75 {b[0]:.1f} | {line(rows, 2)}",
+                  flush=True)
     if "oracle" in a.what:
         from qs_bem import trimmed_curve
         qs = {"inflow_model": 0, "dynamic_stall": False, "unsteady_sections": False}
