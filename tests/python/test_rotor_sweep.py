@@ -158,8 +158,24 @@ def test_trim_fails_clearly_beyond_the_thrust_limit(fmu_path):
         with pytest.raises(TrimFailed) as e:
             trim(rotor, 0.1 * sigma, max_iter=6)
     assert "did not converge in 6 iterations" in str(e.value)
+    # the stall note: the thrust per collective at held moments fell from 0.065 at the start
+    # to 0.014 near the top of the C_T(theta) curve (measured; the note's rule: below a quarter),
+    # and the shortfall stays at 2.1e-4 over the last iterations
+    assert "thrust no longer rises with collective" in str(e.value)
     # the shortfall is the distance to the limit: C_T 0.00977 wanted, at most 0.00941 reachable
     assert not e.value.result.converged and e.value.result.residuals["CT_error"] < -1e-4
+
+
+def test_trim_stopped_early_below_the_limit_has_no_stall_note(fmu_path):
+    """The stall note is not a blanket label: a reachable target (C_T/sigma 0.075 at mu 0.35)
+    stopped after 2 iterations fails with its residuals but without the note (its held thrust
+    slope is still close to the start's)."""
+    with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
+        sigma = rotor.reference()["sigma"]
+        with pytest.raises(TrimFailed) as e:
+            trim(rotor, 0.075 * sigma, max_iter=2)
+    assert "did not converge in 2 iterations" in str(e.value)
+    assert "stall" not in str(e.value)
 
 
 def test_trim_converges_just_below_the_thrust_limit(fmu_path):

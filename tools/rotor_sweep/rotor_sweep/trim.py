@@ -99,6 +99,16 @@ class _Evaluator:
         return {"CT_error": f[0], "CMx": f[1], "CMy": f[2]}
 
 
+def held_thrust_slope(jac) -> float | None:
+    """dC_T/dtheta_0 with the two other residuals held at zero (the Schur complement of the
+    3 x 3 Jacobian), or None if the cyclic block is singular."""
+    a, b, c, d = jac[0, 0], jac[0, 1:], jac[1:, 0], jac[1:, 1:]
+    try:
+        return float(a - b @ np.linalg.solve(d, c))
+    except np.linalg.LinAlgError:
+        return None
+
+
 def trim(rotor: RotorFMU, ct_target: float, *, start: dict | None = None, tol_ct: float = 1e-6,
          tol_moment: float = 1e-7, tol_flap: float = math.radians(1e-3), settle_revs: int = 2,
          avg_revs: int = 1, fd_step: float = 1e-3, max_iter: int = 15,
@@ -123,6 +133,7 @@ def trim(rotor: RotorFMU, ct_target: float, *, start: dict | None = None, tol_ct
     history = [(u.copy(), f.copy())]
     jac = None
     last_jac = None
+    first_jac = None
     fresh = False  # the Jacobian was just taken by differences (not yet Broyden-updated)
     jacobians = 0
     it = 0
@@ -146,6 +157,8 @@ def trim(rotor: RotorFMU, ct_target: float, *, start: dict | None = None, tol_ct
             rotor.release(after_base)
             jacobians += 1
             last_jac = jac.copy()
+            if first_jac is None:
+                first_jac = jac.copy()
             fresh = True
             if np.all(np.abs(f) < tol):
                 converged = True
@@ -198,18 +211,20 @@ def trim(rotor: RotorFMU, ct_target: float, *, start: dict | None = None, tol_ct
         worst = ", ".join(f"{k} {v:.3g}" for k, v in result.residuals.items())
         result.message = (f"trim to CT {ct_target} ({result.target}) did not converge in {it} "
                           f"iterations ({ev.revs} revolutions): residuals {worst}")
-        if last_jac is not None:
-            # Thrust per collective with the other two targets held (Schur complement of the
-            # Jacobian): not positive means the rotor is at its stall thrust limit here.
-            a, b, c, d = last_jac[0, 0], last_jac[0, 1:], last_jac[1:, 0], last_jac[1:, 1:]
-            try:
-                held = a - b @ np.linalg.solve(d, c)
-                if held <= 0:
-                    result.message += ("; thrust no longer rises with collective at the trimmed "
-                                       "moments/flapping (stall): the target is beyond the "
-                                       "rotor's trimmable thrust at this condition")
-            except np.linalg.LinAlgError:
-                pass
+        if last_jac is not None and f[0] < -tol[0]:
+            # Short of thrust at the rotor's stall thrust limit (diagnostics/thrust_limit.py
+            # measures it): the thrust per collective with the other two targets held (Schur
+            # complement of the difference Jacobian) no longer positive, or below a quarter of its
+            # value at the start (the top of the C_T(theta) curve, which the iterates circle), or
+            # the thrust shortfall not halved over the last three iterations.
+            held_now, held_start = held_thrust_slope(last_jac), held_thrust_slope(first_jac)
+            flat = held_now is not None and (held_now <= 0 or (
+                held_start is not None and held_start > 0 and held_now < 0.25 * held_start))
+            stuck = len(history) >= 4 and abs(f[0]) > 0.5 * abs(history[-4][1][0])
+            if flat or stuck:
+                result.message += ("; thrust no longer rises with collective at the trimmed "
+                                   "moments/flapping (stall): the target is beyond the "
+                                   "rotor's trimmable thrust at this condition")
         if raise_on_failure:
             raise TrimFailed(result.message, result)
     return result
