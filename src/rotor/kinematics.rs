@@ -2,6 +2,7 @@
 //! attack, sweep and Mach number at one blade section, rigid blade, no flap.
 
 use crate::airfoil::wrap_angle;
+pub use crate::section::SectionKinematics;
 use serde::{Deserialize, Serialize};
 
 /// Rotor control and flight inputs (the FMU inputs), SI and rad.
@@ -48,28 +49,6 @@ impl RotorInputs {
     }
 }
 
-/// Kinematic state of one blade section (dimensional, SI).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct SectionKinematics {
-    /// Tangential velocity U_T (m/s), positive from leading to trailing edge (normal flow).
-    pub ut: f64,
-    /// Normal velocity U_P (m/s), positive down through the disk.
-    pub up: f64,
-    /// Radial velocity U_R (m/s), positive outboard.
-    pub ur: f64,
-    /// Resultant in the blade-normal plane, √(U_T² + U_P²) (m/s).
-    pub speed: f64,
-    /// Inflow angle φ = atan2(U_P, U_T) (rad), in (−π, π].
-    pub phi: f64,
-    /// Blade pitch θ (rad) and its rate θ̇ (rad/s).
-    pub theta: f64,
-    pub theta_dot: f64,
-    /// Angle of attack α = θ − φ wrapped into [−π, π] (rad).
-    pub alpha: f64,
-    /// Section Mach number √(U_T² + U_P² + U_R²)/a∞.
-    pub mach: f64,
-}
-
 /// Section motion beyond the rigid blade: flap (U_P += r β̇ + V_x β cos ψ, §2.2) and structural
 /// deformation (elastic twist and rate, section velocity). Zero = the rigid blade.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -80,14 +59,6 @@ pub struct Motion {
     /// Added normal (down through the disk) and tangential flow at the section (m/s).
     pub dup: f64,
     pub dut: f64,
-}
-
-impl SectionKinematics {
-    /// Sweep angle Λ = atan2(U_R, |U_T|) (rad), §2.3 (the hot path uses cos Λ from the
-    /// velocities instead).
-    pub fn sweep(&self) -> f64 {
-        self.ur.atan2(self.ut.abs())
-    }
 }
 
 /// Kinematics at blade azimuth ψ (given as (cos ψ, sin ψ), computed once per blade), station r (m,

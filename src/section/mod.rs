@@ -5,17 +5,18 @@
 //! ([`oscillating`]).
 
 pub mod attached;
+pub mod kinematics;
 pub mod oscillating;
 pub mod shed_wake;
 pub mod stall;
 pub mod sweep;
 
 pub use attached::{AttachedLoads, AttachedParams, SectionInputs};
+pub use kinematics::SectionKinematics;
 pub use shed_wake::ShedWake;
 pub use stall::StallParams;
 
 use crate::airfoil::{AirfoilTable, Coeffs};
-use crate::rotor::SectionKinematics;
 use std::f64::consts::PI;
 
 /// Below this resultant speed (m/s) a section carries no load (hub region, Ω → 0;

@@ -1,0 +1,217 @@
+//! The rotor's side of the inflow model (rotor-inflow.md §3): the induced velocity at each
+//! section from the inflow states (precomputed Peters–He shape functions, per-blade trig
+//! factors), the Peters–He forcing from the blade loads, and the inflow (and flap) part of the
+//! right-hand side.
+
+use super::inflow::{self, mass_flow, InflowModel};
+use super::kinematics::RotorInputs;
+use super::loads::RotorTotals;
+use super::model::Rotor;
+use super::state::SectionResult;
+use super::workspace::InflowScratch;
+use std::f64::consts::PI;
+
+impl Rotor {
+    /// Precomputes the Peters–He shape functions at the segment radii.
+    pub(super) fn with_inflow_tables(mut self) -> Rotor {
+        if let InflowModel::PetersHe(ph) = &self.params.inflow {
+            let n = ph.n_states();
+            self.harmonic = (0..n)
+                .map(|i| {
+                    let (r, _, sine) = ph.state(i);
+                    (r as usize, sine)
+                })
+                .collect();
+            self.shape = Vec::with_capacity(self.segments.rbar.len() * n);
+            self.force_weight = Vec::with_capacity(self.segments.rbar.len() * n);
+            let q = self.params.geometry.n_blades;
+            let radius = self.params.geometry.radius;
+            for (k, &rb) in self.segments.rbar.iter().enumerate() {
+                for i in 0..n {
+                    let (r, j, _) = ph.state(i);
+                    let phi = inflow::peters_he::shape(r, j, rb);
+                    self.shape.push(phi);
+                    let eps = if r == 0 { 0.5 } else { 1.0 };
+                    let forced = (r as usize) < q || self.params.inflow_blade_passage;
+                    let w = if forced {
+                        eps * phi * self.segments.dr[k] / radius
+                    } else {
+                        0.0
+                    };
+                    self.force_weight.push(w);
+                }
+            }
+        }
+        self
+    }
+
+    /// Induced velocity (m/s, down) at any station r̄ and azimuth ψ for inflow states `s`
+    /// (evaluates the shape functions directly; for post-processing, not the hot path).
+    pub fn induced_at(&self, s: &[f64], rbar: f64, psi: f64) -> f64 {
+        let trig = Self::trig(psi);
+        match &self.params.inflow {
+            InflowModel::PetersHe(ph) => (0..ph.n_states())
+                .map(|i| {
+                    let (r, j, sine) = ph.state(i);
+                    let t = if sine {
+                        trig[r as usize].1
+                    } else {
+                        trig[r as usize].0
+                    };
+                    inflow::peters_he::shape(r, j, rbar) * t * s[i]
+                })
+                .sum(),
+            _ => {
+                let mut w = [0.0; 64];
+                self.blade_weights(s, &trig, &mut w);
+                self.induced_w(&w, 0, rbar)
+            }
+        }
+    }
+
+    /// cos(mψ), sin(mψ) for m = 0..=8 by the angle-addition recurrence (one sin_cos per blade).
+    #[inline]
+    pub(super) fn trig(psi: f64) -> [(f64, f64); 9] {
+        let (s1, c1) = psi.sin_cos();
+        let mut t = [(1.0, 0.0); 9];
+        for m in 1..9 {
+            let (c, s) = t[m - 1];
+            t[m] = (c * c1 - s * s1, s * c1 + c * s1);
+        }
+        t
+    }
+
+    /// Per-blade factors of the induced velocity at azimuth ψ (trig = Self::trig(ψ)): for
+    /// Peters–He w_i = s_i cos/sin(m_i ψ), so that the induced velocity at segment k is the dot
+    /// product of w with the precomputed shape row φ_i(r̄_k) (contiguous, no branch per state);
+    /// for the other models w holds (λ_0, λ_1-weight) as used by [`Self::induced_w`].
+    #[inline]
+    pub(super) fn blade_weights(&self, s: &[f64], trig: &[(f64, f64); 9], w: &mut [f64; 64]) {
+        match &self.params.inflow {
+            InflowModel::Uniform(_) => w[0] = s[0],
+            InflowModel::PittPeters(_) => {
+                let (cs, sn) = trig[1];
+                w[0] = s[0];
+                w[1] = s[1] * sn + s[2] * cs;
+            }
+            InflowModel::PetersHe(_) => {
+                for (i, &(m, sine)) in self.harmonic.iter().enumerate() {
+                    let t = if sine { trig[m].1 } else { trig[m].0 };
+                    w[i] = s[i] * t;
+                }
+            }
+        }
+    }
+
+    /// Induced velocity (m/s, down) at segment k (radius r̄) from the blade factors w.
+    #[inline]
+    pub(super) fn induced_w(&self, w: &[f64; 64], k: usize, rbar: f64) -> f64 {
+        match &self.params.inflow {
+            InflowModel::Uniform(_) => w[0],
+            InflowModel::PittPeters(_) => w[0] + rbar * w[1],
+            InflowModel::PetersHe(_) => {
+                let n = self.harmonic.len();
+                let row = &self.shape[k * n..(k + 1) * n];
+                row.iter().zip(&w[..n]).map(|(a, b)| a * b).sum()
+            }
+        }
+    }
+
+    /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k,
+    /// with the precomputed weights ε_m φ Δr̄ (zero for the harmonics that are not forced).
+    pub(super) fn ph_forcing(&self, x: &[f64], sections: &[SectionResult], tau: &mut [f64]) {
+        let g = &self.params.geometry;
+        let (nq, nk) = (g.n_blades, g.n_segments);
+        let n = self.harmonic.len();
+        tau[..n].fill(0.0);
+        let c = 1.0 / (PI * self.params.rho * g.radius * g.radius);
+        for q in 0..nq {
+            let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
+            let trig = Self::trig(psi);
+            // Σ_k L_qk w_ki for each state i, then one trig factor per state and blade.
+            let mut acc = [0.0f64; 64];
+            for k in 0..nk {
+                let l = sections[q * nk + k].load.f_normal;
+                let row = &self.force_weight[k * n..(k + 1) * n];
+                for i in 0..n {
+                    acc[i] += l * row[i];
+                }
+            }
+            for i in 0..n {
+                let (m, sine) = self.harmonic[i];
+                let t = if sine { trig[m].1 } else { trig[m].0 };
+                tau[i] += c * acc[i] * t;
+            }
+        }
+    }
+
+    /// The inflow part of the right-hand side, from the evaluated sections and totals.
+    pub(super) fn inflow_rhs(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        totals: &RotorTotals,
+        dx: &mut [f64],
+        sections: &[SectionResult],
+        scratch: &mut InflowScratch,
+    ) -> bool {
+        let l = self.layout;
+        dx[l.azimuth] = inp.omega;
+        if let Some(f) = &self.params.flap {
+            // §2.2: I_b β̈ = ∫ r L dr − (I_b Ω² + K_β) β, L the blade's disk-normal load.
+            let g = &self.params.geometry;
+            let nk = g.n_segments;
+            for q in 0..g.n_blades {
+                let m: f64 = (0..nk)
+                    .map(|k| {
+                        sections[q * nk + k].load.f_normal
+                            * self.segments.r[k]
+                            * self.segments.dr[k]
+                    })
+                    .sum();
+                let (b, bd) = (x[l.flap + 2 * q], x[l.flap + 2 * q + 1]);
+                dx[l.flap + 2 * q] = bd;
+                dx[l.flap + 2 * q + 1] =
+                    (m - (f.inertia * inp.omega * inp.omega + f.spring) * b) / f.inertia;
+            }
+        }
+        let p = &self.params;
+        let r = p.geometry.radius;
+        let tip = self.tip_speed(inp);
+        let si = &x[l.inflow..l.inflow + l.n_inflow];
+        let dv = &mut dx[l.inflow..l.inflow + l.n_inflow];
+        match &p.inflow {
+            InflowModel::Uniform(u) => {
+                let (d, clamped) = u.rhs(
+                    totals.thrust,
+                    p.rho,
+                    r,
+                    inp.v_inplane(),
+                    inp.v_through(),
+                    si[0],
+                    tip,
+                );
+                dv[0] = d;
+                clamped
+            }
+            InflowModel::PittPeters(pp) => {
+                let mf = mass_flow(inp.v_inplane(), inp.v_through(), p.inflow.mean(si), tip);
+                let a = p.rho * PI * r.powi(3);
+                // C_Ms: more lift on the advancing side (hub roll); C_Mc: more lift at the rear.
+                let f = [
+                    totals.thrust / a,
+                    totals.hub_roll / (a * r),
+                    -totals.hub_pitch / (a * r),
+                ];
+                pp.rhs(si, &f, mf.vt, mf.v, mf.x, r, dv);
+                mf.clamped
+            }
+            InflowModel::PetersHe(ph) => {
+                let mf = mass_flow(inp.v_inplane(), inp.v_through(), p.inflow.mean(si), tip);
+                self.ph_forcing(x, sections, &mut scratch.tau);
+                ph.rhs(si, &scratch.tau, mf.vt, mf.v, mf.x, r, dv, &mut scratch.mat);
+                mf.clamped
+            }
+        }
+    }
+}

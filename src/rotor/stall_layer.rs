@@ -1,0 +1,187 @@
+//! The rotor's stall layer over time (airloads-2d.md §5–6, rotor-inflow.md §4.3): the exact
+//! advance of every section's stall filters over an internal step, the stall events, the restart
+//! out of reverse flow, and the spanwise convection of the stall vortex (radial coupling
+//! `Convect`). The physics of the filters, events and losses is that of
+//! [`crate::section::stall`] (`advance_exact`, `update_events_at`, `pulse_mean`,
+//! `quasi_static_state`), called per section; this file only schedules it on the rotor.
+
+use super::model::Rotor;
+use super::params::RadialCoupling;
+use super::state::{RotorState, SectionResult};
+use super::workspace::Workspace;
+use crate::airfoil::{Derived, MachSlot};
+use crate::section;
+use crate::section::stall::{Deficiency, StallEvents, StallParams, N_STALL};
+use std::f64::consts::PI;
+
+impl Rotor {
+    /// Advances the stall layer of every section over dt from the evaluation at the start of the
+    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, `advance_exact`) with
+    /// the deficiency extrapolated to mid-step from the previous step's — second order in dt,
+    /// and no step-size limit however fast the filters are — then the events; on the way out of
+    /// reverse flow the filters restart quasi-static.
+    pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &Workspace) {
+        let Some(p) = &self.params.stall else { return };
+        let b = 0.5 * self.params.geometry.chord;
+        let h = &mut state.history;
+        let extrapolate = h.valid && h.deficiency.len() == ws.sections.len() && h.dt > 0.0;
+        let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
+        h.deficiency
+            .resize(ws.sections.len(), Deficiency::default());
+        for (i, s) in ws.sections.iter().enumerate() {
+            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+            let ev = &mut state.events[i];
+            let prev = std::mem::replace(&mut h.deficiency[i], s.deficiency);
+            if !s.stall_active {
+                ev.reverse = true;
+                continue;
+            }
+            if ev.reverse {
+                p.quasi_static_state(s.deficiency, 1.0, xs);
+                ev.reverse = false;
+                ev.last_alpha = s.alpha_eff;
+                continue;
+            }
+            let mid = Deficiency {
+                lift: s.deficiency.lift + ratio * (s.deficiency.lift - prev.lift),
+                moment: s.deficiency.moment + ratio * (s.deficiency.moment - prev.moment),
+            };
+            let dsigma = s.kin.speed * dt / b;
+            let rate = if dsigma > 0.0 {
+                (s.alpha_eff - ev.last_alpha) / dsigma
+            } else {
+                0.0
+            };
+            // Events at the start of the step, with an upward crossing of α_ss located inside
+            // the last step by linear interpolation (second order in the step, like the rest);
+            // the pulse clock counts semichords travelled by this section.
+            let clock = ev.pulse_clock;
+            let tau_cross = if rate > 0.0 && s.alpha_eff >= s.alpha_ss && ev.last_alpha < s.alpha_ss
+            {
+                clock - ((s.alpha_eff - s.alpha_ss) / rate).clamp(0.0, dsigma)
+            } else {
+                clock
+            };
+            ev.last_rate = rate;
+            ev.last_alpha = s.alpha_eff;
+            p.update_events_at(ev, clock, tau_cross, s.alpha_eff, rate, s.alpha_ss);
+            // The filters over [t, t + dt], with the pulse window's mean over the step.
+            let f_s = p.pulse_mean(ev, clock, dsigma);
+            p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
+            ev.pulse_clock += dsigma;
+        }
+        if !state.vortex.is_empty() {
+            self.convect_vortex(p, state, dt, ws);
+        }
+    }
+
+    /// Radial coupling `Convect` (rotor-inflow.md §4.3, a reconstruction): the stall-vortex lift
+    /// g of each segment obeys ∂g/∂t + U_R ∂g/∂r = (Γ_s − g)/T_v, i.e. it relaxes to the
+    /// segment's own secondary-stall lift Γ_s with the vortex time T_v = b/(ω_s U) of the pulse
+    /// filter and is carried spanwise by the radial flow U_R. Discretised upwind on the segment
+    /// grid and advanced exactly over the step with the upwind value already updated (sweeping
+    /// from the upwind end, an implicit upwind scheme): stable for any step. At the upwind end no
+    /// vortex enters from outside the blade. Sections out of the stall layer (reverse flow, low
+    /// speed) carry g = Γ_s.
+    pub(super) fn convect_vortex(
+        &self,
+        p: &StallParams,
+        state: &mut RotorState,
+        dt: f64,
+        ws: &Workspace,
+    ) {
+        let g = &self.params.geometry;
+        let (nq, nk) = (g.n_blades, g.n_segments);
+        let b = 0.5 * g.chord;
+        for q in 0..nq {
+            let outboard = ws.sections[q * nk].kin.ur >= 0.0;
+            let mut upwind: Option<f64> = None;
+            for step in 0..nk {
+                let k = if outboard { step } else { nk - 1 - step };
+                let i = q * nk + k;
+                let s = &ws.sections[i];
+                let source = state.stall[i * N_STALL + 4];
+                let gi = &mut state.vortex[i];
+                if !s.stall_active {
+                    *gi = source;
+                } else {
+                    let decay = p.pulse_omega * s.kin.speed / (b * s.slow_down);
+                    let carry = s.kin.ur.abs() / self.segments.dr[k];
+                    let g_up = upwind.unwrap_or(source);
+                    let rate = decay + carry;
+                    let eq = (decay * source + carry * g_up) / rate;
+                    *gi = eq + (*gi - eq) * (-rate * dt).exp();
+                }
+                upwind = Some(*gi);
+            }
+        }
+    }
+
+    /// The stall layer at one section in forward flow at full speed (airloads-2d.md §5, the
+    /// physics of [`crate::section::stall`]): the effective angle, the static deficiencies at the
+    /// hysteresis- and sweep-shifted angle, and the coefficients with the filter losses, written
+    /// into `s` (whose kinematics are set). `wb` = low-speed blend × semichord, `unsteady` the
+    /// attached-flow increments (ΔC_L, ΔC_M), `held` the section's filter states, `vortex` its
+    /// convected vortex lift (radial coupling `Convect`).
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn stall_section(
+        &self,
+        p: &StallParams,
+        s: &mut SectionResult,
+        d: &Derived,
+        slot: MachSlot,
+        wb: f64,
+        (d_cl, d_cm): (f64, f64),
+        ev: &StallEvents,
+        held: &[f64],
+        vortex: Option<f64>,
+    ) {
+        // Stall layer (airloads-2d.md §5): C_L = C_L,att − Γ_L − Γ_s with
+        // C_L,att = 2π f_L(α − α_0) + the unsteady terms, and the deficiency at
+        // the ¾-chord angle α_eff = α + b θ̇/U (pitch axis at c/4, blended at low
+        // speed), shifted by the hysteresis latch.
+        let f_l = d.lift_slope / (2.0 * PI);
+        let a_eff = s.kin.alpha + wb * s.kin.theta_dot / s.kin.speed.max(section::MIN_SPEED);
+        let look = a_eff + p.hysteresis_shift(ev, ev.last_rate);
+        // cos Λ = |U_T|/√(U_T² + U_R²) (Λ = atan2(U_R, |U_T|), §2.3).
+        let cos_sweep = s.kin.ut / (s.kin.ut * s.kin.ut + s.kin.ur * s.kin.ur).sqrt();
+        let (stretch, delay) = if self.params.radial_coupling == RadialCoupling::Off {
+            (1.0, 1.0)
+        } else {
+            p.sweep_factors_cos(cos_sweep)
+        };
+        let st = self
+            .grid
+            .coeffs_at(d.alpha0 + (look - d.alpha0) / stretch, slot);
+        let def = Deficiency {
+            lift: 2.0 * PI * f_l * (look - d.alpha0) - st.cl,
+            moment: d.cm0 - st.cm,
+        };
+        // A section just back from reverse flow or the low-speed zone restarts
+        // its filters quasi-static at the next stall update (advance_stall);
+        // until then its held filter values are stale: use the quasi-static
+        // state it is about to get.
+        let mut fresh = [0.0; N_STALL];
+        let xs = if ev.reverse {
+            p.quasi_static_state(def, 1.0, &mut fresh);
+            &fresh[..]
+        } else {
+            held
+        };
+        // Radial coupling `Convect`: the convected vortex lift replaces the
+        // section's own secondary-stall lift.
+        let (loss_l, loss_m) = match vortex {
+            Some(g) if !ev.reverse => p.losses_with_vortex(xs, g),
+            _ => p.losses(xs),
+        };
+        s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l;
+        s.coeffs.cm = d.cm0 + d_cm - loss_m;
+        s.coeffs.cd = st.cd;
+        s.alpha_eff = a_eff;
+        s.deficiency = def;
+        s.stall_active = true;
+        s.alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
+        s.slow_down = delay;
+    }
+}

@@ -1,0 +1,146 @@
+//! The rotor's state of record ([`RotorState`]: time, the flat state vector, the stall filters
+//! and events, the vortex field and the integrator history) and what one evaluation yields
+//! ([`SectionResult`] per section, [`RotorOutputs`] for the rotor), and the step error.
+
+use super::kinematics::{RotorInputs, SectionKinematics};
+use super::loads::{RotorTotals, SectionLoad};
+use crate::airfoil::Coeffs;
+use crate::section::stall::{Deficiency, StallEvents};
+use serde::{Deserialize, Serialize};
+
+/// The whole continuous state of the rotor model.
+#[derive(Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct RotorState {
+    /// Simulation time (s).
+    pub time: f64,
+    /// Flat state vector, see [`StateLayout`].
+    pub x: Vec<f64>,
+    /// Stall-filter states, 6 per section (q·K + j), advanced exactly after each RK4 step
+    /// (empty without the stall layer).
+    #[serde(default)]
+    pub stall: Vec<f64>,
+    /// Stall events per section.
+    #[serde(default)]
+    pub events: Vec<StallEvents>,
+    /// Multistep history of the integrator (empty at the start and after a change of inputs).
+    #[serde(default)]
+    pub history: History,
+    /// Radial coupling `Convect`: the convected stall-vortex lift g per section (empty when off).
+    #[serde(default)]
+    pub vortex: Vec<f64>,
+}
+
+/// What the second-order one-evaluation integrator remembers from the previous internal step:
+/// the derivative of `x`, the step size, the inputs it was evaluated with and each section's
+/// stall deficiencies (for the mid-step extrapolation of the filter forcing).
+#[derive(Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct History {
+    pub valid: bool,
+    pub dt: f64,
+    pub inputs: Option<RotorInputs>,
+    pub rate: Vec<f64>,
+    pub deficiency: Vec<Deficiency>,
+}
+
+// Clone by hand so that `clone_from` reuses the buffers (the derived one reallocates): the FMU
+// copies the state once per communication step.
+impl Clone for History {
+    fn clone(&self) -> Self {
+        History {
+            valid: self.valid,
+            dt: self.dt,
+            inputs: self.inputs,
+            rate: self.rate.clone(),
+            deficiency: self.deficiency.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, o: &Self) {
+        self.valid = o.valid;
+        self.dt = o.dt;
+        self.inputs = o.inputs;
+        self.rate.clone_from(&o.rate);
+        self.deficiency.clone_from(&o.deficiency);
+    }
+}
+
+impl Clone for RotorState {
+    fn clone(&self) -> Self {
+        RotorState {
+            time: self.time,
+            x: self.x.clone(),
+            stall: self.stall.clone(),
+            events: self.events.clone(),
+            history: self.history.clone(),
+            vortex: self.vortex.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, o: &Self) {
+        self.time = o.time;
+        self.x.clone_from(&o.x);
+        self.stall.clone_from(&o.stall);
+        self.events.clone_from(&o.events);
+        self.history.clone_from(&o.history);
+        self.vortex.clone_from(&o.vortex);
+    }
+}
+
+/// Everything evaluated at one section.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SectionResult {
+    pub kin: SectionKinematics,
+    pub coeffs: Coeffs,
+    pub load: SectionLoad,
+    /// Effective angle (rad) and static deficiencies of the stall layer (forward flow only).
+    pub alpha_eff: f64,
+    pub deficiency: Deficiency,
+    /// Forward flow with the stall layer active (U_T > 0, |α| ≤ 90°).
+    pub stall_active: bool,
+    /// With the stall layer: the static stall angle at this Mach number and sweep (rad), and
+    /// the sweep slow-down factor of the filter rates.
+    pub alpha_ss: f64,
+    pub slow_down: f64,
+}
+
+/// Outputs of the rotor at one instant. Per-section arrays are indexed q·K + j (blade-major).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RotorOutputs {
+    pub totals: RotorTotals,
+    /// C_T = T/(ρπR²(ΩR)²).
+    pub ct: f64,
+    /// Power Ω·torque (W).
+    pub power: f64,
+    /// Mean induced inflow ratio λ_m (positive down).
+    pub inflow_mean: f64,
+    /// Azimuth of blade 1 (rad, in [0, 2π)).
+    pub azimuth: f64,
+    /// Inflow states nondimensionalised by ΩR (α_j^r, β_j^r; λ_0, λ_s, λ_c; or λ).
+    pub inflow_states: Vec<f64>,
+    pub sections: Vec<SectionResult>,
+    /// Flap angle β_q per blade (rad, up; empty for rigid blades).
+    pub flap: Vec<f64>,
+    /// Moments transmitted to the hub (N m): roll positive for more lift on the advancing
+    /// side, pitch positive nose-up (rigid blades: the lift moments of `totals`).
+    pub hub_roll: f64,
+    pub hub_pitch: f64,
+}
+
+/// Why a step failed; the state is left at the last good value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    NonFinite { time: f64, what: String },
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::NonFinite { time, what } => {
+                write!(
+                    f,
+                    "the solution became non-finite near t = {time} s ({what})"
+                )
+            }
+        }
+    }
+}

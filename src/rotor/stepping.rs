@@ -1,0 +1,271 @@
+//! The time stepping: the number of internal steps of a communication step, the one-evaluation
+//! second-order integrator ([`Rotor::advance`]: Adams–Bashforth 2 on `x`, Heun at a restart,
+//! the stall filters advanced exactly) and the cached evaluation of the right-hand side.
+
+use super::inflow::{mass_flow, InflowModel};
+use super::kinematics::RotorInputs;
+use super::loads::RotorTotals;
+use super::model::Rotor;
+use super::params::ElasticInputs;
+use super::state::{RotorOutputs, RotorState, SectionResult, StepError};
+use super::workspace::{InflowScratch, Workspace};
+use crate::section::stall::StallEvents;
+use std::f64::consts::PI;
+
+impl Rotor {
+    /// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn rhs(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        stall: &[f64],
+        events: &[StallEvents],
+        vortex: &[f64],
+        elastic: &ElasticInputs,
+        dx: &mut [f64],
+        sections: &mut [SectionResult],
+        scratch: &mut InflowScratch,
+    ) -> (bool, RotorTotals) {
+        let totals = self.eval_sections(inp, x, stall, events, vortex, elastic, sections);
+        (
+            self.inflow_rhs(inp, x, &totals, dx, sections, scratch),
+            totals,
+        )
+    }
+
+    /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
+    /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ ½).
+    pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
+        let by_azimuth = inp.omega.abs() * h / self.params.max_azimuth_step;
+        let l = self.layout;
+        let r = self.params.geometry.radius;
+        let si = &state.x[l.inflow..l.inflow + l.n_inflow];
+        let rate = match &self.params.inflow {
+            InflowModel::Uniform(u) => u.rate(
+                r,
+                inp.v_inplane(),
+                inp.v_through(),
+                si[0],
+                self.tip_speed(inp),
+            ),
+            other => {
+                // Largest decay rate of [M]⁻¹[V][L]⁻¹ (per unit V/R): 11.4 for Q_p = 4 in
+                // hover (rotor-inflow.md §3.5), growing with Q_p; 4 + 3 Q_p bounds the sets used.
+                let mf = mass_flow(
+                    inp.v_inplane(),
+                    inp.v_through(),
+                    other.mean(si),
+                    self.tip_speed(inp),
+                );
+                let qp = match other {
+                    InflowModel::PetersHe(ph) => ph.set.qp as f64,
+                    _ => 1.0,
+                };
+                (4.0 + 3.0 * qp) * mf.vt.max(mf.v) / r
+            }
+        };
+        // Adams–Bashforth 2 is stable for rate·dt < 1 on the real axis; keep a factor 2 margin.
+        let n = by_azimuth.max(2.0 * rate * h).ceil();
+        if n.is_finite() {
+            (n as usize).max(1)
+        } else {
+            1
+        }
+    }
+
+    /// Advances `state` by `h` seconds with inputs held constant (zero-order hold). On failure the
+    /// state is unchanged.
+    ///
+    /// Each internal step evaluates the blade sections once, at its start (rotor-inflow.md §4.1:
+    /// kinematics, section loads, forcing), and then
+    /// * advances the stall filters exactly over the step ([`Self::advance_stall`]);
+    /// * advances ψ, the inflow states (and any other states in `x`) with the variable-step
+    ///   second-order Adams–Bashforth formula x += dt[(1 + r/2) f_n − (r/2) f_{n−1}],
+    ///   r = dt/dt_{n−1}, whose history lives in the state (so save/restore stays exact). With no
+    ///   history — the first step, or inputs changed at a communication point — it takes a Heun
+    ///   step (two evaluations) and does not extrapolate the stall forcing across the change.
+    ///   Measured on a 2° collective step (hover and μ 0.23, 4° steps against 0.25°): the restart
+    ///   keeps the thrust within 0.1–0.6 % of the response, carrying the history across the jump
+    ///   gave 1.5–2 %. The price: a co-simulation whose inputs change at every communication point
+    ///   pays two evaluations for the first internal step of each.
+    ///
+    /// One evaluation per step instead of RK4's four: the section evaluation is the whole cost,
+    /// and the inflow dynamics are slow on the step (rate·dt ≤ ½ is enforced in `substeps`).
+    pub fn advance(
+        &self,
+        inp: &RotorInputs,
+        state: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+    ) -> Result<(), StepError> {
+        let n = self.substeps(inp, state, h);
+        let dt = h / n as f64;
+        // Work on a copy (buffers reused): on failure the caller's state is unchanged.
+        let mut st = ws.trial.take().unwrap_or_else(|| state.clone());
+        st.clone_from(state);
+        let mut clamps = 0u64;
+        let len = self.layout.len;
+        for i in 0..n {
+            let t = state.time + i as f64 * dt;
+            if self.evaluate(inp, &st, ws) {
+                clamps += 1;
+            }
+            let same_inputs = st.history.inputs.as_ref() == Some(inp);
+            let multistep = st.history.valid && same_inputs && st.history.rate.len() == len;
+            // Stall filters over [t, t + dt] from the evaluation at t.
+            if !same_inputs {
+                st.history.deficiency.clear();
+            }
+            self.advance_stall(&mut st, dt, ws);
+            if multistep {
+                let r = dt / st.history.dt;
+                let (a, b) = (1.0 + 0.5 * r, 0.5 * r);
+                for k in 0..len {
+                    st.x[k] += dt * (a * ws.rate[k] - b * st.history.rate[k]);
+                }
+            } else {
+                // Heun: predictor, then the trapezoidal corrector with the derivative there.
+                ws.x.clear();
+                ws.x.extend(st.x.iter().zip(&ws.rate).map(|(x, f)| x + dt * f));
+                let xp = std::mem::take(&mut ws.x);
+                if self.evaluate_predictor(inp, &xp, &st, ws) {
+                    clamps += 1;
+                }
+                ws.x = xp;
+                for k in 0..len {
+                    st.x[k] += 0.5 * dt * (ws.rate[k] + ws.rate2[k]);
+                }
+            }
+            st.history.rate.clear();
+            st.history.rate.extend_from_slice(&ws.rate);
+            st.history.dt = dt;
+            st.history.inputs = Some(*inp);
+            st.history.valid = true;
+            let bad =
+                st.x.iter()
+                    .position(|v| !v.is_finite())
+                    .map(|k| format!("state {k}"))
+                    .or_else(|| {
+                        st.stall
+                            .iter()
+                            .position(|v| !v.is_finite())
+                            .map(|k| format!("stall state {k}"))
+                    });
+            if let Some(what) = bad {
+                ws.trial = Some(st);
+                return Err(StepError::NonFinite { time: t + dt, what });
+            }
+        }
+        // Keep the azimuth in [0, 2π) so that long runs keep full precision.
+        st.x[self.layout.azimuth] = st.x[self.layout.azimuth].rem_euclid(2.0 * PI);
+        st.time = state.time + h;
+        std::mem::swap(state, &mut st);
+        ws.trial = Some(st);
+        ws.clamp_events += clamps;
+        Ok(())
+    }
+
+    /// Evaluates the sections and the derivative at `st` into `ws.sections` and `ws.rate`,
+    /// unless they already hold exactly that evaluation; returns whether the momentum closure
+    /// was clamped.
+    pub(super) fn evaluate(&self, inp: &RotorInputs, st: &RotorState, ws: &mut Workspace) -> bool {
+        if ws.key.matches(&self.params, inp, st, ws.elastic_generation) {
+            return ws.key.clamped;
+        }
+        let (clamped, totals) = self.rhs_into(inp, &st.x, st, ws, false);
+        let generation = ws.elastic_generation;
+        ws.key.store(&self.params, inp, st, generation);
+        ws.key.clamped = clamped;
+        ws.key.totals = totals;
+        clamped
+    }
+
+    /// The derivative at the Heun predictor `x` (other states from `st`) into `ws.rate2`; the
+    /// section results then belong to no state of record.
+    pub(super) fn evaluate_predictor(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        st: &RotorState,
+        ws: &mut Workspace,
+    ) -> bool {
+        ws.key.valid = false;
+        self.rhs_into(inp, x, st, ws, true).0
+    }
+
+    /// [`Self::rhs`] at `x` (other states from `st`) into `ws.rate`, or `ws.rate2` if `second`.
+    pub(super) fn rhs_into(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        st: &RotorState,
+        ws: &mut Workspace,
+        second: bool,
+    ) -> (bool, RotorTotals) {
+        let mut dx = std::mem::take(if second { &mut ws.rate2 } else { &mut ws.rate });
+        let r = self.rhs(
+            inp,
+            x,
+            &st.stall,
+            &st.events,
+            &st.vortex,
+            &ws.elastic,
+            &mut dx,
+            &mut ws.sections,
+            &mut ws.inflow,
+        );
+        *(if second { &mut ws.rate2 } else { &mut ws.rate }) = dx;
+        r
+    }
+
+    /// Outputs at `state` (the evaluation of the right-hand side, reused by the next step when it
+    /// starts from this state with the same inputs).
+    pub fn outputs(
+        &self,
+        inp: &RotorInputs,
+        state: &RotorState,
+        ws: &mut Workspace,
+        out: &mut RotorOutputs,
+    ) {
+        self.evaluate(inp, state, ws);
+        let totals = ws.key.totals;
+        let g = &self.params.geometry;
+        let tip = self.tip_speed(inp);
+        let area = PI * g.radius * g.radius;
+        out.totals = totals;
+        out.ct = totals.thrust / (self.params.rho * area * tip * tip);
+        out.power = inp.omega * totals.torque;
+        let l = self.layout;
+        let si = &state.x[l.inflow..l.inflow + l.n_inflow];
+        out.inflow_mean = self.params.inflow.mean(si) / tip;
+        out.inflow_states.clear();
+        out.inflow_states.extend(si.iter().map(|v| v / tip));
+        out.azimuth = state.x[l.azimuth].rem_euclid(2.0 * PI);
+        out.sections.clear();
+        out.sections.extend_from_slice(&ws.sections);
+        out.flap.clear();
+        // Hub moments: rigid blades pass the lift moments to the hub; hinged blades only the
+        // hinge-spring moments K_β β_q (same signs: a blade held up on the advancing side rolls
+        // the hub like lift there).
+        match &self.params.flap {
+            None => {
+                out.hub_roll = totals.hub_roll;
+                out.hub_pitch = totals.hub_pitch;
+            }
+            Some(f) => {
+                let (mut roll, mut pitch) = (0.0, 0.0);
+                for q in 0..g.n_blades {
+                    let beta = state.x[l.flap + 2 * q];
+                    out.flap.push(beta);
+                    let psi = state.x[l.azimuth] + 2.0 * PI * q as f64 / g.n_blades as f64;
+                    let (sn, cs) = psi.sin_cos();
+                    roll += f.spring * beta * sn;
+                    pitch -= f.spring * beta * cs;
+                }
+                out.hub_roll = roll;
+                out.hub_pitch = pitch;
+            }
+        }
+    }
+}

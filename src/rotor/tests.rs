@@ -1,0 +1,303 @@
+//! Unit tests of the rotor (oracles: momentum theory, the section theory, invariants).
+
+use super::*;
+use crate::airfoil::AirfoilTable;
+use crate::section::stall::N_STALL;
+use inflow::InflowModel;
+use std::f64::consts::PI;
+
+pub(crate) fn default_rotor() -> Rotor {
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    Rotor::new(RotorParams::nasa_langley(4, 10), t)
+}
+
+/// Hover, uniform momentum inflow: the steady state is λ = √(C_T/2) (momentum theory) —
+/// exactly, since the dynamic uniform model's equilibrium is that balance.
+#[test]
+fn hover_initial_state_is_momentum_theory() {
+    let rotor = default_rotor();
+    let inp = RotorInputs::default();
+    let mut ws = rotor.workspace();
+    let s = rotor.initial_state(&inp, 0.0, &mut ws);
+    let mut out = RotorOutputs::default();
+    rotor.outputs(&inp, &s, &mut ws, &mut out);
+    let ideal = (out.ct / 2.0).sqrt();
+    assert!(
+        (out.inflow_mean / ideal - 1.0).abs() < 1e-9,
+        "{} {}",
+        out.inflow_mean,
+        ideal
+    );
+    // Hover is axisymmetric: no hub moments.
+    assert!(out.totals.hub_roll.abs() < 1e-9 * out.totals.thrust);
+}
+
+/// Stepping from the steady state stays there (hover, all blades identical).
+#[test]
+fn hover_is_an_equilibrium_of_the_dynamics() {
+    let rotor = default_rotor();
+    let inp = RotorInputs::default();
+    let mut ws = rotor.workspace();
+    let mut s = rotor.initial_state(&inp, 0.0, &mut ws);
+    let v0 = s.x[1];
+    rotor.advance(&inp, &mut s, 0.1, &mut ws).unwrap();
+    assert!((s.x[1] / v0 - 1.0).abs() < 1e-9);
+    assert!((s.time - 0.1).abs() < 1e-15);
+}
+
+/// The section model's attached-flow increments in the rotor: hover with θ_1s, so that
+/// θ̇ = Ω θ_1s cos ψ and θ̈ = −Ω² θ_1s sin ψ, U̇ = φ̇ = 0. About the quarter chord (a = −½)
+/// airloads-2d.md §2.1 gives ΔC_L = 2π f_L α' + π(α' + ½ α'') and ΔC_M from L̄_1, checked
+/// here against the closed form with α' = b θ̇/U, α'' = (b/U)² θ̈.
+#[test]
+fn unsteady_increments_follow_the_section_theory() {
+    let mut rotor = default_rotor();
+    let inp = RotorInputs {
+        cyclic_sin: 0.05,
+        ..RotorInputs::default()
+    };
+    let mut ws = rotor.workspace();
+    let mut st = rotor.initial_state(&inp, 0.0, &mut ws);
+    st.x[0] = 0.3;
+    let mut on = RotorOutputs::default();
+    rotor.outputs(&inp, &st, &mut ws, &mut on);
+    rotor.params.unsteady_sections = false;
+    let mut off = RotorOutputs::default();
+    rotor.outputs(&inp, &st, &mut ws, &mut off);
+    let b = 0.5 * rotor.params.geometry.chord;
+    for (i, (a, q)) in on.sections.iter().zip(&off.sections).enumerate() {
+        let psi = st.x[0] + 2.0 * PI * (i / 10) as f64 / 4.0;
+        let u = a.kin.speed;
+        let rate = b / u * inp.omega * inp.cyclic_sin * psi.cos();
+        let acc = (b / u).powi(2) * (-inp.omega * inp.omega * inp.cyclic_sin * psi.sin());
+        let f_l = rotor.airfoil.derived(a.kin.mach).lift_slope / (2.0 * PI);
+        let want_cl = 2.0 * PI * f_l * rate + PI * (rate + 0.5 * acc);
+        // C_M,c/4 = (−L̄_1 − ½L̄_0)/2 with L̄_1 = −π(f_L α' − ½α') + (π/8)α''.
+        let l1 = -PI * (f_l * rate - 0.5 * rate) + PI / 8.0 * acc;
+        let want_cm = (-l1 - 0.5 * want_cl) / 2.0;
+        assert!((a.coeffs.cl - q.coeffs.cl - want_cl).abs() < 1e-12, "{i}");
+        assert!((a.coeffs.cm - q.coeffs.cm - want_cm).abs() < 1e-12, "{i}");
+        assert!(want_cl.abs() > 1e-4);
+    }
+}
+
+#[test]
+fn low_speed_blend_is_smooth_and_bounded() {
+    let ob = 7.3;
+    assert_eq!(low_speed_blend(0.0, ob), 0.0);
+    assert_eq!(low_speed_blend(2.0 * ob, ob), 0.0);
+    assert_eq!(low_speed_blend(4.0 * ob, ob), 1.0);
+    assert_eq!(low_speed_blend(100.0, ob), 1.0);
+    assert!((low_speed_blend(3.0 * ob, ob) - 0.5).abs() < 1e-15);
+}
+
+fn stall_rotor() -> Rotor {
+    let mut r = default_rotor();
+    r.params.stall = Some(
+        serde_json::from_str(include_str!("../../resources/naca0012_rotor_stall.json")).unwrap(),
+    );
+    r
+}
+
+/// Hover is steady, so the stall filters sit at their quasi-static values and the loads
+/// are those of the quasi-static (table) rotor.
+#[test]
+fn stall_layer_is_quasi_static_in_hover() {
+    let inp = RotorInputs {
+        collective: 14f64.to_radians(),
+        ..RotorInputs::default()
+    };
+    let (a, b) = (default_rotor(), stall_rotor());
+    let (mut wa, mut wb) = (a.workspace(), b.workspace());
+    let (mut sa, mut sb) = (
+        a.initial_state(&inp, 0.0, &mut wa),
+        b.initial_state(&inp, 0.0, &mut wb),
+    );
+    a.advance(&inp, &mut sa, 0.02, &mut wa).unwrap();
+    b.advance(&inp, &mut sb, 0.02, &mut wb).unwrap();
+    let (mut oa, mut ob) = (RotorOutputs::default(), RotorOutputs::default());
+    a.outputs(&inp, &sa, &mut wa, &mut oa);
+    b.outputs(&inp, &sb, &mut wb, &mut ob);
+    assert!(
+        (ob.totals.thrust / oa.totals.thrust - 1.0).abs() < 1e-6,
+        "{} {}",
+        ob.totals.thrust,
+        oa.totals.thrust
+    );
+}
+
+/// Forward flight at μ ≈ 0.35 with a high collective (16°): the retreating side exceeds the static
+/// CL max (dynamic overshoot), which the quasi-static rotor cannot do, and everything stays
+/// finite.
+#[test]
+fn stall_layer_gives_dynamic_overshoot_on_the_retreating_side() {
+    let inp = RotorInputs {
+        v_inf: 66.75,
+        shaft_angle: (-5.7f64).to_radians(),
+        collective: 16f64.to_radians(),
+        cyclic_cos: 0.3f64.to_radians(),
+        cyclic_sin: (-6.8f64).to_radians(),
+        ..RotorInputs::default()
+    };
+    let overshoot = |r: &Rotor| {
+        let mut ws = r.workspace();
+        let mut s = r.initial_state(&inp, 0.0, &mut ws);
+        let mut out = RotorOutputs::default();
+        let (mut over, mut psi_at) = (f64::MIN, 0.0);
+        for k in 0..300 {
+            r.advance(&inp, &mut s, 2e-4, &mut ws).unwrap();
+            r.outputs(&inp, &s, &mut ws, &mut out);
+            if k > 150 {
+                for (i, sec) in out.sections.iter().enumerate() {
+                    let clmax = r.airfoil.derived(sec.kin.mach).cl_max;
+                    if sec.coeffs.cl - clmax > over {
+                        over = sec.coeffs.cl - clmax;
+                        psi_at = (s.x[0] + 2.0 * PI * (i / 10) as f64 / 4.0).rem_euclid(2.0 * PI);
+                    }
+                    assert!(sec.coeffs.cl.is_finite() && sec.coeffs.cm.is_finite());
+                }
+            }
+        }
+        (over, psi_at)
+    };
+    let (over, psi_at) = overshoot(&stall_rotor());
+    let (over_qs, _) = overshoot(&default_rotor());
+    println!("quasi-static rotor: largest CL above the static CL max {over_qs:.3}");
+    println!(
+        "largest CL above the static CL max: {over:.3} at psi = {:.0} deg",
+        psi_at.to_degrees()
+    );
+    assert!(over > over_qs + 0.03, "{over} vs {over_qs}");
+    assert!(
+        psi_at > PI,
+        "overshoot on the retreating side, got psi = {}",
+        psi_at.to_degrees()
+    );
+}
+
+/// Peters–He, hover: the initial state (steady solution of the azimuth-averaged loads) is an
+/// equilibrium of the mean and axisymmetric states, and λ_m/√(C_T/2) is within the 0.4–1.2 %
+/// that the finite radial expansion leaves (rotor-inflow.md §7).
+#[test]
+fn peters_he_hover_initial_state_is_steady() {
+    let mut p = RotorParams::nasa_langley(4, 10);
+    p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    let rotor = Rotor::new(p, t);
+    let inp = RotorInputs::default();
+    let mut ws = rotor.workspace();
+    let s = rotor.initial_state(&inp, 0.0, &mut ws);
+    let mut dx = vec![0.0; rotor.layout.len];
+    let mut scratch = ws.inflow.clone();
+    let _ = rotor.rhs(
+        &inp,
+        &s.x,
+        &s.stall,
+        &s.events,
+        &s.vortex,
+        &ElasticInputs::default(),
+        &mut dx,
+        &mut ws.sections,
+        &mut scratch,
+    );
+    let mut out = RotorOutputs::default();
+    rotor.outputs(&inp, &s, &mut ws, &mut out);
+    let ratio = out.inflow_mean / (out.ct / 2.0).sqrt();
+    assert!((ratio - 1.0).abs() < 0.02, "{ratio}");
+    // States (0,1), (0,3), (0,5): steady; the m = Q = 4 harmonic is forced by the blade sum
+    // (blade-locked 4/rev inflow) and starts its own transient.
+    assert!(dx[1..4].iter().all(|d| d.abs() < 1e-3), "{dx:?}");
+}
+
+/// Negative thrust in hover (collective −8°): momentum theory gives an upwash of the same
+/// magnitude, λ = −√(|C_T|/2) — the reason the momentum floor acts on |V_T| and not as the
+/// one-sided clamp λ ≥ λ_floor of rotor-inflow.md §3.5 (documented deviation).
+#[test]
+fn negative_thrust_hover_is_momentum_theory() {
+    let rotor = default_rotor();
+    let inp = RotorInputs {
+        collective: (-8f64).to_radians(),
+        ..RotorInputs::default()
+    };
+    let mut ws = rotor.workspace();
+    let s = rotor.initial_state(&inp, 0.0, &mut ws);
+    let mut out = RotorOutputs::default();
+    rotor.outputs(&inp, &s, &mut ws, &mut out);
+    assert!(out.ct < 0.0);
+    assert!(
+        (out.inflow_mean / -(out.ct.abs() / 2.0).sqrt() - 1.0).abs() < 1e-9,
+        "{} {}",
+        out.inflow_mean,
+        out.ct
+    );
+}
+
+/// Radial coupling `Convect`: a stall vortex produced in one segment (Γ_s = 1 there, 0
+/// elsewhere) is carried along the radial flow and decays — downstream segments see it,
+/// upstream ones do not, and reversing U_R reverses the direction. The steady profile decays
+/// downstream by the upwind ratio 1/(1 + Δr/L) per segment, the first-order approximation
+/// of the continuous solution's exp(−Δr/L), L = |U_R| T_v (asserted to the upwind error
+/// (Δr/L)²/2 of one segment).
+#[test]
+fn radial_coupling_convects_the_stall_vortex_downstream() {
+    let r = stall_rotor();
+    assert_eq!(r.params.radial_coupling, RadialCoupling::Convect);
+    let p = r.params.stall.clone().unwrap();
+    let inp = RotorInputs::default();
+    let mut ws = r.workspace();
+    let mut st = r.initial_state(&inp, 0.0, &mut ws);
+    assert_eq!(st.vortex.len(), 40);
+    let (u, b) = (150.0, 0.5 * r.params.geometry.chord);
+    let dr = r.segments.dr[0];
+    let decay = p.pulse_omega * u / b;
+    for sign in [1.0, -1.0] {
+        // U_R chosen so that Δr/L = 0.2 (L = U_R T_v, T_v = 1/decay).
+        let ur = sign * decay * dr / 0.2;
+        for s in ws.sections.iter_mut() {
+            s.stall_active = true;
+            s.kin.speed = u;
+            s.kin.ur = ur;
+            s.slow_down = 1.0;
+        }
+        st.stall.fill(0.0);
+        st.vortex.fill(0.0);
+        st.stall[4 * N_STALL + 4] = 1.0; // blade 1, segment 5
+        for _ in 0..2000 {
+            r.convect_vortex(&p, &mut st, 1e-5, &ws);
+        }
+        let g = &st.vortex[0..10];
+        println!("U_R {ur:+.0} m/s: g = {g:.4?}");
+        let (down, up): (Vec<usize>, Vec<usize>) = if sign > 0.0 {
+            ((5..10).collect(), (0..4).collect())
+        } else {
+            ((0..4).rev().collect(), (5..10).collect())
+        };
+        assert!(up.iter().all(|&k| g[k] == 0.0), "nothing upstream");
+        // In the source segment the balance of relaxation and outflow:
+        // g = (Δr/L)/(1 + Δr/L) = 1/6.
+        assert!((g[4] - 1.0 / 6.0).abs() < 1e-9);
+        let mut prev = g[4];
+        for &k in &down {
+            let ratio = g[k] / prev;
+            assert!((ratio - 1.0 / 1.2).abs() < 1e-9, "{ratio}");
+            assert!((ratio - (-0.2f64).exp()).abs() < 0.2f64.powi(2) / 2.0);
+            prev = g[k];
+        }
+        // The other blades carry nothing.
+        assert!(st.vortex[10..].iter().all(|&x| x == 0.0));
+    }
+}
+
+/// Without the convect option the rotor carries no vortex field and each section's own
+/// secondary-stall lift is its loss (the strip model).
+#[test]
+fn no_vortex_field_without_convection() {
+    let mut r = stall_rotor();
+    r.params.radial_coupling = RadialCoupling::SweepOnly;
+    let inp = RotorInputs::default();
+    let mut ws = r.workspace();
+    let st = r.initial_state(&inp, 0.0, &mut ws);
+    assert!(st.vortex.is_empty());
+}

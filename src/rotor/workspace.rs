@@ -1,0 +1,126 @@
+//! Scratch space of a rotor ([`Workspace`]): the per-section results of the last evaluation,
+//! the derivative buffers of the integrator, the inflow solve's scratch, the held structural
+//! inputs and the evaluation cache key (a step that starts where the outputs were just read
+//! reuses that evaluation).
+
+use super::kinematics::RotorInputs;
+use super::loads::RotorTotals;
+use super::model::Rotor;
+use super::params::{ElasticInputs, RotorParams};
+use super::state::{RotorState, SectionResult};
+use crate::section::stall::StallEvents;
+
+/// Scratch space for a rotor: RK4 stages and the per-section results of the last evaluation.
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    pub(super) sections: Vec<SectionResult>,
+    /// Derivative at the start of the step and at the Heun predictor.
+    pub(super) rate: Vec<f64>,
+    pub(super) rate2: Vec<f64>,
+    pub(super) x: Vec<f64>,
+    pub(super) trial: Option<RotorState>,
+    pub(super) inflow: InflowScratch,
+    /// Number of right-hand-side evaluations at which the momentum closure hit its floor.
+    pub clamp_events: u64,
+    /// Structural inputs per section, held (like the rotor inputs) over the next steps; empty
+    /// vectors = rigid blades. Set them with [`Workspace::set_elastic`].
+    pub(super) elastic: ElasticInputs,
+    pub(super) elastic_generation: u64,
+    /// What `sections` and `rate` were last evaluated at: a step that starts where the outputs
+    /// were just read (the usual co-simulation pattern) reuses that evaluation.
+    pub(super) key: EvalKey,
+}
+
+#[derive(Debug, Clone, Default)]
+pub(super) struct EvalKey {
+    pub(super) valid: bool,
+    /// The parameters too: they are public and tunable (ρ, a∞) between steps.
+    pub(super) params: Option<RotorParams>,
+    pub(super) inputs: Option<RotorInputs>,
+    pub(super) x: Vec<f64>,
+    pub(super) stall: Vec<f64>,
+    pub(super) events: Vec<StallEvents>,
+    pub(super) vortex: Vec<f64>,
+    pub(super) elastic_generation: u64,
+    pub(super) clamped: bool,
+    pub(super) totals: RotorTotals,
+}
+
+impl EvalKey {
+    pub(super) fn matches(
+        &self,
+        p: &RotorParams,
+        inp: &RotorInputs,
+        st: &RotorState,
+        generation: u64,
+    ) -> bool {
+        self.valid
+            && self.inputs.as_ref() == Some(inp)
+            && self.params.as_ref() == Some(p)
+            && self.elastic_generation == generation
+            && self.x == st.x
+            && self.stall == st.stall
+            && self.events == st.events
+            && self.vortex == st.vortex
+    }
+
+    pub(super) fn store(
+        &mut self,
+        p: &RotorParams,
+        inp: &RotorInputs,
+        st: &RotorState,
+        generation: u64,
+    ) {
+        self.valid = true;
+        if self.params.as_ref() != Some(p) {
+            self.params = Some(p.clone());
+        }
+        self.inputs = Some(*inp);
+        self.elastic_generation = generation;
+        self.x.clone_from(&st.x);
+        self.stall.clone_from(&st.stall);
+        self.events.clone_from(&st.events);
+        self.vortex.clone_from(&st.vortex);
+    }
+}
+
+impl Workspace {
+    /// Sets the per-section structural inputs (lengths Q·K, or empty for rigid blades).
+    pub fn set_elastic(&mut self, e: &ElasticInputs) {
+        if &self.elastic != e {
+            self.elastic.clone_from(e);
+            self.elastic_generation += 1;
+        }
+    }
+}
+
+/// Scratch of the inflow right-hand side (forcing vector, matrix for the L solve).
+#[derive(Debug, Clone, Default)]
+pub struct InflowScratch {
+    pub(super) tau: Vec<f64>,
+    pub(super) mat: (Vec<f64>, Vec<f64>),
+}
+
+impl Rotor {
+    pub fn workspace(&self) -> Workspace {
+        let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
+        Workspace {
+            sections: vec![SectionResult::default(); n],
+            rate: vec![0.0; self.layout.len],
+            rate2: vec![0.0; self.layout.len],
+            x: vec![0.0; self.layout.len],
+            trial: None,
+            elastic: ElasticInputs::default(),
+            elastic_generation: 0,
+            key: EvalKey::default(),
+            inflow: InflowScratch {
+                tau: vec![0.0; self.layout.n_inflow],
+                mat: (
+                    Vec::with_capacity(self.layout.n_inflow * self.layout.n_inflow),
+                    Vec::with_capacity(self.layout.n_inflow * self.layout.n_inflow),
+                ),
+            },
+            clamp_events: 0,
+        }
+    }
+}
