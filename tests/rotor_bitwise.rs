@@ -216,7 +216,11 @@ fn check(name: &str, rec: Record) {
     if std::env::var_os("ROTOR_BITWISE_BLESS").is_some() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(&path, &bits).unwrap();
-        println!("{name}: wrote {} values to {}", rec.values.len(), path.display());
+        println!(
+            "{name}: wrote {} values to {}",
+            rec.values.len(),
+            path.display()
+        );
         return;
     }
     let stored = std::fs::read(&path).unwrap_or_else(|e| {
@@ -386,5 +390,8 @@ fn quasi_steady_pitt_peters_is_bitwise_unchanged() {
         cyclic_sin: (-6.8f64).to_radians(),
         ..RotorInputs::default()
     };
-    check("pitt_peters_quasi_steady", run(&r, 2, 60, 30, |_| inp, |_| None));
+    check(
+        "pitt_peters_quasi_steady",
+        run(&r, 2, 60, 30, |_| inp, |_| None),
+    );
 }
