@@ -1,0 +1,166 @@
+//! The rotor kernel through the Rust API, without the FMU layer: microseconds per internal step
+//! of `Rotor::advance` (+ `Rotor::outputs` every communication step of rev/90, as the FMU does),
+//! for the UH-60A-size and NASA model rotors of `benches/realtime.rs` at 4 × 20 with the FMU
+//! defaults (Peters–He 15, full stall model, radial coupling `Convect`), and a per-phase split
+//! measured by switching the phases off one at a time (stall layer → quasi-static table;
+//! Peters–He → uniform inflow; attached-flow unsteady terms off). A driver for `perf record` too:
+//! `cargo bench --bench kernel -- <n>` runs the UH-60A case for n communication steps.
+
+use rotor_airloads::airfoil::AirfoilTable;
+use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, UniformInflow};
+use rotor_airloads::rotor::{GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams};
+use std::f64::consts::PI;
+use std::time::Instant;
+
+fn table() -> AirfoilTable {
+    AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap()
+}
+
+fn fmu_defaults(geometry: GeometryParams) -> RotorParams {
+    let mut p = RotorParams::nasa_langley(geometry.n_blades, geometry.n_segments);
+    p.geometry = geometry;
+    p.inflow = InflowModel::PetersHe(PetersHe::new(4));
+    p.stall =
+        Some(serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap());
+    p
+}
+
+fn uh60a() -> (RotorParams, RotorInputs) {
+    let g = GeometryParams {
+        n_blades: 4,
+        n_segments: 20,
+        radius: 8.18,
+        chord: 0.527,
+        root_cutout: 0.2,
+        twist: (-16f64).to_radians(),
+    };
+    let inp = RotorInputs {
+        omega: 27.0,
+        v_inf: 0.23 * 27.0 * 8.18,
+        shaft_angle: (-5f64).to_radians(),
+        collective: 9f64.to_radians(),
+        cyclic_cos: 0.0,
+        cyclic_sin: (-6f64).to_radians(),
+    };
+    (fmu_defaults(g), inp)
+}
+
+fn nasa() -> (RotorParams, RotorInputs) {
+    let inp = RotorInputs {
+        v_inf: 43.86,
+        shaft_angle: (-3.04f64).to_radians(),
+        collective: 8.16f64.to_radians(),
+        cyclic_cos: 1.52f64.to_radians(),
+        cyclic_sin: (-4.13f64).to_radians(),
+        ..RotorInputs::default()
+    };
+    (fmu_defaults(GeometryParams::nasa_langley(4, 20)), inp)
+}
+
+/// Wall seconds per internal step over `revs` revolutions (after one revolution of warm-up);
+/// `moving`: the collective changes at every communication point.
+fn time_per_step(p: &RotorParams, inp: &RotorInputs, revs: f64, moving: bool) -> f64 {
+    let r = Rotor::new(p.clone(), table());
+    let mut ws = r.workspace();
+    let mut st = r.initial_state(inp, 0.0, &mut ws);
+    let mut out = RotorOutputs::default();
+    let rev = 2.0 * PI / inp.omega;
+    let h = rev / 90.0;
+    let per_comm = ((inp.omega * h / p.max_azimuth_step).ceil() as usize).max(1);
+    let run = |n: usize, st: &mut _, ws: &mut _, out: &mut _| {
+        for k in 0..n {
+            let mut i = *inp;
+            if moving {
+                i.collective += 0.01 * (0.3 * k as f64).sin();
+            }
+            r.advance(&i, st, h, ws).unwrap();
+            r.outputs(&i, st, ws, out);
+        }
+    };
+    run(90, &mut st, &mut ws, &mut out);
+    let n = (revs * 90.0).round() as usize;
+    let t0 = Instant::now();
+    run(n, &mut st, &mut ws, &mut out);
+    let wall = t0.elapsed().as_secs_f64();
+    std::hint::black_box(&out);
+    wall / (n * per_comm) as f64
+}
+
+/// Median of `n` measurements.
+fn median(mut f: impl FnMut() -> f64, n: usize) -> f64 {
+    let mut v: Vec<f64> = (0..n).map(|_| f()).collect();
+    v.sort_by(f64::total_cmp);
+    v[n / 2]
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    if let Some(n) = args.first().and_then(|a| a.parse::<usize>().ok()) {
+        // Profiling driver: the UH-60A case for n communication steps of 4° (after the initial
+        // state), for `perf record` / `perf stat`.
+        let (p, inp) = uh60a();
+        let r = Rotor::new(p, table());
+        let mut ws = r.workspace();
+        let mut st = r.initial_state(&inp, 0.0, &mut ws);
+        let mut out = RotorOutputs::default();
+        let h = 2.0 * PI / inp.omega / 90.0;
+        let t0 = Instant::now();
+        for _ in 0..n {
+            r.advance(&inp, &mut st, h, &mut ws).unwrap();
+            r.outputs(&inp, &st, &mut ws, &mut out);
+        }
+        let wall = t0.elapsed().as_secs_f64();
+        println!(
+            "{n} steps, {:.2} us per step, CT {:.6e}",
+            wall / n as f64 * 1e6,
+            out.ct
+        );
+        return;
+    }
+    println!("kernel benchmark (Rust API, one core; median of 5 runs of 20 revolutions)");
+    println!(
+        "{:<34} {:>9} {:>14} {:>12} {:>12} {:>12} {:>12}",
+        "case", "max step", "us/step", "stall layer", "Peters-He", "unsteady", "rest"
+    );
+    for (name, (p0, inp)) in [
+        ("UH-60A size 4x20", uh60a()),
+        ("NASA model rotor 4x20", nasa()),
+    ] {
+        for (deg, moving) in [(4.0f64, false), (2.0, false), (4.0, true)] {
+            let mut p = p0.clone();
+            p.max_azimuth_step = deg.to_radians();
+            let full = median(|| time_per_step(&p, &inp, 20.0, moving), 5);
+            let mut q = p.clone();
+            q.stall = None;
+            let no_stall = median(|| time_per_step(&q, &inp, 20.0, moving), 5);
+            let mut u = p.clone();
+            u.inflow = InflowModel::Uniform(UniformInflow::default());
+            let uniform = median(|| time_per_step(&u, &inp, 20.0, moving), 5);
+            let mut a = q.clone();
+            a.unsteady_sections = false;
+            let quasi = median(|| time_per_step(&a, &inp, 20.0, moving), 5);
+            println!(
+                "{:<34} {:>7.0}°{} {:>14.2} {:>12.2} {:>12.2} {:>12.2} {:>12.2}",
+                name,
+                deg,
+                if moving { "*" } else { " " },
+                full * 1e6,
+                (full - no_stall) * 1e6,
+                (full - uniform) * 1e6,
+                (no_stall - quasi) * 1e6,
+                quasi * 1e6,
+            );
+        }
+    }
+    println!("(* = the collective changes at every communication point; the phase columns are the");
+    println!(
+        " time saved by switching that phase off: stall layer -> quasi-static table, Peters-He"
+    );
+    println!(
+        " -> uniform inflow, attached-flow unsteady terms off (without stall); rest = kinematics,"
+    );
+    println!(" table look-up, loads, totals and the integrator of the quasi-steady uniform-inflow rotor)");
+}
