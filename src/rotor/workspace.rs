@@ -46,6 +46,12 @@ pub(super) struct EvalKey {
     pub(super) totals: RotorTotals,
 }
 
+/// Bitwise equality of two f64 slices.
+#[inline]
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
 impl EvalKey {
     pub(super) fn matches(
         &self,
@@ -54,14 +60,18 @@ impl EvalKey {
         st: &RotorState,
         generation: u64,
     ) -> bool {
+        // Cheapest and most likely to differ first: x holds the azimuth, which moves with every
+        // step, so a miss costs one comparison; the parameters (a few hundred numbers) last.
+        // The state vectors compare bit for bit (a memcmp the compiler vectorises; stricter than
+        // `==` only for ±0 and NaN, where an evaluation at the other bit pattern may differ).
         self.valid
-            && self.inputs.as_ref() == Some(inp)
-            && self.params.as_ref() == Some(p)
             && self.elastic_generation == generation
-            && self.x == st.x
-            && self.stall == st.stall
+            && same_bits(&self.x, &st.x)
+            && self.inputs.as_ref() == Some(inp)
+            && same_bits(&self.vortex, &st.vortex)
+            && same_bits(&self.stall, &st.stall)
             && self.events == st.events
-            && self.vortex == st.vortex
+            && self.params.as_ref() == Some(p)
     }
 
     pub(super) fn store(
