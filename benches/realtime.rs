@@ -6,6 +6,13 @@
 //! pulse, radial coupling), at the default 4° and at a 2° maximum azimuth step. Each
 //! communication step (rev/90) is a co-simulation step as an importer makes it: fmi2DoStep, then
 //! fmi2GetReal of the thrust, the hub moments and CL of every section. `cargo bench --bench realtime`.
+//!
+//! Baseline column: with `ROTOR_BENCH_BASELINE=DIR`, where DIR holds `RotorAirloads_4x10.fmu` and
+//! `RotorAirloads_4x20.fmu` packaged from another commit (e.g. a `git worktree` of the commit to
+//! compare with, `cargo run --release -q -p fmu-pack -- --blades 4 --segments 20 --out
+//! DIR/RotorAirloads_4x20.fmu`), every case is also timed with the baseline FMU, alternating
+//! baseline and current run three times each and taking the medians, so that both figures come
+//! from the same run on the same (shared, noisy) machine; the speed-up column is their ratio.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -113,6 +120,7 @@ fn run(
 }
 
 fn main() {
+    let baseline = std::env::var_os("ROTOR_BENCH_BASELINE").map(PathBuf::from);
     let cases = [
         Case {
             name: "NASA model rotor (R 0.86 m, 2113 rpm, mu 0.23)",
@@ -142,12 +150,24 @@ fn main() {
     ];
     println!("realtime benchmark (one core, release build; FMU defaults: Peters-He 15 states, full stall model, radial coupling; DoStep + GetReal of thrust, hub moments and all CL every rev/90)");
     println!(
-        "{:<48} {:>5} {:>10} {:>10} {:>12} {:>14} {:>10}",
-        "case", "segs", "max step", "sim s", "us/step", "us/revolution", "RTF"
+        "{:<48} {:>5} {:>10} {:>10} {:>12} {:>14} {:>10} {:>12} {:>10} {:>9}",
+        "case",
+        "segs",
+        "max step",
+        "sim s",
+        "us/step",
+        "us/revolution",
+        "RTF",
+        "base us/step",
+        "base RTF",
+        "speed-up"
     );
     println!("(* = the collective changes at every communication point)");
     for segs in [10usize, 20] {
         let path = fmu(segs);
+        let base_path = baseline
+            .as_ref()
+            .map(|d| d.join(format!("RotorAirloads_4x{segs}.fmu")));
         for c in &cases {
             for (max_deg, moving) in [(4.0f64, false), (2.0, false), (4.0, true)] {
                 let max_step = max_deg.to_radians();
@@ -155,9 +175,38 @@ fn main() {
                 let sim = 20.0 * rev;
                 let h = rev / 90.0;
                 let _ = run(&path, c, max_step, moving, 2.0 * rev, h); // warm-up
-                let (wall, thrust, steps) = run(&path, c, max_step, moving, sim, h);
+                                                                       // Alternate baseline and current runs (three each, medians).
+                let mut base = None;
+                let mut cur = Vec::new();
+                let mut last = (0.0, 0);
+                for _ in 0..3 {
+                    if let Some(b) = &base_path {
+                        let (w, _, _) = run(b, c, max_step, moving, sim, h);
+                        base.get_or_insert_with(Vec::new).push(w);
+                    }
+                    let (w, thrust, steps) = run(&path, c, max_step, moving, sim, h);
+                    cur.push(w);
+                    last = (thrust, steps);
+                }
+                let median = |mut v: Vec<f64>| {
+                    v.sort_by(f64::total_cmp);
+                    v[v.len() / 2]
+                };
+                let (wall, (thrust, steps)) = (median(cur), last);
+                let base_cols = match base {
+                    Some(b) => {
+                        let bw = median(b);
+                        format!(
+                            "{:>12.2} {:>10.1} {:>8.2}x",
+                            bw / steps as f64 * 1e6,
+                            sim / bw,
+                            bw / wall
+                        )
+                    }
+                    None => String::new(),
+                };
                 println!(
-                    "{:<48} {:>5} {:>7.0}°{} {:>10.3} {:>12.2} {:>14.1} {:>10.1}   (thrust {:.0} N)",
+                    "{:<48} {:>5} {:>7.0}°{} {:>10.3} {:>12.2} {:>14.1} {:>10.1} {}   (thrust {:.0} N)",
                     c.name,
                     4 * segs,
                     max_deg,
@@ -166,6 +215,7 @@ fn main() {
                     wall / steps as f64 * 1e6,
                     wall / 20.0 * 1e6,
                     sim / wall,
+                    base_cols,
                     thrust
                 );
             }

@@ -128,13 +128,16 @@ impl Rotor {
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
-            // Σ_k L_qk w_ki for each state i, then one trig factor per state and blade.
+            // Σ_k L_qk w_ki for each state i (summed over k in order; slices without bounds
+            // checks, so the update of the n states vectorises), then one trig factor per state
+            // and blade.
             let mut acc = [0.0f64; 64];
-            for k in 0..nk {
-                let l = sections[q * nk + k].load.f_normal;
-                let row = &self.force_weight[k * n..(k + 1) * n];
-                for i in 0..n {
-                    acc[i] += l * row[i];
+            let acc = &mut acc[..n];
+            let blade = &sections[q * nk..(q + 1) * nk];
+            for (s, row) in blade.iter().zip(self.force_weight.chunks_exact(n)) {
+                let l = s.load.f_normal;
+                for (a, w) in acc.iter_mut().zip(row) {
+                    *a += l * w;
                 }
             }
             for i in 0..n {
