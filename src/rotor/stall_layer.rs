@@ -123,7 +123,9 @@ impl Rotor {
     /// into `s` (whose kinematics are set). `wb` = low-speed blend × semichord, `unsteady` the
     /// attached-flow increments (ΔC_L, ΔC_M), `held` the section's filter states, `vortex` its
     /// convected vortex lift (radial coupling `Convect`).
-    #[inline]
+    // Always inlined into the kernel's section loop: as a call (the compiler's choice with
+    // `#[inline]`) its nine arguments went through memory, +1.2 % instructions per step.
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub(super) fn stall_section(
         &self,
