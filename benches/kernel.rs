@@ -4,7 +4,7 @@
 //! defaults (Peters–He 15, full stall model, radial coupling `Convect`), and a per-phase split
 //! measured by switching the phases off one at a time (stall layer → quasi-static table;
 //! Peters–He → uniform inflow; attached-flow unsteady terms off). A driver for `perf record` too:
-//! `cargo bench --bench kernel -- <n>` runs the UH-60A case for n communication steps.
+//! `cargo bench --bench kernel -- <n> [moving]` runs the UH-60A case for n communication steps.
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, UniformInflow};
@@ -100,7 +100,9 @@ fn main() {
         .collect();
     if let Some(n) = args.first().and_then(|a| a.parse::<usize>().ok()) {
         // Profiling driver: the UH-60A case for n communication steps of 4° (after the initial
-        // state), for `perf record` / `perf stat`.
+        // state), for `perf record` / callgrind; a second argument `moving` changes the
+        // collective at every communication point.
+        let moving = args.get(1).is_some_and(|a| a == "moving");
         let (p, inp) = uh60a();
         let r = Rotor::new(p, table());
         let mut ws = r.workspace();
@@ -108,9 +110,13 @@ fn main() {
         let mut out = RotorOutputs::default();
         let h = 2.0 * PI / inp.omega / 90.0;
         let t0 = Instant::now();
-        for _ in 0..n {
-            r.advance(&inp, &mut st, h, &mut ws).unwrap();
-            r.outputs(&inp, &st, &mut ws, &mut out);
+        for k in 0..n {
+            let mut i = inp;
+            if moving {
+                i.collective += 0.01 * (0.3 * k as f64).sin();
+            }
+            r.advance(&i, &mut st, h, &mut ws).unwrap();
+            r.outputs(&i, &st, &mut ws, &mut out);
         }
         let wall = t0.elapsed().as_secs_f64();
         println!(

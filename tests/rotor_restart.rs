@@ -2,9 +2,10 @@
 //! a 2° collective step, stepped at the default 4° against a 0.25° reference, in hover and at
 //! μ 0.23 with the FMU defaults (Peters–He 15, full stall model, radial coupling). The thrust error
 //! over the two revolutions after the step, as a fraction of the thrust change the step causes,
-//! must stay within what the Heun restart achieved (0.1 % hover, 0.6 % μ 0.23, measured when it
-//! was introduced) — the bound is set just above those figures. Run with `--nocapture` for the
-//! numbers.
+//! must stay within what the Heun restart achieved (0.046 % hover, 0.555 % μ 0.23 measured here;
+//! 0.1 % / 0.6 % when it was introduced) — the bounds are set just above those figures. The
+//! shifted-history restart that replaced it (issue 13, one evaluation with the new inputs)
+//! measured 0.027 % / 0.553 %. Run with `--nocapture` for the numbers.
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
@@ -98,10 +99,10 @@ fn collective_step_restart_keeps_the_response_accurate() {
 /// Inputs that change at every communication point (the benchmark's collective sinusoid,
 /// 0.57° amplitude, period 21 communication steps): the restart runs at every step, so the
 /// integrator is effectively the restart method. The thrust at 4° steps stays within 0.3 % of
-/// the 0.25° reference's thrust range (peak to peak): Heun measured 0.14 %; the one-evaluation
-/// alternatives tried in issue 13 gave 1.0 % (explicit Euler restart, first order when every step
-/// restarts) and 0.55 % (Adams–Bashforth carrying the history across the change, which gives
-/// 0.9 % on the collective step above).
+/// the 0.25° reference's thrust range (peak to peak): the shifted-history restart measured
+/// 0.23 %, the Heun restart before it 0.14 %; the other one-evaluation restarts tried in issue 13
+/// gave 1.0 % (explicit Euler, first order when every step restarts) and 0.55 % (Adams–Bashforth
+/// carrying the unshifted history across the change, 0.9 % on the collective step above).
 #[test]
 fn inputs_changing_every_step_stay_accurate() {
     let base = RotorInputs {

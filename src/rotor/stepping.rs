@@ -82,13 +82,16 @@ impl Rotor {
     /// * advances the stall filters exactly over the step ([`Self::advance_stall`]);
     /// * advances ψ, the inflow states (and any other states in `x`) with the variable-step
     ///   second-order Adams–Bashforth formula x += dt[(1 + r/2) f_n − (r/2) f_{n−1}],
-    ///   r = dt/dt_{n−1}, whose history lives in the state (so save/restore stays exact). With no
-    ///   history — the first step, or inputs changed at a communication point — it takes a Heun
-    ///   step (two evaluations) and does not extrapolate the stall forcing across the change.
-    ///   Measured on a 2° collective step (hover and μ 0.23, 4° steps against 0.25°): the restart
-    ///   keeps the thrust within 0.1–0.6 % of the response, carrying the history across the jump
-    ///   gave 1.5–2 %. The price: a co-simulation whose inputs change at every communication point
-    ///   pays two evaluations for the first internal step of each.
+    ///   r = dt/dt_{n−1}, whose history lives in the state (so save/restore stays exact). When the
+    ///   inputs changed at the communication point, the history is shifted by the jump,
+    ///   f_{n−1} + f(x_n, u) − f(x_n, u_old), with f(x_n, u_old) the evaluation the outputs at the
+    ///   end of the last step came from (cached; evaluated if the master did not read them, so the
+    ///   result does not depend on it), and the stall forcing is not extrapolated across the
+    ///   change. With no history at all (the first step) it takes a Heun step (two evaluations).
+    ///   tests/rotor_restart.rs: on a 2° collective step (4° steps against 0.25°) the thrust stays
+    ///   within 0.05 % (hover) and 0.6 % (μ 0.23) of the response, and within 0.2 % of its range
+    ///   when the collective changes at every communication point — as with the Heun restart it
+    ///   replaces, at one evaluation with the new inputs instead of two.
     ///
     /// One evaluation per step instead of RK4's four: the section evaluation is the whole cost,
     /// and the inflow dynamics are slow on the step (rate·dt ≤ ½ is enforced in `substeps`).
@@ -108,11 +111,24 @@ impl Rotor {
         let len = self.layout.len;
         for i in 0..n {
             let t = state.time + i as f64 * dt;
+            let same_inputs = st.history.inputs.as_ref() == Some(inp);
+            let history = st.history.valid && st.history.rate.len() == len;
+            // Inputs changed at this communication point: the derivative at the start with the
+            // old inputs, f(x_n, u_old) — the evaluation the outputs of the last step were read
+            // from, so in co-simulation the cache holds it — into rate2 (see the shifted
+            // history below). Diagnostics (clamps) count only the evaluations with `inp`.
+            let shifted = match st.history.inputs {
+                Some(old) if history && !same_inputs => {
+                    self.evaluate(&old, &st, ws);
+                    ws.rate2.clone_from(&ws.rate);
+                    true
+                }
+                _ => false,
+            };
             if self.evaluate(inp, &st, ws) {
                 clamps += 1;
             }
-            let same_inputs = st.history.inputs.as_ref() == Some(inp);
-            let multistep = st.history.valid && same_inputs && st.history.rate.len() == len;
+            let multistep = history && same_inputs;
             // Stall filters over [t, t + dt] from the evaluation at t.
             if !same_inputs {
                 st.history.deficiency.clear();
@@ -123,6 +139,16 @@ impl Rotor {
                 let (a, b) = (1.0 + 0.5 * r, 0.5 * r);
                 for k in 0..len {
                     st.x[k] += dt * (a * ws.rate[k] - b * st.history.rate[k]);
+                }
+            } else if shifted {
+                // Adams–Bashforth with the history shifted by the input jump: f_{n−1} + (f_n −
+                // f_n,old) stands for the derivative the new inputs would have given at x_{n−1},
+                // so the formula becomes x += dt[f_n + (r/2)(f_n,old − f_{n−1})] — the new
+                // derivative plus the trend of the old inputs between two states, second order
+                // for small and large changes alike, with one evaluation with the new inputs.
+                let r = dt / st.history.dt;
+                for k in 0..len {
+                    st.x[k] += dt * (ws.rate[k] + 0.5 * r * (ws.rate2[k] - st.history.rate[k]));
                 }
             } else {
                 // Heun: predictor, then the trapezoidal corrector with the derivative there.
