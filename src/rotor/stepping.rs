@@ -1,6 +1,7 @@
 //! The time stepping: the number of internal steps of a communication step, the one-evaluation
-//! second-order integrator ([`Rotor::advance`]: Adams–Bashforth 2 on `x`, Heun at a restart,
-//! the stall filters advanced exactly) and the cached evaluation of the right-hand side.
+//! second-order integrator ([`Rotor::advance`]: Adams–Bashforth 2 on `x`, Heun at the first
+//! step, the history shifted by an input jump, the stall filters advanced exactly), the cached
+//! evaluation of the right-hand side and the outputs.
 
 use super::inflow::{mass_flow, InflowModel};
 use super::kinematics::RotorInputs;

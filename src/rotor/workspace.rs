@@ -14,7 +14,8 @@ use crate::section::stall::StallEvents;
 #[derive(Debug, Clone)]
 pub struct Workspace {
     pub(super) sections: Vec<SectionResult>,
-    /// Derivative at the start of the step and at the Heun predictor.
+    /// Derivative at the start of the step, and at the Heun predictor (first step) or with the
+    /// old inputs (the shifted-history restart).
     pub(super) rate: Vec<f64>,
     pub(super) rate2: Vec<f64>,
     pub(super) x: Vec<f64>,
