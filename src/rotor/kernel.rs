@@ -43,7 +43,18 @@ impl Rotor {
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let mut totals = RotorTotals::default();
         let b = 0.5 * g.chord;
-        for q in 0..nq {
+        // Per-segment constants as slices of exactly K entries, and each blade's sections as a
+        // slice of K: indexing them by j < K needs no bounds check in the loop below.
+        let seg = &self.segments;
+        let (seg_r, seg_twist, seg_rbar, seg_dr) = (
+            &seg.r[..nk],
+            &seg.twist[..nk],
+            &seg.rbar[..nk],
+            &seg.dr[..nk],
+        );
+        let has_elastic = elastic.twist.len() == nq * nk;
+        let omega_b = inp.omega * b;
+        for (q, blade) in sections[..nq * nk].chunks_exact_mut(nk).enumerate() {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
             let mut w = [0.0; 64];
@@ -53,12 +64,12 @@ impl Rotor {
             } else {
                 (0.0, 0.0)
             };
-            let has_elastic = elastic.twist.len() == nq * nk;
-            for j in 0..nk {
+            let flap_up = vx * beta * trig[1].0;
+            for (j, s) in blade.iter_mut().enumerate() {
                 let i = q * nk + j;
                 // §2.2: U_P += r β̇ + V_x β cos ψ (flap); structural motion as given.
                 let mut motion = Motion {
-                    dup: self.segments.r[j] * beta_dot + vx * beta * trig[1].0,
+                    dup: seg_r[j] * beta_dot + flap_up,
                     ..Motion::default()
                 };
                 if has_elastic {
@@ -67,15 +78,14 @@ impl Rotor {
                     motion.dup += elastic.v_normal[i];
                     motion.dut = elastic.v_inplane[i];
                 }
-                let s = &mut sections[i];
                 s.kin = kinematics::section(
                     inp,
                     vx,
                     vz,
                     trig[1],
-                    self.segments.r[j],
-                    self.segments.twist[j],
-                    self.induced_w(&w, j, self.segments.rbar[j]),
+                    seg_r[j],
+                    seg_twist[j],
+                    self.induced_w(&w, j, seg_rbar[j]),
                     self.params.speed_of_sound,
                     &motion,
                 );
@@ -83,7 +93,7 @@ impl Rotor {
                 s.alpha_eff = s.kin.alpha;
                 let forward = s.kin.ut > 0.0 && s.kin.alpha.abs() <= 0.5 * PI;
                 let w = if forward {
-                    low_speed_blend(s.kin.speed, inp.omega * b)
+                    low_speed_blend(s.kin.speed, omega_b)
                 } else {
                     0.0
                 };
@@ -123,7 +133,7 @@ impl Rotor {
                     }
                 }
                 s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
-                totals.add(&s.load, self.segments.r[j], self.segments.dr[j], trig[1]);
+                totals.add(&s.load, seg_r[j], seg_dr[j], trig[1]);
             }
         }
         totals

@@ -47,6 +47,59 @@ pub(super) struct EvalKey {
     pub(super) totals: RotorTotals,
 }
 
+/// Bitwise equality of two event arrays, field by field without a branch per field (the derived
+/// `==` short-circuits on each of the 13 fields of every section: 3.6 k of the 6.3 k instructions
+/// of a cache hit). The destructuring names every field, so a field added to [`StallEvents`]
+/// fails to compile here instead of being left out of the cache key. The f64 fields compare bit
+/// for bit, as the state vectors do.
+#[inline]
+fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
+    #[inline(always)]
+    fn bits(e: &StallEvents) -> ([u64; 8], u32, [bool; 4]) {
+        let StallEvents {
+            armed,
+            above,
+            q_star,
+            pulse_start,
+            pulse_end,
+            pulse_force,
+            hyst_on,
+            hyst_weight,
+            pulses,
+            reverse,
+            last_rate,
+            last_alpha,
+            pulse_clock,
+        } = *e;
+        (
+            [
+                q_star.to_bits(),
+                pulse_start.to_bits(),
+                pulse_end.to_bits(),
+                pulse_force.to_bits(),
+                hyst_weight.to_bits(),
+                last_rate.to_bits(),
+                last_alpha.to_bits(),
+                pulse_clock.to_bits(),
+            ],
+            pulses,
+            [armed, above, hyst_on, reverse],
+        )
+    }
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| {
+            let ((fx, nx, bx), (fy, ny, by)) = (bits(x), bits(y));
+            let mut diff = (nx ^ ny) as u64;
+            for k in 0..8 {
+                diff |= fx[k] ^ fy[k];
+            }
+            for k in 0..4 {
+                diff |= (bx[k] ^ by[k]) as u64;
+            }
+            diff == 0
+        })
+}
+
 /// Bitwise equality of two f64 slices.
 #[inline]
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
@@ -71,7 +124,7 @@ impl EvalKey {
             && self.inputs.as_ref() == Some(inp)
             && same_bits(&self.vortex, &st.vortex)
             && same_bits(&self.stall, &st.stall)
-            && self.events == st.events
+            && same_events(&self.events, &st.events)
             && self.params.as_ref() == Some(p)
     }
 
