@@ -169,7 +169,14 @@ impl Rotor {
             st.history.dt = dt;
             st.history.inputs = Some(*inp);
             st.history.valid = true;
-            let bad =
+            // A branch-free scan first (it vectorises; `position` stops to test every value),
+            // the position only when something is not finite.
+            const EXP: u64 = 0x7ff0_0000_0000_0000; // all-ones exponent: ±∞ or NaN
+            let all_finite =
+                |v: &[f64]| !v.iter().fold(false, |acc, x| acc | (x.to_bits() & EXP == EXP));
+            let bad = if all_finite(&st.x) && all_finite(&st.stall) {
+                None
+            } else {
                 st.x.iter()
                     .position(|v| !v.is_finite())
                     .map(|k| format!("state {k}"))
@@ -178,7 +185,8 @@ impl Rotor {
                             .iter()
                             .position(|v| !v.is_finite())
                             .map(|k| format!("stall state {k}"))
-                    });
+                    })
+            };
             if let Some(what) = bad {
                 ws.trial = Some(st);
                 return Err(StepError::NonFinite { time: t + dt, what });
