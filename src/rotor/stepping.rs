@@ -172,8 +172,10 @@ impl Rotor {
             // A branch-free scan first (it vectorises; `position` stops to test every value),
             // the position only when something is not finite.
             const EXP: u64 = 0x7ff0_0000_0000_0000; // all-ones exponent: ±∞ or NaN
-            let all_finite =
-                |v: &[f64]| !v.iter().fold(false, |acc, x| acc | (x.to_bits() & EXP == EXP));
+            let all_finite = |v: &[f64]| {
+                !v.iter()
+                    .fold(false, |acc, x| acc | (x.to_bits() & EXP == EXP))
+            };
             let bad = if all_finite(&st.x) && all_finite(&st.stall) {
                 None
             } else {
