@@ -219,8 +219,8 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     // delay and passage time of the vortex (Beddoes–Leishman's T_vl ≈ 11 semichords for NACA
     // 0012), the filter frequency (ζ_v 0.7 fixed: the decay rate ≥ 0.21 per semichord) and the
     // centre-of-pressure travel (B-L: 0.4 of the chord; at most the trailing edge, 0.75).
-    ("lev_gain", 0.0, 60.0),
-    ("lev_delay", 0.0, 10.0),
+    ("lev_gain", 0.0, 100.0),
+    ("lev_delay", 0.0, 20.0),
     ("lev_length", 3.0, 15.0),
     ("lev_omega", 0.3, 2.0),
     ("lev_cp", 0.1, 0.75),

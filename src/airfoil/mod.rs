@@ -330,6 +330,11 @@ fn mach_from_file_name(p: &Path) -> Option<f64> {
     })
 }
 
+/// A fall of CL below its running maximum that counts as the static stall break (see
+/// [`derive`]): well above the tabulation noise of measured polars (±0.01–0.02), well below
+/// any stall (NACA 0012: 0.3 or more).
+pub const STALL_BREAK: f64 = 0.04;
+
 /// Derives α_0, C_lα, α_ss, CL_max and C_M0 from one Mach table.
 fn derive(cl: &Curve, cm: &Curve) -> Derived {
     let (al, v) = (cl.alphas(), cl.values());
@@ -365,16 +370,27 @@ fn derive(cl: &Curve, cm: &Curve) -> Derived {
         // Too coarse near α_0: secant through the neighbours.
         (cl.eval(alpha0 + win) - cl.eval(alpha0 - win)) / (2.0 * win)
     };
-    // Static stall: first local maximum of CL above α_0 (the tabulated point), and the first
-    // local minimum below.
+    // Static stall: the CL maximum above α_0 (the tabulated point) that the first lift break
+    // ends, a fall of more than STALL_BREAK below the running maximum; likewise below α_0.
+    // A measured polar has wiggles of a few hundredths (S809 at Re 1e6: 0.94 at 10.1°, 0.93
+    // at 11.2°, then rising to 1.03 at 15.2° before the break to 0.67), which are no stall:
+    // the first local maximum there put α_ss at 10.1°, below the loop's rearm angle.
     let i0 = al.iter().position(|&a| a > alpha0).unwrap_or(0);
     let mut ip = i0;
-    while ip + 1 < al.len() && v[ip + 1] >= v[ip] {
-        ip += 1;
+    for j in i0..al.len() {
+        if v[j] > v[ip] {
+            ip = j;
+        } else if v[j] < v[ip] - STALL_BREAK {
+            break;
+        }
     }
     let mut im = i0.saturating_sub(1);
-    while im >= 1 && v[im - 1] <= v[im] {
-        im -= 1;
+    for j in (0..i0).rev() {
+        if v[j] < v[im] {
+            im = j;
+        } else if v[j] > v[im] + STALL_BREAK {
+            break;
+        }
     }
     Derived {
         alpha0,

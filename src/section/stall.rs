@@ -76,7 +76,8 @@ pub struct StallParams {
     pub lev: bool,
     /// Vortex lift per unit pitch rate at the stall crossing, F_v = lev_gain · q*.
     pub lev_gain: f64,
-    /// Semichords from the stall crossing to the vortex's start over the chord.
+    /// Semichords from the stall crossing to the vortex's start over the chord, over which
+    /// its forcing builds up smoothly (the vortex gathers vorticity from the crossing on).
     pub lev_delay: f64,
     /// Semichords the vortex takes to cross the chord (Beddoes–Leishman's T_vl).
     pub lev_length: f64,
@@ -466,9 +467,28 @@ impl StallParams {
         }
     }
 
+    /// The forcing window w(ξ) of the vortex: the smooth build-up s²(3 − 2s),
+    /// s = (ξ + T_d)/T_d, over the delay T_d from the stall crossing (ξ = −T_d), then 1 while
+    /// the vortex is over the chord (0 ≤ ξ < T_vl), then 0. The build-up replaces the earlier
+    /// step at ξ = 0, whose filtered response put a corner in the lift (Glasgow 05014061 at
+    /// 20°): the vortex gathers vorticity from the crossing on, and w is C¹ there and at ξ = 0.
+    #[inline]
+    pub fn lev_window(&self, xi: f64) -> f64 {
+        if xi >= self.lev_length {
+            0.0
+        } else if xi >= 0.0 {
+            1.0
+        } else if self.lev_delay > 0.0 && xi > -self.lev_delay {
+            let s = (xi + self.lev_delay) / self.lev_delay;
+            s * s * (3.0 - 2.0 * s)
+        } else {
+            0.0
+        }
+    }
+
     /// d/dτ of the vortex states: the clock runs at u while the vortex is on the chord or
-    /// waiting; Γ_v'' = u²ω_v²(F_v w(ξ) − Γ_v) − 2ζ_v ω_v u Γ_v', with the window
-    /// w = 1 for 0 ≤ ξ < T_vl (the vortex feeds lift while it is over the chord).
+    /// building up; Γ_v'' = u²ω_v²(F_v w(ξ) − Γ_v) − 2ζ_v ω_v u Γ_v', with the window
+    /// w of [`Self::lev_window`] (the vortex feeds lift while it forms and crosses the chord).
     #[inline]
     pub fn lev_rhs(&self, x: &[f64], u: f64, f_d: f64, dx: &mut [f64]) {
         if !self.lev {
@@ -476,8 +496,7 @@ impl StallParams {
             return;
         }
         let xi = x[2];
-        let on = xi >= 0.0 && xi < self.lev_length;
-        let f = if on { x[3] } else { 0.0 };
+        let f = x[3] * self.lev_window(xi);
         let w = self.lev_omega / f_d;
         dx[0] = u * x[1];
         dx[1] = u * (w * w * (f - x[0]) - 2.0 * self.lev_zeta * w * x[1]);
@@ -486,9 +505,11 @@ impl StallParams {
     }
 
     /// Advances the vortex states over a distance dσ exactly (for a caller with large steps,
-    /// like the rotor's [`Self::advance_exact`]): the forcing is piecewise constant in σ, so
-    /// the step is split where the vortex clock passes 0 and T_vl and each piece is the exact
-    /// 2 × 2 transition.
+    /// like the rotor's [`Self::advance_exact`]): the forcing is a cubic in σ during the
+    /// build-up and constant after it, so the step is split where the vortex clock passes 0
+    /// and T_vl and each piece is the exact 2 × 2 transition of the deviation from the
+    /// polynomial particular solution g_p = f − α f' + (α² − β) f'' + (2αβ − α³) f'''
+    /// (α = a/r, β = 1/r: (D² + aD + r)⁻¹ r expanded to third order, exact for a cubic).
     pub fn lev_advance_exact(&self, x: &mut [f64], dsigma: f64, f_d: f64) {
         if !self.lev {
             return;
@@ -499,16 +520,17 @@ impl StallParams {
         let mut left = dsigma;
         while left > 0.0 {
             let xi = x[2];
-            let (f, seg) = if xi < 0.0 {
-                (0.0, left.min(-xi))
+            let (seg, (p0, dp0), (p1, dp1)) = if xi < 0.0 {
+                let seg = left.min(-xi);
+                (seg, self.lev_particular(xi, r, a, x[3]), self.lev_particular(xi + seg, r, a, x[3]))
             } else if xi < len {
-                (x[3], left.min(len - xi))
+                (left.min(len - xi), (x[3], 0.0), (x[3], 0.0))
             } else {
-                (0.0, left)
+                (left, (0.0, 0.0), (0.0, 0.0))
             };
-            let (g, c) = exact_pair(x[0] - f, x[1], r, a, seg);
-            x[0] = g + f;
-            x[1] = c;
+            let (g, c) = exact_pair(x[0] - p0, x[1] - dp0, r, a, seg);
+            x[0] = g + p1;
+            x[1] = c + dp1;
             if xi < 0.0 && seg >= -xi {
                 x[2] = 0.0;
             } else if xi < len {
@@ -516,6 +538,28 @@ impl StallParams {
             }
             left -= seg;
         }
+    }
+
+    /// The particular solution (g_p, g_p') of g'' + a g' + r g = r F w(ξ) during the build-up
+    /// (−T_d ≤ ξ < 0, where w is the cubic of [`Self::lev_window`]); see
+    /// [`Self::lev_advance_exact`].
+    fn lev_particular(&self, xi: f64, r: f64, a: f64, force: f64) -> (f64, f64) {
+        let d = self.lev_delay;
+        if d <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let s = ((xi + d) / d).clamp(0.0, 1.0);
+        let f0 = force * s * s * (3.0 - 2.0 * s);
+        let f1 = force * 6.0 * s * (1.0 - s) / d;
+        let f2 = force * (6.0 - 12.0 * s) / (d * d);
+        let f3 = force * -12.0 / (d * d * d);
+        let (al, be) = (a / r, 1.0 / r);
+        let c2 = al * al - be;
+        let c3 = 2.0 * al * be - al * al * al;
+        (
+            f0 - al * f1 + c2 * f2 + c3 * f3,
+            f1 - al * f2 + c2 * f3,
+        )
     }
 
     /// Lift gain and moment of the vortex: (Γ_v, −x_cp Γ_v) with the centre of pressure
