@@ -463,6 +463,23 @@ mod tests {
         assert_eq!(d.cm0, 0.0);
     }
 
+    /// The static stall angle is the first lift break, not a tabulation wiggle: the S809
+    /// polar (Re 1e6, OSU) dips from 0.94 at 10.1° to 0.93 at 11.2°, rises to its maximum
+    /// 1.03 at 15.2° and breaks to 0.67 at 20° (data/osu-s809/README.md): α_ss = 15.2°.
+    /// Below α_0 the wiggle at −6.2° (−0.61, then −0.58) is passed too: the minimum −0.80 at −16.2°.
+    #[test]
+    fn static_stall_is_the_first_lift_break() {
+        let t = AirfoilTable::from_str(
+            "S809_AD15_static.csv",
+            include_str!("../../data/osu-s809/S809_AD15_static.csv"),
+        )
+        .unwrap();
+        let d = t.derived(0.0);
+        assert!((d.alpha_stall.to_degrees() - 15.2).abs() < 1e-9, "{d:?}");
+        assert!((d.cl_max - 1.03).abs() < 1e-12);
+        assert!((d.alpha_stall_neg.to_degrees() + 16.2).abs() < 1e-9, "{d:?}");
+    }
+
     #[test]
     fn mach_interpolation_is_linear_and_held_outside() {
         let t = table();

@@ -796,6 +796,49 @@ mod tests {
         assert!((m_end + 0.5 * 0.4).abs() < 1e-15);
     }
 
+    /// The vortex forcing builds up smoothly: the window is C¹ (value and slope continuous at
+    /// the crossing ξ = −T_d and at ξ = 0), so the vortex lift's second derivative
+    /// Γ_v'' = ω²(F w − Γ_v) − 2ζω Γ_v' is continuous: no corner in the lift. The earlier step
+    /// window made Γ_v'' jump by ω² F at ξ = 0 (here 0.81 · 0.6 = 0.49).
+    #[test]
+    fn vortex_forcing_builds_up_without_a_jump() {
+        let p = StallParams {
+            lev: true,
+            lev_gain: 30.0,
+            lev_delay: 5.0,
+            lev_length: 6.0,
+            lev_omega: 0.9,
+            lev_zeta: 0.7,
+            ..StallParams::default()
+        };
+        let eps = 1e-7;
+        for edge in [-5.0, 0.0] {
+            let (below, above) = (p.lev_window(edge - eps), p.lev_window(edge + eps));
+            assert!((above - below).abs() < 1e-6, "{edge}: {below} {above}");
+            let slope = |x: f64| (p.lev_window(x + eps) - p.lev_window(x - eps)) / (2.0 * eps);
+            assert!(slope(edge - 2e-4).abs() < 1e-3 && slope(edge + 2e-4).abs() < 1e-3);
+        }
+        assert_eq!(p.lev_window(-2.5), 0.5);
+        // Along a vortex passage at u = 1: the largest change of Γ_v'' over one step of 1e-3.
+        let mut x = [0.0; N_LEV];
+        p.lev_rest(&mut x);
+        p.lev_onset(&mut x, 0.02);
+        let h = 1e-3;
+        let mut prev: Option<f64> = None;
+        let mut jump: f64 = 0.0;
+        while x[2] < 5.5 {
+            let mut d = [0.0; N_LEV];
+            p.lev_rhs(&x, 1.0, 1.0, &mut d);
+            if let Some(q) = prev {
+                jump = jump.max((d[1] - q).abs());
+            }
+            prev = Some(d[1]);
+            p.lev_advance_exact(&mut x, h, 1.0);
+        }
+        // Smooth: Γ_v''' is bounded (≈ ω² F · 1.5/T_d), so a step of 1e-3 changes Γ_v'' by ~1e-4.
+        assert!(jump < 1e-3, "{jump}");
+    }
+
     /// The exact vortex step over a distance that spans the delay, the passage and the decay
     /// agrees with fine RK4 of the vortex right-hand side.
     #[test]
