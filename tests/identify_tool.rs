@@ -277,14 +277,15 @@ fn problem_from_provenance(file: &str) -> (Problem, StallParams, serde_json::Val
 
 /// Every stored fit reproduces the errors its provenance records (the same deterministic
 /// evaluation: to 1e-9), and the contract fits reach the levels reported in docs/model.md §4
-/// (the targets where they are met; the misses — Glasgow CL 0.072 vs 0.07, S809 — are
-/// asserted at their measured level so that a regression shows).
+/// (the targets: every one is met since the static stall angle is the first lift
+/// break and the vortex builds up smoothly; the 23012A loops, which have no target, at their
+/// measured level so that a regression shows).
 #[test]
 fn stored_fits_reproduce_their_errors() {
     let files = [
         ("resources/naca0012_stall.json", [0.06, 0.08]),
-        ("docs/fits/glasgow_05014061.json", [0.075, 0.06]),
-        ("docs/fits/osu_s809_C10l100AM20.json", [0.125, 0.085]),
+        ("docs/fits/glasgow_05014061.json", [0.07, 0.08]),
+        ("docs/fits/osu_s809_C10l100AM20.json", [0.10, 0.07]),
         ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
         ("docs/fits/glasgow_23012_02010351.json", [0.045, 0.085]),
         // Light stall: the CM range is 0.11, and the slow filter the previous fit used (r0 0.05)
