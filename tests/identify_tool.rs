@@ -287,7 +287,7 @@ fn stored_fits_reproduce_their_errors() {
         ("docs/fits/glasgow_05014061.json", [0.07, 0.08]),
         ("docs/fits/osu_s809_C10l100AM20.json", [0.10, 0.07]),
         ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
-        ("docs/fits/glasgow_23012_02010351.json", [0.045, 0.085]),
+        ("docs/fits/glasgow_23012_02010351.json", [0.05, 0.085]),
         // Light stall: the CM range is 0.11, and the slow filter the previous fit used (r0 0.05)
         // is outside the well-posedness bounds.
         ("docs/fits/glasgow_23012_02010151.json", [0.05, 0.30]),

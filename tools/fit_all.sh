@@ -3,7 +3,7 @@
 # (default fit: the whole model, staged inside the bounds, no start file), the prediction
 # checks, the rotor candidate, and the loop figures. Writes resources/naca0012_stall.json (the
 # shipped NACA 0012 defaults), docs/fits/*.json, docs/fits/predictions.txt, docs/figures/*.png.
-# About 10 minutes on 2 cores. Usage: tools/fit_all.sh (from anywhere).
+# Also the multi-loop fits and the primary + vortex cross-predictions. About 15 minutes on 2 cores. Usage: tools/fit_all.sh (from anywhere).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 D=data
@@ -44,6 +44,22 @@ fit $G151 --out docs/fits/glasgow_23012_02010151.json
   $ID $MC --start docs/fits/glasgow_05014061.json --evaluate-only
 } > docs/fits/predictions.txt
 cat docs/fits/predictions.txt
+# Multi-loop fits (identify --cases: cost = mean of the per-loop costs, every loop's errors
+# printed): both NACA 23012A loops at once, and McAlister 10022 + Glasgow 05014061 (two
+# symmetric NACA sections, each on its own table).
+fit $G351 --cases docs/fits/cases/naca23012_02010151.json --out docs/fits/multi_naca23012.json
+fit $MC --cases docs/fits/cases/glasgow_05014061.json --out docs/fits/multi_mcalister_glasgow.json
+# Fewer free parameters: primary + vortex only (11 constants, no secondary pulse), fitted on one
+# 23012A loop, predicting the other.
+PV="--start tools/data/start_primary_vortex.json --fit r0,r2,a0,a2,e2,e_m2,lev_gain,lev_delay,lev_length,lev_omega,lev_cp --iters 500 --restarts 1"
+fit $G351 $PV --out docs/fits/glasgow_23012_02010351_primary_vortex.json
+fit $G151 $PV --out docs/fits/glasgow_23012_02010151_primary_vortex.json
+{
+  echo "## NACA 23012A 02010151 with the 02010351 primary + vortex fit (no pulse)"
+  $ID $G151 --start docs/fits/glasgow_23012_02010351_primary_vortex.json --evaluate-only
+  echo "## NACA 23012A 02010351 with the 02010151 primary + vortex fit (no pulse)"
+  $ID $G351 --start docs/fits/glasgow_23012_02010151_primary_vortex.json --evaluate-only
+} >> docs/fits/predictions.txt
 # Rotor candidate: the rotor's stall path drives the primary filters and the secondary pulse,
 # not (yet) the leading-edge vortex, so its candidate is the McAlister fit without the vortex,
 # started from the present rotor default. Not installed: see docs/model.md §4.

@@ -378,7 +378,9 @@ fn derive(cl: &Curve, cm: &Curve) -> Derived {
     let i0 = al.iter().position(|&a| a > alpha0).unwrap_or(0);
     let mut ip = i0;
     for j in i0..al.len() {
-        if v[j] > v[ip] {
+        // `>=`: on a flat top the last point, as the first-local-maximum rule had it (NACA
+        // 0012 at M 0.5: 1.000 from 12° to 14°, α_ss 14°), so no other table changes.
+        if v[j] >= v[ip] {
             ip = j;
         } else if v[j] < v[ip] - STALL_BREAK {
             break;
@@ -386,7 +388,7 @@ fn derive(cl: &Curve, cm: &Curve) -> Derived {
     }
     let mut im = i0.saturating_sub(1);
     for j in (0..i0).rev() {
-        if v[j] < v[im] {
+        if v[j] <= v[im] {
             im = j;
         } else if v[j] > v[im] + STALL_BREAK {
             break;
