@@ -128,7 +128,8 @@ pub struct Derived {
     pub alpha0: f64,
     /// Lift-curve slope C_lα (1/rad), least squares over the tabulated points within ±6° of α_0.
     pub lift_slope: f64,
-    /// Static stall angle α_ss (rad): the angle of the first CL maximum above α_0.
+    /// Static stall angle α_ss (rad): the angle of the CL maximum above α_0 that the first lift
+    /// break (a fall of more than [`STALL_BREAK`]) ends.
     pub alpha_stall: f64,
     /// CL at α_ss.
     pub cl_max: f64,
