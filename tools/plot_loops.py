@@ -101,6 +101,9 @@ def main():
                     os.path.join(fits, f"glasgow_23012_{case}.json"), files, cols=("cn", "cm"))
         loop_figure(f"glasgow_23012_{case}_predicted.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
                     os.path.join(fits, f"glasgow_23012_{other}.json"), files, cols=("cn", "cm"), what=f"prediction from {other}")
+        # One parameter set for both loops (identify --cases, tools/fit_all.sh).
+        loop_figure(f"glasgow_23012_{case}_multi.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
+                    os.path.join(fits, "multi_naca23012.json"), files, cols=("cn", "cm"), what="joint fit of both loops")
     print("wrote", ", ".join(sorted(os.listdir(OUT))))
 
 
