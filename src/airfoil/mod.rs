@@ -480,7 +480,10 @@ mod tests {
         let d = t.derived(0.0);
         assert!((d.alpha_stall.to_degrees() - 15.2).abs() < 1e-9, "{d:?}");
         assert!((d.cl_max - 1.03).abs() < 1e-12);
-        assert!((d.alpha_stall_neg.to_degrees() + 16.2).abs() < 1e-9, "{d:?}");
+        assert!(
+            (d.alpha_stall_neg.to_degrees() + 16.2).abs() < 1e-9,
+            "{d:?}"
+        );
     }
 
     #[test]

@@ -522,7 +522,11 @@ impl StallParams {
             let xi = x[2];
             let (seg, (p0, dp0), (p1, dp1)) = if xi < 0.0 {
                 let seg = left.min(-xi);
-                (seg, self.lev_particular(xi, r, a, x[3]), self.lev_particular(xi + seg, r, a, x[3]))
+                (
+                    seg,
+                    self.lev_particular(xi, r, a, x[3]),
+                    self.lev_particular(xi + seg, r, a, x[3]),
+                )
             } else if xi < len {
                 (left.min(len - xi), (x[3], 0.0), (x[3], 0.0))
             } else {
@@ -556,10 +560,7 @@ impl StallParams {
         let (al, be) = (a / r, 1.0 / r);
         let c2 = al * al - be;
         let c3 = 2.0 * al * be - al * al * al;
-        (
-            f0 - al * f1 + c2 * f2 + c3 * f3,
-            f1 - al * f2 + c2 * f3,
-        )
+        (f0 - al * f1 + c2 * f2 + c3 * f3, f1 - al * f2 + c2 * f3)
     }
 
     /// Lift gain and moment of the vortex: (Γ_v, −x_cp Γ_v) with the centre of pressure
