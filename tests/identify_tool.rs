@@ -370,3 +370,46 @@ fn glasgow_fit_has_a_second_lift_rise() {
     );
     assert!(rise >= 0.1, "{rise}");
 }
+
+/// The joint fit of both NACA 23012A loops (`identify --cases`, docs/fits/multi_naca23012.json)
+/// reproduces the per-loop errors its provenance records on each loop (to 1e-9), and on each
+/// loop it beats the prediction from the other loop's own fit in normal force (docs/model.md
+/// §4: 02010351 0.061 against 0.104, 02010151 0.055 against 0.064).
+#[test]
+fn joint_naca23012_fit_reproduces_its_per_loop_errors() {
+    let (_, joint, prov) = problem_from_provenance("docs/fits/multi_naca23012.json");
+    let cases = prov["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 2);
+    for (i, (own, other)) in [
+        (
+            "docs/fits/glasgow_23012_02010351.json",
+            "docs/fits/glasgow_23012_02010151.json",
+        ),
+        (
+            "docs/fits/glasgow_23012_02010151.json",
+            "docs/fits/glasgow_23012_02010351.json",
+        ),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (problem, _, _) = problem_from_provenance(own);
+        let (_, errs) = problem.evaluate(&joint);
+        let stored = cases[i]["errors"].as_array().unwrap();
+        for ((col, u, d), s) in errs.iter().zip(stored) {
+            let e = combined(*u, *d);
+            println!("joint fit on {own}: {col} {e:.4}");
+            assert_eq!(s["column"].as_str().unwrap(), col);
+            assert!(
+                (e - s["combined"].as_f64().unwrap()).abs() < 1e-9,
+                "{own} {col}"
+            );
+        }
+        let (_, predictor, _) = problem_from_provenance(other);
+        let (_, pred) = problem.evaluate(&predictor);
+        assert!(
+            combined(errs[0].1, errs[0].2) < combined(pred[0].1, pred[0].2),
+            "{own}: {errs:?} vs {pred:?}"
+        );
+    }
+}
