@@ -3,7 +3,7 @@
 # (default fit: the whole model, staged inside the bounds, no start file), the prediction
 # checks, the rotor candidate, and the loop figures. Writes resources/naca0012_stall.json (the
 # shipped NACA 0012 defaults), docs/fits/*.json, docs/fits/predictions.txt, docs/figures/*.png.
-# Also the multi-loop fits and the primary + vortex cross-predictions. About 15 minutes on 2 cores. Usage: tools/fit_all.sh (from anywhere).
+# Also the multi-loop fits and the primary + vortex cross-predictions. About 6–10 minutes on 2 cores. Usage: tools/fit_all.sh (from anywhere).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 D=data
