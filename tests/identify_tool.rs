@@ -277,16 +277,17 @@ fn problem_from_provenance(file: &str) -> (Problem, StallParams, serde_json::Val
 
 /// Every stored fit reproduces the errors its provenance records (the same deterministic
 /// evaluation: to 1e-9), and the contract fits reach the levels reported in docs/model.md §4
-/// (the targets where they are met; the misses — Glasgow CL 0.072 vs 0.07, S809 — are
-/// asserted at their measured level so that a regression shows).
+/// (the targets: every one is met since the static stall angle is the first lift
+/// break and the vortex builds up smoothly; the 23012A loops, which have no target, at their
+/// measured level so that a regression shows).
 #[test]
 fn stored_fits_reproduce_their_errors() {
     let files = [
         ("resources/naca0012_stall.json", [0.06, 0.08]),
-        ("docs/fits/glasgow_05014061.json", [0.075, 0.06]),
-        ("docs/fits/osu_s809_C10l100AM20.json", [0.125, 0.085]),
+        ("docs/fits/glasgow_05014061.json", [0.07, 0.08]),
+        ("docs/fits/osu_s809_C10l100AM20.json", [0.10, 0.07]),
         ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
-        ("docs/fits/glasgow_23012_02010351.json", [0.045, 0.085]),
+        ("docs/fits/glasgow_23012_02010351.json", [0.05, 0.085]),
         // Light stall: the CM range is 0.11, and the slow filter the previous fit used (r0 0.05)
         // is outside the well-posedness bounds.
         ("docs/fits/glasgow_23012_02010151.json", [0.05, 0.30]),
@@ -368,4 +369,47 @@ fn glasgow_fit_has_a_second_lift_rise() {
         last[i_min].alpha.to_degrees()
     );
     assert!(rise >= 0.1, "{rise}");
+}
+
+/// The joint fit of both NACA 23012A loops (`identify --cases`, docs/fits/multi_naca23012.json)
+/// reproduces the per-loop errors its provenance records on each loop (to 1e-9), and on each
+/// loop it beats the prediction from the other loop's own fit in normal force (docs/model.md
+/// §4: 02010351 0.061 against 0.104, 02010151 0.055 against 0.064).
+#[test]
+fn joint_naca23012_fit_reproduces_its_per_loop_errors() {
+    let (_, joint, prov) = problem_from_provenance("docs/fits/multi_naca23012.json");
+    let cases = prov["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 2);
+    for (i, (own, other)) in [
+        (
+            "docs/fits/glasgow_23012_02010351.json",
+            "docs/fits/glasgow_23012_02010151.json",
+        ),
+        (
+            "docs/fits/glasgow_23012_02010151.json",
+            "docs/fits/glasgow_23012_02010351.json",
+        ),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (problem, _, _) = problem_from_provenance(own);
+        let (_, errs) = problem.evaluate(&joint);
+        let stored = cases[i]["errors"].as_array().unwrap();
+        for ((col, u, d), s) in errs.iter().zip(stored) {
+            let e = combined(*u, *d);
+            println!("joint fit on {own}: {col} {e:.4}");
+            assert_eq!(s["column"].as_str().unwrap(), col);
+            assert!(
+                (e - s["combined"].as_f64().unwrap()).abs() < 1e-9,
+                "{own} {col}"
+            );
+        }
+        let (_, predictor, _) = problem_from_provenance(other);
+        let (_, pred) = problem.evaluate(&predictor);
+        assert!(
+            combined(errs[0].1, errs[0].2) < combined(pred[0].1, pred[0].2),
+            "{own}: {errs:?} vs {pred:?}"
+        );
+    }
 }

@@ -128,7 +128,8 @@ pub struct Derived {
     pub alpha0: f64,
     /// Lift-curve slope C_lα (1/rad), least squares over the tabulated points within ±6° of α_0.
     pub lift_slope: f64,
-    /// Static stall angle α_ss (rad): the angle of the first CL maximum above α_0.
+    /// Static stall angle α_ss (rad): the angle of the CL maximum above α_0 that the first lift
+    /// break (a fall of more than [`STALL_BREAK`]) ends.
     pub alpha_stall: f64,
     /// CL at α_ss.
     pub cl_max: f64,
@@ -330,6 +331,11 @@ fn mach_from_file_name(p: &Path) -> Option<f64> {
     })
 }
 
+/// A fall of CL below its running maximum that counts as the static stall break (see
+/// [`derive`]): well above the tabulation noise of measured polars (±0.01–0.02), well below
+/// any stall (NACA 0012: 0.3 or more).
+pub const STALL_BREAK: f64 = 0.04;
+
 /// Derives α_0, C_lα, α_ss, CL_max and C_M0 from one Mach table.
 fn derive(cl: &Curve, cm: &Curve) -> Derived {
     let (al, v) = (cl.alphas(), cl.values());
@@ -365,16 +371,29 @@ fn derive(cl: &Curve, cm: &Curve) -> Derived {
         // Too coarse near α_0: secant through the neighbours.
         (cl.eval(alpha0 + win) - cl.eval(alpha0 - win)) / (2.0 * win)
     };
-    // Static stall: first local maximum of CL above α_0 (the tabulated point), and the first
-    // local minimum below.
+    // Static stall: the CL maximum above α_0 (the tabulated point) that the first lift break
+    // ends, a fall of more than STALL_BREAK below the running maximum; likewise below α_0.
+    // A measured polar has wiggles of a few hundredths (S809 at Re 1e6: 0.94 at 10.1°, 0.93
+    // at 11.2°, then rising to 1.03 at 15.2° before the break to 0.67), which are no stall:
+    // the first local maximum there put α_ss at 10.1°, below the loop's rearm angle.
     let i0 = al.iter().position(|&a| a > alpha0).unwrap_or(0);
     let mut ip = i0;
-    while ip + 1 < al.len() && v[ip + 1] >= v[ip] {
-        ip += 1;
+    for j in i0..al.len() {
+        // `>=`: on a flat top the last point, as the first-local-maximum rule had it (NACA
+        // 0012 at M 0.5: 1.000 from 12° to 14°, α_ss 14°), so no other table changes.
+        if v[j] >= v[ip] {
+            ip = j;
+        } else if v[j] < v[ip] - STALL_BREAK {
+            break;
+        }
     }
     let mut im = i0.saturating_sub(1);
-    while im >= 1 && v[im - 1] <= v[im] {
-        im -= 1;
+    for j in (0..i0).rev() {
+        if v[j] <= v[im] {
+            im = j;
+        } else if v[j] > v[im] + STALL_BREAK {
+            break;
+        }
     }
     Derived {
         alpha0,
@@ -445,6 +464,26 @@ mod tests {
         assert!((d.cl_max - 1.28).abs() < 1e-12);
         assert!((d.alpha_stall_neg.to_degrees() + 13.0).abs() < 1e-9);
         assert_eq!(d.cm0, 0.0);
+    }
+
+    /// The static stall angle is the first lift break, not a tabulation wiggle: the S809
+    /// polar (Re 1e6, OSU) dips from 0.94 at 10.1° to 0.93 at 11.2°, rises to its maximum
+    /// 1.03 at 15.2° and breaks to 0.67 at 20° (data/osu-s809/README.md): α_ss = 15.2°.
+    /// Below α_0 the wiggle at −6.2° (−0.61, then −0.58) is passed too: the minimum −0.80 at −16.2°.
+    #[test]
+    fn static_stall_is_the_first_lift_break() {
+        let t = AirfoilTable::from_str(
+            "S809_AD15_static.csv",
+            include_str!("../../data/osu-s809/S809_AD15_static.csv"),
+        )
+        .unwrap();
+        let d = t.derived(0.0);
+        assert!((d.alpha_stall.to_degrees() - 15.2).abs() < 1e-9, "{d:?}");
+        assert!((d.cl_max - 1.03).abs() < 1e-12);
+        assert!(
+            (d.alpha_stall_neg.to_degrees() + 16.2).abs() < 1e-9,
+            "{d:?}"
+        );
     }
 
     #[test]
