@@ -188,7 +188,8 @@ pub fn stroke_errors(
 /// (ω_0 = r_0, damping ratio ζ_0 = a_0/(2 r_0)), not independently: with r_0 ≥ 0.2 (Petot's
 /// literature value) and ζ_0 ∈ [0.5, 1.2] ([`ZETA0_BOUNDS`]; `a0` is bounded to
 /// [2 ζ_min r_0, 2 ζ_max r_0]) the slowest attached-flow decay rate is at least
-/// r_0 (ζ − √(ζ² − 1)) ≥ 0.107 per semichord, so the loads return to the static table within
+/// min(ζ_min r_0, r_0 (ζ_max − √(ζ_max² − 1))) = min(0.100, 0.107) = 0.1 per semichord (the
+/// underdamped corner ζ_0 = 0.5 at r_0 = 0.2 is the slowest), so the loads return to the static table within
 /// ten semichords of reattachment (e-fold) for any set inside the bounds. The earlier box
 /// (r_0 ≥ 0.02, a_0 free) let a fit park the moment filter at r_0 = 0.02, a_0 = 0.1, whose
 /// slow eigenvalue r_0²/a_0 ≈ 0.004 per semichord stores the stall forcing E_M through the

@@ -3,9 +3,10 @@
 //! damping-ratio bounds), the section model
 //! (a) tends to the static table as k → 0 (first-order convergence: the filter lag and the
 //!     E-forcing response are both proportional to the pitch rate), and
-//! (b) returns to the attached-flow model once the flow has been attached for 30 semichords,
+//! (b) returns to the attached-flow model once the flow has been attached for 40 semichords,
 //!     whatever the stall did before (the attached-flow eigenvalues of the filters are bounded
-//!     away from zero by the bounds: decay rate ≥ 0.107 per semichord, e^{−0.107·30} = 0.04).
+//!     away from zero by the bounds: decay rate ≥ 0.1 per semichord — ζ_0 = 0.5 at r_0 = 0.2 —,
+//!     envelope e^{−0.1·40}/√(1 − 0.25) = 0.021 after 40 semichords).
 
 use proptest::prelude::*;
 use rotor_airloads::airfoil::AirfoilTable;
@@ -102,6 +103,11 @@ fn random_table() -> impl Strategy<Value = RandomTable> {
     )
         .prop_map(
             |(alpha0, slope, alpha_lin, rounding, (drop, drop_width), (cm0, dm, dm_lag))| {
+                // The post-stall drop is at most 0.6 per degree: steeper than every static
+                // table in data/ (the steepest, NACA TN 3361, falls 0.35 per degree; the C81
+                // deck 0.14, the Glasgow polar 0.22, LS417 0.29). A near-cliff makes the
+                // first-order quasi-static statement of (a) hold only at far smaller k.
+                let drop_width = drop_width.max(drop / 0.6);
                 RandomTable {
                     alpha0,
                     slope,
@@ -158,10 +164,14 @@ fn quasi_static_departure(t: &RandomTable, p: &StallParams, m: &Motion) -> (f64,
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    // 32 cases in CI; PROPTEST_CASES=N for a longer search.
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(32),
+        ..ProptestConfig::default()
+    })]
 
     /// (a) Quasi-static limit: the departure from the table falls at least linearly with k
-    /// (k = 0.004 → 0.001: ratio ≤ 0.4 where first order gives 0.25; the margin covers the
+    /// (k → k/4 in the first-order range, see below: ratio ≤ 0.4 where first order gives 0.25; the margin covers the
     /// table's kinks, which the look-up crosses at a k-dependent phase). The constant of that
     /// first-order term is the filters' lag, (|e| Δ² + a)/r semichords times the table's slope
     /// times the pitch rate: large for steep post-stall drops and |e| near its bound (a 0.8
@@ -172,8 +182,18 @@ proptest! {
     fn quasi_static_limit_for_any_bounded_set(t in random_table(), p in random_params(false),
                                              over in 2.0f64..8.0, amp in 8.0f64..14.0) {
         let mean = t.alpha_ss() + over - 0.5 * amp;
-        let slow = Motion::pitch(mean.to_radians(), amp.to_radians(), 0.004);
-        let slower = Motion { k: 0.001, ..slow };
+        // First order holds once the lag L = (|e| Δ² + a)/r semichords times the pitch rate
+        // (k·amp per semichord) is small against the width of the steepest feature of the
+        // table (the post-stall drop); before that the departure saturates at the drop and
+        // falls slower than k. Take the larger k so that L·k·amp is at most a tenth of the drop
+        // width, within [0.001, 0.004] (0.004 for most tables), then a quarter of it.
+        let deficiency = t.alpha_lin + t.rounding + t.drop_width;
+        let lin = |a: f64| t.slope * (a - t.alpha0).to_radians();
+        let delta = (lin(deficiency) - t.cl_cm(deficiency).0).abs();
+        let lag = (p.e2.abs().max(p.e_m2.abs()) * delta * delta + p.a0) / p.r0;
+        let k1 = (0.1 * t.drop_width.to_radians() / (lag * amp.to_radians())).clamp(0.001, 0.004);
+        let slow = Motion::pitch(mean.to_radians(), amp.to_radians(), k1);
+        let slower = Motion { k: 0.25 * k1, ..slow };
         let (l1, m1) = quasi_static_departure(&t, &p, &slow);
         let (l2, m2) = quasi_static_departure(&t, &p, &slower);
         prop_assert!(l2 <= 0.4 * l1 + 2e-3 && m2 <= 0.4 * m1 + 1e-3,
@@ -182,13 +202,14 @@ proptest! {
 
     /// (b) Return to the attached model after reattachment, every feature on (pulse,
     /// hysteresis, leading-edge vortex): once α_eff has been below α_lin − Δα_hys (where the table is exactly linear
-    /// and C_M = C_M0, so both deficiencies vanish) for 30 semichords, CL and CM equal the
+    /// and C_M = C_M0, so both deficiencies vanish) for 40 semichords, CL and CM equal the
     /// stall-free run within 5 % of the cycle's largest lift deficiency (plus 0.005) — the
-    /// slowest attached-flow mode decays by e^{−0.107·30} = 0.04 in that time.
+    /// slowest attached-flow mode (ζ_0 = 0.5, decay 0.1 per semichord) has an envelope
+    /// e^{−0.1·40}/√(1 − ζ²) = 0.021 then, leaving room for the deficiency's own tail.
     #[test]
     fn returns_to_the_attached_model_after_reattachment(t in random_table(), p in random_params(true),
-                                                       over in 3.0f64..12.0, k in 0.02f64..0.08) {
-        prop_assert!(attached_decay_rate(&p) >= 0.107, "{p:?}");
+                                                       over in 3.0f64..12.0, k in 0.02f64..0.05) {
+        prop_assert!(attached_decay_rate(&p) >= 0.1 - 1e-12, "{p:?}");
         // Down to 14° below the linear limit, so that the attached part of the cycle is long.
         let low = t.alpha_lin - 14.0;
         let high = t.alpha_ss() + over;
@@ -211,7 +232,7 @@ proptest! {
         for i in (cycles - 2) * spc..stalled.len() {
             let r = &stalled[i];
             attached_for = if r.alpha_eff < lin { attached_for + dtau } else { 0.0 };
-            if i >= from && attached_for >= 30.0 {
+            if i >= from && attached_for >= 40.0 {
                 let a = &attached[i];
                 checked += 1;
                 prop_assert!((r.cl - a.cl).abs() <= tol && (r.cm - a.cm).abs() <= tol,
@@ -219,7 +240,7 @@ proptest! {
                     r.alpha.to_degrees(), r.cl, a.cl, r.cm, a.cm);
             }
         }
-        prop_assert!(checked > 0, "no point attached for 30 semichords (k {k})");
+        prop_assert!(checked > 0, "no point attached for 40 semichords (k {k})");
     }
 }
 

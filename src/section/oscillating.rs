@@ -150,8 +150,23 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     };
     rows.push(row(0.0, &z, &ev));
     for step in 0..total {
+        // The filters stiffen with the deficiency, and 17 samples of the cycle at the initial
+        // state can miss its largest value (a steep post-stall drop crossed between samples):
+        // RK4 then diverges. Check the bound at this step's state and inputs and sub-step more
+        // where it needs it (never less than the cycle's count, so steps where the global count
+        // suffices are unchanged).
+        let tau0 = step as f64 * dtau;
+        let rho_here = section
+            .rate_bound(&z, &m.inputs(tau0))
+            .max(section.rate_bound(&z, &m.inputs(tau0 + dtau)));
+        let sub_here = ((dtau * cl_sweep * u_max * rho_here) / 0.5).ceil().max(1.0) as usize;
+        let (sub, h) = if sub_here > sub {
+            (sub_here, dtau / sub_here as f64)
+        } else {
+            (sub, h)
+        };
         for s in 0..sub {
-            let tau = step as f64 * dtau + s as f64 * h;
+            let tau = tau0 + s as f64 * h;
             // The section runs in normal-plane reduced time τ_n = τ cos Λ; the stall events are
             // updated after each accepted sub-step (crossings located to the sub-step).
             let evc = ev;
