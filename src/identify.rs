@@ -668,28 +668,28 @@ impl Problem {
         // Stage 2: leading-edge vortex.
         let mut with_vortex = names.clone();
         with_vortex.extend(keep(VORTEX));
-        let vortex = stage(with_vortex.clone());
-        let mut improved: Option<Fit> = None;
-        for (i, (g, d, l, w, cp)) in [(25.0, 2.0, 6.0, 1.0, 0.4), (10.0, 5.0, 11.0, 0.5, 0.3)]
-            .into_iter()
-            .enumerate()
-        {
-            let s = StallParams {
-                lev: true,
-                lev_gain: g,
-                lev_delay: d,
-                lev_length: l,
-                lev_omega: w,
-                lev_cp: cp,
-                ..best.params.clone()
-            };
-            let mut rep = |m: &str| progress(&format!("stage 2 vortex, start {}: {m}", i + 1));
-            let f = vortex.fit_from(&s, iters(300.0), 0, &mut rep)?;
-            evals += f.evaluations;
-            if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
-                improved = Some(f);
-            }
-        }
+        let vortex_starts: Vec<StallParams> =
+            [(25.0, 2.0, 6.0, 1.0, 0.4), (10.0, 5.0, 11.0, 0.5, 0.3)]
+                .into_iter()
+                .map(|(g, d, l, w, cp)| StallParams {
+                    lev: true,
+                    lev_gain: g,
+                    lev_delay: d,
+                    lev_length: l,
+                    lev_omega: w,
+                    lev_cp: cp,
+                    ..best.params.clone()
+                })
+                .collect();
+        let improved = best_improvement(
+            &stage(with_vortex.clone()),
+            &vortex_starts,
+            iters(300.0),
+            best.cost,
+            "stage 2 vortex",
+            &mut evals,
+            progress,
+        )?;
         match improved {
             Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
                 best = f;
@@ -705,13 +705,9 @@ impl Problem {
         // Stage 3: secondary pulse.
         let mut with_pulse = names.clone();
         with_pulse.extend(keep(PULSE));
-        let pulse = stage(with_pulse.clone());
-        let mut improved: Option<Fit> = None;
-        for (i, (gain, delay)) in [(-20.0, 4.0), (15.0, 4.0), (-40.0, 14.0)]
+        let pulse_starts: Vec<StallParams> = [(-20.0, 4.0), (15.0, 4.0), (-40.0, 14.0)]
             .into_iter()
-            .enumerate()
-        {
-            let s = StallParams {
+            .map(|(gain, delay)| StallParams {
                 secondary_stall: true,
                 pulse_height: 0.0,
                 pulse_gain: gain,
@@ -721,14 +717,17 @@ impl Problem {
                 kappa_ms: 0.0,
                 q_crit: 0.0,
                 ..best.params.clone()
-            };
-            let mut rep = |m: &str| progress(&format!("stage 3 pulse, start {}: {m}", i + 1));
-            let f = pulse.fit_from(&s, iters(250.0), 0, &mut rep)?;
-            evals += f.evaluations;
-            if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
-                improved = Some(f);
-            }
-        }
+            })
+            .collect();
+        let improved = best_improvement(
+            &stage(with_pulse.clone()),
+            &pulse_starts,
+            iters(250.0),
+            best.cost,
+            "stage 3 pulse",
+            &mut evals,
+            progress,
+        )?;
         match improved {
             Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
                 best = f;
@@ -823,4 +822,27 @@ pub fn alpha_span(meas: &MeasuredLoop) -> (f64, f64) {
         wrap_angle(0.5 * (lo + hi)).to_degrees(),
         (0.5 * (hi - lo)).to_degrees(),
     )
+}
+
+/// An optional stage of [`Problem::fit_staged`]: fits `stage` from each start and returns the
+/// best fit that is cheaper than `cost` (None if no start improves on it).
+fn best_improvement(
+    stage: &Problem,
+    starts: &[StallParams],
+    iters: u64,
+    cost: f64,
+    label: &str,
+    evals: &mut u64,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Option<Fit>, Error> {
+    let mut improved: Option<Fit> = None;
+    for (i, s) in starts.iter().enumerate() {
+        let mut rep = |m: &str| progress(&format!("{label}, start {}: {m}", i + 1));
+        let f = stage.fit_from(s, iters, 0, &mut rep)?;
+        *evals += f.evaluations;
+        if f.cost < improved.as_ref().map_or(cost, |b| b.cost) {
+            improved = Some(f);
+        }
+    }
+    Ok(improved)
 }
