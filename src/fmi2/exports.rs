@@ -3,6 +3,11 @@
 //! move to the Error state; the pointer-to-slice conversions are the only other `unsafe` code.
 
 #![allow(non_upper_case_globals, non_snake_case)]
+// Every export receives the importer's raw pointers under the FMI 2.0 calling contract and must
+// keep the standard's safe-looking C signature; each dereference sits in an `unsafe` block with
+// its SAFETY comment (and NULL checks), so the lint's advice (mark the function `unsafe`) does not
+// apply to a C ABI.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use super::ffi::*;
 use super::instance::{FmiState, Instance, Logger, Snapshot};

@@ -307,6 +307,8 @@ mod tests {
     use super::*;
 
     #[test]
+    // 0.636620 is the spec's printed K_1^0 (= 2/π to six digits), kept as printed.
+    #[allow(clippy::approx_constant)]
     fn constants_match_the_spec() {
         // §7.1 pure-matrix oracles.
         assert_eq!(h_nm(1, 0), 1.0);
@@ -398,12 +400,12 @@ mod tests {
         // Exact linear-theory entries at χ = 40° (X = 0.363970) and 70° (X = 0.700208).
         let set1 = StateSet::new(2);
         let (lc, ls) = l_matrices(&set1, 0.363970);
-        assert!((lc[0 * 4 + 2] + 0.180795).abs() < 2e-6);
+        assert!((lc[2] + 0.180795).abs() < 2e-6);
         assert!((lc[2 * 4 + 0] - 0.361589).abs() < 2e-6);
         assert!((lc[2 * 4 + 2] - 0.542204).abs() < 2e-6);
         assert!((ls[0] - 0.707796).abs() < 2e-6);
         let (lc, ls) = l_matrices(&set1, 0.700208);
-        assert!((lc[0 * 4 + 2] + 0.347814).abs() < 2e-6);
+        assert!((lc[2] + 0.347814).abs() < 2e-6);
         assert!((lc[2 * 4 + 2] - 0.318568).abs() < 2e-6);
         assert!((ls[0] - 0.931432).abs() < 2e-6);
     }
