@@ -263,13 +263,6 @@ fn bad_resource_files_fail_at_set_string() {
         ("stall_params_file", "missing.json", "missing.json"),
         ("stall_params_file", "broken.json", "line 1"),
         ("stall_params_file", "naca0012.csv", "stall parameters"),
-        // The section default identifies the leading-edge vortex, which the rotor does not
-        // integrate: refused with the reason rather than flown with that term missing.
-        (
-            "stall_params_file",
-            "naca0012_stall.json",
-            "leading-edge vortex",
-        ),
     ] {
         let f = Fmu::with("files", &g, Some(&uri)).unwrap();
         assert_eq!(f.setup(None), fmi2OK);
@@ -289,6 +282,7 @@ fn bad_resource_files_fail_at_set_string() {
     for (var, file) in [
         ("airfoil_file", "naca0012.csv"),
         ("stall_params_file", "naca0012_rotor_stall.json"),
+        ("stall_params_file", "naca0012_stall.json"),
     ] {
         let f = Fmu::with("files", &g, Some(&uri)).unwrap();
         assert_eq!(f.setup(None), fmi2OK);

@@ -80,7 +80,7 @@ pub struct Snapshot {
 
 /// Magic, version and layout of serialised FMU states.
 const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
-pub const STATE_VERSION: u32 = 2;
+pub const STATE_VERSION: u32 = 3;
 
 /// An FMU instance.
 pub struct Instance {
@@ -676,6 +676,7 @@ impl Instance {
             .iter()
             .chain(&s.state.stall)
             .chain(&s.state.vortex)
+            .chain(&s.state.lev)
             .chain(&s.state.history.rate)
             .position(|x| !x.is_finite())
         {
@@ -728,6 +729,10 @@ impl Instance {
                 }
                 _ => 0,
             };
+            let want_lev = match m.rotor.as_ref().and_then(|r| r.params.stall.as_ref()) {
+                Some(p) if want_stall > 0 && p.lev => n_sec * crate::section::stall::N_LEV,
+                _ => 0,
+            };
             let want_history = if s.state.history.rate.is_empty() {
                 0
             } else {
@@ -736,6 +741,7 @@ impl Instance {
             if s.state.stall.len() != want_stall
                 || (want_stall > 0 && s.state.events.len() != n_sec)
                 || s.state.vortex.len() != want_vortex
+                || s.state.lev.len() != want_lev
                 || s.state.history.rate.len() != want_history
                 || !(s.state.history.deficiency.is_empty()
                     || s.state.history.deficiency.len() == n_sec)

@@ -740,20 +740,8 @@ pub fn load_stall_params(resources: Option<&Path>, file: &str) -> Result<StallPa
     let sp = resolve_resource(resources, "stall_params_file", file)?;
     let text = std::fs::read_to_string(&sp)
         .map_err(|e| format!("stall parameters {}: {e}", sp.display()))?;
-    let p: StallParams = serde_json::from_str(&text)
-        .map_err(|e| format!("stall parameters {}: line {}: {e}", sp.display(), e.line()))?;
-    // The leading-edge-vortex pulse (docs/model.md, section stall) is integrated by the section
-    // model only; the rotor's stall layer does not carry its states yet. Refuse such a file
-    // rather than fly it with a part of the identified model silently missing.
-    if p.lev {
-        return Err(format!(
-            "stall parameters {}: the file switches on the leading-edge vortex (\"lev\": true), a \
-             term of the 2-D section model that the rotor does not integrate yet; use a file with \
-             \"lev\": false (e.g. naca0012_rotor_stall.json, the FMU default)",
-            sp.display()
-        ));
-    }
-    Ok(p)
+    serde_json::from_str(&text)
+        .map_err(|e| format!("stall parameters {}: line {}: {e}", sp.display(), e.line()))
 }
 
 /// The model behind one FMU instance.
@@ -795,6 +783,7 @@ impl Model {
                 events: Vec::new(),
                 history: Default::default(),
                 vortex: Vec::new(),
+                lev: Vec::new(),
             },
             outputs: RotorOutputs::default(),
             outputs_valid: false,

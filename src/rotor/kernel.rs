@@ -10,7 +10,7 @@ use super::params::ElasticInputs;
 use super::state::SectionResult;
 use crate::airfoil::Coeffs;
 use crate::section;
-use crate::section::stall::{StallEvents, N_STALL};
+use crate::section::stall::{StallEvents, N_LEV, N_STALL};
 use std::f64::consts::PI;
 
 /// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
@@ -34,6 +34,7 @@ impl Rotor {
         stall: &[f64],
         events: &[StallEvents],
         vortex: &[f64],
+        lev: &[f64],
         elastic: &ElasticInputs,
         sections: &mut [SectionResult],
     ) -> RotorTotals {
@@ -121,6 +122,7 @@ impl Rotor {
                         &events[i],
                         &stall[i * N_STALL..(i + 1) * N_STALL],
                         vortex.get(i).copied(),
+                        lev.get(i * N_LEV..(i + 1) * N_LEV),
                     ),
                     _ => {
                         s.coeffs = if s.kin.speed < section::MIN_SPEED {

@@ -11,7 +11,7 @@ use super::state::{RotorState, SectionResult};
 use super::workspace::Workspace;
 use crate::airfoil::{Derived, MachSlot};
 use crate::section;
-use crate::section::stall::{Deficiency, StallEvents, StallParams, N_STALL};
+use crate::section::stall::{Deficiency, StallEvents, StallParams, N_LEV, N_STALL};
 use std::f64::consts::PI;
 
 impl Rotor {
@@ -38,6 +38,9 @@ impl Rotor {
             }
             if ev.reverse {
                 p.quasi_static_state(s.deficiency, 1.0, xs);
+                if !state.lev.is_empty() {
+                    p.lev_rest(&mut state.lev[i * N_LEV..(i + 1) * N_LEV]);
+                }
                 ev.reverse = false;
                 ev.last_alpha = s.alpha_eff;
                 continue;
@@ -64,10 +67,20 @@ impl Rotor {
             };
             ev.last_rate = rate;
             ev.last_alpha = s.alpha_eff;
+            let armed = ev.armed;
             p.update_events_at(ev, clock, tau_cross, s.alpha_eff, rate, s.alpha_ss);
             // The filters over [t, t + dt], with the pulse window's mean over the step.
             let f_s = p.pulse_mean(ev, clock, dsigma);
             p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
+            if !state.lev.is_empty() {
+                // A leading-edge vortex starts at the upward stall crossing (the event that
+                // disarms), with the pitch rate recorded there, as in the section model.
+                let xl = &mut state.lev[i * N_LEV..(i + 1) * N_LEV];
+                if armed && !ev.armed {
+                    p.lev_onset(xl, ev.q_star);
+                }
+                p.lev_advance_exact(xl, dsigma, s.slow_down);
+            }
             ev.pulse_clock += dsigma;
         }
         if !state.vortex.is_empty() {
@@ -138,6 +151,7 @@ impl Rotor {
         ev: &StallEvents,
         held: &[f64],
         vortex: Option<f64>,
+        lev: Option<&[f64]>,
     ) {
         // Stall layer (airloads-2d.md §5): C_L = C_L,att − Γ_L − Γ_s with
         // C_L,att = 2π f_L(α − α_0) + the unsteady terms, and the deficiency at
@@ -177,8 +191,15 @@ impl Rotor {
             Some(g) if !ev.reverse => p.losses_with_vortex(xs, g),
             _ => p.losses(xs),
         };
-        s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l;
-        s.coeffs.cm = d.cm0 + d_cm - loss_m;
+        // Leading-edge vortex (section::stall, `lev`): its lift and moment join the losses' sign
+        // convention as in the section model (C_L += Γ_v, C_M −= x_cp Γ_v); none while the
+        // section restarts from reverse flow (the vortex is reset then).
+        let (lev_l, lev_m) = match lev {
+            Some(x) if !ev.reverse => p.lev_loads(x),
+            _ => (0.0, 0.0),
+        };
+        s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l + lev_l;
+        s.coeffs.cm = d.cm0 + d_cm - loss_m + lev_m;
         s.coeffs.cd = st.cd;
         s.alpha_eff = a_eff;
         s.deficiency = def;

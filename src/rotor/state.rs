@@ -28,6 +28,10 @@ pub struct RotorState {
     /// Radial coupling `Convect`: the convected stall-vortex lift g per section (empty when off).
     #[serde(default)]
     pub vortex: Vec<f64>,
+    /// Leading-edge-vortex states [Γ_v, χ_v, ξ_v, F_v] per section (section::stall::N_LEV;
+    /// empty unless the stall parameters switch `lev` on).
+    #[serde(default)]
+    pub lev: Vec<f64>,
 }
 
 /// What the second-order one-evaluation integrator remembers from the previous internal step:
@@ -73,6 +77,7 @@ impl Clone for RotorState {
             events: self.events.clone(),
             history: self.history.clone(),
             vortex: self.vortex.clone(),
+            lev: self.lev.clone(),
         }
     }
 
@@ -83,6 +88,7 @@ impl Clone for RotorState {
         self.events.clone_from(&o.events);
         self.history.clone_from(&o.history);
         self.vortex.clone_from(&o.vortex);
+        self.lev.clone_from(&o.lev);
     }
 }
 

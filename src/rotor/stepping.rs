@@ -23,12 +23,13 @@ impl Rotor {
         stall: &[f64],
         events: &[StallEvents],
         vortex: &[f64],
+        lev: &[f64],
         elastic: &ElasticInputs,
         dx: &mut [f64],
         sections: &mut [SectionResult],
         scratch: &mut InflowScratch,
     ) -> (bool, RotorTotals) {
-        let totals = self.eval_sections(inp, x, stall, events, vortex, elastic, sections);
+        let totals = self.eval_sections(inp, x, stall, events, vortex, lev, elastic, sections);
         (
             self.inflow_rhs(inp, x, &totals, dx, sections, scratch),
             totals,
@@ -247,6 +248,7 @@ impl Rotor {
             &st.stall,
             &st.events,
             &st.vortex,
+            &st.lev,
             &ws.elastic,
             &mut dx,
             &mut ws.sections,

@@ -197,6 +197,7 @@ fn peters_he_hover_initial_state_is_steady() {
         &s.stall,
         &s.events,
         &s.vortex,
+        &s.lev,
         &ElasticInputs::default(),
         &mut dx,
         &mut ws.sections,

@@ -42,6 +42,7 @@ pub(super) struct EvalKey {
     pub(super) stall: Vec<f64>,
     pub(super) events: Vec<StallEvents>,
     pub(super) vortex: Vec<f64>,
+    pub(super) lev: Vec<f64>,
     pub(super) elastic_generation: u64,
     pub(super) clamped: bool,
     pub(super) totals: RotorTotals,
@@ -123,6 +124,7 @@ impl EvalKey {
             && same_bits(&self.x, &st.x)
             && self.inputs.as_ref() == Some(inp)
             && same_bits(&self.vortex, &st.vortex)
+            && same_bits(&self.lev, &st.lev)
             && same_bits(&self.stall, &st.stall)
             && same_events(&self.events, &st.events)
             && self.params.as_ref() == Some(p)
@@ -145,6 +147,7 @@ impl EvalKey {
         self.stall.clone_from(&st.stall);
         self.events.clone_from(&st.events);
         self.vortex.clone_from(&st.vortex);
+        self.lev.clone_from(&st.lev);
     }
 }
 
