@@ -1,5 +1,6 @@
 """A plain clone must build, test and regenerate on its own (issue 11 item 6): no code, test or
-script of the repository may read the project's shared/ folder (../shared beside the clone).
+script of the repository may read the project's shared data folder that sits beside the clone
+in the development setup (a plain clone has none).
 Measured data live in data/ (each folder with its source and licence)."""
 import os
 import re
@@ -7,8 +8,11 @@ import re
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SKIP_DIRS = {".git", "target", ".venv", "out", "__pycache__", "node_modules"}
 CODE = (".rs", ".py", ".sh", ".toml", ".cfg", ".json")
-# A path into shared/: "../shared", "shared/data", or os.path.join(..., "shared", ...).
-PATTERN = re.compile(r"\.\./shared|shared/data|shared/design|[\"']shared[\"']\s*,")
+# A path into that folder: parent-relative, its data/ or design/ subfolders, or a path join with
+# the folder name as a separate argument. The name is assembled here so that this file does not
+# itself contain such a path.
+NAME = "sha" + "red"
+PATTERN = re.compile(r"\.\./" + NAME + "|" + NAME + "/data|" + NAME + r"/design|[\"']" + NAME + r"[\"']\s*,")
 
 
 def test_no_code_reads_the_shared_folder():
@@ -16,7 +20,7 @@ def test_no_code_reads_the_shared_folder():
     for d, dirs, files in os.walk(ROOT):
         dirs[:] = [x for x in dirs if x not in SKIP_DIRS]
         for f in files:
-            if not f.endswith(CODE) or f == os.path.basename(__file__):
+            if not f.endswith(CODE):
                 continue
             p = os.path.join(d, f)
             with open(p, encoding="utf-8", errors="replace") as fh:
