@@ -41,27 +41,23 @@ fn rotor(lev: bool) -> Rotor {
     Rotor::new(p, table())
 }
 
-/// Runs `revs` revolutions at 2° steps and returns the per-section loads of every step.
-fn run(r: &Rotor, inp: &RotorInputs, revs: usize) -> Vec<Vec<(f64, f64, f64)>> {
+/// Runs `revs` revolutions at 2° steps and returns (CL, CM) of every section at every step.
+fn run(r: &Rotor, inp: &RotorInputs, revs: usize) -> Vec<Vec<(f64, f64)>> {
     let mut ws = r.workspace();
     let mut s = r.initial_state(inp, 0.0, &mut ws);
     let n = 180;
     let h = 2.0 * std::f64::consts::PI / inp.omega / n as f64;
     let mut out = RotorOutputs::default();
-    let mut last = Vec::new();
-    for k in 0..revs * n {
-        r.advance(inp, &mut s, h, &mut ws).unwrap();
-        r.outputs(inp, &s, &mut ws, &mut out);
-        {
-            last.push(
-                out.sections
-                    .iter()
-                    .map(|x| (x.coeffs.cl, x.coeffs.cm, s.x[0]))
-                    .collect(),
-            );
-        }
-    }
-    last
+    (0..revs * n)
+        .map(|_| {
+            r.advance(inp, &mut s, h, &mut ws).unwrap();
+            r.outputs(inp, &s, &mut ws, &mut out);
+            out.sections
+                .iter()
+                .map(|x| (x.coeffs.cl, x.coeffs.cm))
+                .collect()
+        })
+        .collect()
 }
 
 #[test]

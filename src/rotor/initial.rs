@@ -7,7 +7,7 @@ use super::inflow::{self, mass_flow, InflowModel};
 use super::kinematics::RotorInputs;
 use super::model::Rotor;
 use super::params::RadialCoupling;
-use super::state::{History, RotorState};
+use super::state::{History, RotorState, StallView};
 use super::workspace::Workspace;
 use crate::section::stall::{StallEvents, N_LEV, N_STALL};
 use std::f64::consts::PI;
@@ -32,7 +32,7 @@ impl Rotor {
         let mut tau = vec![0.0; n];
         for i in 0..N_PSI {
             xx[l.azimuth] = 2.0 * PI / q * i as f64 / N_PSI as f64;
-            let t = self.eval_sections(inp, &xx, &[], &[], &[], &[], &ws.elastic, &mut ws.sections);
+            let t = self.eval_sections(inp, &xx, StallView::NONE, &ws.elastic, &mut ws.sections);
             match &p.inflow {
                 InflowModel::PetersHe(_) => {
                     self.ph_forcing(&xx, &ws.sections, &mut tau);
@@ -82,7 +82,7 @@ impl Rotor {
                 .inflow
                 .uniform_states(v, &mut x[self.layout.inflow..]);
             sum += self
-                .eval_sections(inp, &x, &[], &[], &[], &[], &ws.elastic, &mut ws.sections)
+                .eval_sections(inp, &x, StallView::NONE, &ws.elastic, &mut ws.sections)
                 .thrust;
         }
         sum / N_PSI as f64
@@ -173,7 +173,7 @@ impl Rotor {
             let mut xx = x.clone();
             for k in 0..N_PSI {
                 xx[self.layout.azimuth] = 2.0 * PI * k as f64 / N_PSI as f64;
-                self.eval_sections(inp, &xx, &[], &[], &[], &[], &ws.elastic, &mut ws.sections);
+                self.eval_sections(inp, &xx, StallView::NONE, &ws.elastic, &mut ws.sections);
                 m += (0..nk)
                     .map(|j| {
                         ws.sections[j].load.f_normal * self.segments.r[j] * self.segments.dr[j]
@@ -213,10 +213,11 @@ impl Rotor {
             self.eval_sections(
                 inp,
                 &st.x,
-                &st.stall,
-                &st.events,
-                &[],
-                &st.lev,
+                // The quasi-static start of the filters: no convected vortex yet.
+                StallView {
+                    vortex: &[],
+                    ..st.stall_view()
+                },
                 &ws.elastic,
                 &mut ws.sections,
             );

@@ -7,10 +7,10 @@ use super::kinematics::{self, Motion, RotorInputs, SectionKinematics};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::ElasticInputs;
-use super::state::SectionResult;
+use super::state::{SectionResult, StallView};
 use crate::airfoil::Coeffs;
 use crate::section;
-use crate::section::stall::{StallEvents, N_LEV, N_STALL};
+use crate::section::stall::{N_LEV, N_STALL};
 use std::f64::consts::PI;
 
 /// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
@@ -26,15 +26,11 @@ pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
 impl Rotor {
     /// Evaluates every section at state `x` (kinematics, coefficients, loads) into `sections`,
     /// and returns the rotor totals.
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn eval_sections(
         &self,
         inp: &RotorInputs,
         x: &[f64],
-        stall: &[f64],
-        events: &[StallEvents],
-        vortex: &[f64],
-        lev: &[f64],
+        st: StallView,
         elastic: &ElasticInputs,
         sections: &mut [SectionResult],
     ) -> RotorTotals {
@@ -111,7 +107,10 @@ impl Rotor {
                 // reverse-flow boundary the section is quasi-static and the filters restart from
                 // their quasi-static values when it leaves the low-speed zone (the angle there
                 // swings through ±90° over a few semichords, where no filter memory is physical).
-                match (&self.params.stall, forward && w >= 1.0 && !stall.is_empty()) {
+                match (
+                    &self.params.stall,
+                    forward && w >= 1.0 && !st.stall.is_empty(),
+                ) {
                     (Some(p), true) => self.stall_section(
                         p,
                         s,
@@ -119,10 +118,10 @@ impl Rotor {
                         slot,
                         w * b,
                         (d_cl, d_cm),
-                        &events[i],
-                        &stall[i * N_STALL..(i + 1) * N_STALL],
-                        vortex.get(i).copied(),
-                        lev.get(i * N_LEV..(i + 1) * N_LEV),
+                        &st.events[i],
+                        &st.stall[i * N_STALL..(i + 1) * N_STALL],
+                        st.vortex.get(i).copied(),
+                        st.lev.get(i * N_LEV..(i + 1) * N_LEV),
                     ),
                     _ => {
                         s.coeffs = if s.kin.speed < section::MIN_SPEED {

@@ -34,6 +34,38 @@ pub struct RotorState {
     pub lev: Vec<f64>,
 }
 
+/// The stall-layer states a section evaluation reads (borrowed from a [`RotorState`]): the
+/// filters, the events, the convected vortex lift and the leading-edge-vortex states. Empty
+/// slices mean "none" (no stall layer, no radial convection, no leading-edge vortex).
+#[derive(Debug, Clone, Copy)]
+pub struct StallView<'a> {
+    pub stall: &'a [f64],
+    pub events: &'a [StallEvents],
+    pub vortex: &'a [f64],
+    pub lev: &'a [f64],
+}
+
+impl StallView<'_> {
+    /// No stall states: the sections use the quasi-static table (the initial-state solver).
+    pub const NONE: StallView<'static> = StallView {
+        stall: &[],
+        events: &[],
+        vortex: &[],
+        lev: &[],
+    };
+}
+
+impl RotorState {
+    pub fn stall_view(&self) -> StallView<'_> {
+        StallView {
+            stall: &self.stall,
+            events: &self.events,
+            vortex: &self.vortex,
+            lev: &self.lev,
+        }
+    }
+}
+
 /// What the second-order one-evaluation integrator remembers from the previous internal step:
 /// the derivative of `x`, the step size, the inputs it was evaluated with and each section's
 /// stall deficiencies (for the mid-step extrapolation of the filter forcing).

@@ -8,9 +8,8 @@ use super::kinematics::RotorInputs;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::ElasticInputs;
-use super::state::{RotorOutputs, RotorState, SectionResult, StepError};
+use super::state::{RotorOutputs, RotorState, SectionResult, StallView, StepError};
 use super::workspace::{InflowScratch, Workspace};
-use crate::section::stall::StallEvents;
 use std::f64::consts::PI;
 
 impl Rotor {
@@ -20,16 +19,13 @@ impl Rotor {
         &self,
         inp: &RotorInputs,
         x: &[f64],
-        stall: &[f64],
-        events: &[StallEvents],
-        vortex: &[f64],
-        lev: &[f64],
+        st: StallView,
         elastic: &ElasticInputs,
         dx: &mut [f64],
         sections: &mut [SectionResult],
         scratch: &mut InflowScratch,
     ) -> (bool, RotorTotals) {
-        let totals = self.eval_sections(inp, x, stall, events, vortex, lev, elastic, sections);
+        let totals = self.eval_sections(inp, x, st, elastic, sections);
         (
             self.inflow_rhs(inp, x, &totals, dx, sections, scratch),
             totals,
@@ -245,10 +241,7 @@ impl Rotor {
         let r = self.rhs(
             inp,
             x,
-            &st.stall,
-            &st.events,
-            &st.vortex,
-            &st.lev,
+            st.stall_view(),
             &ws.elastic,
             &mut dx,
             &mut ws.sections,

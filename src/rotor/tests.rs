@@ -194,10 +194,7 @@ fn peters_he_hover_initial_state_is_steady() {
     let _ = rotor.rhs(
         &inp,
         &s.x,
-        &s.stall,
-        &s.events,
-        &s.vortex,
-        &s.lev,
+        s.stall_view(),
         &ElasticInputs::default(),
         &mut dx,
         &mut ws.sections,
