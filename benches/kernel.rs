@@ -8,7 +8,9 @@
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, UniformInflow};
-use rotor_airloads::rotor::{GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams};
+use rotor_airloads::rotor::{
+    GeometryParams, NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams,
+};
 use std::f64::consts::PI;
 use std::time::Instant;
 
@@ -46,14 +48,7 @@ fn uh60a() -> (RotorParams, RotorInputs) {
 }
 
 fn nasa() -> (RotorParams, RotorInputs) {
-    let inp = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
-        collective: 8.16f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let inp = RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023);
     (fmu_defaults(GeometryParams::nasa_langley(4, 20)), inp)
 }
 

@@ -25,8 +25,8 @@
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, PittPeters};
 use rotor_airloads::rotor::{
-    ElasticInputs, FlapParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState,
-    SectionResult,
+    ElasticInputs, FlapParams, NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams,
+    RotorState, SectionResult,
 };
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -278,12 +278,8 @@ fn hover_is_bitwise_unchanged() {
 fn mu_035_stall_is_bitwise_unchanged() {
     let r = Rotor::new(fmu_default_params(10), table());
     let inp = RotorInputs {
-        v_inf: 66.75,
-        shaft_angle: (-5.7f64).to_radians(),
         collective: 16f64.to_radians(),
-        cyclic_cos: 0.3f64.to_radians(),
-        cyclic_sin: (-6.8f64).to_radians(),
-        ..RotorInputs::default()
+        ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu035)
     };
     check("mu035_stall", run(&r, 3, 90, 30, |_| inp, |_| None));
 }
@@ -293,14 +289,7 @@ fn mu_035_stall_is_bitwise_unchanged() {
 #[test]
 fn high_thrust_pitch_law_is_bitwise_unchanged() {
     let r = Rotor::new(fmu_default_params(20), table());
-    let inp = RotorInputs {
-        v_inf: 28.50,
-        shaft_angle: (-3f64).to_radians(),
-        collective: 16.01f64.to_radians(),
-        cyclic_cos: 1.96f64.to_radians(),
-        cyclic_sin: (-2.26f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let inp = RotorInputs::high_thrust_pitch_law();
     check("high_thrust", run(&r, 3, 60, 45, |_| inp, |_| None));
 }
 
@@ -313,14 +302,7 @@ fn hinged_flap_is_bitwise_unchanged() {
         spring: 150.0,
     });
     let r = Rotor::new(p, table());
-    let inp = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
-        collective: 8.16f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let inp = RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023);
     check("hinged_flap", run(&r, 3, 60, 30, |_| inp, |_| None));
 }
 
@@ -330,12 +312,8 @@ fn hinged_flap_is_bitwise_unchanged() {
 fn structural_inputs_are_bitwise_unchanged() {
     let r = Rotor::new(fmu_default_params(10), table());
     let inp = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
         collective: 10f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
+        ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023)
     };
     let elastic = |k: usize| {
         let mut e = ElasticInputs::zeros(40);
@@ -357,14 +335,7 @@ fn structural_inputs_are_bitwise_unchanged() {
 #[test]
 fn changing_inputs_are_bitwise_unchanged() {
     let r = Rotor::new(fmu_default_params(10), table());
-    let base = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
-        collective: 8.16f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let base = RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023);
     let inputs = |k: usize| RotorInputs {
         collective: base.collective + 0.01 * (0.3 * k as f64).sin(),
         ..base
@@ -383,12 +354,8 @@ fn quasi_steady_pitt_peters_is_bitwise_unchanged() {
     p.unsteady_sections = false;
     let r = Rotor::new(p, table());
     let inp = RotorInputs {
-        v_inf: 66.75,
-        shaft_angle: (-5.7f64).to_radians(),
         collective: 12f64.to_radians(),
-        cyclic_cos: 0.3f64.to_radians(),
-        cyclic_sin: (-6.8f64).to_radians(),
-        ..RotorInputs::default()
+        ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu035)
     };
     check(
         "pitt_peters_quasi_steady",

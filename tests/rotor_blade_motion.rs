@@ -10,7 +10,8 @@ use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::fmi2::ffi::{fmi2OK, fmi2Warning};
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, UniformInflow};
 use rotor_airloads::rotor::{
-    ElasticInputs, FlapParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState,
+    ElasticInputs, FlapParams, NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams,
+    RotorState,
 };
 use std::f64::consts::PI;
 
@@ -154,12 +155,8 @@ fn flap_frequency_in_vacuum() {
 #[test]
 fn structural_inputs_enter_as_rigid_motion() {
     let inp = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
         collective: 8f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
+        ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023)
     };
     let mut p = RotorParams::nasa_langley(4, 10);
     p.inflow = InflowModel::PetersHe(PetersHe::new(4));
@@ -284,14 +281,7 @@ fn high_thrust_pitch_law_shows_secondary_peaks_on_the_retreating_side() {
     p.inflow = InflowModel::PetersHe(PetersHe::new(4));
     p.stall = Some(stall_params());
     let r = Rotor::new(p, table());
-    let inp = RotorInputs {
-        v_inf: 28.50,
-        shaft_angle: (-3f64).to_radians(),
-        collective: 16.01f64.to_radians(),
-        cyclic_cos: 1.96f64.to_radians(),
-        cyclic_sin: (-2.26f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let inp = RotorInputs::high_thrust_pitch_law();
     let mut ws = r.workspace();
     let mut s = r.initial_state(&inp, 0.0, &mut ws);
     let mut count: Vec<u32> = s.events.iter().map(|e| e.pulses).collect();

@@ -4,7 +4,7 @@
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
-use rotor_airloads::rotor::{Rotor, RotorInputs, RotorOutputs, RotorParams};
+use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams};
 use std::f64::consts::PI;
 
 fn rotor(model: InflowModel) -> Rotor {
@@ -476,12 +476,8 @@ fn retreating_blade_stall() {
         Some(serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap());
     let r = Rotor::new(p, t);
     let inp = RotorInputs {
-        v_inf: 66.75,
-        shaft_angle: (-5.7f64).to_radians(),
         collective: 18f64.to_radians(),
-        cyclic_cos: 0.3f64.to_radians(),
-        cyclic_sin: (-6.8f64).to_radians(),
-        ..RotorInputs::default()
+        ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu035)
     };
     let mut ws = r.workspace();
     let mut s = r.initial_state(&inp, 0.0, &mut ws);
@@ -550,14 +546,7 @@ fn retreating_blade_stall() {
 /// the default, docs/model.md §5).
 #[test]
 fn blade_number_invariance() {
-    let inp = RotorInputs {
-        v_inf: 28.50,
-        shaft_angle: (-3f64).to_radians(),
-        collective: 9.37f64.to_radians(),
-        cyclic_cos: 1.11f64.to_radians(),
-        cyclic_sin: (-3.23f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let inp = RotorInputs::nasa_langley_test(NasaLangleyTest::Mu015);
     let mut errs = Vec::new();
     for passage in [false, true] {
         let t = AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv"))

@@ -77,14 +77,7 @@ fn vortex_is_silent_in_steady_hover() {
 #[test]
 fn vortex_deepens_the_retreating_side_moment_stall() {
     // The dissertation's chapter 6 pitch law at μ 0.15 (tests/rotor_blade_motion.rs).
-    let inp = RotorInputs {
-        v_inf: 28.50,
-        shaft_angle: (-3f64).to_radians(),
-        collective: 16.01f64.to_radians(),
-        cyclic_cos: 1.96f64.to_radians(),
-        cyclic_sin: (-2.26f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let inp = RotorInputs::high_thrust_pitch_law();
     let (on, off) = (run(&rotor(true), &inp, 3), run(&rotor(false), &inp, 3));
     let p = lev_params();
     let (mut cm_on, mut cm_off, mut changed) = (f64::MAX, f64::MAX, 0usize);

@@ -9,7 +9,7 @@
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
-use rotor_airloads::rotor::{Rotor, RotorInputs, RotorOutputs, RotorParams};
+use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams};
 use std::f64::consts::PI;
 
 fn rotor(max_step_deg: f64) -> Rotor {
@@ -76,14 +76,7 @@ fn restart_error(before: RotorInputs) -> (f64, f64) {
 #[test]
 fn collective_step_restart_keeps_the_response_accurate() {
     let hover = RotorInputs::default();
-    let forward = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
-        collective: 8.16f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let forward = RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023);
     for (name, inp, bound) in [("hover", hover, 0.002), ("mu 0.23", forward, 0.007)] {
         let (pre, post) = restart_error(inp);
         println!(
@@ -105,14 +98,7 @@ fn collective_step_restart_keeps_the_response_accurate() {
 /// carrying the unshifted history across the change, 0.9 % on the collective step above).
 #[test]
 fn inputs_changing_every_step_stay_accurate() {
-    let base = RotorInputs {
-        v_inf: 43.86,
-        shaft_angle: (-3.04f64).to_radians(),
-        collective: 8.16f64.to_radians(),
-        cyclic_cos: 1.52f64.to_radians(),
-        cyclic_sin: (-4.13f64).to_radians(),
-        ..RotorInputs::default()
-    };
+    let base = RotorInputs::nasa_langley_test(NasaLangleyTest::Mu023);
     let inputs = |k: usize| RotorInputs {
         collective: base.collective + 0.01 * (0.3 * k as f64).sin(),
         ..base

@@ -35,6 +35,48 @@ impl Default for RotorInputs {
     }
 }
 
+/// The forward-flight test points of the NASA Langley laser-velocimeter measurements on the
+/// default rotor (Elliott et al. 1988, Hoad et al. 1989; data/nasa-inflow/README.md), C_T 0.0064.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NasaLangleyTest {
+    Mu015,
+    Mu023,
+    Mu035,
+}
+
+impl RotorInputs {
+    /// A NASA Langley test point: free stream, shaft angle and the measured θ_0.75, θ_1c, θ_1s,
+    /// the cyclics in this project's convention (rotor-inflow.md §6.2: the NASA table's θ_1c and
+    /// θ_1s change sign), at the default 2113 rpm.
+    pub fn nasa_langley_test(t: NasaLangleyTest) -> RotorInputs {
+        let (v, shaft, coll, c, s) = match t {
+            NasaLangleyTest::Mu015 => (28.50, -3.00, 9.37, 1.11, -3.23),
+            NasaLangleyTest::Mu023 => (43.86, -3.04, 8.16, 1.52, -4.13),
+            NasaLangleyTest::Mu035 => (66.75, -5.70, 9.20, 0.30, -6.80),
+        };
+        RotorInputs {
+            v_inf: v,
+            shaft_angle: f64::to_radians(shaft),
+            collective: f64::to_radians(coll),
+            cyclic_cos: f64::to_radians(c),
+            cyclic_sin: f64::to_radians(s),
+            ..RotorInputs::default()
+        }
+    }
+
+    /// The dissertation's chapter 6 high-thrust pitch law θ = 16.01° + θ_tw + 1.96° cos ψ
+    /// − 2.26° sin ψ at the conditions of the μ = 0.15 NASA test point (C_T/σ ≈ 0.16, secondary
+    /// stall on the retreating side).
+    pub fn high_thrust_pitch_law() -> RotorInputs {
+        RotorInputs {
+            collective: 16.01f64.to_radians(),
+            cyclic_cos: 1.96f64.to_radians(),
+            cyclic_sin: (-2.26f64).to_radians(),
+            ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu015)
+        }
+    }
+}
+
 impl RotorInputs {
     /// In-plane free-stream component V∞ cos α_s (m/s), towards ψ = 0.
     #[inline]

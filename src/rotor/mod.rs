@@ -36,7 +36,7 @@ mod workspace;
 
 pub use geometry::{GeometryParams, Segments};
 pub use kernel::low_speed_blend;
-pub use kinematics::{Motion, RotorInputs, SectionKinematics};
+pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 pub use model::Rotor;
 pub use params::{ElasticInputs, FlapParams, RadialCoupling, RotorParams, StateLayout};

@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::airfoil::AirfoilTable;
+use crate::rotor::NasaLangleyTest;
 use crate::section::stall::N_STALL;
 use inflow::InflowModel;
 use std::f64::consts::PI;
@@ -133,12 +134,8 @@ fn stall_layer_is_quasi_static_in_hover() {
 #[test]
 fn stall_layer_gives_dynamic_overshoot_on_the_retreating_side() {
     let inp = RotorInputs {
-        v_inf: 66.75,
-        shaft_angle: (-5.7f64).to_radians(),
         collective: 16f64.to_radians(),
-        cyclic_cos: 0.3f64.to_radians(),
-        cyclic_sin: (-6.8f64).to_radians(),
-        ..RotorInputs::default()
+        ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu035)
     };
     let overshoot = |r: &Rotor| {
         let mut ws = r.workspace();
