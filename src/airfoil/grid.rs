@@ -10,7 +10,7 @@ use super::{bucket_index, locate, AirfoilTable, Coeffs, Derived};
 const BUCKETS: usize = 1440;
 
 /// Bracketing Mach tables (i, j) and weight w.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MachSlot {
     i: usize,
     j: usize,

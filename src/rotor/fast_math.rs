@@ -60,6 +60,50 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     a.copysign(y)
 }
 
+/// [`atan2`] without branches, for the lanes of a vectorised loop: the same range reduction and
+/// rational approximation with each case chosen by a select, so the result is bit for bit that
+/// of [`atan2`] wherever [`atan2_lane_exact`] holds (finite arguments, x ≠ 0); the caller
+/// recomputes the other lanes with [`atan2`].
+#[inline(always)]
+pub fn atan2_lane(y: f64, x: f64) -> f64 {
+    let t = (y / x).abs();
+    let big = t > T3P8;
+    let small = t <= 0.66;
+    let y0 = if big {
+        FRAC_PI_2
+    } else if small {
+        0.0
+    } else {
+        FRAC_PI_4
+    };
+    let xr = if big {
+        -1.0 / t
+    } else if small {
+        t
+    } else {
+        (t - 1.0) / (t + 1.0)
+    };
+    let more = if big {
+        MOREBITS
+    } else if small {
+        0.0
+    } else {
+        0.5 * MOREBITS
+    };
+    let z = xr * xr;
+    let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
+    let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
+    let a = y0 + (xr * z * p / q + xr + more);
+    let a = if x > 0.0 { a } else { PI - a };
+    a.copysign(y)
+}
+
+/// Whether [`atan2_lane`] equals [`atan2`] at (y, x): both finite and x ≠ 0.
+#[inline(always)]
+pub fn atan2_lane_exact(y: f64, x: f64) -> bool {
+    x.is_finite() && y.is_finite() && x != 0.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -88,5 +132,36 @@ mod tests {
             assert_eq!(atan2(y, x).to_bits(), f64::atan2(y, x).to_bits(), "{y} {x}");
         }
         assert!(atan2(f64::NAN, 1.0).is_nan());
+    }
+
+    /// The branch-free lane form is the same function, bit for bit, wherever it claims to be
+    /// (all three reduction intervals, all quadrants, the interval boundaries themselves).
+    #[test]
+    fn lane_form_is_bitwise_atan2() {
+        let mut checked = 0;
+        for k in 0..200_000 {
+            let t = k as f64;
+            let y =
+                ((t * 0.618_034).fract() - 0.5) * 10f64.powf(4.0 * (t * 0.414_214).fract() - 2.0);
+            let x =
+                ((t * 0.732_051).fract() - 0.5) * 10f64.powf(4.0 * (t * 0.236_068).fract() - 2.0);
+            if atan2_lane_exact(y, x) {
+                assert_eq!(atan2_lane(y, x).to_bits(), atan2(y, x).to_bits(), "{y} {x}");
+                checked += 1;
+            }
+        }
+        for (y, x) in [
+            (0.66, 1.0),
+            (-0.66, -1.0),
+            (T3P8, 1.0),
+            (T3P8, -1.0),
+            (0.0, 2.0),
+        ] {
+            assert_eq!(atan2_lane(y, x).to_bits(), atan2(y, x).to_bits(), "{y} {x}");
+        }
+        assert!(checked > 199_000);
+        for (y, x) in [(1.0, 0.0), (f64::NAN, 1.0), (1.0, f64::INFINITY)] {
+            assert!(!atan2_lane_exact(y, x));
+        }
     }
 }

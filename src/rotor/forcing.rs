@@ -41,6 +41,10 @@ impl Rotor {
                     self.force_weight.push(w);
                 }
             }
+            let nk = self.segments.rbar.len();
+            self.shape_t = (0..n * nk)
+                .map(|t| self.shape[(t % nk) * n + t / nk])
+                .collect();
         }
         self
     }

@@ -2,15 +2,29 @@
 //! kinematics, the table look-up, the attached-flow unsteady terms, the rotor's stall layer
 //! (through [`super::stall_layer`]) and the section loads, summed into the rotor totals. This is
 //! the whole cost of a step.
+//!
+//! Structure of arrays (issue 13): the sections of a blade are evaluated a run of up to
+//! [`LANES`] at a time, in passes over columns ([`Lanes`]) — the arithmetic passes (kinematics,
+//! blend, unsteady terms, stall angles, coefficients, loads) are branch-free loops the compiler
+//! vectorises, the data-dependent ones (Mach bracket, α look-up, the stall states of record) are
+//! scalar loops of their own. Every lane computes exactly the operations the section did in the
+//! one-section-at-a-time loop, in the same order (no fused multiply-add: Rust never contracts),
+//! so the results are bit for bit those of that loop (tests/rotor_bitwise.rs). The whole
+//! evaluation is compiled for AVX-512, AVX2 and baseline x86-64 and the version chosen once at
+//! run time (`multiversion`), so the FMU runs on any x86-64.
 
-use super::kinematics::{self, Motion, RotorInputs, SectionKinematics};
+use super::fast_math;
+use super::kinematics::{RotorInputs, SectionKinematics};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
-use super::params::ElasticInputs;
+use super::params::{ElasticInputs, RadialCoupling};
+use super::stall_layer::{self, StallAngles};
 use super::state::{SectionResult, StallView};
-use crate::airfoil::Coeffs;
+use crate::airfoil::{wrap_angle, Coeffs, MachSlot};
+use crate::rotor::inflow::InflowModel;
 use crate::section;
-use crate::section::stall::{N_LEV, N_STALL};
+use crate::section::stall::{Deficiency, N_LEV, N_STALL};
+use multiversion::multiversion;
 use std::f64::consts::PI;
 
 /// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
@@ -21,6 +35,105 @@ use std::f64::consts::PI;
 pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
     let x = ((speed - 2.0 * omega_b) / (2.0 * omega_b)).clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
+}
+
+/// Sections evaluated together (a run of one blade's sections; a blade of more segments is
+/// evaluated in several runs).
+pub const LANES: usize = 32;
+
+/// The columns of one run of sections (lane j = segment j0 + j of the blade).
+#[derive(Clone, Copy)]
+struct Lanes {
+    // Kinematics (§2).
+    vi: [f64; LANES],
+    ut: [f64; LANES],
+    up: [f64; LANES],
+    ur: [f64; LANES],
+    speed: [f64; LANES],
+    phi: [f64; LANES],
+    theta: [f64; LANES],
+    theta_dot: [f64; LANES],
+    alpha: [f64; LANES],
+    mach: [f64; LANES],
+    /// atan2's lane form is exact here (else the scalar one recomputes φ).
+    phi_exact: [bool; LANES],
+    /// Low-speed blend (0 in reverse flow) and whether the stall layer runs here.
+    blend: [f64; LANES],
+    stall: [bool; LANES],
+    // The table at this Mach number.
+    slot: [MachSlot; LANES],
+    alpha0: [f64; LANES],
+    lift_slope: [f64; LANES],
+    alpha_stall: [f64; LANES],
+    cm0: [f64; LANES],
+    // The stall states of record the section reads (stall lanes only).
+    reverse: [bool; LANES],
+    hysteresis: [f64; LANES],
+    held: [[f64; 3]; LANES],
+    vortex: [f64; LANES],
+    lev: [(f64, f64); LANES],
+    // Attached-flow unsteady increments, the stall layer's angles, the table at the look-up
+    // angle, the coefficients and the loads.
+    d_cl: [f64; LANES],
+    d_cm: [f64; LANES],
+    angles: [StallAngles; LANES],
+    table_angle: [f64; LANES],
+    table: [Coeffs; LANES],
+    coeffs: [Coeffs; LANES],
+    deficiency: [Deficiency; LANES],
+    load: [loads::SectionLoad; LANES],
+}
+
+impl Default for Lanes {
+    fn default() -> Self {
+        Lanes {
+            vi: [0.0; LANES],
+            ut: [0.0; LANES],
+            up: [0.0; LANES],
+            ur: [0.0; LANES],
+            speed: [0.0; LANES],
+            phi: [0.0; LANES],
+            theta: [0.0; LANES],
+            theta_dot: [0.0; LANES],
+            alpha: [0.0; LANES],
+            mach: [0.0; LANES],
+            phi_exact: [true; LANES],
+            blend: [0.0; LANES],
+            stall: [false; LANES],
+            slot: [MachSlot::default(); LANES],
+            alpha0: [0.0; LANES],
+            lift_slope: [0.0; LANES],
+            alpha_stall: [0.0; LANES],
+            cm0: [0.0; LANES],
+            reverse: [false; LANES],
+            hysteresis: [0.0; LANES],
+            held: [[0.0; 3]; LANES],
+            vortex: [0.0; LANES],
+            lev: [(0.0, 0.0); LANES],
+            d_cl: [0.0; LANES],
+            d_cm: [0.0; LANES],
+            angles: [StallAngles::default(); LANES],
+            table_angle: [0.0; LANES],
+            table: [Coeffs::default(); LANES],
+            coeffs: [Coeffs::default(); LANES],
+            deficiency: [Deficiency::default(); LANES],
+            load: [loads::SectionLoad::default(); LANES],
+        }
+    }
+}
+
+/// What every section of one blade shares at the instant.
+#[derive(Clone, Copy)]
+struct BladeFrame {
+    q: usize,
+    /// (cos ψ, sin ψ) of the blade.
+    trig1: (f64, f64),
+    beta_dot: f64,
+    /// V_x β cos ψ (flap, §2.2).
+    flap_up: f64,
+    /// U̇_T = Ω V_x cos ψ and θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ) of the held inputs.
+    ut_dot: f64,
+    theta_ddot: f64,
 }
 
 impl Rotor {
@@ -34,24 +147,42 @@ impl Rotor {
         elastic: &ElasticInputs,
         sections: &mut [SectionResult],
     ) -> RotorTotals {
+        eval_sections_dispatch(self, inp, x, st, elastic, sections)
+    }
+}
+
+/// The one entry point compiled per instruction set (the version is chosen at the first call
+/// and cached); everything below is inlined into it.
+#[multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+fn eval_sections_dispatch(
+    rotor: &Rotor,
+    inp: &RotorInputs,
+    x: &[f64],
+    st: StallView,
+    elastic: &ElasticInputs,
+    sections: &mut [SectionResult],
+) -> RotorTotals {
+    rotor.eval_sections_lanes(inp, x, st, elastic, sections)
+}
+
+impl Rotor {
+    #[inline(always)]
+    fn eval_sections_lanes(
+        &self,
+        inp: &RotorInputs,
+        x: &[f64],
+        st: StallView,
+        elastic: &ElasticInputs,
+        sections: &mut [SectionResult],
+    ) -> RotorTotals {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
         let si = &x[self.layout.inflow..self.layout.inflow + self.layout.n_inflow];
-        let (vx, vz) = (inp.v_inplane(), inp.v_through());
+        let vx = inp.v_inplane();
         let mut totals = RotorTotals::default();
-        let b = 0.5 * g.chord;
-        // Per-segment constants as slices of exactly K entries, and each blade's sections as a
-        // slice of K: indexing them by j < K needs no bounds check in the loop below.
-        let seg = &self.segments;
-        let (seg_r, seg_twist, seg_rbar, seg_dr) = (
-            &seg.r[..nk],
-            &seg.twist[..nk],
-            &seg.rbar[..nk],
-            &seg.dr[..nk],
-        );
         let has_elastic = elastic.twist.len() == nq * nk;
-        let omega_b = inp.omega * b;
-        for (q, blade) in sections[..nq * nk].chunks_exact_mut(nk).enumerate() {
+        let mut lanes = Lanes::default();
+        for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
             let mut w = [0.0; 64];
@@ -61,120 +192,360 @@ impl Rotor {
             } else {
                 (0.0, 0.0)
             };
-            let flap_up = vx * beta * trig[1].0;
-            for (j, s) in blade.iter_mut().enumerate() {
-                let i = q * nk + j;
-                // §2.2: U_P += r β̇ + V_x β cos ψ (flap); structural motion as given.
-                let mut motion = Motion {
-                    dup: seg_r[j] * beta_dot + flap_up,
-                    ..Motion::default()
-                };
+            let (c, s) = trig[1];
+            let frame = BladeFrame {
+                q,
+                trig1: trig[1],
+                beta_dot,
+                flap_up: vx * beta * c,
+                ut_dot: inp.omega * vx * c,
+                theta_ddot: -inp.omega * inp.omega * (inp.cyclic_cos * c + inp.cyclic_sin * s),
+            };
+            let mut j0 = 0;
+            while j0 < nk {
+                let m = (nk - j0).min(LANES);
+                let run = j0..j0 + m;
+                self.induced_lanes(&w, run.clone(), &mut lanes);
                 if has_elastic {
-                    motion.dtheta = elastic.twist[i];
-                    motion.dtheta_dot = elastic.twist_rate[i];
-                    motion.dup += elastic.v_normal[i];
-                    motion.dut = elastic.v_inplane[i];
+                    self.kinematics_lanes::<true>(inp, &frame, elastic, run.clone(), &mut lanes);
+                } else {
+                    self.kinematics_lanes::<false>(inp, &frame, elastic, run.clone(), &mut lanes);
                 }
-                s.kin = kinematics::section(
-                    inp,
-                    vx,
-                    vz,
-                    trig[1],
-                    seg_r[j],
-                    seg_twist[j],
-                    self.induced_w(&w, j, seg_rbar[j]),
-                    self.params.speed_of_sound,
-                    &motion,
-                );
-                s.stall_active = false;
-                s.alpha_eff = s.kin.alpha;
-                let forward = s.kin.ut > 0.0 && s.kin.alpha.abs() <= 0.5 * PI;
-                let w = if forward {
-                    low_speed_blend(s.kin.speed, omega_b)
-                } else {
-                    0.0
-                };
-                // The table's Mach bracket and derived quantities, once per section.
-                let slot = self.grid.slot(s.kin.mach);
-                let d = self.grid.derived_at(slot);
-                let (d_cl, d_cm) = if self.params.unsteady_sections && w > 0.0 {
-                    let (a, m) = self.unsteady_increments(inp, &s.kin, trig[1], vx, &d);
-                    (w * a, w * m)
-                } else {
-                    (0.0, 0.0)
-                };
-                // The stall filters run only at full speed (w = 1, U ≥ 4Ωb): near the
-                // reverse-flow boundary the section is quasi-static and the filters restart from
-                // their quasi-static values when it leaves the low-speed zone (the angle there
-                // swings through ±90° over a few semichords, where no filter memory is physical).
-                match (
-                    &self.params.stall,
-                    forward && w >= 1.0 && !st.stall.is_empty(),
-                ) {
-                    (Some(p), true) => self.stall_section(
-                        p,
-                        s,
-                        &d,
-                        slot,
-                        w * b,
-                        (d_cl, d_cm),
-                        &st.events[i],
-                        &st.stall[i * N_STALL..(i + 1) * N_STALL],
-                        st.vortex.get(i).copied(),
-                        st.lev.get(i * N_LEV..(i + 1) * N_LEV),
-                    ),
-                    _ => {
-                        s.coeffs = if s.kin.speed < section::MIN_SPEED {
-                            Coeffs::default()
-                        } else {
-                            self.grid.coeffs_at(s.kin.alpha, slot)
-                        };
-                        s.coeffs.cl += d_cl;
-                        s.coeffs.cm += d_cm;
+                self.blend_lanes(inp, st, m, &mut lanes);
+                self.table_slot_lanes(st, q * nk + j0, m, &mut lanes);
+                self.angle_lanes(&frame, m, &mut lanes);
+                self.lookup_lanes(m, &mut lanes);
+                self.coefficient_lanes(st, m, &mut lanes);
+                // The totals in segment order (the sum's rounding as before), then the results.
+                for j in 0..m {
+                    let k = j0 + j;
+                    totals.add(
+                        &lanes.load[j],
+                        self.segments.r[k],
+                        self.segments.dr[k],
+                        frame.trig1,
+                    );
+                    let out = &mut sections[q * nk + k];
+                    out.kin = SectionKinematics {
+                        ut: lanes.ut[j],
+                        up: lanes.up[j],
+                        ur: lanes.ur[j],
+                        speed: lanes.speed[j],
+                        phi: lanes.phi[j],
+                        theta: lanes.theta[j],
+                        theta_dot: lanes.theta_dot[j],
+                        alpha: lanes.alpha[j],
+                        mach: lanes.mach[j],
+                    };
+                    out.coeffs = lanes.coeffs[j];
+                    out.load = lanes.load[j];
+                    out.stall_active = lanes.stall[j];
+                    if lanes.stall[j] {
+                        let a = &lanes.angles[j];
+                        out.alpha_eff = a.a_eff;
+                        out.deficiency = lanes.deficiency[j];
+                        out.alpha_ss = a.alpha_ss;
+                        out.slow_down = a.slow_down;
+                    } else {
+                        // Outside the stall layer the deficiency, α_ss and slow-down keep the
+                        // values of the section's last stall-layer evaluation (nothing reads
+                        // them there).
+                        out.alpha_eff = lanes.alpha[j];
                     }
                 }
-                s.load = loads::section_load(&s.kin, &s.coeffs, self.params.rho, g.chord);
-                totals.add(&s.load, seg_r[j], seg_dr[j], trig[1]);
+                j0 += m;
             }
         }
         totals
     }
 
-    /// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
-    /// (section::rotor_unsteady_increments): pitch rate and apparent mass, with the rates of the
-    /// held inputs — U̇_T = Ω V_x cos ψ, θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ). The segment has no
-    /// shed-wake states of its own: the rotor inflow model carries the wake
-    /// (rotor-inflow.md §4.1, `shed_wake = rotor`). Reverse flow (U_T ≤ 0) stays quasi-steady.
-    #[inline]
-    pub(super) fn unsteady_increments(
+    /// Induced velocity at the run's segments from the blade factors w ([`Self::blade_weights`]):
+    /// for Peters–He Σ_i w_i φ_i(r̄_k), summed over the states in order for every segment.
+    #[inline(always)]
+    fn induced_lanes(&self, w: &[f64; 64], run: std::ops::Range<usize>, l: &mut Lanes) {
+        let m = run.len();
+        let vi = &mut l.vi[..m];
+        match &self.params.inflow {
+            InflowModel::Uniform(_) => vi.fill(w[0]),
+            InflowModel::PittPeters(_) => {
+                for (v, rb) in vi.iter_mut().zip(&self.segments.rbar[run]) {
+                    *v = w[0] + rb * w[1];
+                }
+            }
+            InflowModel::PetersHe(_) => {
+                let nk = self.params.geometry.n_segments;
+                let n = self.harmonic.len();
+                vi.fill(-0.0); // the start value of an f64 sum
+                for (i, wi) in w[..n].iter().enumerate() {
+                    let row = &self.shape_t[i * nk..(i + 1) * nk][run.clone()];
+                    for (v, phi) in vi.iter_mut().zip(row) {
+                        *v += phi * wi;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Blade-element kinematics of the run (rotor-inflow.md §2, as
+    /// [`super::kinematics::section`]): U_T, U_P (+ r β̇ + V_x β cos ψ with flap, + the structural
+    /// velocities), U_R, θ, θ̇, U, φ, α, Mach.
+    #[inline(always)]
+    fn kinematics_lanes<const ELASTIC: bool>(
         &self,
         inp: &RotorInputs,
-        k: &SectionKinematics,
-        trig1: (f64, f64),
-        vx: f64,
-        d: &crate::airfoil::Derived,
-    ) -> (f64, f64) {
-        let (c, s) = trig1;
-        let ut_dot = inp.omega * vx * c;
-        let u2 = k.speed * k.speed;
-        let speed_rate = k.ut * ut_dot / k.speed;
-        let phi_dot = -k.up * ut_dot / u2;
-        let theta_ddot = -inp.omega * inp.omega * (inp.cyclic_cos * c + inp.cyclic_sin * s);
-        let p = section::AttachedParams {
-            pivot_a: -0.5,
-            f_l: d.lift_slope / (2.0 * PI),
-            alpha0: d.alpha0,
-            cm0: 0.0,
+        f: &BladeFrame,
+        e: &ElasticInputs,
+        run: std::ops::Range<usize>,
+        l: &mut Lanes,
+    ) {
+        let m = run.len();
+        let nk = self.params.geometry.n_segments;
+        let (vx, vz) = (inp.v_inplane(), inp.v_through());
+        let (c, s) = f.trig1;
+        let a_inf = self.params.speed_of_sound;
+        let r = &self.segments.r[run.clone()];
+        let twist = &self.segments.twist[run.clone()];
+        let at = f.q * nk + run.start..f.q * nk + run.end;
+        // Rigid blades read zeros (the motion a rigid blade adds is +0.0, as before).
+        let zeros = [0.0; LANES];
+        let (e_tw, e_twr, e_vn, e_vi) = if ELASTIC {
+            (
+                &e.twist[at.clone()],
+                &e.twist_rate[at.clone()],
+                &e.v_normal[at.clone()],
+                &e.v_inplane[at],
+            )
+        } else {
+            (&zeros[..m], &zeros[..m], &zeros[..m], &zeros[..m])
         };
-        section::rotor_unsteady_increments(
-            &p,
-            0.5 * self.params.geometry.chord,
-            k.speed,
-            speed_rate,
-            k.alpha,
-            k.theta_dot,
-            theta_ddot,
-            phi_dot,
-        )
+        for j in 0..m {
+            let mut dup = r[j] * f.beta_dot + f.flap_up;
+            if ELASTIC {
+                dup += e_vn[j];
+            }
+            let ut = inp.omega * r[j] + vx * s + e_vi[j];
+            let up = vz + l.vi[j] + dup;
+            let ur = vx * c;
+            let theta =
+                inp.collective + twist[j] + inp.cyclic_cos * c + inp.cyclic_sin * s + e_tw[j];
+            let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c) + e_twr[j];
+            let speed = (ut * ut + up * up).sqrt();
+            l.ut[j] = ut;
+            l.up[j] = up;
+            l.ur[j] = ur;
+            l.theta[j] = theta;
+            l.theta_dot[j] = theta_dot;
+            l.speed[j] = speed;
+            l.phi[j] = fast_math::atan2_lane(up, ut);
+            l.phi_exact[j] = fast_math::atan2_lane_exact(up, ut);
+            l.mach[j] = (speed * speed + ur * ur).sqrt() / a_inf;
+        }
+        // The rare lanes: φ where the lane form does not hold, and α wrapped into [−π, π].
+        for j in 0..m {
+            if !l.phi_exact[j] {
+                l.phi[j] = fast_math::atan2(l.up[j], l.ut[j]);
+            }
+            l.alpha[j] = wrap_angle(l.theta[j] - l.phi[j]);
+        }
     }
+
+    /// Forward flow, the low-speed blend, and whether the stall layer runs at each lane: the
+    /// stall filters run only at full speed (w = 1, U ≥ 4Ωb): near the reverse-flow boundary the
+    /// section is quasi-static and the filters restart from their quasi-static values when it
+    /// leaves the low-speed zone (the angle there swings through ±90° over a few semichords,
+    /// where no filter memory is physical).
+    #[inline(always)]
+    fn blend_lanes(&self, inp: &RotorInputs, st: StallView, m: usize, l: &mut Lanes) {
+        let omega_b = inp.omega * (0.5 * self.params.geometry.chord);
+        let stall_layer = self.params.stall.is_some() && !st.stall.is_empty();
+        for j in 0..m {
+            let forward = l.ut[j] > 0.0 && l.alpha[j].abs() <= 0.5 * PI;
+            let w = if forward {
+                low_speed_blend(l.speed[j], omega_b)
+            } else {
+                0.0
+            };
+            l.blend[j] = w;
+            l.stall[j] = stall_layer && forward && w >= 1.0;
+        }
+    }
+
+    /// The table's Mach bracket and derived quantities, once per section, and the stall states
+    /// of record a stall lane reads (scalar: data-dependent searches and loads).
+    #[inline(always)]
+    fn table_slot_lanes(&self, st: StallView, first: usize, m: usize, l: &mut Lanes) {
+        for j in 0..m {
+            let slot = self.grid.slot(l.mach[j]);
+            let d = self.grid.derived_at(slot);
+            l.slot[j] = slot;
+            l.alpha0[j] = d.alpha0;
+            l.lift_slope[j] = d.lift_slope;
+            l.alpha_stall[j] = d.alpha_stall;
+            l.cm0[j] = d.cm0;
+        }
+        let Some(p) = &self.params.stall else { return };
+        for j in 0..m {
+            if !l.stall[j] {
+                continue;
+            }
+            let i = first + j;
+            let ev = &st.events[i];
+            let x = &st.stall[i * N_STALL..(i + 1) * N_STALL];
+            l.reverse[j] = ev.reverse;
+            l.hysteresis[j] = p.hysteresis_shift(ev, ev.last_rate);
+            l.held[j] = [x[0], x[2], x[4]];
+            l.vortex[j] = st.vortex.get(i).copied().unwrap_or(0.0);
+            // Leading-edge vortex (section::stall, `lev`): none while the section restarts
+            // from reverse flow (the vortex is reset then).
+            l.lev[j] = match st.lev.get(i * N_LEV..(i + 1) * N_LEV) {
+                Some(xl) if !ev.reverse => p.lev_loads(xl),
+                _ => (0.0, 0.0),
+            };
+        }
+    }
+
+    /// The attached-flow unsteady increments and the stall layer's angles (the look-up angle of
+    /// the table per lane).
+    #[inline(always)]
+    fn angle_lanes(&self, f: &BladeFrame, m: usize, l: &mut Lanes) {
+        let b = 0.5 * self.params.geometry.chord;
+        let unsteady = self.params.unsteady_sections;
+        let sweep = self.params.radial_coupling != RadialCoupling::Off;
+        let stall = self.params.stall.as_ref();
+        for j in 0..m {
+            let w = l.blend[j];
+            let (d_cl, d_cm) = if unsteady && w > 0.0 {
+                let (a, mm) = unsteady_increments(
+                    b,
+                    l.speed[j],
+                    l.ut[j],
+                    l.up[j],
+                    l.alpha[j],
+                    l.theta_dot[j],
+                    f.ut_dot,
+                    f.theta_ddot,
+                    l.lift_slope[j],
+                );
+                (w * a, w * mm)
+            } else {
+                (0.0, 0.0)
+            };
+            l.d_cl[j] = d_cl;
+            l.d_cm[j] = d_cm;
+            if let Some(p) = stall {
+                let a = stall_layer::stall_angles(
+                    p,
+                    sweep,
+                    l.alpha[j],
+                    l.theta_dot[j],
+                    l.speed[j],
+                    l.ut[j],
+                    l.ur[j],
+                    w * b,
+                    l.hysteresis[j],
+                    l.alpha0[j],
+                    l.alpha_stall[j],
+                );
+                l.table_angle[j] = if l.stall[j] { a.table } else { l.alpha[j] };
+                l.angles[j] = a;
+            } else {
+                l.table_angle[j] = l.alpha[j];
+            }
+        }
+    }
+
+    /// The table at each lane's look-up angle (scalar: the α search); none below the minimum
+    /// speed outside the stall layer.
+    #[inline(always)]
+    fn lookup_lanes(&self, m: usize, l: &mut Lanes) {
+        for j in 0..m {
+            l.table[j] = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
+                Coeffs::default()
+            } else {
+                self.grid.coeffs_at(l.table_angle[j], l.slot[j])
+            };
+        }
+    }
+
+    /// The coefficients (quasi-static table + unsteady terms, or the stall layer's) and the
+    /// section loads.
+    #[inline(always)]
+    fn coefficient_lanes(&self, st: StallView, m: usize, l: &mut Lanes) {
+        let (rho, chord) = (self.params.rho, self.params.geometry.chord);
+        let with_vortex = !st.vortex.is_empty();
+        let stall = self.params.stall.as_ref();
+        for j in 0..m {
+            let t = l.table[j];
+            let quasi = Coeffs {
+                cl: t.cl + l.d_cl[j],
+                cd: t.cd,
+                cm: t.cm + l.d_cm[j],
+            };
+            let c = match stall {
+                Some(p) => {
+                    let (c, def) = stall_layer::stall_coefficients(
+                        p,
+                        l.lift_slope[j],
+                        l.alpha[j],
+                        l.alpha0[j],
+                        l.cm0[j],
+                        l.angles[j].look,
+                        t,
+                        (l.d_cl[j], l.d_cm[j]),
+                        l.held[j],
+                        l.reverse[j],
+                        with_vortex.then_some(l.vortex[j]),
+                        l.lev[j],
+                    );
+                    l.deficiency[j] = def;
+                    if l.stall[j] {
+                        c
+                    } else {
+                        quasi
+                    }
+                }
+                None => quasi,
+            };
+            l.coeffs[j] = c;
+            let kin = SectionKinematics {
+                ut: l.ut[j],
+                up: l.up[j],
+                speed: l.speed[j],
+                ..SectionKinematics::default()
+            };
+            l.load[j] = loads::section_load(&kin, &c, rho, chord);
+        }
+    }
+}
+
+/// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
+/// (section::rotor_unsteady_increments): pitch rate and apparent mass, with the rates of the held
+/// inputs — U̇_T = Ω V_x cos ψ, θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ). The segment has no shed-wake
+/// states of its own: the rotor inflow model carries the wake (rotor-inflow.md §4.1,
+/// `shed_wake = rotor`). Reverse flow (U_T ≤ 0) stays quasi-steady (the caller's blend is 0).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn unsteady_increments(
+    semichord: f64,
+    speed: f64,
+    ut: f64,
+    up: f64,
+    alpha: f64,
+    theta_dot: f64,
+    ut_dot: f64,
+    theta_ddot: f64,
+    lift_slope: f64,
+) -> (f64, f64) {
+    let u2 = speed * speed;
+    let speed_rate = ut * ut_dot / speed;
+    let phi_dot = -up * ut_dot / u2;
+    let p = section::AttachedParams {
+        pivot_a: -0.5,
+        f_l: lift_slope / (2.0 * PI),
+        alpha0: 0.0,
+        cm0: 0.0,
+    };
+    section::rotor_unsteady_increments(
+        &p, semichord, speed, speed_rate, alpha, theta_dot, theta_ddot, phi_dot,
+    )
 }

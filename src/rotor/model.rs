@@ -19,6 +19,9 @@ pub struct Rotor {
     /// Peters–He: φ_i(r̄_k) per segment k and state i (row-major K × n), and each state's
     /// harmonic m and whether it is a sine state.
     pub(super) shape: Vec<f64>,
+    /// The same shape functions transposed (n × K, φ_i(r̄_k) at i·K + k), so that the induced
+    /// velocity of a run of a blade's sections is a loop over contiguous segments per state.
+    pub(super) shape_t: Vec<f64>,
     pub(super) harmonic: Vec<(usize, bool)>,
     /// The forcing weights ε_m φ_i(r̄_k) Δr̄_k (§3.4), zero for the harmonics that are not forced
     /// (m ≥ Q unless `inflow_blade_passage`), same layout as `shape`.
@@ -47,6 +50,7 @@ impl Rotor {
             airfoil,
             layout,
             shape: Vec::new(),
+            shape_t: Vec::new(),
             harmonic: Vec::new(),
             force_weight: Vec::new(),
         }

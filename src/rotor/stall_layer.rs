@@ -6,12 +6,11 @@
 //! `quasi_static_state`), called per section; this file only schedules it on the rotor.
 
 use super::model::Rotor;
-use super::params::RadialCoupling;
-use super::state::{RotorState, SectionResult};
+use super::state::RotorState;
 use super::workspace::Workspace;
-use crate::airfoil::{Derived, MachSlot};
+use crate::airfoil::Coeffs;
 use crate::section;
-use crate::section::stall::{Deficiency, StallEvents, StallParams, N_LEV, N_STALL};
+use crate::section::stall::{Deficiency, StallParams, N_LEV, N_STALL};
 use std::f64::consts::PI;
 
 impl Rotor {
@@ -129,82 +128,103 @@ impl Rotor {
             }
         }
     }
+}
 
-    /// The stall layer at one section in forward flow at full speed (airloads-2d.md §5, the
-    /// physics of [`crate::section::stall`]): the effective angle, the static deficiencies at the
-    /// hysteresis- and sweep-shifted angle, and the coefficients with the filter losses, written
-    /// into `s` (whose kinematics are set). `wb` = low-speed blend × semichord, `unsteady` the
-    /// attached-flow increments (ΔC_L, ΔC_M), `held` the section's filter states, `vortex` its
-    /// convected vortex lift (radial coupling `Convect`).
-    // Always inlined into the kernel's section loop: as a call (the compiler's choice with
-    // `#[inline]`) its nine arguments went through memory, +1.2 % instructions per step.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn stall_section(
-        &self,
-        p: &StallParams,
-        s: &mut SectionResult,
-        d: &Derived,
-        slot: MachSlot,
-        wb: f64,
-        (d_cl, d_cm): (f64, f64),
-        ev: &StallEvents,
-        held: &[f64],
-        vortex: Option<f64>,
-        lev: Option<&[f64]>,
-    ) {
-        // Stall layer (airloads-2d.md §5): C_L = C_L,att − Γ_L − Γ_s with
-        // C_L,att = 2π f_L(α − α_0) + the unsteady terms, and the deficiency at
-        // the ¾-chord angle α_eff = α + b θ̇/U (pitch axis at c/4, blended at low
-        // speed), shifted by the hysteresis latch.
-        let f_l = d.lift_slope / (2.0 * PI);
-        let a_eff = s.kin.alpha + wb * s.kin.theta_dot / s.kin.speed.max(section::MIN_SPEED);
-        let look = a_eff + p.hysteresis_shift(ev, ev.last_rate);
-        // cos Λ = |U_T|/√(U_T² + U_R²) (Λ = atan2(U_R, |U_T|), §2.3).
-        let cos_sweep = s.kin.ut / (s.kin.ut * s.kin.ut + s.kin.ur * s.kin.ur).sqrt();
-        let (stretch, delay) = if self.params.radial_coupling == RadialCoupling::Off {
-            (1.0, 1.0)
-        } else {
-            p.sweep_factors_cos(cos_sweep)
-        };
-        let st = self
-            .grid
-            .coeffs_at(d.alpha0 + (look - d.alpha0) / stretch, slot);
-        let def = Deficiency {
-            lift: 2.0 * PI * f_l * (look - d.alpha0) - st.cl,
-            moment: d.cm0 - st.cm,
-        };
-        // A section just back from reverse flow or the low-speed zone restarts
-        // its filters quasi-static at the next stall update (advance_stall);
-        // until then its held filter values are stale: use the quasi-static
-        // state it is about to get.
-        let mut fresh = [0.0; N_STALL];
-        let xs = if ev.reverse {
-            p.quasi_static_state(def, 1.0, &mut fresh);
-            &fresh[..]
-        } else {
-            held
-        };
-        // Radial coupling `Convect`: the convected vortex lift replaces the
-        // section's own secondary-stall lift.
-        let (loss_l, loss_m) = match vortex {
-            Some(g) if !ev.reverse => p.losses_with_vortex(xs, g),
-            _ => p.losses(xs),
-        };
-        // Leading-edge vortex (section::stall, `lev`): its lift and moment join the losses' sign
-        // convention as in the section model (C_L += Γ_v, C_M −= x_cp Γ_v); none while the
-        // section restarts from reverse flow (the vortex is reset then).
-        let (lev_l, lev_m) = match lev {
-            Some(x) if !ev.reverse => p.lev_loads(x),
-            _ => (0.0, 0.0),
-        };
-        s.coeffs.cl = 2.0 * PI * f_l * (s.kin.alpha - d.alpha0) + d_cl - loss_l + lev_l;
-        s.coeffs.cm = d.cm0 + d_cm - loss_m + lev_m;
-        s.coeffs.cd = st.cd;
-        s.alpha_eff = a_eff;
-        s.deficiency = def;
-        s.stall_active = true;
-        s.alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
-        s.slow_down = delay;
+/// The stall layer's angles at a section in forward flow at full speed (airloads-2d.md §5):
+/// the ¾-chord angle α_eff = α + b θ̇/U (pitch axis at c/4, blended at low speed), the look-up
+/// angle shifted by the hysteresis latch, the table angle stretched by the sweep, the static
+/// stall angle at this Mach number and sweep and the filters' sweep slow-down.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct StallAngles {
+    pub(super) a_eff: f64,
+    pub(super) look: f64,
+    /// The angle at which the table is read: α_0 + (look − α_0)/stretch.
+    pub(super) table: f64,
+    pub(super) alpha_ss: f64,
+    pub(super) slow_down: f64,
+}
+
+/// [`StallAngles`] of one section (a lane of the kernel: no branches but selects). `wb` = low-speed
+/// blend × semichord, `hysteresis` the latch's look-up shift, `sweep` whether radial coupling
+/// (and so the sweep stretch, §2.3) is on, (α_0, α_ss) the table's at this Mach number.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn stall_angles(
+    p: &StallParams,
+    sweep: bool,
+    alpha: f64,
+    theta_dot: f64,
+    speed: f64,
+    ut: f64,
+    ur: f64,
+    wb: f64,
+    hysteresis: f64,
+    alpha0: f64,
+    alpha_stall: f64,
+) -> StallAngles {
+    let a_eff = alpha + wb * theta_dot / speed.max(section::MIN_SPEED);
+    let look = a_eff + hysteresis;
+    // cos Λ = |U_T|/√(U_T² + U_R²) (Λ = atan2(U_R, |U_T|), §2.3).
+    let cos_sweep = ut / (ut * ut + ur * ur).sqrt();
+    let (stretch, delay) = if sweep {
+        p.sweep_factors_cos(cos_sweep)
+    } else {
+        (1.0, 1.0)
+    };
+    StallAngles {
+        a_eff,
+        look,
+        table: alpha0 + (look - alpha0) / stretch,
+        alpha_ss: alpha0 + (alpha_stall - alpha0) * stretch,
+        slow_down: delay,
     }
+}
+
+/// The stall layer's coefficients at one section (airloads-2d.md §5, a lane of the kernel):
+/// C_L = C_L,att − Γ_L − Γ_s with C_L,att = 2π f_L(α − α_0) + the unsteady terms, C_M = C_M0 +
+/// ΔC_M − Γ_M − κ_Ms Γ_s, C_D from the table at the look-up angle; and the static deficiencies
+/// there. `held` = the section's filter states (Γ_L, Γ_M, Γ_s); a section just back from reverse
+/// flow or the low-speed zone (`reverse`) restarts its filters quasi-static at the next stall
+/// update (advance_stall), so until then it uses the quasi-static state it is about to get.
+/// `vortex` = the convected vortex lift (radial coupling `Convect`), which replaces the section's
+/// own secondary-stall lift; `lev` = the leading-edge vortex's (ΔC_L, ΔC_M), already in the
+/// losses' sign convention (C_L += Γ_v, C_M −= x_cp Γ_v).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn stall_coefficients(
+    p: &StallParams,
+    lift_slope: f64,
+    alpha: f64,
+    alpha0: f64,
+    cm0: f64,
+    look: f64,
+    table: Coeffs,
+    (d_cl, d_cm): (f64, f64),
+    held: [f64; 3],
+    reverse: bool,
+    vortex: Option<f64>,
+    (lev_l, lev_m): (f64, f64),
+) -> (Coeffs, Deficiency) {
+    let f_l = lift_slope / (2.0 * PI);
+    let def = Deficiency {
+        lift: 2.0 * PI * f_l * (look - alpha0) - table.cl,
+        moment: cm0 - table.cm,
+    };
+    let mut fresh = [0.0; N_STALL];
+    p.quasi_static_state(def, 1.0, &mut fresh);
+    let xs = if reverse {
+        fresh
+    } else {
+        [held[0], 0.0, held[1], 0.0, held[2], 0.0]
+    };
+    let (loss_l, loss_m) = match vortex {
+        Some(g) if !reverse => p.losses_with_vortex(&xs, g),
+        _ => p.losses(&xs),
+    };
+    let c = Coeffs {
+        cl: 2.0 * PI * f_l * (alpha - alpha0) + d_cl - loss_l + lev_l,
+        cd: table.cd,
+        cm: cm0 + d_cm - loss_m + lev_m,
+    };
+    (c, def)
 }
