@@ -123,6 +123,7 @@ impl Rotor {
 
     /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k,
     /// with the precomputed weights ε_m φ Δr̄ (zero for the harmonics that are not forced).
+    #[inline(always)]
     pub(super) fn ph_forcing(&self, x: &[f64], sections: &[SectionResult], tau: &mut [f64]) {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
@@ -153,6 +154,8 @@ impl Rotor {
     }
 
     /// The inflow part of the right-hand side, from the evaluated sections and totals.
+    // Always inlined into the right-hand side that `stepping` compiles per instruction set.
+    #[inline(always)]
     pub(super) fn inflow_rhs(
         &self,
         inp: &RotorInputs,

@@ -32,7 +32,14 @@ impl Rotor {
         let mut tau = vec![0.0; n];
         for i in 0..N_PSI {
             xx[l.azimuth] = 2.0 * PI / q * i as f64 / N_PSI as f64;
-            let t = self.eval_sections(inp, &xx, StallView::NONE, &ws.elastic, &mut ws.sections);
+            let t = self.eval_sections(
+                inp,
+                &xx,
+                StallView::NONE,
+                &ws.elastic,
+                &mut ws.sections,
+                &mut ws.lanes,
+            );
             match &p.inflow {
                 InflowModel::PetersHe(_) => {
                     self.ph_forcing(&xx, &ws.sections, &mut tau);
@@ -82,7 +89,14 @@ impl Rotor {
                 .inflow
                 .uniform_states(v, &mut x[self.layout.inflow..]);
             sum += self
-                .eval_sections(inp, &x, StallView::NONE, &ws.elastic, &mut ws.sections)
+                .eval_sections(
+                    inp,
+                    &x,
+                    StallView::NONE,
+                    &ws.elastic,
+                    &mut ws.sections,
+                    &mut ws.lanes,
+                )
                 .thrust;
         }
         sum / N_PSI as f64
@@ -173,7 +187,14 @@ impl Rotor {
             let mut xx = x.clone();
             for k in 0..N_PSI {
                 xx[self.layout.azimuth] = 2.0 * PI * k as f64 / N_PSI as f64;
-                self.eval_sections(inp, &xx, StallView::NONE, &ws.elastic, &mut ws.sections);
+                self.eval_sections(
+                    inp,
+                    &xx,
+                    StallView::NONE,
+                    &ws.elastic,
+                    &mut ws.sections,
+                    &mut ws.lanes,
+                );
                 m += (0..nk)
                     .map(|j| {
                         ws.sections[j].load.f_normal * self.segments.r[j] * self.segments.dr[j]
@@ -220,6 +241,7 @@ impl Rotor {
                 },
                 &ws.elastic,
                 &mut ws.sections,
+                &mut ws.lanes,
             );
             for (i, s) in ws.sections.iter().enumerate() {
                 let ev = &mut st.events[i];

@@ -18,7 +18,7 @@ use super::kinematics::{RotorInputs, SectionKinematics};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
-use super::stall_layer::{self, StallAngles};
+use super::stall_layer;
 use super::state::{SectionResult, StallView};
 use crate::airfoil::{wrap_angle, Coeffs, MachSlot};
 use crate::rotor::inflow::InflowModel;
@@ -41,9 +41,10 @@ pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
 /// evaluated in several runs).
 pub const LANES: usize = 32;
 
-/// The columns of one run of sections (lane j = segment j0 + j of the blade).
-#[derive(Clone, Copy)]
-struct Lanes {
+/// The columns of one run of sections (lane j = segment j0 + j of the blade); scratch that the
+/// workspace holds (no values survive an evaluation).
+#[derive(Debug, Clone, Copy)]
+pub struct Lanes {
     // Kinematics (§2).
     vi: [f64; LANES],
     ut: [f64; LANES],
@@ -69,55 +70,84 @@ struct Lanes {
     // The stall states of record the section reads (stall lanes only).
     reverse: [bool; LANES],
     hysteresis: [f64; LANES],
-    held: [[f64; 3]; LANES],
+    /// Γ_L, Γ_M, Γ_s of the section's filters.
+    held_l: [f64; LANES],
+    held_m: [f64; LANES],
+    held_s: [f64; LANES],
     vortex: [f64; LANES],
-    lev: [(f64, f64); LANES],
+    /// The leading-edge vortex's (ΔC_L, ΔC_M).
+    lev_l: [f64; LANES],
+    lev_m: [f64; LANES],
     // Attached-flow unsteady increments, the stall layer's angles, the table at the look-up
     // angle, the coefficients and the loads.
     d_cl: [f64; LANES],
     d_cm: [f64; LANES],
-    angles: [StallAngles; LANES],
+    a_eff: [f64; LANES],
+    look: [f64; LANES],
+    alpha_ss: [f64; LANES],
+    slow_down: [f64; LANES],
     table_angle: [f64; LANES],
-    table: [Coeffs; LANES],
-    coeffs: [Coeffs; LANES],
-    deficiency: [Deficiency; LANES],
-    load: [loads::SectionLoad; LANES],
+    table_cl: [f64; LANES],
+    table_cd: [f64; LANES],
+    table_cm: [f64; LANES],
+    cl: [f64; LANES],
+    cd: [f64; LANES],
+    cm: [f64; LANES],
+    def_l: [f64; LANES],
+    def_m: [f64; LANES],
+    f_normal: [f64; LANES],
+    f_inplane: [f64; LANES],
+    m_pitch: [f64; LANES],
 }
 
 impl Default for Lanes {
     fn default() -> Self {
+        const Z: [f64; LANES] = [0.0; LANES];
         Lanes {
-            vi: [0.0; LANES],
-            ut: [0.0; LANES],
-            up: [0.0; LANES],
-            ur: [0.0; LANES],
-            speed: [0.0; LANES],
-            phi: [0.0; LANES],
-            theta: [0.0; LANES],
-            theta_dot: [0.0; LANES],
-            alpha: [0.0; LANES],
-            mach: [0.0; LANES],
+            vi: Z,
+            ut: Z,
+            up: Z,
+            ur: Z,
+            speed: Z,
+            phi: Z,
+            theta: Z,
+            theta_dot: Z,
+            alpha: Z,
+            mach: Z,
             phi_exact: [true; LANES],
-            blend: [0.0; LANES],
+            blend: Z,
             stall: [false; LANES],
             slot: [MachSlot::default(); LANES],
-            alpha0: [0.0; LANES],
-            lift_slope: [0.0; LANES],
-            alpha_stall: [0.0; LANES],
-            cm0: [0.0; LANES],
+            alpha0: Z,
+            lift_slope: Z,
+            alpha_stall: Z,
+            cm0: Z,
             reverse: [false; LANES],
-            hysteresis: [0.0; LANES],
-            held: [[0.0; 3]; LANES],
-            vortex: [0.0; LANES],
-            lev: [(0.0, 0.0); LANES],
-            d_cl: [0.0; LANES],
-            d_cm: [0.0; LANES],
-            angles: [StallAngles::default(); LANES],
-            table_angle: [0.0; LANES],
-            table: [Coeffs::default(); LANES],
-            coeffs: [Coeffs::default(); LANES],
-            deficiency: [Deficiency::default(); LANES],
-            load: [loads::SectionLoad::default(); LANES],
+            hysteresis: Z,
+            held_l: Z,
+            held_m: Z,
+            held_s: Z,
+            vortex: Z,
+            lev_l: Z,
+            lev_m: Z,
+            d_cl: Z,
+            d_cm: Z,
+            a_eff: Z,
+            look: Z,
+            alpha_ss: Z,
+            slow_down: Z,
+            table_angle: Z,
+            table_cl: Z,
+            table_cd: Z,
+            table_cm: Z,
+            cl: Z,
+            cd: Z,
+            cm: Z,
+            def_l: Z,
+            def_m: Z,
+            f_normal: Z,
+            f_inplane: Z,
+            m_pitch: Z,
         }
     }
 }
@@ -146,8 +176,9 @@ impl Rotor {
         st: StallView,
         elastic: &ElasticInputs,
         sections: &mut [SectionResult],
+        lanes: &mut Lanes,
     ) -> RotorTotals {
-        eval_sections_dispatch(self, inp, x, st, elastic, sections)
+        eval_sections_dispatch(self, inp, x, st, elastic, sections, lanes)
     }
 }
 
@@ -161,19 +192,23 @@ fn eval_sections_dispatch(
     st: StallView,
     elastic: &ElasticInputs,
     sections: &mut [SectionResult],
+    lanes: &mut Lanes,
 ) -> RotorTotals {
-    rotor.eval_sections_lanes(inp, x, st, elastic, sections)
+    rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes)
 }
 
 impl Rotor {
+    /// The kernel, for the per-instruction-set entry points (here and `stepping`'s
+    /// right-hand side) to inline.
     #[inline(always)]
-    fn eval_sections_lanes(
+    pub(super) fn eval_sections_lanes(
         &self,
         inp: &RotorInputs,
         x: &[f64],
         st: StallView,
         elastic: &ElasticInputs,
         sections: &mut [SectionResult],
+        lanes: &mut Lanes,
     ) -> RotorTotals {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
@@ -181,7 +216,6 @@ impl Rotor {
         let vx = inp.v_inplane();
         let mut totals = RotorTotals::default();
         let has_elastic = elastic.twist.len() == nq * nk;
-        let mut lanes = Lanes::default();
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
@@ -205,26 +239,26 @@ impl Rotor {
             while j0 < nk {
                 let m = (nk - j0).min(LANES);
                 let run = j0..j0 + m;
-                self.induced_lanes(&w, run.clone(), &mut lanes);
+                self.induced_lanes(&w, run.clone(), lanes);
                 if has_elastic {
-                    self.kinematics_lanes::<true>(inp, &frame, elastic, run.clone(), &mut lanes);
+                    self.kinematics_lanes::<true>(inp, &frame, elastic, run.clone(), lanes);
                 } else {
-                    self.kinematics_lanes::<false>(inp, &frame, elastic, run.clone(), &mut lanes);
+                    self.kinematics_lanes::<false>(inp, &frame, elastic, run.clone(), lanes);
                 }
-                self.blend_lanes(inp, st, m, &mut lanes);
-                self.table_slot_lanes(st, q * nk + j0, m, &mut lanes);
-                self.angle_lanes(&frame, m, &mut lanes);
-                self.lookup_lanes(m, &mut lanes);
-                self.coefficient_lanes(st, m, &mut lanes);
+                self.blend_lanes(inp, st, m, lanes);
+                self.table_slot_lanes(st, q * nk + j0, m, lanes);
+                self.angle_lanes(&frame, m, lanes);
+                self.lookup_lanes(m, lanes);
+                self.coefficient_lanes(st, m, lanes);
                 // The totals in segment order (the sum's rounding as before), then the results.
                 for j in 0..m {
                     let k = j0 + j;
-                    totals.add(
-                        &lanes.load[j],
-                        self.segments.r[k],
-                        self.segments.dr[k],
-                        frame.trig1,
-                    );
+                    let load = loads::SectionLoad {
+                        f_normal: lanes.f_normal[j],
+                        f_inplane: lanes.f_inplane[j],
+                        m_pitch: lanes.m_pitch[j],
+                    };
+                    totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
                     let out = &mut sections[q * nk + k];
                     out.kin = SectionKinematics {
                         ut: lanes.ut[j],
@@ -237,15 +271,21 @@ impl Rotor {
                         alpha: lanes.alpha[j],
                         mach: lanes.mach[j],
                     };
-                    out.coeffs = lanes.coeffs[j];
-                    out.load = lanes.load[j];
+                    out.coeffs = Coeffs {
+                        cl: lanes.cl[j],
+                        cd: lanes.cd[j],
+                        cm: lanes.cm[j],
+                    };
+                    out.load = load;
                     out.stall_active = lanes.stall[j];
                     if lanes.stall[j] {
-                        let a = &lanes.angles[j];
-                        out.alpha_eff = a.a_eff;
-                        out.deficiency = lanes.deficiency[j];
-                        out.alpha_ss = a.alpha_ss;
-                        out.slow_down = a.slow_down;
+                        out.alpha_eff = lanes.a_eff[j];
+                        out.deficiency = Deficiency {
+                            lift: lanes.def_l[j],
+                            moment: lanes.def_m[j],
+                        };
+                        out.alpha_ss = lanes.alpha_ss[j];
+                        out.slow_down = lanes.slow_down[j];
                     } else {
                         // Outside the stall layer the deficiency, α_ss and slow-down keep the
                         // values of the section's last stall-layer evaluation (nothing reads
@@ -393,11 +433,11 @@ impl Rotor {
             let x = &st.stall[i * N_STALL..(i + 1) * N_STALL];
             l.reverse[j] = ev.reverse;
             l.hysteresis[j] = p.hysteresis_shift(ev, ev.last_rate);
-            l.held[j] = [x[0], x[2], x[4]];
+            (l.held_l[j], l.held_m[j], l.held_s[j]) = (x[0], x[2], x[4]);
             l.vortex[j] = st.vortex.get(i).copied().unwrap_or(0.0);
             // Leading-edge vortex (section::stall, `lev`): none while the section restarts
             // from reverse flow (the vortex is reset then).
-            l.lev[j] = match st.lev.get(i * N_LEV..(i + 1) * N_LEV) {
+            (l.lev_l[j], l.lev_m[j]) = match st.lev.get(i * N_LEV..(i + 1) * N_LEV) {
                 Some(xl) if !ev.reverse => p.lev_loads(xl),
                 _ => (0.0, 0.0),
             };
@@ -409,12 +449,9 @@ impl Rotor {
     #[inline(always)]
     fn angle_lanes(&self, f: &BladeFrame, m: usize, l: &mut Lanes) {
         let b = 0.5 * self.params.geometry.chord;
-        let unsteady = self.params.unsteady_sections;
-        let sweep = self.params.radial_coupling != RadialCoupling::Off;
-        let stall = self.params.stall.as_ref();
-        for j in 0..m {
-            let w = l.blend[j];
-            let (d_cl, d_cm) = if unsteady && w > 0.0 {
+        if self.params.unsteady_sections {
+            for j in 0..m {
+                let w = l.blend[j];
                 let (a, mm) = unsteady_increments(
                     b,
                     l.speed[j],
@@ -426,31 +463,38 @@ impl Rotor {
                     f.theta_ddot,
                     l.lift_slope[j],
                 );
-                (w * a, w * mm)
-            } else {
-                (0.0, 0.0)
-            };
-            l.d_cl[j] = d_cl;
-            l.d_cm[j] = d_cm;
-            if let Some(p) = stall {
-                let a = stall_layer::stall_angles(
-                    p,
-                    sweep,
-                    l.alpha[j],
-                    l.theta_dot[j],
-                    l.speed[j],
-                    l.ut[j],
-                    l.ur[j],
-                    w * b,
-                    l.hysteresis[j],
-                    l.alpha0[j],
-                    l.alpha_stall[j],
-                );
-                l.table_angle[j] = if l.stall[j] { a.table } else { l.alpha[j] };
-                l.angles[j] = a;
-            } else {
-                l.table_angle[j] = l.alpha[j];
+                let on = w > 0.0;
+                l.d_cl[j] = if on { w * a } else { 0.0 };
+                l.d_cm[j] = if on { w * mm } else { 0.0 };
             }
+        } else {
+            l.d_cl[..m].fill(0.0);
+            l.d_cm[..m].fill(0.0);
+        }
+        let Some(p) = &self.params.stall else {
+            l.table_angle[..m].copy_from_slice(&l.alpha[..m]);
+            return;
+        };
+        let sweep = self.params.radial_coupling != RadialCoupling::Off;
+        for j in 0..m {
+            let a = stall_layer::stall_angles(
+                p,
+                sweep,
+                l.alpha[j],
+                l.theta_dot[j],
+                l.speed[j],
+                l.ut[j],
+                l.ur[j],
+                l.blend[j] * b,
+                l.hysteresis[j],
+                l.alpha0[j],
+                l.alpha_stall[j],
+            );
+            l.table_angle[j] = if l.stall[j] { a.table } else { l.alpha[j] };
+            l.a_eff[j] = a.a_eff;
+            l.look[j] = a.look;
+            l.alpha_ss[j] = a.alpha_ss;
+            l.slow_down[j] = a.slow_down;
         }
     }
 
@@ -459,11 +503,12 @@ impl Rotor {
     #[inline(always)]
     fn lookup_lanes(&self, m: usize, l: &mut Lanes) {
         for j in 0..m {
-            l.table[j] = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
+            let t = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
                 Coeffs::default()
             } else {
                 self.grid.coeffs_at(l.table_angle[j], l.slot[j])
             };
+            (l.table_cl[j], l.table_cd[j], l.table_cm[j]) = (t.cl, t.cd, t.cm);
         }
     }
 
@@ -471,49 +516,56 @@ impl Rotor {
     /// section loads.
     #[inline(always)]
     fn coefficient_lanes(&self, st: StallView, m: usize, l: &mut Lanes) {
-        let (rho, chord) = (self.params.rho, self.params.geometry.chord);
-        let with_vortex = !st.vortex.is_empty();
-        let stall = self.params.stall.as_ref();
         for j in 0..m {
-            let t = l.table[j];
-            let quasi = Coeffs {
-                cl: t.cl + l.d_cl[j],
-                cd: t.cd,
-                cm: t.cm + l.d_cm[j],
-            };
-            let c = match stall {
-                Some(p) => {
-                    let (c, def) = stall_layer::stall_coefficients(
-                        p,
-                        l.lift_slope[j],
-                        l.alpha[j],
-                        l.alpha0[j],
-                        l.cm0[j],
-                        l.angles[j].look,
-                        t,
-                        (l.d_cl[j], l.d_cm[j]),
-                        l.held[j],
-                        l.reverse[j],
-                        with_vortex.then_some(l.vortex[j]),
-                        l.lev[j],
-                    );
-                    l.deficiency[j] = def;
-                    if l.stall[j] {
-                        c
-                    } else {
-                        quasi
-                    }
-                }
-                None => quasi,
-            };
-            l.coeffs[j] = c;
+            l.cl[j] = l.table_cl[j] + l.d_cl[j];
+            l.cd[j] = l.table_cd[j];
+            l.cm[j] = l.table_cm[j] + l.d_cm[j];
+        }
+        if let Some(p) = &self.params.stall {
+            let with_vortex = !st.vortex.is_empty();
+            for j in 0..m {
+                let (c, def) = stall_layer::stall_coefficients(
+                    p,
+                    l.lift_slope[j],
+                    l.alpha[j],
+                    l.alpha0[j],
+                    l.cm0[j],
+                    l.look[j],
+                    Coeffs {
+                        cl: l.table_cl[j],
+                        cd: l.table_cd[j],
+                        cm: l.table_cm[j],
+                    },
+                    (l.d_cl[j], l.d_cm[j]),
+                    [l.held_l[j], l.held_m[j], l.held_s[j]],
+                    l.reverse[j],
+                    with_vortex.then_some(l.vortex[j]),
+                    (l.lev_l[j], l.lev_m[j]),
+                );
+                let on = l.stall[j];
+                l.def_l[j] = def.lift;
+                l.def_m[j] = def.moment;
+                l.cl[j] = if on { c.cl } else { l.cl[j] };
+                l.cm[j] = if on { c.cm } else { l.cm[j] };
+            }
+        }
+        let (rho, chord) = (self.params.rho, self.params.geometry.chord);
+        for j in 0..m {
             let kin = SectionKinematics {
                 ut: l.ut[j],
                 up: l.up[j],
                 speed: l.speed[j],
                 ..SectionKinematics::default()
             };
-            l.load[j] = loads::section_load(&kin, &c, rho, chord);
+            let c = Coeffs {
+                cl: l.cl[j],
+                cd: l.cd[j],
+                cm: l.cm[j],
+            };
+            let load = loads::section_load(&kin, &c, rho, chord);
+            l.f_normal[j] = load.f_normal;
+            l.f_inplane[j] = load.f_inplane;
+            l.m_pitch[j] = load.m_pitch;
         }
     }
 }

@@ -185,7 +185,8 @@ pub(super) fn stall_angles(
 /// ΔC_M − Γ_M − κ_Ms Γ_s, C_D from the table at the look-up angle; and the static deficiencies
 /// there. `held` = the section's filter states (Γ_L, Γ_M, Γ_s); a section just back from reverse
 /// flow or the low-speed zone (`reverse`) restarts its filters quasi-static at the next stall
-/// update (advance_stall), so until then it uses the quasi-static state it is about to get.
+/// update (advance_stall), so until then it uses the quasi-static state it is about to get (and
+/// no convected vortex).
 /// `vortex` = the convected vortex lift (radial coupling `Convect`), which replaces the section's
 /// own secondary-stall lift; `lev` = the leading-edge vortex's (ΔC_L, ΔC_M), already in the
 /// losses' sign convention (C_L += Γ_v, C_M −= x_cp Γ_v).
@@ -210,17 +211,13 @@ pub(super) fn stall_coefficients(
         lift: 2.0 * PI * f_l * (look - alpha0) - table.cl,
         moment: cm0 - table.cm,
     };
-    let mut fresh = [0.0; N_STALL];
-    p.quasi_static_state(def, 1.0, &mut fresh);
-    let xs = if reverse {
+    let fresh = p.quasi_static_outputs(def);
+    let (gl, gm, gs) = if reverse {
         fresh
     } else {
-        [held[0], 0.0, held[1], 0.0, held[2], 0.0]
+        (held[0], held[1], vortex.unwrap_or(held[2]))
     };
-    let (loss_l, loss_m) = match vortex {
-        Some(g) if !reverse => p.losses_with_vortex(&xs, g),
-        _ => p.losses(&xs),
-    };
+    let (loss_l, loss_m) = p.losses_from(gl, gm, gs);
     let c = Coeffs {
         cl: 2.0 * PI * f_l * (alpha - alpha0) + d_cl - loss_l + lev_l,
         cd: table.cd,

@@ -4,13 +4,37 @@
 //! evaluation of the right-hand side and the outputs.
 
 use super::inflow::{mass_flow, InflowModel};
+use super::kernel::Lanes;
 use super::kinematics::RotorInputs;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::ElasticInputs;
 use super::state::{RotorOutputs, RotorState, SectionResult, StallView, StepError};
 use super::workspace::{InflowScratch, Workspace};
+use multiversion::multiversion;
 use std::f64::consts::PI;
+
+/// [`Rotor::rhs`] compiled per instruction set (AVX-512, AVX2, baseline x86-64; chosen at the
+/// first call): the section kernel, the forcing and the inflow solve inlined into it.
+#[multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+#[allow(clippy::too_many_arguments)]
+fn rhs_dispatch(
+    rotor: &Rotor,
+    inp: &RotorInputs,
+    x: &[f64],
+    st: StallView,
+    elastic: &ElasticInputs,
+    dx: &mut [f64],
+    sections: &mut [SectionResult],
+    lanes: &mut Lanes,
+    scratch: &mut InflowScratch,
+) -> (bool, RotorTotals) {
+    let totals = rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes);
+    (
+        rotor.inflow_rhs(inp, x, &totals, dx, sections, scratch),
+        totals,
+    )
+}
 
 impl Rotor {
     /// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped.
@@ -23,13 +47,10 @@ impl Rotor {
         elastic: &ElasticInputs,
         dx: &mut [f64],
         sections: &mut [SectionResult],
+        lanes: &mut Lanes,
         scratch: &mut InflowScratch,
     ) -> (bool, RotorTotals) {
-        let totals = self.eval_sections(inp, x, st, elastic, sections);
-        (
-            self.inflow_rhs(inp, x, &totals, dx, sections, scratch),
-            totals,
-        )
+        rhs_dispatch(self, inp, x, st, elastic, dx, sections, lanes, scratch)
     }
 
     /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
@@ -245,6 +266,7 @@ impl Rotor {
             &ws.elastic,
             &mut dx,
             &mut ws.sections,
+            &mut ws.lanes,
             &mut ws.inflow,
         );
         *(if second { &mut ws.rate2 } else { &mut ws.rate }) = dx;

@@ -3,6 +3,7 @@
 //! inputs and the evaluation cache key (a step that starts where the outputs were just read
 //! reuses that evaluation).
 
+use super::kernel::Lanes;
 use super::kinematics::RotorInputs;
 use super::loads::RotorTotals;
 use super::model::Rotor;
@@ -14,6 +15,8 @@ use crate::section::stall::StallEvents;
 #[derive(Debug, Clone)]
 pub struct Workspace {
     pub(super) sections: Vec<SectionResult>,
+    /// The section kernel's columns (scratch of one evaluation).
+    pub(super) lanes: Box<Lanes>,
     /// Derivative at the start of the step, and at the Heun predictor (first step) or with the
     /// old inputs (the shifted-history restart).
     pub(super) rate: Vec<f64>,
@@ -173,6 +176,7 @@ impl Rotor {
         let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
         Workspace {
             sections: vec![SectionResult::default(); n],
+            lanes: Box::default(),
             rate: vec![0.0; self.layout.len],
             rate2: vec![0.0; self.layout.len],
             x: vec![0.0; self.layout.len],

@@ -250,12 +250,20 @@ impl StallParams {
     pub fn quasi_static_state(&self, d: Deficiency, _u: f64, x: &mut [f64]) {
         let el = self.e2 * d.lift.powi(3) / 3.0;
         let em = self.e_m2 * d.lift * d.lift * d.moment;
-        x[0] = if self.lift_stall { d.lift } else { 0.0 };
+        (x[0], x[2], x[4]) = self.quasi_static_outputs(d);
         x[1] = if self.lift_stall { -el } else { 0.0 };
-        x[2] = if self.moment_stall { d.moment } else { 0.0 };
         x[3] = if self.moment_stall { -em } else { 0.0 };
-        x[4] = 0.0;
         x[5] = 0.0;
+    }
+
+    /// The filter outputs (Γ_L, Γ_M, Γ_s) of [`Self::quasi_static_state`].
+    #[inline(always)]
+    pub fn quasi_static_outputs(&self, d: Deficiency) -> (f64, f64, f64) {
+        (
+            if self.lift_stall { d.lift } else { 0.0 },
+            if self.moment_stall { d.moment } else { 0.0 },
+            0.0,
+        )
     }
 
     /// d/dτ of the six stall states [Γ_L, φ_L, Γ_M, φ_M, Γ_s, χ_s] for deficiencies `d`, pulse
@@ -314,15 +322,20 @@ impl StallParams {
     /// (the rotor's radial coupling, rotor-inflow.md §4.3).
     #[inline]
     pub fn losses_with_vortex(&self, x: &[f64], g: f64) -> (f64, f64) {
-        let gs = if self.secondary_stall { g } else { 0.0 };
-        (x[0] + gs, x[2] + self.kappa_ms * gs)
+        self.losses_from(x[0], x[2], g)
     }
 
     /// Lift and moment stall losses (Γ_L + Γ_s, Γ_M + κ_Ms Γ_s) from the state.
     #[inline]
     pub fn losses(&self, x: &[f64]) -> (f64, f64) {
-        let gs = if self.secondary_stall { x[4] } else { 0.0 };
-        (x[0] + gs, x[2] + self.kappa_ms * gs)
+        self.losses_from(x[0], x[2], x[4])
+    }
+
+    /// [`Self::losses`] from the filter outputs Γ_L, Γ_M and the secondary-stall lift Γ_s.
+    #[inline(always)]
+    pub fn losses_from(&self, gamma_l: f64, gamma_m: f64, gamma_s: f64) -> (f64, f64) {
+        let gs = if self.secondary_stall { gamma_s } else { 0.0 };
+        (gamma_l + gs, gamma_m + self.kappa_ms * gs)
     }
 
     /// Secondary-pulse forcing averaged over the step [τ, τ + Δσ): the exact mean of the

@@ -127,6 +127,7 @@ pub fn l_matrices(set: &StateSet, x: f64) -> (Vec<f64>, Vec<f64>) {
 
 /// Solves A y = b in place (Gaussian elimination with partial pivoting; A row-major n×n is
 /// overwritten). Small systems (≤ 25), no allocation.
+#[inline]
 pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
     for c in 0..n {
         let mut p = c;
@@ -201,6 +202,7 @@ impl PetersHe {
 
     /// L^c, L^s at skew X into `lc`, `ls` (§3.3), from the precomputed Γ; no allocation once
     /// the buffers have their size.
+    #[inline]
     pub fn l_into(&self, x: f64, lc: &mut Vec<f64>, ls: &mut Vec<f64>) {
         let (nc, ns) = (self.set.cos.len(), self.set.sin.len());
         let mut xp = [1.0f64; 20];
@@ -246,6 +248,7 @@ impl PetersHe {
     /// dv/dt for states `v` (m/s), forcing τ_d (m/s², same order), mass flows V_T, V (m/s,
     /// dimensional) and skew X; `scratch` has room for n² + n values.
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub fn rhs(
         &self,
         v: &[f64],
