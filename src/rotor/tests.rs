@@ -195,6 +195,7 @@ fn peters_he_hover_initial_state_is_steady() {
         &ElasticInputs::default(),
         &mut dx,
         &mut ws.sections,
+        &mut ws.lanes,
         &mut scratch,
     );
     let mut out = RotorOutputs::default();
