@@ -297,3 +297,69 @@ fn no_vortex_field_without_convection() {
     let st = r.initial_state(&inp, 0.0, &mut ws);
     assert!(st.vortex.is_empty());
 }
+
+/// The section kernel is compiled per instruction set and the version chosen at run time
+/// (kernel.rs): the baseline x86-64 build (the kernel inlined here, into a function without
+/// target features) and the dispatched one (AVX-512 or AVX2 where the CPU has them) must give
+/// the same bits — every lane does the same IEEE operations, and Rust never contracts to FMA.
+/// Checked where every path of the kernel runs: retreating-side stall with the high-thrust
+/// pitch law, the leading-edge vortex and the convected vortex on, sections outside the stall
+/// layer, structural inputs, and blades of one run of lanes (20) and of two (45 > LANES).
+#[test]
+fn kernel_versions_agree_bitwise() {
+    use super::kernel::Lanes;
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    for segments in [20, 45] {
+        let mut p = RotorParams::nasa_langley(4, segments);
+        p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
+        let stall: crate::section::StallParams =
+            serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap();
+        assert!(stall.lev, "the section default switches the vortex on");
+        p.stall = Some(stall);
+        let rotor = Rotor::new(p, t.clone());
+        let inp = RotorInputs::high_thrust_pitch_law();
+        let mut ws = rotor.workspace();
+        let n = 4 * segments;
+        let mut e = ElasticInputs::zeros(n);
+        for i in 0..n {
+            let s = (0.37 * i as f64).sin();
+            e.twist[i] = 0.01 * s;
+            e.twist_rate[i] = 0.3 * s;
+            e.v_normal[i] = 0.5 * s;
+            e.v_inplane[i] = -0.2 * s;
+        }
+        ws.set_elastic(&e);
+        let mut st = rotor.initial_state(&inp, 0.0, &mut ws);
+        let rev = 2.0 * PI / inp.omega;
+        for _ in 0..135 {
+            rotor.advance(&inp, &mut st, rev / 90.0, &mut ws).unwrap();
+        }
+        let mut a = ws.sections.clone();
+        let mut b = ws.sections.clone();
+        let (mut la, mut lb) = (Box::<Lanes>::default(), Box::<Lanes>::default());
+        let ta = rotor.eval_sections(&inp, &st.x, st.stall_view(), &ws.elastic, &mut a, &mut la);
+        let tb =
+            rotor.eval_sections_lanes(&inp, &st.x, st.stall_view(), &ws.elastic, &mut b, &mut lb);
+        // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
+        assert_eq!(format!("{ta:?}"), format!("{tb:?}"), "{segments} segments");
+        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert_eq!(
+                format!("{x:?}"),
+                format!("{y:?}"),
+                "{segments} segments, section {i}"
+            );
+        }
+        // The case does reach every path.
+        assert!(
+            a.iter().any(|s| s.stall_active),
+            "no section in the stall layer"
+        );
+        assert!(
+            a.iter().any(|s| !s.stall_active),
+            "every section in the stall layer"
+        );
+        assert!(st.events.iter().any(|e| e.pulses > 0), "no secondary pulse");
+        assert!(st.lev.iter().any(|&v| v != 0.0), "no leading-edge vortex");
+    }
+}
