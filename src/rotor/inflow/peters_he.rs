@@ -126,9 +126,13 @@ pub fn l_matrices(set: &StateSet, x: f64) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Solves A y = b in place (Gaussian elimination with partial pivoting; A row-major n×n is
-/// overwritten). Small systems (≤ 25), no allocation.
-#[inline]
+/// overwritten). Small systems (≤ 25), no allocation. The row operations run on row slices
+/// (no bounds check per element, so they vectorise); the arithmetic and its order are those of
+/// the textbook loops.
+#[inline(always)]
 pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
+    let a = &mut a[..n * n];
+    let b = &mut b[..n];
     for c in 0..n {
         let mut p = c;
         for r in c + 1..n {
@@ -137,28 +141,30 @@ pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
             }
         }
         if p != c {
-            for k in 0..n {
-                a.swap(c * n + k, p * n + k);
-            }
+            let (upper, lower) = a.split_at_mut(p * n);
+            upper[c * n..(c + 1) * n].swap_with_slice(&mut lower[..n]);
             b.swap(c, p);
         }
-        let piv = a[c * n + c];
-        for r in c + 1..n {
-            let f = a[r * n + c] / piv;
+        let (upper, lower) = a.split_at_mut((c + 1) * n);
+        let pivot_row = &upper[c * n..];
+        let piv = pivot_row[c];
+        for (row, br) in lower.chunks_exact_mut(n).zip(c + 1..n) {
+            let f = row[c] / piv;
             if f != 0.0 {
-                for k in c..n {
-                    a[r * n + k] -= f * a[c * n + k];
+                for (x, y) in row[c..].iter_mut().zip(&pivot_row[c..]) {
+                    *x -= f * y;
                 }
-                b[r] -= f * b[c];
+                b[br] -= f * b[c];
             }
         }
     }
     for c in (0..n).rev() {
+        let row = &a[c * n..(c + 1) * n];
         let mut s = b[c];
-        for k in c + 1..n {
-            s -= a[c * n + k] * b[k];
+        for (x, y) in row[c + 1..].iter().zip(&b[c + 1..]) {
+            s -= x * y;
         }
-        b[c] = s / a[c * n + c];
+        b[c] = s / row[c];
     }
 }
 
@@ -209,24 +215,33 @@ impl PetersHe {
         for i in 1..20 {
             xp[i] = xp[i - 1] * x;
         }
-        lc.clear();
-        for (a, &(r, _)) in self.set.cos.iter().enumerate() {
-            for (b, &(m, _)) in self.set.cos.iter().enumerate() {
+        // Written by index into buffers of the final size (no push and capacity check per entry).
+        lc.resize(nc * nc, 0.0);
+        for ((row, &(r, _)), gamma) in lc
+            .chunks_exact_mut(nc)
+            .zip(&self.set.cos)
+            .zip(self.gamma_c.chunks_exact(nc))
+        {
+            for ((l, &(m, _)), g) in row.iter_mut().zip(&self.set.cos).zip(gamma) {
                 let f = if r == 0 {
                     xp[m as usize]
                 } else {
                     let sign = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
                     xp[(m - r).unsigned_abs() as usize] + sign * xp[(m + r) as usize]
                 };
-                lc.push(f * self.gamma_c[a * nc + b]);
+                *l = f * g;
             }
         }
-        ls.clear();
-        for (a, &(r, _)) in self.set.sin.iter().enumerate() {
-            for (b, &(m, _)) in self.set.sin.iter().enumerate() {
+        ls.resize(ns * ns, 0.0);
+        for ((row, &(r, _)), gamma) in ls
+            .chunks_exact_mut(ns.max(1))
+            .zip(&self.set.sin)
+            .zip(self.gamma_s.chunks_exact(ns.max(1)))
+        {
+            for ((l, &(m, _)), g) in row.iter_mut().zip(&self.set.sin).zip(gamma) {
                 let sign = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
                 let f = xp[(m - r).unsigned_abs() as usize] - sign * xp[(m + r) as usize];
-                ls.push(f * self.gamma_s[a * ns + b]);
+                *l = f * g;
             }
         }
     }
