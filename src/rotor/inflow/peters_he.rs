@@ -169,7 +169,13 @@ pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
 }
 
 /// The Peters–He model for a state set, with its constant matrices precomputed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+///
+/// The matrices are a function of the state set alone: equality compares the set (the rotor's
+/// evaluation cache compares the parameters twice per step, and the 130 matrix entries were
+/// most of that), and deserialisation rebuilds them from the set (a stored copy is not trusted;
+/// the stored form is unchanged).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(try_from = "PetersHeRecord")]
 pub struct PetersHe {
     pub set: StateSet,
     /// Apparent mass K_j^r per state (cos then sin).
@@ -177,6 +183,43 @@ pub struct PetersHe {
     /// Γ of the cosine and sine blocks (row-major), precomputed: only the X factors change.
     gamma_c: Vec<f64>,
     gamma_s: Vec<f64>,
+}
+
+impl PartialEq for PetersHe {
+    fn eq(&self, other: &Self) -> bool {
+        self.set == other.set
+    }
+}
+
+/// The stored form of [`PetersHe`] (as serialised): rebuilt from its state set on the way in.
+#[derive(Deserialize)]
+struct PetersHeRecord {
+    set: StateSet,
+    #[allow(dead_code)]
+    k: Vec<f64>,
+    #[allow(dead_code)]
+    gamma_c: Vec<f64>,
+    #[allow(dead_code)]
+    gamma_s: Vec<f64>,
+}
+
+impl TryFrom<PetersHeRecord> for PetersHe {
+    type Error = String;
+
+    fn try_from(r: PetersHeRecord) -> Result<Self, String> {
+        // The sets the model supports (StateSet::qp_for_states).
+        if !(1..=8).contains(&r.set.qp) {
+            return Err(format!("Peters-He: highest radial power {} outside 1..=8", r.set.qp));
+        }
+        let ph = PetersHe::new(r.set.qp);
+        if ph.set != r.set {
+            return Err(format!(
+                "Peters-He: the state set is not that of Q_p = {} (the table method)",
+                r.set.qp
+            ));
+        }
+        Ok(ph)
+    }
 }
 
 impl PetersHe {
@@ -430,6 +473,24 @@ mod tests {
 
     /// §7.5 oracle PP-1: Q_p = 1 reduced to Pitt–Peters variables gives λ_0←C_T = 9/16,
     /// λ_c←C_T = (3π/8)X·(…) — the ratio table at χ = 60° — and apparent masses 8/(3π), 16/(45π).
+    #[test]
+    fn stored_form_is_rebuilt_from_the_state_set() {
+        let ph = PetersHe::new(4);
+        let json = serde_json::to_string(&ph).unwrap();
+        let back: PetersHe = serde_json::from_str(&json).unwrap();
+        assert_eq!(back.k, ph.k);
+        assert_eq!(back.gamma_c, ph.gamma_c);
+        // Tampered matrices are not trusted: the set rebuilds them.
+        let tampered = json.replacen("\"k\":[", "\"k\":[9.0,", 1);
+        let back: PetersHe = serde_json::from_str(&tampered).unwrap();
+        assert_eq!(back.k, ph.k);
+        // A set that is not the table method's for its Q_p is refused.
+        let mut wrong = ph.clone();
+        wrong.set.cos.pop();
+        assert!(serde_json::from_str::<PetersHe>(&serde_json::to_string(&wrong).unwrap()).is_err());
+        assert_ne!(wrong, ph);
+    }
+
     #[test]
     fn qp1_reduction_matches_oracle_pp1() {
         let ph = PetersHe::new(1);
