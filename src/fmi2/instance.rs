@@ -575,7 +575,8 @@ impl Instance {
         state.clone_from(&self.model.state);
         ws.set_elastic(&self.model.elastic);
         let clamps_before = ws.clamp_events;
-        let res = rotor.advance(&self.model.inputs, &mut state, h, ws);
+        // The scratch copy is the one the rotor steps (its own copy would be a second one).
+        let res = rotor.advance_in_place(&self.model.inputs, &mut state, h, ws);
         let clamps = ws.clamp_events - clamps_before;
         match res {
             Ok(()) => {

@@ -121,15 +121,34 @@ impl Rotor {
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
-        let n = self.substeps(inp, state, h);
-        let dt = h / n as f64;
         // Work on a copy (buffers reused): on failure the caller's state is unchanged.
         let mut st = ws.trial.take().unwrap_or_else(|| state.clone());
         st.clone_from(state);
+        let res = self.advance_in_place(inp, &mut st, h, ws);
+        if res.is_ok() {
+            std::mem::swap(state, &mut st);
+        }
+        ws.trial = Some(st);
+        res
+    }
+
+    /// [`Self::advance`] without its copy of the state: on failure `state` is left where the
+    /// failing internal step stopped, for a caller that keeps its own copy (the FMU steps a
+    /// scratch copy of its state of record and accepts it only when the outputs are finite).
+    pub fn advance_in_place(
+        &self,
+        inp: &RotorInputs,
+        st: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+    ) -> Result<(), StepError> {
+        let t0 = st.time;
+        let n = self.substeps(inp, st, h);
+        let dt = h / n as f64;
         let mut clamps = 0u64;
         let len = self.layout.len;
         for i in 0..n {
-            let t = state.time + i as f64 * dt;
+            let t = t0 + i as f64 * dt;
             let same_inputs = st.history.inputs.as_ref() == Some(inp);
             let history = st.history.valid && st.history.rate.len() == len;
             // Inputs changed at this communication point: the derivative at the start with the
@@ -138,13 +157,13 @@ impl Rotor {
             // history below). Diagnostics (clamps) count only the evaluations with `inp`.
             let shifted = match st.history.inputs {
                 Some(old) if history && !same_inputs => {
-                    self.evaluate(&old, &st, ws);
+                    self.evaluate(&old, st, ws);
                     ws.rate2.clone_from(&ws.rate);
                     true
                 }
                 _ => false,
             };
-            if self.evaluate(inp, &st, ws) {
+            if self.evaluate(inp, st, ws) {
                 clamps += 1;
             }
             let multistep = history && same_inputs;
@@ -152,7 +171,7 @@ impl Rotor {
             if !same_inputs {
                 st.history.deficiency.clear();
             }
-            self.advance_stall(&mut st, dt, ws);
+            self.advance_stall(st, dt, ws);
             if multistep {
                 let r = dt / st.history.dt;
                 let (a, b) = (1.0 + 0.5 * r, 0.5 * r);
@@ -174,7 +193,7 @@ impl Rotor {
                 ws.x.clear();
                 ws.x.extend(st.x.iter().zip(&ws.rate).map(|(x, f)| x + dt * f));
                 let xp = std::mem::take(&mut ws.x);
-                if self.evaluate_predictor(inp, &xp, &st, ws) {
+                if self.evaluate_predictor(inp, &xp, st, ws) {
                     clamps += 1;
                 }
                 ws.x = xp;
@@ -208,15 +227,12 @@ impl Rotor {
                     })
             };
             if let Some(what) = bad {
-                ws.trial = Some(st);
                 return Err(StepError::NonFinite { time: t + dt, what });
             }
         }
         // Keep the azimuth in [0, 2π) so that long runs keep full precision.
         st.x[self.layout.azimuth] = st.x[self.layout.azimuth].rem_euclid(2.0 * PI);
-        st.time = state.time + h;
-        std::mem::swap(state, &mut st);
-        ws.trial = Some(st);
+        st.time = t0 + h;
         ws.clamp_events += clamps;
         Ok(())
     }

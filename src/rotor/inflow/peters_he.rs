@@ -209,7 +209,10 @@ impl TryFrom<PetersHeRecord> for PetersHe {
     fn try_from(r: PetersHeRecord) -> Result<Self, String> {
         // The sets the model supports (StateSet::qp_for_states).
         if !(1..=8).contains(&r.set.qp) {
-            return Err(format!("Peters-He: highest radial power {} outside 1..=8", r.set.qp));
+            return Err(format!(
+                "Peters-He: highest radial power {} outside 1..=8",
+                r.set.qp
+            ));
         }
         let ph = PetersHe::new(r.set.qp);
         if ph.set != r.set {
