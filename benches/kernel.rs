@@ -123,6 +123,10 @@ fn main() {
     }
     println!("kernel benchmark (Rust API, one core; median of 5 runs of 20 revolutions)");
     println!(
+        "section kernel instruction set on this CPU: {}",
+        rotor_airloads::rotor::kernel_instruction_set()
+    );
+    println!(
         "{:<34} {:>9} {:>14} {:>12} {:>12} {:>12} {:>12}",
         "case", "max step", "us/step", "stall layer", "Peters-He", "unsteady", "rest"
     );

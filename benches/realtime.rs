@@ -148,6 +148,10 @@ fn main() {
             omega: 27.0,
         },
     ];
+    println!(
+        "section kernel instruction set on this CPU: {}",
+        rotor_airloads::rotor::kernel_instruction_set()
+    );
     println!("realtime benchmark (one core, release build; FMU defaults: Peters-He 15 states, full stall model, radial coupling; DoStep + GetReal of thrust, hub moments and all CL every rev/90)");
     println!(
         "{:<48} {:>5} {:>10} {:>10} {:>12} {:>14} {:>10} {:>12} {:>10} {:>9}",

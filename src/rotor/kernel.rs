@@ -152,6 +152,30 @@ impl Default for Lanes {
     }
 }
 
+/// The instruction set the kernel runs with on this CPU (the one `multiversion` selects: the
+/// first of its targets whose features the CPU has), for benchmarks and logs.
+pub fn kernel_instruction_set() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512dq")
+            && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
+            return "AVX-512";
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            return "AVX2";
+        }
+        "x86-64 baseline (SSE2)"
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        "generic"
+    }
+}
+
 /// What every section of one blade shares at the instant.
 #[derive(Clone, Copy)]
 struct BladeFrame {

@@ -35,7 +35,7 @@ mod stepping;
 mod workspace;
 
 pub use geometry::{GeometryParams, Segments};
-pub use kernel::low_speed_blend;
+pub use kernel::{kernel_instruction_set, low_speed_blend};
 pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 pub use model::Rotor;
