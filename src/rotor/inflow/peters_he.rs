@@ -254,7 +254,7 @@ impl PetersHe {
 
     /// L^c, L^s at skew X into `lc`, `ls` (§3.3), from the precomputed Γ; no allocation once
     /// the buffers have their size.
-    #[inline]
+    #[inline(always)]
     pub fn l_into(&self, x: f64, lc: &mut Vec<f64>, ls: &mut Vec<f64>) {
         let (nc, ns) = (self.set.cos.len(), self.set.sin.len());
         let mut xp = [1.0f64; 20];
@@ -308,8 +308,10 @@ impl PetersHe {
 
     /// dv/dt for states `v` (m/s), forcing τ_d (m/s², same order), mass flows V_T, V (m/s,
     /// dimensional) and skew X; `scratch` has room for n² + n values.
+    // Always inlined: the rotor compiles its right-hand side per instruction set, and the solve
+    // (inlined here) vectorises only inside it.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub fn rhs(
         &self,
         v: &[f64],
