@@ -10,8 +10,11 @@
 //! scalar loops of their own. Every lane computes exactly the operations the section did in the
 //! one-section-at-a-time loop, in the same order (no fused multiply-add: Rust never contracts),
 //! so the results are bit for bit those of that loop (tests/rotor_bitwise.rs). The whole
-//! evaluation is compiled for AVX-512, AVX2 and baseline x86-64 and the version chosen once at
-//! run time (`multiversion`), so the FMU runs on any x86-64.
+//! evaluation is compiled for AVX2 and baseline x86-64 and the version chosen once at run time
+//! (`multiversion`), so the FMU runs on any x86-64. An AVX-512 version was measured and left
+//! out: on this project's Sapphire Rapids machine it made the step 8–11 % slower than AVX2 (the
+//! runs of a blade are 20 sections: two 8-wide iterations and a masked tail against five 4-wide
+//! ones, and the frequency licence of 512-bit code), same run, alternating.
 
 use super::fast_math;
 use super::kinematics::{RotorInputs, SectionKinematics};
@@ -157,13 +160,6 @@ impl Default for Lanes {
 pub fn kernel_instruction_set() -> &'static str {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("avx512dq")
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            return "AVX-512";
-        }
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
             return "AVX2";
@@ -208,7 +204,7 @@ impl Rotor {
 
 /// The one entry point compiled per instruction set (the version is chosen at the first call
 /// and cached); everything below is inlined into it.
-#[multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+#[multiversion(targets("x86_64+avx2+fma"))]
 fn eval_sections_dispatch(
     rotor: &Rotor,
     inp: &RotorInputs,

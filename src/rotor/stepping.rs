@@ -14,9 +14,9 @@ use super::workspace::{InflowScratch, Workspace};
 use multiversion::multiversion;
 use std::f64::consts::PI;
 
-/// [`Rotor::rhs`] compiled per instruction set (AVX-512, AVX2, baseline x86-64; chosen at the
+/// [`Rotor::rhs`] compiled per instruction set (AVX2, baseline x86-64; chosen at the
 /// first call): the section kernel, the forcing and the inflow solve inlined into it.
-#[multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+#[multiversion(targets("x86_64+avx2+fma"))]
 #[allow(clippy::too_many_arguments)]
 fn rhs_dispatch(
     rotor: &Rotor,

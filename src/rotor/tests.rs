@@ -300,7 +300,7 @@ fn no_vortex_field_without_convection() {
 
 /// The section kernel is compiled per instruction set and the version chosen at run time
 /// (kernel.rs): the baseline x86-64 build (the kernel inlined here, into a function without
-/// target features) and the dispatched one (AVX-512 or AVX2 where the CPU has them) must give
+/// target features) and the dispatched one (AVX2 where the CPU has it) must give
 /// the same bits — every lane does the same IEEE operations, and Rust never contracts to FMA.
 /// Checked where every path of the kernel runs: retreating-side stall with the high-thrust
 /// pitch law, the leading-edge vortex and the convected vortex on, sections outside the stall
