@@ -14,7 +14,8 @@
 //! themselves); `params` (parameters, state layout, structural inputs); `state` (state of
 //! record, evaluation results, outputs); `model` (the [`Rotor`] value and its precomputed
 //! tables); `workspace` (scratch and the evaluation cache); `forcing` (induced velocity, inflow
-//! forcing, the inflow part of the right-hand side); `stall_layer` (the stall layer at one
+//! forcing, the inflow part of the right-hand side); `lane_math` (exp and sin/cos for vectorised loops); `stall_batch` (the
+//! filter transitions of a step as one vectorised batch); `stall_layer` (the stall layer at one
 //! section, the filters over a step, the vortex convection); `kernel` (all sections at one
 //! instant); `initial` (the initial state); `stepping` (the integrator and the outputs). The
 //! section model (`crate::section`) knows nothing of the rotor.
@@ -26,9 +27,11 @@ pub mod inflow;
 mod initial;
 mod kernel;
 pub mod kinematics;
+mod lane_math;
 pub mod loads;
 mod model;
 mod params;
+mod stall_batch;
 mod stall_layer;
 mod state;
 mod stepping;

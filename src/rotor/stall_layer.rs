@@ -7,6 +7,7 @@
 
 use super::model::Rotor;
 use super::params::RadialCoupling;
+use super::stall_batch::{self, FilterJob, NO_REQUEST};
 use super::state::{RotorState, SectionResult};
 use super::workspace::Workspace;
 use crate::airfoil::{Derived, MachSlot};
@@ -16,13 +17,20 @@ use std::f64::consts::PI;
 
 impl Rotor {
     /// Advances the stall layer of every section over dt from the evaluation at the start of the
-    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, `advance_exact`) with
-    /// the deficiency extrapolated to mid-step from the previous step's — second order in dt,
-    /// and no step-size limit however fast the filters are — then the events; on the way out of
-    /// reverse flow the filters restart quasi-static.
-    pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &Workspace) {
+    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, the transition of
+    /// [`StallParams::advance_exact`]) with the deficiency extrapolated to mid-step from the
+    /// previous step's — second order in dt, and no step-size limit however fast the filters
+    /// are — then the events; on the way out of reverse flow the filters restart quasi-static.
+    ///
+    /// In three passes (`stall_batch`): the sections one by one (events, restarts, rates,
+    /// mid-step deficiency, pulse forcing, the leading-edge vortex) writing one transition
+    /// request per moving filter pair; all transitions in one vectorised loop; then each
+    /// section's filters moved by its transitions.
+    pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
         let Some(p) = &self.params.stall else { return };
         let b = 0.5 * self.params.geometry.chord;
+        let batch = &mut ws.stall_batch;
+        batch.clear();
         let h = &mut state.history;
         let extrapolate = h.valid && h.deficiency.len() == ws.sections.len() && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
@@ -69,9 +77,25 @@ impl Rotor {
             ev.last_alpha = s.alpha_eff;
             let armed = ev.armed;
             p.update_events_at(ev, clock, tau_cross, s.alpha_eff, rate, s.alpha_ss);
-            // The filters over [t, t + dt], with the pulse window's mean over the step.
+            // The filters over [t, t + dt], with the pulse window's mean over the step: the
+            // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
+            // (the pulse state is not touched by the pair, so the test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
-            p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
+            let (r, a) = p.filter_rates(mid.lift, s.slow_down);
+            let primary = batch.request(r, a, dsigma);
+            let pulse = if p.pulse_moves(xs, f_s) {
+                let (r, a) = p.pulse_rates(s.slow_down);
+                batch.request(r, a, dsigma)
+            } else {
+                NO_REQUEST
+            };
+            batch.jobs.push(FilterJob {
+                section: i,
+                mid,
+                f_s,
+                primary,
+                pulse,
+            });
             if !state.lev.is_empty() {
                 // A leading-edge vortex starts at the upward stall crossing (the event that
                 // disarms), with the pitch rate recorded there, as in the section model.
@@ -82,6 +106,15 @@ impl Rotor {
                 p.lev_advance_exact(xl, dsigma, s.slow_down);
             }
             ev.pulse_clock += dsigma;
+        }
+        batch.solve();
+        for job in &batch.jobs {
+            let i = job.section;
+            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+            p.apply_primary(xs, job.mid, &batch.transition(job.primary));
+            if job.pulse != NO_REQUEST {
+                p.apply_pulse(xs, job.f_s, &batch.transition(job.pulse));
+            }
         }
         if !state.vortex.is_empty() {
             self.convect_vortex(p, state, dt, ws);
@@ -96,16 +129,40 @@ impl Rotor {
     /// from the upwind end, an implicit upwind scheme): stable for any step. At the upwind end no
     /// vortex enters from outside the blade. Sections out of the stall layer (reverse flow, low
     /// speed) carry g = Γ_s.
+    ///
+    /// The rates and their exponentials e^{−rate·dt} do not depend on g: they are computed for
+    /// all sections first (the exps in one vectorised loop, `stall_batch::exp_batch`), then the
+    /// upwind sweep runs.
     pub(super) fn convect_vortex(
         &self,
         p: &StallParams,
         state: &mut RotorState,
         dt: f64,
-        ws: &Workspace,
+        ws: &mut Workspace,
     ) {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
         let b = 0.5 * g.chord;
+        let batch = &mut ws.stall_batch;
+        batch.exp_arg.clear();
+        batch.decay.clear();
+        batch.carry.clear();
+        for (i, s) in ws.sections.iter().enumerate() {
+            // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
+            // speed of such a section are not those of a stall-layer evaluation).
+            let (decay, carry) = if s.stall_active {
+                (
+                    p.pulse_omega * s.kin.speed / (b * s.slow_down),
+                    s.kin.ur.abs() / self.segments.dr[i % nk],
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            batch.decay.push(decay);
+            batch.carry.push(carry);
+            batch.exp_arg.push(-(decay + carry) * dt);
+        }
+        stall_batch::exp_batch(&batch.exp_arg, &mut batch.exp_val);
         for q in 0..nq {
             let outboard = ws.sections[q * nk].kin.ur >= 0.0;
             let mut upwind: Option<f64> = None;
@@ -118,12 +175,11 @@ impl Rotor {
                 if !s.stall_active {
                     *gi = source;
                 } else {
-                    let decay = p.pulse_omega * s.kin.speed / (b * s.slow_down);
-                    let carry = s.kin.ur.abs() / self.segments.dr[k];
+                    let (decay, carry) = (batch.decay[i], batch.carry[i]);
                     let g_up = upwind.unwrap_or(source);
                     let rate = decay + carry;
                     let eq = (decay * source + carry * g_up) / rate;
-                    *gi = eq + (*gi - eq) * (-rate * dt).exp();
+                    *gi = eq + (*gi - eq) * batch.exp_val[i];
                 }
                 upwind = Some(*gi);
             }

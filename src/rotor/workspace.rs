@@ -7,6 +7,7 @@ use super::kinematics::RotorInputs;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::{ElasticInputs, RotorParams};
+use super::stall_batch::StallBatch;
 use super::state::{RotorState, SectionResult};
 use crate::section::stall::StallEvents;
 
@@ -30,6 +31,8 @@ pub struct Workspace {
     /// What `sections` and `rate` were last evaluated at: a step that starts where the outputs
     /// were just read (the usual co-simulation pattern) reuses that evaluation.
     pub(super) key: EvalKey,
+    /// Columns of the batched stall advance (`stall_batch`), sized for every section.
+    pub(super) stall_batch: StallBatch,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -188,6 +191,7 @@ impl Rotor {
                 ),
             },
             clamp_events: 0,
+            stall_batch: StallBatch::for_sections(n),
         }
     }
 }

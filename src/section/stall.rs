@@ -413,7 +413,40 @@ impl StallParams {
     pub fn advance_exact(&self, x: &mut [f64], d: Deficiency, f_s: f64, dsigma: f64, f_d: f64) {
         let (r, a) = self.rates(d.lift, f_d);
         // Lift and moment filters share (r, a): one transition matrix for both.
-        let m = Transition::new(r, a, dsigma);
+        self.apply_primary(x, d, &Transition::new(r, a, dsigma));
+        if self.pulse_moves(x, f_s) {
+            let (r, a) = self.pulse_rates(f_d);
+            self.apply_pulse(x, f_s, &Transition::new(r, a, dsigma));
+        }
+    }
+
+    /// The coefficients (r, a) of the lift and moment filters for a lift deficiency Δ_L and
+    /// slow-down f_d ([`Self::advance_exact`]'s transition; a caller that builds the transition
+    /// itself, like the rotor's batched advance, takes them from here).
+    #[inline]
+    pub fn filter_rates(&self, dl: f64, f_d: f64) -> (f64, f64) {
+        self.rates(dl, f_d)
+    }
+
+    /// The coefficients (r, a) = (ω_s², 2ζ_s ω_s) of the secondary-pulse filter with slow-down
+    /// f_d, ω_s = pulse_omega / f_d.
+    #[inline]
+    pub fn pulse_rates(&self, f_d: f64) -> (f64, f64) {
+        let w = self.pulse_omega / f_d;
+        (w * w, 2.0 * self.pulse_zeta * w)
+    }
+
+    /// Whether the pulse filter moves over a step with the mean forcing f_s: it is on and not
+    /// at rest at f_s (at rest with no pulse it stays at rest exactly, so the work is skipped).
+    #[inline]
+    pub fn pulse_moves(&self, x: &[f64], f_s: f64) -> bool {
+        self.secondary_stall && (x[4] != f_s || x[5] != 0.0)
+    }
+
+    /// The lift and moment filters over a step with the transition `m` of their shared (r, a):
+    /// each pair's deviation from its equilibrium (Γ = Δ, φ = −E) moves by `m`.
+    #[inline]
+    pub fn apply_primary(&self, x: &mut [f64], d: Deficiency, m: &Transition) {
         if self.lift_stall {
             let e = self.e2 * d.lift.powi(3) / 3.0;
             let (g, s) = m.apply(x[0] - d.lift, x[1] + e);
@@ -426,13 +459,15 @@ impl StallParams {
             x[2] = g + d.moment;
             x[3] = s - e;
         }
-        // The pulse filter at rest with no pulse stays at rest (exactly): skip the work.
-        if self.secondary_stall && (x[4] != f_s || x[5] != 0.0) {
-            let w = self.pulse_omega / f_d;
-            let (g, s) = exact_pair(x[4] - f_s, x[5], w * w, 2.0 * self.pulse_zeta * w, dsigma);
-            x[4] = g + f_s;
-            x[5] = s;
-        }
+    }
+
+    /// The pulse filter over a step with the transition `m` of [`Self::pulse_rates`]: its
+    /// deviation from F_s moves by `m` (the caller checks [`Self::pulse_moves`]).
+    #[inline]
+    pub fn apply_pulse(&self, x: &mut [f64], f_s: f64, m: &Transition) {
+        let (g, s) = m.apply(x[4] - f_s, x[5]);
+        x[4] = g + f_s;
+        x[5] = s;
     }
 
     /// Largest filter rate (per unit τ), for explicit step limits.
@@ -583,35 +618,53 @@ pub fn exact_pair(g: f64, s: f64, r: f64, a: f64, h: f64) -> (f64, f64) {
     Transition::new(r, a, h).apply(g, s)
 }
 
-/// The transition matrix exp(M h), M = [[0, 1], [−r, −a]], as 2 × 2 entries.
-#[derive(Debug, Clone, Copy)]
-struct Transition([f64; 4]);
+/// Half-width of the band of the discriminant μ² − r (μ = −a/2) inside which a filter pair is
+/// taken as critically damped: there the trigonometric and hyperbolic forms divide by
+/// w = √|μ² − r| → 0, and their limit c = 1, q = h is exact to O(|μ² − r| h²).
+pub const CRITICAL_BAND: f64 = 1e-14;
+
+/// The transition matrix exp(M h), M = [[0, 1], [−r, −a]], as 2 × 2 entries (row-major).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition(pub [f64; 4]);
 
 impl Transition {
+    /// No step (h = 0).
+    pub const IDENTITY: Transition = Transition([1.0, 0.0, 0.0, 1.0]);
+
+    /// exp(M h) with the libm exp and sin/cos (or sinh/cosh) of the damping case.
     #[inline]
-    fn new(r: f64, a: f64, h: f64) -> Transition {
+    pub fn new(r: f64, a: f64, h: f64) -> Transition {
         if h == 0.0 {
-            return Transition([1.0, 0.0, 0.0, 1.0]);
+            return Transition::IDENTITY;
         }
         let mu = -0.5 * a;
         let disc = mu * mu - r;
-        // exp(Mh) = e^{μh} [c I + q (M − μ I)].
-        let (c, q) = if disc > 1e-14 {
+        let (c, q) = if disc > CRITICAL_BAND {
             let w = disc.sqrt();
             ((w * h).cosh(), (w * h).sinh() / w)
-        } else if disc < -1e-14 {
+        } else if disc < -CRITICAL_BAND {
             let w = (-disc).sqrt();
             let (sn, cs) = (w * h).sin_cos();
             (cs, sn / w)
         } else {
             (1.0, h)
         };
-        let e = (mu * h).exp();
+        Transition::assemble(r, a, (mu * h).exp(), c, q)
+    }
+
+    /// Cayley–Hamilton: exp(M h) = e^{μh} [c I + q (M − μ I)], μ = −a/2, with e = e^{μh} and
+    /// (c, q) = (cos wh, sin(wh)/w) (under-damped, w = √(r − μ²)), (cosh wh, sinh(wh)/w)
+    /// (over-damped, w = √(μ² − r)) or (1, h) (critical). The one place of this algebra: the
+    /// rotor's batched transitions (`rotor::stall_batch`) assemble their entries here too.
+    #[inline(always)]
+    pub fn assemble(r: f64, a: f64, e: f64, c: f64, q: f64) -> Transition {
+        let mu = -0.5 * a;
         Transition([e * (c - q * mu), e * q, -e * q * r, e * (c + q * (-a - mu))])
     }
 
+    /// exp(M h)·(g, s).
     #[inline]
-    fn apply(&self, g: f64, s: f64) -> (f64, f64) {
+    pub fn apply(&self, g: f64, s: f64) -> (f64, f64) {
         let m = &self.0;
         (m[0] * g + m[1] * s, m[2] * g + m[3] * s)
     }

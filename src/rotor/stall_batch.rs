@@ -1,0 +1,297 @@
+//! The exact filter transitions of a whole stall-layer step as one batch ([`StallBatch`]): the
+//! rotor's stall advance (`stall_layer`, `Rotor::advance_stall`) first walks the sections and
+//! writes one request (r, a, h) per filter pair that moves — the lift/moment pair of every
+//! section in the stall layer, the pulse filter where it is not at rest — then computes all
+//! transitions exp(M h), M = [[0, 1], [−r, −a]], in one loop over the columns, and then applies
+//! them. The loop is branch-free (exp and sin/cos or sinh/cosh of `lane_math`, the damping case
+//! and h = 0 chosen per lane by selects), so LLVM vectorises it, and it is compiled for
+//! AVX-512, AVX2 and baseline x86-64 with the best chosen at run time (`multiversion`): the
+//! same bits on every target (no fused multiply-add). A lane outside the range the lane
+//! functions cover (|μh| or |wh| beyond `EXP_LIMIT`, |wh| beyond `TRIG_LIMIT`, or not finite)
+//! is recomputed with the libm [`Transition::new`] afterwards; the Cayley–Hamilton algebra is
+//! [`Transition::assemble`] in both. The vortex convection's exps (`convect_vortex`) go
+//! through [`exp_batch`] the same way.
+//!
+//! All columns are preallocated for every section ([`StallBatch::for_sections`]); a step only
+//! clears and refills them (no allocation per step).
+
+use super::lane_math::{self, EXP_LIMIT, TRIG_LIMIT};
+use crate::section::stall::{Deficiency, Transition, CRITICAL_BAND};
+
+/// What the apply pass does at one section: its index, the mid-step deficiency and mean pulse
+/// forcing the filters move towards, and its requests (the pulse's [`NO_REQUEST`] when the
+/// pulse filter is at rest).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct FilterJob {
+    pub(super) section: usize,
+    pub(super) mid: Deficiency,
+    pub(super) f_s: f64,
+    pub(super) primary: usize,
+    pub(super) pulse: usize,
+}
+
+/// A job's pulse request when the pulse filter does not move.
+pub(super) const NO_REQUEST: usize = usize::MAX;
+
+/// Scratch columns of the batched stall advance (see the module documentation).
+#[derive(Debug, Clone, Default)]
+pub struct StallBatch {
+    /// Requests: the filter coefficients r, a and the step h (semichords).
+    r: Vec<f64>,
+    a: Vec<f64>,
+    h: Vec<f64>,
+    /// The transition entries of each request, row-major: [m00, m01, m10, m11].
+    m: [Vec<f64>; 4],
+    pub(super) jobs: Vec<FilterJob>,
+    /// The vortex convection's decay and carry rates, the exponents −(decay + carry)·dt and
+    /// their exponentials, per section.
+    pub(super) decay: Vec<f64>,
+    pub(super) carry: Vec<f64>,
+    pub(super) exp_arg: Vec<f64>,
+    pub(super) exp_val: Vec<f64>,
+}
+
+impl StallBatch {
+    /// Columns for `n` sections (two requests each at most).
+    pub(super) fn for_sections(n: usize) -> StallBatch {
+        let col = || Vec::with_capacity(2 * n);
+        StallBatch {
+            r: col(),
+            a: col(),
+            h: col(),
+            m: [col(), col(), col(), col()],
+            jobs: Vec::with_capacity(n),
+            decay: Vec::with_capacity(n),
+            carry: Vec::with_capacity(n),
+            exp_arg: Vec::with_capacity(n),
+            exp_val: Vec::with_capacity(n),
+        }
+    }
+
+    /// Empties the requests and jobs (capacity kept).
+    pub(super) fn clear(&mut self) {
+        self.r.clear();
+        self.a.clear();
+        self.h.clear();
+        self.jobs.clear();
+    }
+
+    /// Adds the request exp(M h) for M = [[0, 1], [−r, −a]]; returns its index.
+    pub(super) fn request(&mut self, r: f64, a: f64, h: f64) -> usize {
+        self.r.push(r);
+        self.a.push(a);
+        self.h.push(h);
+        self.r.len() - 1
+    }
+
+    /// Computes every request's transition (the vector pass, then libm for the rare lanes
+    /// outside its range).
+    pub(super) fn solve(&mut self) {
+        let n = self.r.len();
+        for col in &mut self.m {
+            col.resize(n, 0.0);
+        }
+        let [m0, m1, m2, m3] = &mut self.m;
+        transitions(&self.r, &self.a, &self.h, m0, m1, m2, m3);
+        for i in 0..n {
+            let (r, a, h) = (self.r[i], self.a[i], self.h[i]);
+            if !in_lane_range(r, a, h) {
+                let t = Transition::new(r, a, h).0;
+                for (col, v) in self.m.iter_mut().zip(t) {
+                    col[i] = v;
+                }
+            }
+        }
+    }
+
+    /// The transition of request `i` (after [`Self::solve`]).
+    #[inline]
+    pub(super) fn transition(&self, i: usize) -> Transition {
+        Transition([self.m[0][i], self.m[1][i], self.m[2][i], self.m[3][i]])
+    }
+}
+
+/// Whether [`transition_lane`] covers (r, a, h): exp(μh) and, in the damping case at hand,
+/// the hyperbolic or trigonometric argument w h inside the lane functions' ranges (false for
+/// any NaN).
+#[inline]
+fn in_lane_range(r: f64, a: f64, h: f64) -> bool {
+    let mu = -0.5 * a;
+    let disc = mu * mu - r;
+    let x = (disc.abs().sqrt() * h).abs();
+    let limit = if disc > CRITICAL_BAND {
+        EXP_LIMIT
+    } else {
+        TRIG_LIMIT
+    };
+    (mu * h).abs() <= EXP_LIMIT && x <= limit
+}
+
+/// exp(M h) of one request without a branch: both damping forms computed, the case chosen by
+/// selects as in [`Transition::new`] (whose band [`CRITICAL_BAND`] it shares). The arguments
+/// are clamped into the lane functions' ranges so that a lane outside them computes harmless
+/// values (it is replaced by the libm transition afterwards).
+#[inline(always)]
+fn transition_lane(r: f64, a: f64, h: f64) -> [f64; 4] {
+    let mu = -0.5 * a;
+    let disc = mu * mu - r;
+    let w = disc.abs().sqrt();
+    let x = w * h;
+    let (sn, cs) = lane_math::sin_cos(x.clamp(-TRIG_LIMIT, TRIG_LIMIT));
+    let (sh, ch) = lane_math::sinh_cosh(x.clamp(-EXP_LIMIT, EXP_LIMIT));
+    let e = lane_math::exp((mu * h).clamp(-EXP_LIMIT, EXP_LIMIT));
+    let over = disc > CRITICAL_BAND;
+    let critical = !over && disc >= -CRITICAL_BAND;
+    let (c, num) = if over { (ch, sh) } else { (cs, sn) };
+    let (c, q) = if critical { (1.0, h) } else { (c, num / w) };
+    let m = Transition::assemble(r, a, e, c, q).0;
+    if h == 0.0 {
+        Transition::IDENTITY.0
+    } else {
+        m
+    }
+}
+
+/// [`transition_lane`] over the columns (lengths of `r`).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+fn transitions(
+    r: &[f64],
+    a: &[f64],
+    h: &[f64],
+    m0: &mut [f64],
+    m1: &mut [f64],
+    m2: &mut [f64],
+    m3: &mut [f64],
+) {
+    let n = r.len();
+    let (a, h) = (&a[..n], &h[..n]);
+    let (m0, m1, m2, m3) = (&mut m0[..n], &mut m1[..n], &mut m2[..n], &mut m3[..n]);
+    for i in 0..n {
+        let m = transition_lane(r[i], a[i], h[i]);
+        m0[i] = m[0];
+        m1[i] = m[1];
+        m2[i] = m[2];
+        m3[i] = m[3];
+    }
+}
+
+/// out[i] = e^{x[i]} (lengths of `x`): the lane exp, and libm for an argument outside
+/// ±[`EXP_LIMIT`] or not finite.
+pub(super) fn exp_batch(x: &[f64], out: &mut Vec<f64>) {
+    out.resize(x.len(), 0.0);
+    exp_lanes(x, out);
+    for (o, &v) in out.iter_mut().zip(x) {
+        if !(v.abs() <= EXP_LIMIT) {
+            *o = v.exp();
+        }
+    }
+}
+
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+fn exp_lanes(x: &[f64], out: &mut [f64]) {
+    let out = &mut out[..x.len()];
+    for (o, &v) in out.iter_mut().zip(x) {
+        *o = lane_math::exp(v.clamp(-EXP_LIMIT, EXP_LIMIT));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Largest |batched − libm| over the entries, relative to the largest entry (an entry that
+    /// is a small difference of large terms, like e^{μh}(c − qμ) near a zero of the response,
+    /// carries the terms' absolute error).
+    fn batch_error(cases: &[(f64, f64, f64)]) -> f64 {
+        let mut b = StallBatch::for_sections(cases.len());
+        for &(r, a, h) in cases {
+            b.request(r, a, h);
+        }
+        b.solve();
+        cases
+            .iter()
+            .enumerate()
+            .map(|(i, &(r, a, h))| {
+                let want = Transition::new(r, a, h).0;
+                let got = b.transition(i).0;
+                let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                (0..4)
+                    .map(|k| (got[k] - want[k]).abs() / scale)
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// The batched transitions agree with the libm `Transition::new` to a few ulp of the
+    /// largest entry (each entry is a product of e^{μh}, c or q and the coefficients, each a
+    /// few ulp from libm): damped oscillatory (the stall filters at the shipped constants and
+    /// deficiencies 0..3, the pulse filter ζ 0.7), over-damped (ζ 1.5, 10), critical (inside the
+    /// band and just outside it), small and large steps.
+    #[test]
+    fn batched_transitions_match_libm() {
+        let mut cases = Vec::new();
+        for &h in &[1e-6, 1e-3, 0.1, 0.5, 1.0, 2.7, 10.0, 60.0] {
+            for k in 0..=30 {
+                let dl = 0.1 * k as f64;
+                let w = 0.284 + 0.271 * dl * dl;
+                cases.push((w * w, 0.451 + 6.6e-7 * dl * dl, h));
+            }
+            for &(omega, zeta) in &[(0.625, 0.7), (0.3, 1.5), (2.0, 10.0), (0.5, 0.05)] {
+                cases.push((omega * omega, 2.0 * zeta * omega, h));
+            }
+            // Critical: μ² = r exactly, and 1e-15, 1e-13 either side.
+            for &d in &[0.0, 1e-15, -1e-15, 1e-13, -1e-13, 1e-9, -1e-9] {
+                cases.push((0.25 - d, 1.0, h));
+            }
+        }
+        let err = batch_error(&cases);
+        println!("batched transitions: largest difference from libm {err:.2e} of the entries");
+        assert!(err < 1e-15, "{err:e}");
+    }
+
+    /// h = 0 gives the identity bit for bit, as `Transition::new` does.
+    #[test]
+    fn no_step_is_the_identity() {
+        let mut b = StallBatch::for_sections(3);
+        for (r, a) in [(0.08, 0.45), (0.09, 1.0), (0.25, 1.0)] {
+            b.request(r, a, 0.0);
+        }
+        b.solve();
+        for i in 0..3 {
+            assert_eq!(b.transition(i), Transition::IDENTITY);
+        }
+    }
+
+    /// Lanes outside the lane functions' ranges take the libm transition itself: a stiff decay
+    /// (μh = −2500), a fast oscillation (wh = 5e6) and a NaN coefficient bit for bit.
+    #[test]
+    fn out_of_range_lanes_take_libm() {
+        let cases = [(1e4, 100.0, 50.0), (1e10, 0.0, 50.0), (f64::NAN, 1.0, 1.0)];
+        let mut b = StallBatch::for_sections(cases.len());
+        for &(r, a, h) in &cases {
+            b.request(r, a, h);
+        }
+        b.solve();
+        for (i, &(r, a, h)) in cases.iter().enumerate() {
+            let bits = |t: Transition| t.0.map(f64::to_bits);
+            assert_eq!(bits(b.transition(i)), bits(Transition::new(r, a, h)), "{i}");
+        }
+        assert!(b.transition(2).0[2].is_nan());
+    }
+
+    /// The batched exp equals the lane exp inside the range and libm outside.
+    #[test]
+    fn exp_batch_covers_every_argument() {
+        let x = [-1e4, -701.0, -3.0, 0.0, 0.25, 700.0, 800.0, f64::NAN];
+        let mut out = Vec::new();
+        exp_batch(&x, &mut out);
+        for (&v, &o) in x.iter().zip(&out) {
+            if v.abs() <= EXP_LIMIT {
+                assert_eq!(o, lane_math::exp(v));
+                assert!((o - v.exp()).abs() <= 4.5e-16 * v.exp(), "{v}");
+            } else {
+                assert!(o.to_bits() == v.exp().to_bits() || (o.is_nan() && v.is_nan()));
+            }
+        }
+    }
+}
