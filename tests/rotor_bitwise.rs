@@ -237,21 +237,29 @@ fn check(name: &str, rec: Record) {
         .filter(|&i| rec.values[i].to_bits() != want[i].to_bits())
         .collect();
     if let Some(&first) = mismatches.first() {
-        let worst = mismatches
-            .iter()
-            .map(|&i| {
-                let (a, b) = (rec.values[i], want[i]);
-                (a - b).abs() / b.abs().max(1e-300)
-            })
-            .fold(0.0, f64::max);
+        // The largest relative difference over the values whose name ends in `suffix` (all
+        // values for ""): C_T and the section C_L are what a round-off change is judged by.
+        let worst = |suffix: &str| {
+            mismatches
+                .iter()
+                .filter(|&&i| rec.names[i].ends_with(suffix))
+                .map(|&i| {
+                    let (a, b) = (rec.values[i], want[i]);
+                    (a - b).abs() / b.abs().max(1e-300)
+                })
+                .fold(0.0, f64::max)
+        };
         panic!(
             "{name}: {} of {} values differ from the reference; first: {} = {:e}, reference {:e}; \
-             largest relative difference {worst:.3e}",
+             largest relative difference {:.3e} (C_T {:.3e}, section C_L {:.3e})",
             mismatches.len(),
             want.len(),
             rec.names[first],
             rec.values[first],
-            want[first]
+            want[first],
+            worst(""),
+            worst(" ct"),
+            worst(" cl"),
         );
     }
     assert_eq!(
