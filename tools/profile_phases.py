@@ -63,6 +63,8 @@ def phase(path, function):
         if "grid" in function or "airfoil" in function:
             return "table look-up"
         return "integrator and other"
+    if "lane_math" in path:
+        return "lane exp, sin/cos (batched filter transitions)"
     if "rotor/kinematics" in path or "fast_math" in path or "section/kinematics" in path:
         return "kinematics (incl. atan2)"
     if "airfoil" in path:

@@ -18,33 +18,79 @@
 use super::lane_math::{self, EXP_LIMIT, TRIG_LIMIT};
 use crate::section::stall::{Deficiency, Transition, CRITICAL_BAND};
 
-/// What the apply pass does at one section: its index, the mid-step deficiency and mean pulse
-/// forcing the filters move towards, and its requests (the pulse's [`NO_REQUEST`] when the
-/// pulse filter is at rest).
-#[derive(Debug, Clone, Copy)]
-pub(super) struct FilterJob {
-    pub(super) section: usize,
-    pub(super) mid: Deficiency,
-    pub(super) f_s: f64,
-    pub(super) primary: usize,
-    pub(super) pulse: usize,
+/// The transition requests of one filter kind as columns: the coefficients r, a and the step
+/// h (semichords) of each request, and after [`Requests::solve`] the entries of exp(M h),
+/// M = [[0, 1], [−r, −a]], row-major [m00, m01, m10, m11].
+#[derive(Debug, Clone, Default)]
+pub(super) struct Requests {
+    pub(super) r: Vec<f64>,
+    pub(super) a: Vec<f64>,
+    pub(super) h: Vec<f64>,
+    m: [Vec<f64>; 4],
 }
 
-/// A job's pulse request when the pulse filter does not move.
-pub(super) const NO_REQUEST: usize = usize::MAX;
+impl Requests {
+    fn with_len(n: usize) -> Requests {
+        let col = || vec![0.0; n];
+        Requests {
+            r: col(),
+            a: col(),
+            h: col(),
+            m: [col(), col(), col(), col()],
+        }
+    }
 
-/// Scratch columns of the batched stall advance (see the module documentation).
+    /// Computes the transitions of the first `n` requests: the vector pass, then libm for the
+    /// rare lanes outside its range (the vector pass says whether there is one).
+    pub(super) fn solve(&mut self, n: usize) {
+        let [m0, m1, m2, m3] = &mut self.m;
+        let outside = transitions(
+            &self.r[..n],
+            &self.a[..n],
+            &self.h[..n],
+            &mut m0[..n],
+            &mut m1[..n],
+            &mut m2[..n],
+            &mut m3[..n],
+        );
+        if outside {
+            for i in 0..n {
+                let (r, a, h) = (self.r[i], self.a[i], self.h[i]);
+                if !in_lane_range(r, a, h) {
+                    let t = Transition::new(r, a, h).0;
+                    for (col, v) in self.m.iter_mut().zip(t) {
+                        col[i] = v;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The transition of request `i` (after [`Self::solve`]).
+    #[inline(always)]
+    pub(super) fn transition(&self, i: usize) -> Transition {
+        Transition([self.m[0][i], self.m[1][i], self.m[2][i], self.m[3][i]])
+    }
+}
+
+/// Scratch columns of the batched stall advance (see the module documentation), all of the
+/// length of the rotor's sections, allocated once.
 #[derive(Debug, Clone, Default)]
 pub struct StallBatch {
-    /// Requests: the filter coefficients r, a and the step h (semichords).
-    r: Vec<f64>,
-    a: Vec<f64>,
-    h: Vec<f64>,
-    /// The transition entries of each request, row-major: [m00, m01, m10, m11].
-    m: [Vec<f64>; 4],
-    pub(super) jobs: Vec<FilterJob>,
-    /// The vortex convection's decay and carry rates, the exponents −(decay + carry)·dt and
-    /// their exponentials, per section.
+    /// Per section: the lift/moment pair's request (a section whose pair does not move this
+    /// step keeps stale values, computed and not used), whether it moves, and the mid-step
+    /// deficiency it moves towards.
+    pub(super) primary: Requests,
+    pub(super) moves: Vec<bool>,
+    pub(super) mid: Vec<Deficiency>,
+    /// The pulse filters that move this step, compacted: their sections, mean forcings and
+    /// requests (the first `n_pulse` entries).
+    pub(super) pulse: Requests,
+    pub(super) pulse_section: Vec<usize>,
+    pub(super) pulse_force: Vec<f64>,
+    pub(super) n_pulse: usize,
+    /// Per section: the vortex convection's decay and carry rates, the exponents
+    /// −(decay + carry)·dt and their exponentials.
     pub(super) decay: Vec<f64>,
     pub(super) carry: Vec<f64>,
     pub(super) exp_arg: Vec<f64>,
@@ -52,69 +98,28 @@ pub struct StallBatch {
 }
 
 impl StallBatch {
-    /// Columns for `n` sections (two requests each at most).
+    /// Columns for `n` sections.
     pub(super) fn for_sections(n: usize) -> StallBatch {
-        let col = || Vec::with_capacity(2 * n);
         StallBatch {
-            r: col(),
-            a: col(),
-            h: col(),
-            m: [col(), col(), col(), col()],
-            jobs: Vec::with_capacity(n),
-            decay: Vec::with_capacity(n),
-            carry: Vec::with_capacity(n),
-            exp_arg: Vec::with_capacity(n),
-            exp_val: Vec::with_capacity(n),
+            primary: Requests::with_len(n),
+            moves: vec![false; n],
+            mid: vec![Deficiency::default(); n],
+            pulse: Requests::with_len(n),
+            pulse_section: vec![0; n],
+            pulse_force: vec![0.0; n],
+            n_pulse: 0,
+            decay: vec![0.0; n],
+            carry: vec![0.0; n],
+            exp_arg: vec![0.0; n],
+            exp_val: vec![0.0; n],
         }
-    }
-
-    /// Empties the requests and jobs (capacity kept).
-    pub(super) fn clear(&mut self) {
-        self.r.clear();
-        self.a.clear();
-        self.h.clear();
-        self.jobs.clear();
-    }
-
-    /// Adds the request exp(M h) for M = [[0, 1], [−r, −a]]; returns its index.
-    pub(super) fn request(&mut self, r: f64, a: f64, h: f64) -> usize {
-        self.r.push(r);
-        self.a.push(a);
-        self.h.push(h);
-        self.r.len() - 1
-    }
-
-    /// Computes every request's transition (the vector pass, then libm for the rare lanes
-    /// outside its range).
-    pub(super) fn solve(&mut self) {
-        let n = self.r.len();
-        for col in &mut self.m {
-            col.resize(n, 0.0);
-        }
-        let [m0, m1, m2, m3] = &mut self.m;
-        transitions(&self.r, &self.a, &self.h, m0, m1, m2, m3);
-        for i in 0..n {
-            let (r, a, h) = (self.r[i], self.a[i], self.h[i]);
-            if !in_lane_range(r, a, h) {
-                let t = Transition::new(r, a, h).0;
-                for (col, v) in self.m.iter_mut().zip(t) {
-                    col[i] = v;
-                }
-            }
-        }
-    }
-
-    /// The transition of request `i` (after [`Self::solve`]).
-    #[inline]
-    pub(super) fn transition(&self, i: usize) -> Transition {
-        Transition([self.m[0][i], self.m[1][i], self.m[2][i], self.m[3][i]])
     }
 }
 
 /// Whether [`transition_lane`] covers (r, a, h): exp(μh) and, in the damping case at hand,
 /// the hyperbolic or trigonometric argument w h inside the lane functions' ranges (false for
-/// any NaN).
-#[inline]
+/// any NaN). Branch-free: the vector pass evaluates it for every lane.
+#[inline(always)]
 fn in_lane_range(r: f64, a: f64, h: f64) -> bool {
     let mu = -0.5 * a;
     let disc = mu * mu - r;
@@ -124,7 +129,7 @@ fn in_lane_range(r: f64, a: f64, h: f64) -> bool {
     } else {
         TRIG_LIMIT
     };
-    (mu * h).abs() <= EXP_LIMIT && x <= limit
+    ((mu * h).abs() <= EXP_LIMIT) & (x <= limit)
 }
 
 /// exp(M h) of one request without a branch: both damping forms computed, the case chosen by
@@ -141,7 +146,7 @@ fn transition_lane(r: f64, a: f64, h: f64) -> [f64; 4] {
     let (sh, ch) = lane_math::sinh_cosh(x.clamp(-EXP_LIMIT, EXP_LIMIT));
     let e = lane_math::exp((mu * h).clamp(-EXP_LIMIT, EXP_LIMIT));
     let over = disc > CRITICAL_BAND;
-    let critical = !over && disc >= -CRITICAL_BAND;
+    let critical = !over & (disc >= -CRITICAL_BAND);
     let (c, num) = if over { (ch, sh) } else { (cs, sn) };
     let (c, q) = if critical { (1.0, h) } else { (c, num / w) };
     let m = Transition::assemble(r, a, e, c, q).0;
@@ -152,7 +157,8 @@ fn transition_lane(r: f64, a: f64, h: f64) -> [f64; 4] {
     }
 }
 
-/// [`transition_lane`] over the columns (lengths of `r`).
+/// [`transition_lane`] over the columns (lengths of `r`); returns whether a lane lies outside
+/// the lane functions' range ([`in_lane_range`]).
 #[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
 fn transitions(
     r: &[f64],
@@ -162,52 +168,63 @@ fn transitions(
     m1: &mut [f64],
     m2: &mut [f64],
     m3: &mut [f64],
-) {
+) -> bool {
     let n = r.len();
     let (a, h) = (&a[..n], &h[..n]);
     let (m0, m1, m2, m3) = (&mut m0[..n], &mut m1[..n], &mut m2[..n], &mut m3[..n]);
+    let mut outside = 0u64;
     for i in 0..n {
         let m = transition_lane(r[i], a[i], h[i]);
+        outside |= !in_lane_range(r[i], a[i], h[i]) as u64;
         m0[i] = m[0];
         m1[i] = m[1];
         m2[i] = m[2];
         m3[i] = m[3];
     }
+    outside != 0
 }
 
-/// out[i] = e^{x[i]} (lengths of `x`): the lane exp, and libm for an argument outside
+/// out[i] = e^{x[i]} (equal lengths): the lane exp, and libm for an argument outside
 /// ±[`EXP_LIMIT`] or not finite.
-pub(super) fn exp_batch(x: &[f64], out: &mut Vec<f64>) {
-    out.resize(x.len(), 0.0);
-    exp_lanes(x, out);
-    for (o, &v) in out.iter_mut().zip(x) {
-        if !(v.abs() <= EXP_LIMIT) {
-            *o = v.exp();
+pub(super) fn exp_batch(x: &[f64], out: &mut [f64]) {
+    if exp_lanes(x, out) {
+        for (o, &v) in out.iter_mut().zip(x) {
+            if !(v.abs() <= EXP_LIMIT) {
+                *o = v.exp();
+            }
         }
     }
 }
 
 #[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
-fn exp_lanes(x: &[f64], out: &mut [f64]) {
+fn exp_lanes(x: &[f64], out: &mut [f64]) -> bool {
     let out = &mut out[..x.len()];
+    let mut outside = 0u64;
     for (o, &v) in out.iter_mut().zip(x) {
         *o = lane_math::exp(v.clamp(-EXP_LIMIT, EXP_LIMIT));
+        outside |= !(v.abs() <= EXP_LIMIT) as u64;
     }
+    outside != 0
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn solved(cases: &[(f64, f64, f64)]) -> Requests {
+        let mut b = Requests::with_len(cases.len());
+        for (i, &(r, a, h)) in cases.iter().enumerate() {
+            (b.r[i], b.a[i], b.h[i]) = (r, a, h);
+        }
+        b.solve(cases.len());
+        b
+    }
+
     /// Largest |batched − libm| over the entries, relative to the largest entry (an entry that
     /// is a small difference of large terms, like e^{μh}(c − qμ) near a zero of the response,
     /// carries the terms' absolute error).
     fn batch_error(cases: &[(f64, f64, f64)]) -> f64 {
-        let mut b = StallBatch::for_sections(cases.len());
-        for &(r, a, h) in cases {
-            b.request(r, a, h);
-        }
-        b.solve();
+        let b = solved(cases);
         cases
             .iter()
             .enumerate()
@@ -252,11 +269,7 @@ mod tests {
     /// h = 0 gives the identity bit for bit, as `Transition::new` does.
     #[test]
     fn no_step_is_the_identity() {
-        let mut b = StallBatch::for_sections(3);
-        for (r, a) in [(0.08, 0.45), (0.09, 1.0), (0.25, 1.0)] {
-            b.request(r, a, 0.0);
-        }
-        b.solve();
+        let b = solved(&[(0.08, 0.45, 0.0), (0.09, 1.0, 0.0), (0.25, 1.0, 0.0)]);
         for i in 0..3 {
             assert_eq!(b.transition(i), Transition::IDENTITY);
         }
@@ -267,11 +280,7 @@ mod tests {
     #[test]
     fn out_of_range_lanes_take_libm() {
         let cases = [(1e4, 100.0, 50.0), (1e10, 0.0, 50.0), (f64::NAN, 1.0, 1.0)];
-        let mut b = StallBatch::for_sections(cases.len());
-        for &(r, a, h) in &cases {
-            b.request(r, a, h);
-        }
-        b.solve();
+        let b = solved(&cases);
         for (i, &(r, a, h)) in cases.iter().enumerate() {
             let bits = |t: Transition| t.0.map(f64::to_bits);
             assert_eq!(bits(b.transition(i)), bits(Transition::new(r, a, h)), "{i}");
@@ -283,7 +292,7 @@ mod tests {
     #[test]
     fn exp_batch_covers_every_argument() {
         let x = [-1e4, -701.0, -3.0, 0.0, 0.25, 700.0, 800.0, f64::NAN];
-        let mut out = Vec::new();
+        let mut out = [0.0; 8];
         exp_batch(&x, &mut out);
         for (&v, &o) in x.iter().zip(&out) {
             if v.abs() <= EXP_LIMIT {

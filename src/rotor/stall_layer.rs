@@ -7,7 +7,7 @@
 
 use super::model::Rotor;
 use super::params::RadialCoupling;
-use super::stall_batch::{self, FilterJob, NO_REQUEST};
+use super::stall_batch;
 use super::state::{RotorState, SectionResult};
 use super::workspace::Workspace;
 use crate::airfoil::{Derived, MachSlot};
@@ -29,17 +29,22 @@ impl Rotor {
     pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
         let Some(p) = &self.params.stall else { return };
         let b = 0.5 * self.params.geometry.chord;
+        let n = ws.sections.len();
         let batch = &mut ws.stall_batch;
-        batch.clear();
+        let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
+        let primary = &mut batch.primary;
+        let (r_col, a_col, h_col) = (&mut primary.r[..n], &mut primary.a[..n], &mut primary.h[..n]);
+        let pulse = &mut batch.pulse;
+        let mut n_pulse = 0;
         let h = &mut state.history;
-        let extrapolate = h.valid && h.deficiency.len() == ws.sections.len() && h.dt > 0.0;
+        let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
-        h.deficiency
-            .resize(ws.sections.len(), Deficiency::default());
+        h.deficiency.resize(n, Deficiency::default());
         for (i, s) in ws.sections.iter().enumerate() {
             let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
             let ev = &mut state.events[i];
             let prev = std::mem::replace(&mut h.deficiency[i], s.deficiency);
+            moves[i] = false;
             if !s.stall_active {
                 ev.reverse = true;
                 continue;
@@ -53,7 +58,7 @@ impl Rotor {
                 ev.last_alpha = s.alpha_eff;
                 continue;
             }
-            let mid = Deficiency {
+        let mid = Deficiency {
                 lift: s.deficiency.lift + ratio * (s.deficiency.lift - prev.lift),
                 moment: s.deficiency.moment + ratio * (s.deficiency.moment - prev.moment),
             };
@@ -81,21 +86,17 @@ impl Rotor {
             // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
             // (the pulse state is not touched by the pair, so the test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
-            let (r, a) = p.filter_rates(mid.lift, s.slow_down);
-            let primary = batch.request(r, a, dsigma);
-            let pulse = if p.pulse_moves(xs, f_s) {
-                let (r, a) = p.pulse_rates(s.slow_down);
-                batch.request(r, a, dsigma)
-            } else {
-                NO_REQUEST
-            };
-            batch.jobs.push(FilterJob {
-                section: i,
-                mid,
-                f_s,
-                primary,
-                pulse,
-            });
+            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, s.slow_down);
+            h_col[i] = dsigma;
+            moves[i] = true;
+            mid_col[i] = mid;
+            if p.pulse_moves(xs, f_s) {
+                (pulse.r[n_pulse], pulse.a[n_pulse]) = p.pulse_rates(s.slow_down);
+                pulse.h[n_pulse] = dsigma;
+                batch.pulse_section[n_pulse] = i;
+                batch.pulse_force[n_pulse] = f_s;
+                n_pulse += 1;
+            }
             if !state.lev.is_empty() {
                 // A leading-edge vortex starts at the upward stall crossing (the event that
                 // disarms), with the pitch rate recorded there, as in the section model.
@@ -107,14 +108,18 @@ impl Rotor {
             }
             ev.pulse_clock += dsigma;
         }
-        batch.solve();
-        for job in &batch.jobs {
-            let i = job.section;
-            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
-            p.apply_primary(xs, job.mid, &batch.transition(job.primary));
-            if job.pulse != NO_REQUEST {
-                p.apply_pulse(xs, job.f_s, &batch.transition(job.pulse));
+        primary.solve(n);
+        pulse.solve(n_pulse);
+        batch.n_pulse = n_pulse;
+        for (i, xs) in state.stall.chunks_exact_mut(N_STALL).enumerate().take(n) {
+            if moves[i] {
+                p.apply_primary(xs, mid_col[i], &primary.transition(i));
             }
+        }
+        for k in 0..n_pulse {
+            let i = batch.pulse_section[k];
+            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+            p.apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
         }
         if !state.vortex.is_empty() {
             self.convect_vortex(p, state, dt, ws);
@@ -143,14 +148,14 @@ impl Rotor {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
         let b = 0.5 * g.chord;
+        let n = ws.sections.len();
         let batch = &mut ws.stall_batch;
-        batch.exp_arg.clear();
-        batch.decay.clear();
-        batch.carry.clear();
+        let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
+        let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
         for (i, s) in ws.sections.iter().enumerate() {
             // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
             // speed of such a section are not those of a stall-layer evaluation).
-            let (decay, carry) = if s.stall_active {
+            (decay[i], carry[i]) = if s.stall_active {
                 (
                     p.pulse_omega * s.kin.speed / (b * s.slow_down),
                     s.kin.ur.abs() / self.segments.dr[i % nk],
@@ -158,11 +163,9 @@ impl Rotor {
             } else {
                 (0.0, 0.0)
             };
-            batch.decay.push(decay);
-            batch.carry.push(carry);
-            batch.exp_arg.push(-(decay + carry) * dt);
+            exp_arg[i] = -(decay[i] + carry[i]) * dt;
         }
-        stall_batch::exp_batch(&batch.exp_arg, &mut batch.exp_val);
+        stall_batch::exp_batch(exp_arg, exp_val);
         for q in 0..nq {
             let outboard = ws.sections[q * nk].kin.ur >= 0.0;
             let mut upwind: Option<f64> = None;
@@ -175,11 +178,11 @@ impl Rotor {
                 if !s.stall_active {
                     *gi = source;
                 } else {
-                    let (decay, carry) = (batch.decay[i], batch.carry[i]);
+                    let (decay, carry) = (decay[i], carry[i]);
                     let g_up = upwind.unwrap_or(source);
                     let rate = decay + carry;
                     let eq = (decay * source + carry * g_up) / rate;
-                    *gi = eq + (*gi - eq) * batch.exp_val[i];
+                    *gi = eq + (*gi - eq) * exp_val[i];
                 }
                 upwind = Some(*gi);
             }
