@@ -132,22 +132,31 @@ fn in_lane_range(r: f64, a: f64, h: f64) -> bool {
     ((mu * h).abs() <= EXP_LIMIT) & (x <= limit)
 }
 
-/// exp(M h) of one request without a branch: both damping forms computed, the case chosen by
+/// exp(M h) of one request without a branch: both damping forms computed (the hyperbolic one
+/// only if `HYPERBOLIC`: a batch without an over-damped lane skips it), the case chosen by
 /// selects as in [`Transition::new`] (whose band [`CRITICAL_BAND`] it shares). The arguments
 /// are clamped into the lane functions' ranges so that a lane outside them computes harmless
 /// values (it is replaced by the libm transition afterwards).
 #[inline(always)]
-fn transition_lane(r: f64, a: f64, h: f64) -> [f64; 4] {
+fn transition_lane<const HYPERBOLIC: bool>(r: f64, a: f64, h: f64) -> [f64; 4] {
     let mu = -0.5 * a;
     let disc = mu * mu - r;
     let w = disc.abs().sqrt();
     let x = w * h;
     let (sn, cs) = lane_math::sin_cos(x.clamp(-TRIG_LIMIT, TRIG_LIMIT));
-    let (sh, ch) = lane_math::sinh_cosh(x.clamp(-EXP_LIMIT, EXP_LIMIT));
     let e = lane_math::exp((mu * h).clamp(-EXP_LIMIT, EXP_LIMIT));
     let over = disc > CRITICAL_BAND;
     let critical = !over & (disc >= -CRITICAL_BAND);
-    let (c, num) = if over { (ch, sh) } else { (cs, sn) };
+    let (c, num) = if HYPERBOLIC {
+        let (sh, ch) = lane_math::sinh_cosh(x.clamp(-EXP_LIMIT, EXP_LIMIT));
+        if over {
+            (ch, sh)
+        } else {
+            (cs, sn)
+        }
+    } else {
+        (cs, sn)
+    };
     let (c, q) = if critical { (1.0, h) } else { (c, num / w) };
     let m = Transition::assemble(r, a, e, c, q).0;
     if h == 0.0 {
@@ -172,14 +181,30 @@ fn transitions(
     let n = r.len();
     let (a, h) = (&a[..n], &h[..n]);
     let (m0, m1, m2, m3) = (&mut m0[..n], &mut m1[..n], &mut m2[..n], &mut m3[..n]);
-    let mut outside = 0u64;
+    let mut over = 0u64;
     for i in 0..n {
-        let m = transition_lane(r[i], a[i], h[i]);
-        outside |= !in_lane_range(r[i], a[i], h[i]) as u64;
-        m0[i] = m[0];
-        m1[i] = m[1];
-        m2[i] = m[2];
-        m3[i] = m[3];
+        let mu = -0.5 * a[i];
+        over |= (mu * mu - r[i] > CRITICAL_BAND) as u64;
+    }
+    let mut outside = 0u64;
+    // The same loop twice (with and without the hyperbolic form): a branch on `over` inside
+    // would be one per lane.
+    macro_rules! lanes {
+        ($hyperbolic:expr) => {
+            for i in 0..n {
+                let m = transition_lane::<$hyperbolic>(r[i], a[i], h[i]);
+                outside |= !in_lane_range(r[i], a[i], h[i]) as u64;
+                m0[i] = m[0];
+                m1[i] = m[1];
+                m2[i] = m[2];
+                m3[i] = m[3];
+            }
+        };
+    }
+    if over != 0 {
+        lanes!(true);
+    } else {
+        lanes!(false);
     }
     outside != 0
 }
@@ -262,8 +287,19 @@ mod tests {
             }
         }
         let err = batch_error(&cases);
-        println!("batched transitions: largest difference from libm {err:.2e} of the entries");
-        assert!(err < 1e-15, "{err:e}");
+        // A batch without an over-damped lane takes the loop without the hyperbolic form.
+        let not_over: Vec<_> = cases
+            .iter()
+            .copied()
+            .filter(|&(r, a, _)| 0.25 * a * a - r <= CRITICAL_BAND)
+            .collect();
+        assert!(not_over.len() < cases.len());
+        let err_not_over = batch_error(&not_over);
+        println!(
+            "batched transitions: largest difference from libm {err:.2e} of the entries \
+             ({err_not_over:.2e} without over-damped lanes)"
+        );
+        assert!(err < 1e-15 && err_not_over < 1e-15, "{err:e} {err_not_over:e}");
     }
 
     /// h = 0 gives the identity bit for bit, as `Transition::new` does.
