@@ -57,14 +57,19 @@ fn advancing_the_rotor_does_not_allocate() {
     };
     for moving in [false, true] {
         let inputs = |k: usize| RotorInputs {
-            collective: base.collective + if moving { 0.01 * (0.3 * k as f64).sin() } else { 0.0 },
+            collective: base.collective
+                + if moving {
+                    0.01 * (0.3 * k as f64).sin()
+                } else {
+                    0.0
+                },
             ..base
         };
         let mut ws = r.workspace();
         let mut st = r.initial_state(&base, 0.0, &mut ws);
         let mut out = RotorOutputs::default();
         let h = 2.0 * PI / base.omega / 90.0;
-        let mut run = |from: usize, n: usize, ws: &mut _, st: &mut _, out: &mut _| {
+        let run = |from: usize, n: usize, ws: &mut _, st: &mut _, out: &mut _| {
             for k in from..from + n {
                 r.advance(&inputs(k), st, h, ws).unwrap();
                 r.outputs(&inputs(k), st, ws, out);

@@ -6,7 +6,8 @@
 //!
 //! * exp (Cody–Waite): x = n ln 2 + s, n = round(x / ln 2), |s| ≤ ½ ln 2, with ln 2 in two
 //!   parts (fdlibm's ln2_hi has 32 significant bits, so n ln2_hi is exact for |n| < 2²¹);
-//!   e^s by its Taylor series to s¹³ (truncation s¹⁴/14! < 6e-18 relative at |s| = ½ ln 2);
+//!   e^s by its Taylor series to s¹³ (truncation s¹⁴/14! < 6e-18 relative at |s| = ½ ln 2),
+//!   summed by Estrin's scheme with 1 + s added last (Sleef's order);
 //!   2ⁿ built in the exponent field.
 //! * sin/cos (Cephes `sin.c`, S. L. Moshier, public domain): x = n π/2 + z, |z| ≤ π/4, with π/2
 //!   in three parts (2 × Cephes DP1..DP3; n · part exact for |n| < 2³⁰), Cephes' minimax
@@ -77,10 +78,17 @@ const INV_FACT: [f64; 18] = [
 pub fn exp(x: f64) -> f64 {
     let (n, k) = round_int(x * std::f64::consts::LOG2_E);
     let s = (x - n * LN2_HI) - n * LN2_LO;
-    let mut p = INV_FACT[13];
-    for j in (0..13).rev() {
-        p = p * s + INV_FACT[j];
-    }
+    // e^s = 1 + s + s² U(s), U(s) = Σ_{k=0}^{11} s^k/(k + 2)!, U by Estrin's scheme (four
+    // dependent multiply-adds instead of Horner's eleven: the loops over a rotor's sections are
+    // short, so latency, not throughput, bounds them); the two largest terms added last.
+    let u = |k: usize| INV_FACT[k + 2];
+    let s2 = s * s;
+    let s4 = s2 * s2;
+    let s8 = s4 * s4;
+    let pair = |k: usize| u(k) + u(k + 1) * s;
+    let quad = |k: usize| pair(k) + pair(k + 2) * s2;
+    let big_u = (quad(0) + quad(4) * s4) + quad(8) * s8;
+    let p = (s2 * big_u + s) + 1.0;
     let scale = f64::from_bits((k.wrapping_add(1023) as u64) << 52);
     p * scale
 }
@@ -129,7 +137,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     // x = n π/2 + z: sin x = s, c, −s, −c and cos x = c, −s, −c, s for n mod 4 = 0, 1, 2, 3.
     let odd = k & 1 != 0;
     let (sn, cs) = if odd { (c, s) } else { (s, c) };
-    (negate_if(sn, k & 2 != 0), negate_if(cs, k.wrapping_add(1) & 2 != 0))
+    (
+        negate_if(sn, k & 2 != 0),
+        negate_if(cs, k.wrapping_add(1) & 2 != 0),
+    )
 }
 
 /// (sinh x, cosh x) for |x| ≤ [`EXP_LIMIT`].
@@ -220,7 +231,10 @@ mod tests {
         let wc = worst(|x| (sinh_cosh(x).1, x.cosh()), arguments(EXP_LIMIT));
         let ws_near = worst(|x| (sinh_cosh(x).0, x.sinh()), arguments(2.0));
         println!("sinh {ws} ulp (|x| <= 2: {ws_near}), cosh {wc} ulp");
-        assert!(ws <= 2.0 && wc <= 2.0 && ws_near <= 2.0, "{ws} {wc} {ws_near}");
+        assert!(
+            ws <= 2.0 && wc <= 2.0 && ws_near <= 2.0,
+            "{ws} {wc} {ws_near}"
+        );
         assert_eq!(sinh_cosh(0.0), (0.0, 1.0));
     }
 }

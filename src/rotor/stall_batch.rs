@@ -209,12 +209,18 @@ fn transitions(
     outside != 0
 }
 
+/// Whether the lane exp covers v (false for NaN).
+#[inline(always)]
+fn exp_in_range(v: f64) -> bool {
+    v.abs() <= EXP_LIMIT
+}
+
 /// out[i] = e^{x[i]} (equal lengths): the lane exp, and libm for an argument outside
 /// ±[`EXP_LIMIT`] or not finite.
 pub(super) fn exp_batch(x: &[f64], out: &mut [f64]) {
     if exp_lanes(x, out) {
         for (o, &v) in out.iter_mut().zip(x) {
-            if !(v.abs() <= EXP_LIMIT) {
+            if !exp_in_range(v) {
                 *o = v.exp();
             }
         }
@@ -227,7 +233,7 @@ fn exp_lanes(x: &[f64], out: &mut [f64]) -> bool {
     let mut outside = 0u64;
     for (o, &v) in out.iter_mut().zip(x) {
         *o = lane_math::exp(v.clamp(-EXP_LIMIT, EXP_LIMIT));
-        outside |= !(v.abs() <= EXP_LIMIT) as u64;
+        outside |= !exp_in_range(v) as u64;
     }
     outside != 0
 }
@@ -299,7 +305,10 @@ mod tests {
             "batched transitions: largest difference from libm {err:.2e} of the entries \
              ({err_not_over:.2e} without over-damped lanes)"
         );
-        assert!(err < 1e-15 && err_not_over < 1e-15, "{err:e} {err_not_over:e}");
+        assert!(
+            err < 1e-15 && err_not_over < 1e-15,
+            "{err:e} {err_not_over:e}"
+        );
     }
 
     /// h = 0 gives the identity bit for bit, as `Transition::new` does.

@@ -33,7 +33,11 @@ impl Rotor {
         let batch = &mut ws.stall_batch;
         let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
         let primary = &mut batch.primary;
-        let (r_col, a_col, h_col) = (&mut primary.r[..n], &mut primary.a[..n], &mut primary.h[..n]);
+        let (r_col, a_col, h_col) = (
+            &mut primary.r[..n],
+            &mut primary.a[..n],
+            &mut primary.h[..n],
+        );
         let pulse = &mut batch.pulse;
         let mut n_pulse = 0;
         let h = &mut state.history;
@@ -58,7 +62,7 @@ impl Rotor {
                 ev.last_alpha = s.alpha_eff;
                 continue;
             }
-        let mid = Deficiency {
+            let mid = Deficiency {
                 lift: s.deficiency.lift + ratio * (s.deficiency.lift - prev.lift),
                 moment: s.deficiency.moment + ratio * (s.deficiency.moment - prev.moment),
             };
