@@ -238,28 +238,36 @@ fn check(name: &str, rec: Record) {
         .collect();
     if let Some(&first) = mismatches.first() {
         // The largest relative difference over the values whose name ends in `suffix` (all
-        // values for ""): C_T and the section C_L are what a round-off change is judged by.
+        // values for ""), with its name and absolute difference: C_T and the section C_L are
+        // what a round-off change is judged by.
         let worst = |suffix: &str| {
             mismatches
                 .iter()
                 .filter(|&&i| rec.names[i].ends_with(suffix))
                 .map(|&i| {
                     let (a, b) = (rec.values[i], want[i]);
-                    (a - b).abs() / b.abs().max(1e-300)
+                    ((a - b).abs() / b.abs().max(1e-300), (a - b).abs(), i)
                 })
-                .fold(0.0, f64::max)
+                .fold(None, |w: Option<(f64, f64, usize)>, v| match w {
+                    Some(w) if w.0 >= v.0 => Some(w),
+                    _ => Some(v),
+                })
+        };
+        let describe = |w: Option<(f64, f64, usize)>| match w {
+            Some((rel, abs, i)) => format!("{rel:.3e} (absolute {abs:.3e}, {})", rec.names[i]),
+            None => "unchanged".to_string(),
         };
         panic!(
             "{name}: {} of {} values differ from the reference; first: {} = {:e}, reference {:e}; \
-             largest relative difference {:.3e} (C_T {:.3e}, section C_L {:.3e})",
+             largest relative difference {}; C_T {}; section C_L {}",
             mismatches.len(),
             want.len(),
             rec.names[first],
             rec.values[first],
             want[first],
-            worst(""),
-            worst(" ct"),
-            worst(" cl"),
+            describe(worst("")),
+            describe(worst(" ct")),
+            describe(worst(" cl")),
         );
     }
     assert_eq!(
