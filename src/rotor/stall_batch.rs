@@ -1,19 +1,20 @@
 //! The exact filter transitions of a whole stall-layer step as one batch ([`StallBatch`]): the
 //! rotor's stall advance (`stall_layer`, `Rotor::advance_stall`) first walks the sections and
-//! writes one request (r, a, h) per filter pair that moves — the lift/moment pair of every
-//! section in the stall layer, the pulse filter where it is not at rest — then computes all
-//! transitions exp(M h), M = [[0, 1], [−r, −a]], in one loop over the columns, and then applies
-//! them. The loop is branch-free (exp and sin/cos or sinh/cosh of `lane_math`, the damping case
-//! and h = 0 chosen per lane by selects), so LLVM vectorises it, and it is compiled for
-//! AVX-512, AVX2 and baseline x86-64 with the best chosen at run time (`multiversion`): the
-//! same bits on every target (no fused multiply-add). A lane outside the range the lane
-//! functions cover (|μh| or |wh| beyond `EXP_LIMIT`, |wh| beyond `TRIG_LIMIT`, or not finite)
-//! is recomputed with the libm [`Transition::new`] afterwards; the Cayley–Hamilton algebra is
+//! writes the transition requests (r, a, h) — the lift/moment pair of every section (used where
+//! the section is in the stall layer), the pulse filters that are not at rest (compacted) —
+//! then computes all transitions exp(M h), M = [[0, 1], [−r, −a]], in one loop over the
+//! columns, and then applies them. The loop is branch-free (exp and sin/cos or sinh/cosh of
+//! `lane_math`, the damping case and h = 0 chosen per lane by selects), so LLVM vectorises it;
+//! it is compiled for AVX2 and for baseline x86-64 (SSE2), the best chosen at run time
+//! (`multiversion`; AVX-512 was measured slower, see `transitions`), with the same bits on
+//! every target (no fused multiply-add). A lane outside the range the lane functions cover
+//! (|μh| or |wh| beyond `EXP_LIMIT`, |wh| beyond `TRIG_LIMIT`, or not finite) is recomputed
+//! with the libm [`Transition::new`] afterwards; the Cayley–Hamilton algebra is
 //! [`Transition::assemble`] in both. The vortex convection's exps (`convect_vortex`) go
 //! through [`exp_batch`] the same way.
 //!
-//! All columns are preallocated for every section ([`StallBatch::for_sections`]); a step only
-//! clears and refills them (no allocation per step).
+//! All columns are allocated for every section once ([`StallBatch::for_sections`]); a step
+//! only overwrites them (no allocation per step).
 
 use super::lane_math::{self, EXP_LIMIT, TRIG_LIMIT};
 use crate::section::stall::{Deficiency, Transition, CRITICAL_BAND};
@@ -168,7 +169,16 @@ fn transition_lane<const HYPERBOLIC: bool>(r: f64, a: f64, h: f64) -> [f64; 4] {
 
 /// [`transition_lane`] over the columns (lengths of `r`); returns whether a lane lies outside
 /// the lane functions' range ([`in_lane_range`]).
-#[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+///
+/// AVX2 and baseline only: an AVX-512 version (512-bit vectors, LLVM's choice with those
+/// features) made the whole internal step slower on the Sapphire Rapids machine here, UH-60A
+/// 4 × 20 at 4°, best of 12–15 alternating runs: 11.74 µs per step before the batch, 11.40 µs
+/// with AVX-512, 10.67 µs with AVX2 (10.70 / 11.54 / 11.74 in a second session; with the
+/// collective changing every communication point 18.30 AVX2, 19.56 AVX-512, 19.58 before). The
+/// loop itself is 3 % of the step, so the cost is the core's, not the loop's: short bursts of
+/// 512-bit arithmetic between scalar code lower the clock or stall while the upper vector
+/// lanes power up.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn transitions(
     r: &[f64],
     a: &[f64],
@@ -227,7 +237,8 @@ pub(super) fn exp_batch(x: &[f64], out: &mut [f64]) {
     }
 }
 
-#[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx2+fma", "x86_64+avx2+fma"))]
+// AVX2 and baseline only, as `transitions` (whose comment has the measurement).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn exp_lanes(x: &[f64], out: &mut [f64]) -> bool {
     let out = &mut out[..x.len()];
     let mut outside = 0u64;
