@@ -3,7 +3,9 @@
 //! point, the quasi-steady Pitt–Peters rotor) compared bit for bit with reference outputs stored
 //! in `tests/data/rotor_reference/` (f64 bit patterns, little endian). The references were made
 //! by the rotor before its split into kernel, stall layer, inflow forcing, initial state and time
-//! stepping (issue 13): a refactoring must reproduce them exactly.
+//! stepping (issue 13), and re-blessed once since, for the stall filters' transitions computed
+//! as a vectorised batch (issue 13: C_T moved by at most 5.8e-16 relative, the section C_L by at
+//! most 1.3e-15): a refactoring must reproduce them exactly.
 //!
 //! The model is driven through the Rust API (`rotor_airloads::rotor`), not through FMI value
 //! references, so that renumbering the FMU variables does not touch it.
@@ -237,21 +239,37 @@ fn check(name: &str, rec: Record) {
         .filter(|&i| rec.values[i].to_bits() != want[i].to_bits())
         .collect();
     if let Some(&first) = mismatches.first() {
-        let worst = mismatches
-            .iter()
-            .map(|&i| {
-                let (a, b) = (rec.values[i], want[i]);
-                (a - b).abs() / b.abs().max(1e-300)
-            })
-            .fold(0.0, f64::max);
+        // The largest relative difference over the values whose name ends in `suffix` (all
+        // values for ""), with its name and absolute difference: C_T and the section C_L are
+        // what a round-off change is judged by.
+        let worst = |suffix: &str| {
+            mismatches
+                .iter()
+                .filter(|&&i| rec.names[i].ends_with(suffix))
+                .map(|&i| {
+                    let (a, b) = (rec.values[i], want[i]);
+                    ((a - b).abs() / b.abs().max(1e-300), (a - b).abs(), i)
+                })
+                .fold(None, |w: Option<(f64, f64, usize)>, v| match w {
+                    Some(w) if w.0 >= v.0 => Some(w),
+                    _ => Some(v),
+                })
+        };
+        let describe = |w: Option<(f64, f64, usize)>| match w {
+            Some((rel, abs, i)) => format!("{rel:.3e} (absolute {abs:.3e}, {})", rec.names[i]),
+            None => "unchanged".to_string(),
+        };
         panic!(
             "{name}: {} of {} values differ from the reference; first: {} = {:e}, reference {:e}; \
-             largest relative difference {worst:.3e}",
+             largest relative difference {}; C_T {}; section C_L {}",
             mismatches.len(),
             want.len(),
             rec.names[first],
             rec.values[first],
-            want[first]
+            want[first],
+            describe(worst("")),
+            describe(worst(" ct")),
+            describe(worst(" cl")),
         );
     }
     assert_eq!(

@@ -6,6 +6,7 @@
 //! `quasi_static_state`), called per section; this file only schedules it on the rotor.
 
 use super::model::Rotor;
+use super::stall_batch;
 use super::state::RotorState;
 use super::workspace::Workspace;
 use crate::airfoil::Coeffs;
@@ -15,22 +16,38 @@ use std::f64::consts::PI;
 
 impl Rotor {
     /// Advances the stall layer of every section over dt from the evaluation at the start of the
-    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, `advance_exact`) with
-    /// the deficiency extrapolated to mid-step from the previous step's — second order in dt,
-    /// and no step-size limit however fast the filters are — then the events; on the way out of
-    /// reverse flow the filters restart quasi-static.
-    pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &Workspace) {
+    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, the transition of
+    /// [`StallParams::advance_exact`]) with the deficiency extrapolated to mid-step from the
+    /// previous step's — second order in dt, and no step-size limit however fast the filters
+    /// are — then the events; on the way out of reverse flow the filters restart quasi-static.
+    ///
+    /// In three passes (`stall_batch`): the sections one by one (events, restarts, rates,
+    /// mid-step deficiency, pulse forcing, the leading-edge vortex) writing one transition
+    /// request per moving filter pair; all transitions in one vectorised loop; then each
+    /// section's filters moved by its transitions.
+    pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
         let Some(p) = &self.params.stall else { return };
         let b = 0.5 * self.params.geometry.chord;
+        let n = ws.sections.len();
+        let batch = &mut ws.stall_batch;
+        let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
+        let primary = &mut batch.primary;
+        let (r_col, a_col, h_col) = (
+            &mut primary.r[..n],
+            &mut primary.a[..n],
+            &mut primary.h[..n],
+        );
+        let pulse = &mut batch.pulse;
+        let mut n_pulse = 0;
         let h = &mut state.history;
-        let extrapolate = h.valid && h.deficiency.len() == ws.sections.len() && h.dt > 0.0;
+        let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
-        h.deficiency
-            .resize(ws.sections.len(), Deficiency::default());
+        h.deficiency.resize(n, Deficiency::default());
         for (i, s) in ws.sections.iter().enumerate() {
             let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
             let ev = &mut state.events[i];
             let prev = std::mem::replace(&mut h.deficiency[i], s.deficiency);
+            moves[i] = false;
             if !s.stall_active {
                 ev.reverse = true;
                 continue;
@@ -68,9 +85,21 @@ impl Rotor {
             ev.last_alpha = s.alpha_eff;
             let armed = ev.armed;
             p.update_events_at(ev, clock, tau_cross, s.alpha_eff, rate, s.alpha_ss);
-            // The filters over [t, t + dt], with the pulse window's mean over the step.
+            // The filters over [t, t + dt], with the pulse window's mean over the step: the
+            // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
+            // (the pulse state is not touched by the pair, so the test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
-            p.advance_exact(xs, mid, f_s, dsigma, s.slow_down);
+            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, s.slow_down);
+            h_col[i] = dsigma;
+            moves[i] = true;
+            mid_col[i] = mid;
+            if p.pulse_moves(xs, f_s) {
+                (pulse.r[n_pulse], pulse.a[n_pulse]) = p.pulse_rates(s.slow_down);
+                pulse.h[n_pulse] = dsigma;
+                batch.pulse_section[n_pulse] = i;
+                batch.pulse_force[n_pulse] = f_s;
+                n_pulse += 1;
+            }
             if !state.lev.is_empty() {
                 // A leading-edge vortex starts at the upward stall crossing (the event that
                 // disarms), with the pitch rate recorded there, as in the section model.
@@ -81,6 +110,19 @@ impl Rotor {
                 p.lev_advance_exact(xl, dsigma, s.slow_down);
             }
             ev.pulse_clock += dsigma;
+        }
+        primary.solve(n);
+        pulse.solve(n_pulse);
+        batch.n_pulse = n_pulse;
+        for (i, xs) in state.stall.chunks_exact_mut(N_STALL).enumerate().take(n) {
+            if moves[i] {
+                p.apply_primary(xs, mid_col[i], &primary.transition(i));
+            }
+        }
+        for k in 0..n_pulse {
+            let i = batch.pulse_section[k];
+            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+            p.apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
         }
         if !state.vortex.is_empty() {
             self.convect_vortex(p, state, dt, ws);
@@ -95,16 +137,38 @@ impl Rotor {
     /// from the upwind end, an implicit upwind scheme): stable for any step. At the upwind end no
     /// vortex enters from outside the blade. Sections out of the stall layer (reverse flow, low
     /// speed) carry g = Γ_s.
+    ///
+    /// The rates and their exponentials e^{−rate·dt} do not depend on g: they are computed for
+    /// all sections first (the exps in one vectorised loop, `stall_batch::exp_batch`), then the
+    /// upwind sweep runs.
     pub(super) fn convect_vortex(
         &self,
         p: &StallParams,
         state: &mut RotorState,
         dt: f64,
-        ws: &Workspace,
+        ws: &mut Workspace,
     ) {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
         let b = 0.5 * g.chord;
+        let n = ws.sections.len();
+        let batch = &mut ws.stall_batch;
+        let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
+        let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
+        for (i, s) in ws.sections.iter().enumerate() {
+            // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
+            // speed of such a section are not those of a stall-layer evaluation).
+            (decay[i], carry[i]) = if s.stall_active {
+                (
+                    p.pulse_omega * s.kin.speed / (b * s.slow_down),
+                    s.kin.ur.abs() / self.segments.dr[i % nk],
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            exp_arg[i] = -(decay[i] + carry[i]) * dt;
+        }
+        stall_batch::exp_batch(exp_arg, exp_val);
         for q in 0..nq {
             let outboard = ws.sections[q * nk].kin.ur >= 0.0;
             let mut upwind: Option<f64> = None;
@@ -117,12 +181,11 @@ impl Rotor {
                 if !s.stall_active {
                     *gi = source;
                 } else {
-                    let decay = p.pulse_omega * s.kin.speed / (b * s.slow_down);
-                    let carry = s.kin.ur.abs() / self.segments.dr[k];
+                    let (decay, carry) = (decay[i], carry[i]);
                     let g_up = upwind.unwrap_or(source);
                     let rate = decay + carry;
                     let eq = (decay * source + carry * g_up) / rate;
-                    *gi = eq + (*gi - eq) * (-rate * dt).exp();
+                    *gi = eq + (*gi - eq) * exp_val[i];
                 }
                 upwind = Some(*gi);
             }
