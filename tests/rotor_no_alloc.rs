@@ -2,45 +2,13 @@
 //! the workspace's buffers, `Rotor::advance` and `Rotor::outputs` with the FMU defaults in
 //! stall (μ 0.35, 16°: reverse flow, the secondary pulse, the vortex convection, the batched
 //! filter transitions) and with inputs changing at every communication point make no heap
-//! allocation at all. Counted by a global allocator that wraps the system one (this test
-//! binary only).
+//! allocation at all. Counted by `allocation-counter` (a counting global allocator in this
+//! test binary only).
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
 use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams};
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::f64::consts::PI;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-
-struct Counting;
-
-static COUNTING: AtomicBool = AtomicBool::new(false);
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards every call to the system allocator unchanged; only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
-        // SAFETY: the caller's contract is passed on unchanged.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: as above.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
-        // SAFETY: as above.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[test]
 fn advancing_the_rotor_does_not_allocate() {
@@ -76,12 +44,9 @@ fn advancing_the_rotor_does_not_allocate() {
             }
         };
         run(0, 10, &mut ws, &mut st, &mut out);
-        ALLOCATIONS.store(0, Ordering::Relaxed);
-        COUNTING.store(true, Ordering::Relaxed);
         // Two revolutions: every section passes reverse flow, stall and the pulse.
-        run(10, 180, &mut ws, &mut st, &mut out);
-        COUNTING.store(false, Ordering::Relaxed);
-        let n = ALLOCATIONS.load(Ordering::Relaxed);
+        let info = allocation_counter::measure(|| run(10, 180, &mut ws, &mut st, &mut out));
+        let n = info.count_total;
         assert_eq!(n, 0, "moving inputs {moving}: {n} allocations in 180 steps");
     }
 }
