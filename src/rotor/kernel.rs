@@ -18,12 +18,13 @@
 
 use super::fast_math;
 use super::kinematics::{RotorInputs, SectionKinematics};
+use super::lanes::{Lanes, LANES};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
 use super::stall_layer;
 use super::state::{SectionResult, StallView};
-use crate::airfoil::{wrap_angle, Coeffs, MachSlot};
+use crate::airfoil::{wrap_angle, Coeffs};
 use crate::rotor::inflow::InflowModel;
 use crate::section;
 use crate::section::stall::{Deficiency, N_LEV, N_STALL};
@@ -38,121 +39,6 @@ use std::f64::consts::PI;
 pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
     let x = ((speed - 2.0 * omega_b) / (2.0 * omega_b)).clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
-}
-
-/// Sections evaluated together (a run of one blade's sections; a blade of more segments is
-/// evaluated in several runs).
-pub const LANES: usize = 32;
-
-/// The columns of one run of sections (lane j = segment j0 + j of the blade); scratch that the
-/// workspace holds (no values survive an evaluation).
-#[derive(Debug, Clone, Copy)]
-pub struct Lanes {
-    // Kinematics (§2).
-    vi: [f64; LANES],
-    ut: [f64; LANES],
-    up: [f64; LANES],
-    ur: [f64; LANES],
-    speed: [f64; LANES],
-    phi: [f64; LANES],
-    theta: [f64; LANES],
-    theta_dot: [f64; LANES],
-    alpha: [f64; LANES],
-    mach: [f64; LANES],
-    /// atan2's lane form is exact here (else the scalar one recomputes φ).
-    phi_exact: [bool; LANES],
-    /// Low-speed blend (0 in reverse flow) and whether the stall layer runs here.
-    blend: [f64; LANES],
-    stall: [bool; LANES],
-    // The table at this Mach number.
-    slot: [MachSlot; LANES],
-    alpha0: [f64; LANES],
-    lift_slope: [f64; LANES],
-    alpha_stall: [f64; LANES],
-    cm0: [f64; LANES],
-    // The stall states of record the section reads (stall lanes only).
-    reverse: [bool; LANES],
-    hysteresis: [f64; LANES],
-    /// Γ_L, Γ_M, Γ_s of the section's filters.
-    held_l: [f64; LANES],
-    held_m: [f64; LANES],
-    held_s: [f64; LANES],
-    vortex: [f64; LANES],
-    /// The leading-edge vortex's (ΔC_L, ΔC_M).
-    lev_l: [f64; LANES],
-    lev_m: [f64; LANES],
-    // Attached-flow unsteady increments, the stall layer's angles, the table at the look-up
-    // angle, the coefficients and the loads.
-    d_cl: [f64; LANES],
-    d_cm: [f64; LANES],
-    a_eff: [f64; LANES],
-    look: [f64; LANES],
-    alpha_ss: [f64; LANES],
-    slow_down: [f64; LANES],
-    table_angle: [f64; LANES],
-    table_cl: [f64; LANES],
-    table_cd: [f64; LANES],
-    table_cm: [f64; LANES],
-    cl: [f64; LANES],
-    cd: [f64; LANES],
-    cm: [f64; LANES],
-    def_l: [f64; LANES],
-    def_m: [f64; LANES],
-    f_normal: [f64; LANES],
-    f_inplane: [f64; LANES],
-    m_pitch: [f64; LANES],
-}
-
-impl Default for Lanes {
-    fn default() -> Self {
-        const Z: [f64; LANES] = [0.0; LANES];
-        Lanes {
-            vi: Z,
-            ut: Z,
-            up: Z,
-            ur: Z,
-            speed: Z,
-            phi: Z,
-            theta: Z,
-            theta_dot: Z,
-            alpha: Z,
-            mach: Z,
-            phi_exact: [true; LANES],
-            blend: Z,
-            stall: [false; LANES],
-            slot: [MachSlot::default(); LANES],
-            alpha0: Z,
-            lift_slope: Z,
-            alpha_stall: Z,
-            cm0: Z,
-            reverse: [false; LANES],
-            hysteresis: Z,
-            held_l: Z,
-            held_m: Z,
-            held_s: Z,
-            vortex: Z,
-            lev_l: Z,
-            lev_m: Z,
-            d_cl: Z,
-            d_cm: Z,
-            a_eff: Z,
-            look: Z,
-            alpha_ss: Z,
-            slow_down: Z,
-            table_angle: Z,
-            table_cl: Z,
-            table_cd: Z,
-            table_cm: Z,
-            cl: Z,
-            cd: Z,
-            cm: Z,
-            def_l: Z,
-            def_m: Z,
-            f_normal: Z,
-            f_inplane: Z,
-            m_pitch: Z,
-        }
-    }
 }
 
 /// The instruction set the kernel runs with on this CPU (the one `multiversion` selects: the

@@ -13,11 +13,13 @@
 //! [`geometry`], [`kinematics`], [`loads`], [`fast_math`], [`inflow`] (the inflow models
 //! themselves); `params` (parameters, state layout, structural inputs); `state` (state of
 //! record, evaluation results, outputs); `model` (the [`Rotor`] value and its precomputed
-//! tables); `workspace` (scratch and the evaluation cache); `forcing` (induced velocity, inflow
-//! forcing, the inflow part of the right-hand side); `lane_math` (exp and sin/cos for vectorised loops); `stall_batch` (the
-//! filter transitions of a step as one vectorised batch); `stall_layer` (the stall layer at one
-//! section, the filters over a step, the vortex convection); `kernel` (all sections at one
-//! instant); `initial` (the initial state); `stepping` (the integrator and the outputs). The
+//! tables); `lanes` (the section kernel's columns); `lane_math` (exp and sin/cos for vectorised
+//! loops); `stall_batch` (the filter transitions of a step as one vectorised batch); `workspace`
+//! (scratch and the evaluation cache); `forcing` (induced velocity, inflow forcing, the inflow
+//! part of the right-hand side); `stall_layer` (the stall layer at one section as lanes of the
+//! kernel, the filters over a step, the vortex convection); `kernel` (all sections at one
+//! instant, a structure of arrays compiled per instruction set); `initial` (the initial state);
+//! `stepping` (the integrator, the outputs, the right-hand side per instruction set). The
 //! section model (`crate::section`) knows nothing of the rotor.
 
 pub mod fast_math;
@@ -28,6 +30,7 @@ mod initial;
 mod kernel;
 pub mod kinematics;
 mod lane_math;
+mod lanes;
 pub mod loads;
 mod model;
 mod params;

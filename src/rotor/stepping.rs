@@ -4,8 +4,8 @@
 //! evaluation of the right-hand side and the outputs.
 
 use super::inflow::{mass_flow, InflowModel};
-use super::kernel::Lanes;
 use super::kinematics::RotorInputs;
+use super::lanes::Lanes;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::ElasticInputs;

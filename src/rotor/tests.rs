@@ -307,7 +307,7 @@ fn no_vortex_field_without_convection() {
 /// layer, structural inputs, and blades of one run of lanes (20) and of two (45 > LANES).
 #[test]
 fn kernel_versions_agree_bitwise() {
-    use super::kernel::Lanes;
+    use super::lanes::Lanes;
     let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
         .unwrap();
     for segments in [20, 45] {

@@ -3,8 +3,8 @@
 //! inputs and the evaluation cache key (a step that starts where the outputs were just read
 //! reuses that evaluation).
 
-use super::kernel::Lanes;
 use super::kinematics::RotorInputs;
+use super::lanes::Lanes;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::{ElasticInputs, RotorParams};

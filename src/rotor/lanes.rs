@@ -1,0 +1,120 @@
+//! The section kernel's columns ([`Lanes`]): one run of up to [`LANES`] sections of a blade as
+//! a structure of arrays, the scratch every pass of `kernel` reads and writes (the workspace
+//! holds it; no value survives an evaluation).
+
+use crate::airfoil::MachSlot;
+
+/// Sections evaluated together (a run of one blade's sections; a blade of more segments is
+/// evaluated in several runs).
+pub const LANES: usize = 32;
+
+/// The columns of one run of sections (lane j = segment j0 + j of the blade); scratch that the
+/// workspace holds (no values survive an evaluation).
+#[derive(Debug, Clone, Copy)]
+pub struct Lanes {
+    // Kinematics (§2).
+    pub(super) vi: [f64; LANES],
+    pub(super) ut: [f64; LANES],
+    pub(super) up: [f64; LANES],
+    pub(super) ur: [f64; LANES],
+    pub(super) speed: [f64; LANES],
+    pub(super) phi: [f64; LANES],
+    pub(super) theta: [f64; LANES],
+    pub(super) theta_dot: [f64; LANES],
+    pub(super) alpha: [f64; LANES],
+    pub(super) mach: [f64; LANES],
+    /// atan2's lane form is exact here (else the scalar one recomputes φ).
+    pub(super) phi_exact: [bool; LANES],
+    /// Low-speed blend (0 in reverse flow) and whether the stall layer runs here.
+    pub(super) blend: [f64; LANES],
+    pub(super) stall: [bool; LANES],
+    // The table at this Mach number.
+    pub(super) slot: [MachSlot; LANES],
+    pub(super) alpha0: [f64; LANES],
+    pub(super) lift_slope: [f64; LANES],
+    pub(super) alpha_stall: [f64; LANES],
+    pub(super) cm0: [f64; LANES],
+    // The stall states of record the section reads (stall lanes only).
+    pub(super) reverse: [bool; LANES],
+    pub(super) hysteresis: [f64; LANES],
+    /// Γ_L, Γ_M, Γ_s of the section's filters.
+    pub(super) held_l: [f64; LANES],
+    pub(super) held_m: [f64; LANES],
+    pub(super) held_s: [f64; LANES],
+    pub(super) vortex: [f64; LANES],
+    /// The leading-edge vortex's (ΔC_L, ΔC_M).
+    pub(super) lev_l: [f64; LANES],
+    pub(super) lev_m: [f64; LANES],
+    // Attached-flow unsteady increments, the stall layer's angles, the table at the look-up
+    // angle, the coefficients and the loads.
+    pub(super) d_cl: [f64; LANES],
+    pub(super) d_cm: [f64; LANES],
+    pub(super) a_eff: [f64; LANES],
+    pub(super) look: [f64; LANES],
+    pub(super) alpha_ss: [f64; LANES],
+    pub(super) slow_down: [f64; LANES],
+    pub(super) table_angle: [f64; LANES],
+    pub(super) table_cl: [f64; LANES],
+    pub(super) table_cd: [f64; LANES],
+    pub(super) table_cm: [f64; LANES],
+    pub(super) cl: [f64; LANES],
+    pub(super) cd: [f64; LANES],
+    pub(super) cm: [f64; LANES],
+    pub(super) def_l: [f64; LANES],
+    pub(super) def_m: [f64; LANES],
+    pub(super) f_normal: [f64; LANES],
+    pub(super) f_inplane: [f64; LANES],
+    pub(super) m_pitch: [f64; LANES],
+}
+
+impl Default for Lanes {
+    fn default() -> Self {
+        const Z: [f64; LANES] = [0.0; LANES];
+        Lanes {
+            vi: Z,
+            ut: Z,
+            up: Z,
+            ur: Z,
+            speed: Z,
+            phi: Z,
+            theta: Z,
+            theta_dot: Z,
+            alpha: Z,
+            mach: Z,
+            phi_exact: [true; LANES],
+            blend: Z,
+            stall: [false; LANES],
+            slot: [MachSlot::default(); LANES],
+            alpha0: Z,
+            lift_slope: Z,
+            alpha_stall: Z,
+            cm0: Z,
+            reverse: [false; LANES],
+            hysteresis: Z,
+            held_l: Z,
+            held_m: Z,
+            held_s: Z,
+            vortex: Z,
+            lev_l: Z,
+            lev_m: Z,
+            d_cl: Z,
+            d_cm: Z,
+            a_eff: Z,
+            look: Z,
+            alpha_ss: Z,
+            slow_down: Z,
+            table_angle: Z,
+            table_cl: Z,
+            table_cd: Z,
+            table_cm: Z,
+            cl: Z,
+            cd: Z,
+            cm: Z,
+            def_l: Z,
+            def_m: Z,
+            f_normal: Z,
+            f_inplane: Z,
+            m_pitch: Z,
+        }
+    }
+}
