@@ -184,8 +184,10 @@ impl Instance {
         self.model.initialize(self.start_time);
         self.needs_init = false;
         self.info(&format!(
-            "{func}: initial state computed at t = {} s (airfoil table '{}')",
-            self.start_time, self.model.params.airfoil_file
+            "{func}: initial state computed at t = {} s (airfoil table '{}'; section kernel: {})",
+            self.start_time,
+            self.model.params.airfoil_file,
+            crate::rotor::kernel_instruction_set()
         ));
         Ok(())
     }
