@@ -12,9 +12,9 @@
 //! so the results are bit for bit those of that loop (tests/rotor_bitwise.rs). The whole
 //! evaluation is compiled for AVX2 and baseline x86-64 and the version chosen once at run time
 //! (`multiversion`), so the FMU runs on any x86-64. An AVX-512 version was measured and left
-//! out: on this project's Sapphire Rapids machine it made the step 8–11 % slower than AVX2 (the
-//! runs of a blade are 20 sections: two 8-wide iterations and a masked tail against five 4-wide
-//! ones, and the frequency licence of 512-bit code), same run, alternating.
+//! out: on this project's Sapphire Rapids machine it made the step 8–11 % slower than AVX2 (same
+//! run, alternating; the cause was not isolated — a blade's run of 20 sections is two 8-wide
+//! iterations and a masked tail against five 4-wide ones).
 
 use super::fast_math;
 use super::kinematics::{RotorInputs, SectionKinematics};
