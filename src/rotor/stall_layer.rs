@@ -155,13 +155,16 @@ impl Rotor {
         let batch = &mut ws.stall_batch;
         let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
-        for (i, s) in ws.sections.iter().enumerate() {
+        // Segment k of section i = q·K + k counted along (an `i % K` per section was an integer
+        // division each, 3 % of the step).
+        let dr = &self.segments.dr[..nk];
+        for (i, (s, dr_k)) in ws.sections.iter().zip(dr.iter().cycle()).enumerate() {
             // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
             // speed of such a section are not those of a stall-layer evaluation).
             (decay[i], carry[i]) = if s.stall_active {
                 (
                     p.pulse_omega * s.kin.speed / (b * s.slow_down),
-                    s.kin.ur.abs() / self.segments.dr[i % nk],
+                    s.kin.ur.abs() / dr_k,
                 )
             } else {
                 (0.0, 0.0)
