@@ -175,11 +175,25 @@ fn transition_lane<const HYPERBOLIC: bool>(r: f64, a: f64, h: f64) -> [f64; 4] {
 /// 4 × 20 at 4°, best of 12–15 alternating runs: 11.74 µs per step before the batch, 11.40 µs
 /// with AVX-512, 10.67 µs with AVX2 (10.70 / 11.54 / 11.74 in a second session; with the
 /// collective changing every communication point 18.30 AVX2, 19.56 AVX-512, 19.58 before). The
-/// loop itself is 3 % of the step, so the cost is the core's, not the loop's: short bursts of
-/// 512-bit arithmetic between scalar code lower the clock or stall while the upper vector
-/// lanes power up.
+/// loop itself is 3 % of the step, so the cost is presumably the core's, not the loop's (short
+/// bursts of 512-bit arithmetic between scalar code lowering the clock; not isolated).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn transitions(
+    r: &[f64],
+    a: &[f64],
+    h: &[f64],
+    m0: &mut [f64],
+    m1: &mut [f64],
+    m2: &mut [f64],
+    m3: &mut [f64],
+) -> bool {
+    transitions_lanes(r, a, h, m0, m1, m2, m3)
+}
+
+/// The body of [`transitions`], inlined into each of its versions (and, in the tests, into a
+/// baseline-x86-64 caller, to check that every version gives the same bits).
+#[inline(always)]
+fn transitions_lanes(
     r: &[f64],
     a: &[f64],
     h: &[f64],
@@ -240,6 +254,12 @@ pub(super) fn exp_batch(x: &[f64], out: &mut [f64]) {
 // AVX2 and baseline only, as `transitions` (whose comment has the measurement).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn exp_lanes(x: &[f64], out: &mut [f64]) -> bool {
+    exp_lanes_body(x, out)
+}
+
+/// The body of [`exp_lanes`] (inlined into each version, and into the tests' baseline caller).
+#[inline(always)]
+fn exp_lanes_body(x: &[f64], out: &mut [f64]) -> bool {
     let out = &mut out[..x.len()];
     let mut outside = 0u64;
     for (o, &v) in out.iter_mut().zip(x) {
@@ -286,6 +306,36 @@ mod tests {
     /// few ulp from libm): damped oscillatory (the stall filters at the shipped constants and
     /// deficiencies 0..3, the pulse filter ζ 0.7), over-damped (ζ 1.5, 10), critical (inside the
     /// band and just outside it), small and large steps.
+    /// The dispatched version (AVX2 where the CPU has it) and the baseline x86-64 build of the
+    /// same loops (their bodies inlined into this test function, which has no target features)
+    /// give the same bits: no fused multiply-add anywhere, the same IEEE operations per lane.
+    /// Damped, oscillatory, over-damped and critical lanes, steps up to 60 semichords, and the
+    /// exp over its whole range and beyond.
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let n = 4000;
+        let f = |k: usize, s: f64| ((k as f64 * s).fract() - 0.5) * 2.0;
+        let r: Vec<f64> = (0..n).map(|k| 4.0 * (1.0 + f(k, 0.618_034))).collect();
+        let a: Vec<f64> = (0..n).map(|k| 3.0 * (1.0 + f(k, 0.414_214))).collect();
+        let h: Vec<f64> = (0..n).map(|k| 30.0 * (1.0 + f(k, 0.732_051))).collect();
+        let entries = || [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let ([d0, d1, d2, d3], [b0, b1, b2, b3]) = (&mut entries(), &mut entries());
+        let od = transitions(&r, &a, &h, d0, d1, d2, d3);
+        let ob = transitions_lanes(&r, &a, &h, b0, b1, b2, b3);
+        assert_eq!(od, ob);
+        let over = (0..n).filter(|&i| 0.25 * a[i] * a[i] > r[i]).count();
+        assert!(over > 100 && over < n - 100, "both damping cases: {over}");
+        for (k, (d, b)) in [(d0, b0), (d1, b1), (d2, b2), (d3, b3)].iter().enumerate() {
+            for i in 0..n {
+                assert_eq!(d[i].to_bits(), b[i].to_bits(), "entry {k} lane {i}");
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|k| 800.0 * f(k, 0.236_068)).collect();
+        let (mut ed, mut eb) = (vec![0.0; n], vec![0.0; n]);
+        assert_eq!(exp_lanes(&x, &mut ed), exp_lanes_body(&x, &mut eb));
+        assert!(ed.iter().zip(&eb).all(|(p, q)| p.to_bits() == q.to_bits()));
+    }
+
     #[test]
     fn batched_transitions_match_libm() {
         let mut cases = Vec::new();
