@@ -681,27 +681,18 @@ impl Problem {
                     ..best.params.clone()
                 })
                 .collect();
-        let improved = best_improvement(
+        if optional_stage(
             &stage(with_vortex.clone()),
             &vortex_starts,
             iters(300.0),
-            best.cost,
-            "stage 2 vortex",
+            &mut best,
+            ("stage 2 vortex", "vortex"),
             &mut evals,
             progress,
-        )?;
-        match improved {
-            Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
-                best = f;
-                names = with_vortex;
-            }
-            _ => best.params.lev = false,
+            |p| p.lev = false,
+        )? {
+            names = with_vortex;
         }
-        progress(&format!(
-            "stage 2 vortex: cost {:.4} (vortex {})",
-            best.cost,
-            if best.params.lev { "kept" } else { "dropped" }
-        ));
         // Stage 3: secondary pulse.
         let mut with_pulse = names.clone();
         with_pulse.extend(keep(PULSE));
@@ -719,34 +710,21 @@ impl Problem {
                 ..best.params.clone()
             })
             .collect();
-        let improved = best_improvement(
+        if optional_stage(
             &stage(with_pulse.clone()),
             &pulse_starts,
             iters(250.0),
-            best.cost,
-            "stage 3 pulse",
+            &mut best,
+            ("stage 3 pulse", "pulse"),
             &mut evals,
             progress,
-        )?;
-        match improved {
-            Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
-                best = f;
-                names = with_pulse;
-            }
-            _ => {
-                best.params.pulse_height = 0.0;
-                best.params.pulse_gain = 0.0;
-            }
+            |p| {
+                p.pulse_height = 0.0;
+                p.pulse_gain = 0.0;
+            },
+        )? {
+            names = with_pulse;
         }
-        progress(&format!(
-            "stage 3 pulse: cost {:.4} (pulse {})",
-            best.cost,
-            if best.params.pulse_gain != 0.0 || best.params.pulse_height != 0.0 {
-                "kept"
-            } else {
-                "dropped"
-            }
-        ));
         // Stage 4: polish everything kept.
         let all = stage(names);
         let mut rep = |m: &str| progress(&format!("stage 4 polish: {m}"));
@@ -824,25 +802,43 @@ pub fn alpha_span(meas: &MeasuredLoop) -> (f64, f64) {
     )
 }
 
-/// An optional stage of [`Problem::fit_staged`]: fits `stage` from each start and returns the
-/// best fit that is cheaper than `cost` (None if no start improves on it).
-fn best_improvement(
+/// An optional stage of [`Problem::fit_staged`]: fits `stage` from each start and keeps the best
+/// fit if it lowers `best`'s cost by [`STAGE_GAIN`]; otherwise `drop` switches the stage's term
+/// off in `best`. Returns whether the stage was kept; `label` = (progress prefix, term name).
+#[allow(clippy::too_many_arguments)]
+fn optional_stage(
     stage: &Problem,
     starts: &[StallParams],
     iters: u64,
-    cost: f64,
-    label: &str,
+    best: &mut Fit,
+    (label, term): (&str, &str),
     evals: &mut u64,
     progress: &mut dyn FnMut(&str),
-) -> Result<Option<Fit>, Error> {
+    drop: impl FnOnce(&mut StallParams),
+) -> Result<bool, Error> {
     let mut improved: Option<Fit> = None;
     for (i, s) in starts.iter().enumerate() {
         let mut rep = |m: &str| progress(&format!("{label}, start {}: {m}", i + 1));
         let f = stage.fit_from(s, iters, 0, &mut rep)?;
         *evals += f.evaluations;
-        if f.cost < improved.as_ref().map_or(cost, |b| b.cost) {
+        if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
             improved = Some(f);
         }
     }
-    Ok(improved)
+    let kept = match improved {
+        Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
+            *best = f;
+            true
+        }
+        _ => {
+            drop(&mut best.params);
+            false
+        }
+    };
+    progress(&format!(
+        "{label}: cost {:.4} ({term} {})",
+        best.cost,
+        if kept { "kept" } else { "dropped" }
+    ));
+    Ok(kept)
 }
