@@ -4,6 +4,7 @@
 //! values.
 
 use super::inflow::{self, mass_flow, InflowModel};
+use super::kernel::eval_sections;
 use super::kinematics::RotorInputs;
 use super::model::Rotor;
 use super::params::RadialCoupling;
@@ -32,7 +33,8 @@ impl Rotor {
         let mut tau = vec![0.0; n];
         for i in 0..N_PSI {
             xx[l.azimuth] = 2.0 * PI / q * i as f64 / N_PSI as f64;
-            let t = self.eval_sections(
+            let t = eval_sections(
+                self,
                 inp,
                 &xx,
                 StallView::NONE,
@@ -88,16 +90,16 @@ impl Rotor {
             self.params
                 .inflow
                 .uniform_states(v, &mut x[self.layout.inflow..]);
-            sum += self
-                .eval_sections(
-                    inp,
-                    &x,
-                    StallView::NONE,
-                    &ws.elastic,
-                    &mut ws.sections,
-                    &mut ws.lanes,
-                )
-                .thrust;
+            sum += eval_sections(
+                self,
+                inp,
+                &x,
+                StallView::NONE,
+                &ws.elastic,
+                &mut ws.sections,
+                &mut ws.lanes,
+            )
+            .thrust;
         }
         sum / N_PSI as f64
     }
@@ -187,7 +189,8 @@ impl Rotor {
             let mut xx = x.clone();
             for k in 0..N_PSI {
                 xx[self.layout.azimuth] = 2.0 * PI * k as f64 / N_PSI as f64;
-                self.eval_sections(
+                eval_sections(
+                    self,
                     inp,
                     &xx,
                     StallView::NONE,
@@ -231,7 +234,8 @@ impl Rotor {
                     p.lev_rest(&mut st.lev[i * N_LEV..(i + 1) * N_LEV]);
                 }
             }
-            self.eval_sections(
+            eval_sections(
+                self,
                 inp,
                 &st.x,
                 // The quasi-static start of the filters: no convected vortex yet.

@@ -72,26 +72,11 @@ struct BladeFrame {
     theta_ddot: f64,
 }
 
-impl Rotor {
-    /// Evaluates every section at state `x` (kinematics, coefficients, loads) into `sections`,
-    /// and returns the rotor totals.
-    pub(super) fn eval_sections(
-        &self,
-        inp: &RotorInputs,
-        x: &[f64],
-        st: StallView,
-        elastic: &ElasticInputs,
-        sections: &mut [SectionResult],
-        lanes: &mut Lanes,
-    ) -> RotorTotals {
-        eval_sections_dispatch(self, inp, x, st, elastic, sections, lanes)
-    }
-}
-
-/// The one entry point compiled per instruction set (the version is chosen at the first call
-/// and cached); everything below is inlined into it.
+/// Evaluates every section at state `x` (kinematics, coefficients, loads) into `sections`, and
+/// returns the rotor totals: [`Rotor::eval_sections_lanes`] compiled per instruction set (the
+/// version is chosen at the first call and cached; everything below is inlined into it).
 #[multiversion(targets("x86_64+avx2+fma"))]
-fn eval_sections_dispatch(
+pub(super) fn eval_sections(
     rotor: &Rotor,
     inp: &RotorInputs,
     x: &[f64],
@@ -104,7 +89,7 @@ fn eval_sections_dispatch(
 }
 
 impl Rotor {
-    /// The kernel, for the per-instruction-set entry points (here and `stepping`'s
+    /// The kernel, for the per-instruction-set entry points ([`eval_sections`] and `stepping`'s
     /// right-hand side) to inline.
     #[inline(always)]
     pub(super) fn eval_sections_lanes(

@@ -14,11 +14,12 @@ use super::workspace::{InflowScratch, Workspace};
 use multiversion::multiversion;
 use std::f64::consts::PI;
 
-/// [`Rotor::rhs`] compiled per instruction set (AVX2, baseline x86-64; chosen at the
-/// first call): the section kernel, the forcing and the inflow solve inlined into it.
+/// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped, and
+/// the totals. Compiled per instruction set (AVX2, baseline x86-64; chosen at the first call):
+/// the section kernel, the forcing and the inflow solve inlined into it.
 #[multiversion(targets("x86_64+avx2+fma"))]
 #[allow(clippy::too_many_arguments)]
-fn rhs_dispatch(
+pub(super) fn rhs(
     rotor: &Rotor,
     inp: &RotorInputs,
     x: &[f64],
@@ -37,22 +38,6 @@ fn rhs_dispatch(
 }
 
 impl Rotor {
-    /// Right-hand side dx/dt at state `x`; returns whether the momentum closure was clamped.
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn rhs(
-        &self,
-        inp: &RotorInputs,
-        x: &[f64],
-        st: StallView,
-        elastic: &ElasticInputs,
-        dx: &mut [f64],
-        sections: &mut [SectionResult],
-        lanes: &mut Lanes,
-        scratch: &mut InflowScratch,
-    ) -> (bool, RotorTotals) {
-        rhs_dispatch(self, inp, x, st, elastic, dx, sections, lanes, scratch)
-    }
-
     /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
     /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ ½).
     pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
@@ -265,7 +250,7 @@ impl Rotor {
         self.rhs_into(inp, x, st, ws, true).0
     }
 
-    /// [`Self::rhs`] at `x` (other states from `st`) into `ws.rate`, or `ws.rate2` if `second`.
+    /// [`rhs`] at `x` (other states from `st`) into `ws.rate`, or `ws.rate2` if `second`.
     pub(super) fn rhs_into(
         &self,
         inp: &RotorInputs,
@@ -275,7 +260,8 @@ impl Rotor {
         second: bool,
     ) -> (bool, RotorTotals) {
         let mut dx = std::mem::take(if second { &mut ws.rate2 } else { &mut ws.rate });
-        let r = self.rhs(
+        let r = rhs(
+            self,
             inp,
             x,
             st.stall_view(),

@@ -188,7 +188,8 @@ fn peters_he_hover_initial_state_is_steady() {
     let s = rotor.initial_state(&inp, 0.0, &mut ws);
     let mut dx = vec![0.0; rotor.layout.len];
     let mut scratch = ws.inflow.clone();
-    let _ = rotor.rhs(
+    let _ = stepping::rhs(
+        &rotor,
         &inp,
         &s.x,
         s.stall_view(),
@@ -338,7 +339,15 @@ fn kernel_versions_agree_bitwise() {
         let mut a = ws.sections.clone();
         let mut b = ws.sections.clone();
         let (mut la, mut lb) = (Box::<Lanes>::default(), Box::<Lanes>::default());
-        let ta = rotor.eval_sections(&inp, &st.x, st.stall_view(), &ws.elastic, &mut a, &mut la);
+        let ta = kernel::eval_sections(
+            &rotor,
+            &inp,
+            &st.x,
+            st.stall_view(),
+            &ws.elastic,
+            &mut a,
+            &mut la,
+        );
         let tb =
             rotor.eval_sections_lanes(&inp, &st.x, st.stall_view(), &ws.elastic, &mut b, &mut lb);
         // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
