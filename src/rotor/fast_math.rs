@@ -25,15 +25,25 @@ const Q: [f64; 5] = [
 const MOREBITS: f64 = 6.123_233_995_736_765_886_130E-17;
 const T3P8: f64 = 2.414_213_562_373_095_048_80;
 
-/// atan(x) for x ≥ 0.
-#[inline]
+/// atan(x) for x ≥ 0: the Cephes range reduction (three intervals) with each case chosen by a
+/// select, not a branch, so that it also serves the lanes of a vectorised loop.
+#[inline(always)]
 fn atan_pos(x: f64) -> f64 {
-    let (y0, x, more) = if x > T3P8 {
-        (FRAC_PI_2, -1.0 / x, MOREBITS)
-    } else if x <= 0.66 {
-        (0.0, x, 0.0)
+    let big = x > T3P8;
+    let small = x <= 0.66;
+    let (y0, more) = if big {
+        (FRAC_PI_2, MOREBITS)
+    } else if small {
+        (0.0, 0.0)
     } else {
-        (FRAC_PI_4, (x - 1.0) / (x + 1.0), 0.5 * MOREBITS)
+        (FRAC_PI_4, 0.5 * MOREBITS)
+    };
+    let x = if big {
+        -1.0 / x
+    } else if small {
+        x
+    } else {
+        (x - 1.0) / (x + 1.0)
     };
     let z = x * x;
     let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
@@ -55,45 +65,15 @@ pub fn atan2(y: f64, x: f64) -> f64 {
             FRAC_PI_2.copysign(y)
         };
     }
-    let a = atan_pos((y / x).abs());
-    let a = if x > 0.0 { a } else { PI - a };
-    a.copysign(y)
+    atan2_lane(y, x)
 }
 
-/// [`atan2`] without branches, for the lanes of a vectorised loop: the same range reduction and
-/// rational approximation with each case chosen by a select, so the result is bit for bit that
-/// of [`atan2`] wherever [`atan2_lane_exact`] holds (finite arguments, x ≠ 0); the caller
+/// [`atan2`] without its special cases, for the lanes of a vectorised loop (no branches): bit
+/// for bit `atan2` wherever [`atan2_lane_exact`] holds (finite arguments, x ≠ 0); the caller
 /// recomputes the other lanes with [`atan2`].
 #[inline(always)]
 pub fn atan2_lane(y: f64, x: f64) -> f64 {
-    let t = (y / x).abs();
-    let big = t > T3P8;
-    let small = t <= 0.66;
-    let y0 = if big {
-        FRAC_PI_2
-    } else if small {
-        0.0
-    } else {
-        FRAC_PI_4
-    };
-    let xr = if big {
-        -1.0 / t
-    } else if small {
-        t
-    } else {
-        (t - 1.0) / (t + 1.0)
-    };
-    let more = if big {
-        MOREBITS
-    } else if small {
-        0.0
-    } else {
-        0.5 * MOREBITS
-    };
-    let z = xr * xr;
-    let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
-    let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
-    let a = y0 + (xr * z * p / q + xr + more);
+    let a = atan_pos((y / x).abs());
     let a = if x > 0.0 { a } else { PI - a };
     a.copysign(y)
 }
@@ -134,33 +114,32 @@ mod tests {
         assert!(atan2(f64::NAN, 1.0).is_nan());
     }
 
-    /// The branch-free lane form is the same function, bit for bit, wherever it claims to be
-    /// (all three reduction intervals, all quadrants, the interval boundaries themselves).
+    /// The lane form is what `atan2` evaluates past its special cases, so `matches_libm` covers
+    /// it over all quadrants; here the points where its selects switch between the three
+    /// reduction intervals (|y/x| = 0.66 and tan 3π/8) and the floats either side of them, in
+    /// all four quadrants, against libm within the same 2 ulp of π, and the special cases it
+    /// leaves to `atan2` are the ones that predicate names.
     #[test]
-    fn lane_form_is_bitwise_atan2() {
+    fn lane_form_at_the_interval_boundaries() {
         let mut checked = 0;
-        for k in 0..200_000 {
-            let t = k as f64;
-            let y =
-                ((t * 0.618_034).fract() - 0.5) * 10f64.powf(4.0 * (t * 0.414_214).fract() - 2.0);
-            let x =
-                ((t * 0.732_051).fract() - 0.5) * 10f64.powf(4.0 * (t * 0.236_068).fract() - 2.0);
-            if atan2_lane_exact(y, x) {
-                assert_eq!(atan2_lane(y, x).to_bits(), atan2(y, x).to_bits(), "{y} {x}");
-                checked += 1;
+        for t in [0.66, T3P8] {
+            for r in [t.next_down(), t, t.next_up()] {
+                for (sy, sx) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                    let (y, x) = (sy * r * 3.0, sx * 3.0);
+                    assert!(atan2_lane_exact(y, x));
+                    let err = (atan2_lane(y, x) - y.atan2(x)).abs();
+                    assert!(err <= 2.0 * f64::EPSILON * PI, "{y} {x}: {err}");
+                    checked += 1;
+                }
             }
         }
+        assert_eq!(checked, 24);
         for (y, x) in [
-            (0.66, 1.0),
-            (-0.66, -1.0),
-            (T3P8, 1.0),
-            (T3P8, -1.0),
-            (0.0, 2.0),
+            (1.0, 0.0),
+            (0.0, 0.0),
+            (f64::NAN, 1.0),
+            (1.0, f64::INFINITY),
         ] {
-            assert_eq!(atan2_lane(y, x).to_bits(), atan2(y, x).to_bits(), "{y} {x}");
-        }
-        assert!(checked > 199_000);
-        for (y, x) in [(1.0, 0.0), (f64::NAN, 1.0), (1.0, f64::INFINITY)] {
             assert!(!atan2_lane_exact(y, x));
         }
     }
