@@ -41,21 +41,19 @@ pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
     x * x * (3.0 - 2.0 * x)
 }
 
-/// The instruction set the kernel runs with on this CPU (the one `multiversion` selects: the
-/// first of its targets whose features the CPU has), for benchmarks and logs.
+/// The instruction set the kernel runs with on this CPU, for benchmarks and logs: asked of the
+/// same `multiversion` dispatch, with the same targets, as the kernel's (not detected again).
 pub fn kernel_instruction_set() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            return "AVX2";
-        }
-        "x86-64 baseline (SSE2)"
+    if selected_has_avx2() {
+        "AVX2"
+    } else {
+        "baseline (no AVX2)"
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        "generic"
-    }
+}
+
+#[multiversion(targets("x86_64+avx2+fma"))]
+fn selected_has_avx2() -> bool {
+    multiversion::target::selected_target!().supports_feature_str("avx2")
 }
 
 /// What every section of one blade shares at the instant.
