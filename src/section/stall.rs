@@ -218,9 +218,11 @@ impl StallParams {
         (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
     }
 
-    /// The filter coefficients (r, a) for a lift deficiency Δ_L and slow-down f_d.
+    /// The coefficients (r, a) of the lift and moment filters for a lift deficiency Δ_L and
+    /// slow-down f_d (of [`Self::rhs`] and [`Self::advance_exact`]'s transition; a caller that
+    /// builds the transition itself, like the rotor's batched advance, takes them from here).
     #[inline]
-    fn rates(&self, dl: f64, f_d: f64) -> (f64, f64) {
+    pub fn filter_rates(&self, dl: f64, f_d: f64) -> (f64, f64) {
         let d2 = dl * dl;
         let w = (self.r0 + self.r2 * d2) / f_d;
         (w * w, (self.a0 + self.a2 * d2) / f_d)
@@ -287,7 +289,7 @@ impl StallParams {
         f_d: f64,
         dx: &mut [f64],
     ) {
-        let (r, a) = self.rates(d.lift, f_d);
+        let (r, a) = self.filter_rates(d.lift, f_d);
         let pair = |gamma: f64, phi: f64, delta: f64, e: f64| {
             let gs = phi + e;
             (u * gs, u * (-a * gs - r * (gamma - delta)))
@@ -424,21 +426,13 @@ impl StallParams {
     /// linear 2×2 system with constant coefficients): stable and accurate for any step, so stiff
     /// filters at high speed do not force small steps on a rotor.
     pub fn advance_exact(&self, x: &mut [f64], d: Deficiency, f_s: f64, dsigma: f64, f_d: f64) {
-        let (r, a) = self.rates(d.lift, f_d);
+        let (r, a) = self.filter_rates(d.lift, f_d);
         // Lift and moment filters share (r, a): one transition matrix for both.
         self.apply_primary(x, d, &Transition::new(r, a, dsigma));
         if self.pulse_moves(x, f_s) {
             let (r, a) = self.pulse_rates(f_d);
             self.apply_pulse(x, f_s, &Transition::new(r, a, dsigma));
         }
-    }
-
-    /// The coefficients (r, a) of the lift and moment filters for a lift deficiency Δ_L and
-    /// slow-down f_d ([`Self::advance_exact`]'s transition; a caller that builds the transition
-    /// itself, like the rotor's batched advance, takes them from here).
-    #[inline]
-    pub fn filter_rates(&self, dl: f64, f_d: f64) -> (f64, f64) {
-        self.rates(dl, f_d)
     }
 
     /// The coefficients (r, a) = (ω_s², 2ζ_s ω_s) of the secondary-pulse filter with slow-down
@@ -485,7 +479,7 @@ impl StallParams {
 
     /// Largest filter rate (per unit τ), for explicit step limits.
     pub fn rate_bound(&self, d: Deficiency, u: f64) -> f64 {
-        let (r, a) = self.rates(d.lift, 1.0);
+        let (r, a) = self.filter_rates(d.lift, 1.0);
         let lev = if self.lev {
             self.lev_omega * (1.0 + self.lev_zeta)
         } else {
