@@ -24,8 +24,7 @@
 //! (kinematics, coefficients, loads, stall-layer quantities); and at the end the whole state
 //! (x, stall filters, stall events, vortex field, integrator history).
 
-use rotor_airloads::airfoil::AirfoilTable;
-use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, PittPeters};
+use rotor_airloads::rotor::inflow::{InflowModel, PittPeters};
 use rotor_airloads::rotor::{
     ElasticInputs, FlapParams, NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams,
     RotorState, SectionResult,
@@ -33,22 +32,8 @@ use rotor_airloads::rotor::{
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-fn table() -> AirfoilTable {
-    AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap()
-}
-
-fn stall_params() -> rotor_airloads::section::StallParams {
-    serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap()
-}
-
-/// The FMU defaults on the NASA model rotor: Peters–He 15 states, the full stall model with the
-/// secondary pulse, radial coupling `Convect`.
-fn fmu_default_params(segments: usize) -> RotorParams {
-    let mut p = RotorParams::nasa_langley(4, segments);
-    p.inflow = InflowModel::PetersHe(PetersHe::new(4));
-    p.stall = Some(stall_params());
-    p
-}
+mod common;
+use common::{fmu_default_params, naca0012 as table};
 
 /// The recorded numbers with a name for each (for the message of a mismatch).
 #[derive(Default)]

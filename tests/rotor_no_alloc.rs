@@ -5,20 +5,14 @@
 //! allocation at all. Counted by `allocation-counter` (a counting global allocator in this
 //! test binary only).
 
-use rotor_airloads::airfoil::AirfoilTable;
-use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
-use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams};
+mod common;
+
+use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs};
 use std::f64::consts::PI;
 
 #[test]
 fn advancing_the_rotor_does_not_allocate() {
-    let table =
-        AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
-    let mut p = RotorParams::nasa_langley(4, 20);
-    p.inflow = InflowModel::PetersHe(PetersHe::new(4));
-    p.stall =
-        Some(serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap());
-    let r = Rotor::new(p, table);
+    let r = Rotor::new(common::fmu_default_params(20), common::naca0012());
     let base = RotorInputs {
         collective: 16f64.to_radians(),
         ..RotorInputs::nasa_langley_test(NasaLangleyTest::Mu035)

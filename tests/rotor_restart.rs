@@ -7,20 +7,15 @@
 //! shifted-history restart that replaced it (issue 13, one evaluation with the new inputs)
 //! measured 0.027 % / 0.553 %. Run with `--nocapture` for the numbers.
 
-use rotor_airloads::airfoil::AirfoilTable;
-use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
-use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs, RotorParams};
+mod common;
+
+use rotor_airloads::rotor::{NasaLangleyTest, Rotor, RotorInputs, RotorOutputs};
 use std::f64::consts::PI;
 
 fn rotor(max_step_deg: f64) -> Rotor {
-    let t =
-        AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
-    let mut p = RotorParams::nasa_langley(4, 20);
-    p.inflow = InflowModel::PetersHe(PetersHe::new(4));
-    p.stall =
-        Some(serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap());
+    let mut p = common::fmu_default_params(20);
     p.max_azimuth_step = max_step_deg.to_radians();
-    Rotor::new(p, t)
+    Rotor::new(p, common::naca0012())
 }
 
 /// Thrust at every communication point (rev/96, one internal step each at 4°): one revolution
