@@ -124,15 +124,20 @@ impl Rotor {
     /// Peters–He forcing τ_d (m/s², §3.4): (ε_m/(πρR²)) Σ_q Σ_k L_qk φ(r̄_k) cos/sin(mψ_q) Δr̄_k,
     /// with the precomputed weights ε_m φ Δr̄ (zero for the harmonics that are not forced).
     #[inline(always)]
-    pub(super) fn ph_forcing(&self, x: &[f64], sections: &[SectionResult], tau: &mut [f64]) {
+    /// `blade_trig` = each blade's harmonics at this evaluation, as the kernel computed them
+    /// (`Lanes::blade_trig`).
+    pub(super) fn ph_forcing(
+        &self,
+        blade_trig: &[[(f64, f64); 9]],
+        sections: &[SectionResult],
+        tau: &mut [f64],
+    ) {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
         let n = self.harmonic.len();
         tau[..n].fill(0.0);
         let c = 1.0 / (PI * self.params.rho * g.radius * g.radius);
-        for q in 0..nq {
-            let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
-            let trig = Self::trig(psi);
+        for (q, trig) in blade_trig[..nq].iter().enumerate() {
             // Σ_k L_qk w_ki for each state i (summed over k in order; slices without bounds
             // checks, so the update of the n states vectorises), then one trig factor per state
             // and blade.
@@ -163,6 +168,7 @@ impl Rotor {
         totals: &RotorTotals,
         dx: &mut [f64],
         sections: &[SectionResult],
+        blade_trig: &[[(f64, f64); 9]],
         scratch: &mut InflowScratch,
     ) -> bool {
         let l = self.layout;
@@ -218,7 +224,7 @@ impl Rotor {
             }
             InflowModel::PetersHe(ph) => {
                 let mf = mass_flow(inp.v_inplane(), inp.v_through(), p.inflow.mean(si), tip);
-                self.ph_forcing(x, sections, &mut scratch.tau);
+                self.ph_forcing(blade_trig, sections, &mut scratch.tau);
                 ph.rhs(si, &scratch.tau, mf.vt, mf.v, mf.x, r, dv, &mut scratch.mat);
                 mf.clamped
             }

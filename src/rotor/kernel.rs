@@ -105,9 +105,11 @@ impl Rotor {
         let vx = inp.v_inplane();
         let mut totals = RotorTotals::default();
         let has_elastic = elastic.twist.len() == nq * nk;
+        lanes.blade_trig.resize(nq, [(0.0, 0.0); 9]);
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
+            lanes.blade_trig[q] = trig;
             let mut w = [0.0; 64];
             self.blade_weights(si, &trig, &mut w);
             let (beta, beta_dot) = if self.layout.n_flap > 0 {

@@ -1,6 +1,7 @@
 //! The section kernel's columns ([`Lanes`]): one run of up to [`LANES`] sections of a blade as
-//! a structure of arrays, the scratch every pass of `kernel` reads and writes (the workspace
-//! holds it; no value survives an evaluation).
+//! a structure of arrays, the scratch every pass of `kernel` reads and writes, and each blade's
+//! harmonics cos/sin(mψ_q) of the evaluation, which the Peters–He forcing reads after the kernel
+//! (the workspace holds it; no value survives an evaluation).
 
 use crate::airfoil::MachSlot;
 
@@ -10,8 +11,11 @@ pub const LANES: usize = 32;
 
 /// The columns of one run of sections (lane j = segment j0 + j of the blade); scratch that the
 /// workspace holds (no values survive an evaluation).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Lanes {
+    /// (cos mψ_q, sin mψ_q), m = 0..=8, of each blade q at this evaluation (`Rotor::trig`):
+    /// computed once for the kernel and the Peters–He forcing.
+    pub(super) blade_trig: Vec<[(f64, f64); 9]>,
     // Kinematics (§2).
     pub(super) vi: [f64; LANES],
     pub(super) ut: [f64; LANES],
@@ -71,6 +75,7 @@ impl Default for Lanes {
     fn default() -> Self {
         const Z: [f64; LANES] = [0.0; LANES];
         Lanes {
+            blade_trig: Vec::new(),
             vi: Z,
             ut: Z,
             up: Z,

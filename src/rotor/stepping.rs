@@ -32,7 +32,7 @@ pub(super) fn rhs(
 ) -> (bool, RotorTotals) {
     let totals = rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes);
     (
-        rotor.inflow_rhs(inp, x, &totals, dx, sections, scratch),
+        rotor.inflow_rhs(inp, x, &totals, dx, sections, &lanes.blade_trig, scratch),
         totals,
     )
 }

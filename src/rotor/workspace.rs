@@ -93,15 +93,20 @@ fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
             [armed, above, hyst_on, reverse],
         )
     }
+    // Differences OR-ed over blocks of eight sections (a block at a time, so a miss stops early
+    // and a hit runs without a branch per section).
     a.len() == b.len()
-        && a.iter().zip(b).all(|(x, y)| {
-            let ((fx, nx, bx), (fy, ny, by)) = (bits(x), bits(y));
-            let mut diff = (nx ^ ny) as u64;
-            for k in 0..8 {
-                diff |= fx[k] ^ fy[k];
-            }
-            for k in 0..4 {
-                diff |= (bx[k] ^ by[k]) as u64;
+        && a.chunks(8).zip(b.chunks(8)).all(|(xa, ya)| {
+            let mut diff = 0u64;
+            for (x, y) in xa.iter().zip(ya) {
+                let ((fx, nx, bx), (fy, ny, by)) = (bits(x), bits(y));
+                diff |= (nx ^ ny) as u64;
+                for k in 0..8 {
+                    diff |= fx[k] ^ fy[k];
+                }
+                for k in 0..4 {
+                    diff |= (bx[k] ^ by[k]) as u64;
+                }
             }
             diff == 0
         })
@@ -110,7 +115,16 @@ fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
 /// Bitwise equality of two f64 slices.
 #[inline]
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    // Differences OR-ed over blocks of 16 values (one vectorised block at a time: a miss, usually
+    // in the first block, which holds the azimuth, stops early; `all` over single values would
+    // test and branch at every value).
+    a.len() == b.len()
+        && a.chunks(16).zip(b.chunks(16)).all(|(xa, ya)| {
+            xa.iter()
+                .zip(ya)
+                .fold(0u64, |d, (x, y)| d | (x.to_bits() ^ y.to_bits()))
+                == 0
+        })
 }
 
 impl EvalKey {
@@ -123,7 +137,7 @@ impl EvalKey {
     ) -> bool {
         // Cheapest and most likely to differ first: x holds the azimuth, which moves with every
         // step, so a miss costs one comparison; the parameters (a few hundred numbers) last.
-        // The state vectors compare bit for bit (a memcmp the compiler vectorises; stricter than
+        // The state vectors compare bit for bit (blocks the compiler vectorises; stricter than
         // `==` only for ±0 and NaN, where an evaluation at the other bit pattern may differ).
         self.valid
             && self.elastic_generation == generation
