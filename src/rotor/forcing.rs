@@ -161,6 +161,7 @@ impl Rotor {
     /// The inflow part of the right-hand side, from the evaluated sections and totals.
     // Always inlined into the right-hand side that `stepping` compiles per instruction set.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn inflow_rhs(
         &self,
         inp: &RotorInputs,

@@ -106,6 +106,7 @@ impl Rotor {
         let mut totals = RotorTotals::default();
         let has_elastic = elastic.twist.len() == nq * nk;
         lanes.blade_trig.resize(nq, [(0.0, 0.0); 9]);
+        lanes.record.resize(nq * nk);
         for q in 0..nq {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
             let trig = Self::trig(psi);
@@ -168,21 +169,30 @@ impl Rotor {
                         cm: lanes.cm[j],
                     };
                     out.load = load;
-                    out.stall_active = lanes.stall[j];
-                    if lanes.stall[j] {
-                        out.alpha_eff = lanes.a_eff[j];
-                        out.deficiency = Deficiency {
-                            lift: lanes.def_l[j],
-                            moment: lanes.def_m[j],
-                        };
-                        out.alpha_ss = lanes.alpha_ss[j];
-                        out.slow_down = lanes.slow_down[j];
-                    } else {
-                        // Outside the stall layer the deficiency, α_ss and slow-down keep the
-                        // values of the section's last stall-layer evaluation (nothing reads
-                        // them there).
-                        out.alpha_eff = lanes.alpha[j];
+                    // The stall layer's columns; its deficiency, α_ss and slow-down only where it
+                    // is active (elsewhere they keep the section's last stall-layer values,
+                    // which nothing reads there).
+                    let i = q * nk + k;
+                    let rec = &mut lanes.record;
+                    let on = lanes.stall[j];
+                    out.stall_active = on;
+                    rec.stall_active[i] = on;
+                    rec.speed[i] = lanes.speed[j];
+                    rec.ur[i] = lanes.ur[j];
+                    out.alpha_eff = if on { lanes.a_eff[j] } else { lanes.alpha[j] };
+                    rec.alpha_eff[i] = out.alpha_eff;
+                    if on {
+                        rec.def_l[i] = lanes.def_l[j];
+                        rec.def_m[i] = lanes.def_m[j];
+                        rec.alpha_ss[i] = lanes.alpha_ss[j];
+                        rec.slow_down[i] = lanes.slow_down[j];
                     }
+                    out.deficiency = Deficiency {
+                        lift: rec.def_l[i],
+                        moment: rec.def_m[i],
+                    };
+                    out.alpha_ss = rec.alpha_ss[i];
+                    out.slow_down = rec.slow_down[i];
                 }
                 j0 += m;
             }

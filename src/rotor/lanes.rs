@@ -1,7 +1,8 @@
 //! The section kernel's columns ([`Lanes`]): one run of up to [`LANES`] sections of a blade as
-//! a structure of arrays, the scratch every pass of `kernel` reads and writes, and each blade's
-//! harmonics cos/sin(mψ_q) of the evaluation, which the Peters–He forcing reads after the kernel
-//! (the workspace holds it; no value survives an evaluation).
+//! a structure of arrays, the scratch every pass of `kernel` reads and writes; each blade's
+//! harmonics cos/sin(mψ_q) of the evaluation, which the Peters–He forcing reads after the kernel;
+//! and, per section, the columns of the evaluation that the stall layer reads ([`SectionColumns`]).
+//! The workspace holds them.
 
 use crate::airfoil::MachSlot;
 
@@ -9,10 +10,48 @@ use crate::airfoil::MachSlot;
 /// evaluated in several runs).
 pub const LANES: usize = 32;
 
+/// Per section (index q·K + j), what the stall layer (`stall_layer`: the filter advance, the
+/// events, the vortex convection) reads of the last evaluation, written by the kernel beside the
+/// section results so that [`Rotor::outputs`](super::Rotor::outputs) can hand the results
+/// themselves to the caller without a copy. The deficiency, α_ss and slow-down are those of the
+/// section's last stall-layer evaluation: the kernel keeps them where the layer is not active
+/// (and the section results report them so).
+#[derive(Debug, Clone, Default)]
+pub struct SectionColumns {
+    pub(super) stall_active: Vec<bool>,
+    pub(super) speed: Vec<f64>,
+    pub(super) ur: Vec<f64>,
+    pub(super) alpha_eff: Vec<f64>,
+    pub(super) def_l: Vec<f64>,
+    pub(super) def_m: Vec<f64>,
+    pub(super) alpha_ss: Vec<f64>,
+    pub(super) slow_down: Vec<f64>,
+}
+
+impl SectionColumns {
+    /// Sized for `n` sections (new sections start from zeros, as a new workspace's results do).
+    pub(super) fn resize(&mut self, n: usize) {
+        self.stall_active.resize(n, false);
+        for c in [
+            &mut self.speed,
+            &mut self.ur,
+            &mut self.alpha_eff,
+            &mut self.def_l,
+            &mut self.def_m,
+            &mut self.alpha_ss,
+            &mut self.slow_down,
+        ] {
+            c.resize(n, 0.0);
+        }
+    }
+}
+
 /// The columns of one run of sections (lane j = segment j0 + j of the blade); scratch that the
 /// workspace holds (no values survive an evaluation).
 #[derive(Debug, Clone)]
 pub struct Lanes {
+    /// Per section, what the stall layer reads of the last evaluation.
+    pub(super) record: SectionColumns,
     /// (cos mψ_q, sin mψ_q), m = 0..=8, of each blade q at this evaluation (`Rotor::trig`):
     /// computed once for the kernel and the Peters–He forcing.
     pub(super) blade_trig: Vec<[(f64, f64); 9]>,
@@ -75,6 +114,7 @@ impl Default for Lanes {
     fn default() -> Self {
         const Z: [f64; LANES] = [0.0; LANES];
         Lanes {
+            record: SectionColumns::default(),
             blade_trig: Vec::new(),
             vi: Z,
             ut: Z,

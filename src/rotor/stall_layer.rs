@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 impl Rotor {
     /// Advances the stall layer of every section over dt from the evaluation at the start of the
-    /// step (in `ws.sections`): the filters exactly (airloads-2d.md §5, the transition of
+    /// step (its columns `ws.lanes.record`): the filters exactly (airloads-2d.md §5, the transition of
     /// [`StallParams::advance_exact`]) with the deficiency extrapolated to mid-step from the
     /// previous step's — second order in dt, and no step-size limit however fast the filters
     /// are — then the events; on the way out of reverse flow the filters restart quasi-static.
@@ -28,7 +28,13 @@ impl Rotor {
     pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
         let Some(p) = &self.params.stall else { return };
         let b = 0.5 * self.params.geometry.chord;
-        let n = ws.sections.len();
+        let c = &ws.lanes.record;
+        let n = c.speed.len();
+        // The columns at length n (no bounds check per read below).
+        let (active, speed) = (&c.stall_active[..n], &c.speed[..n]);
+        let (def_l, def_m) = (&c.def_l[..n], &c.def_m[..n]);
+        let (alpha_eff_col, alpha_ss_col, slow_down_col) =
+            (&c.alpha_eff[..n], &c.alpha_ss[..n], &c.slow_down[..n]);
         let batch = &mut ws.stall_batch;
         let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
         let primary = &mut batch.primary;
@@ -43,31 +49,37 @@ impl Rotor {
         let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
         h.deficiency.resize(n, Deficiency::default());
-        for (i, s) in ws.sections.iter().enumerate() {
+        for i in 0..n {
             let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
             let ev = &mut state.events[i];
-            let prev = std::mem::replace(&mut h.deficiency[i], s.deficiency);
+            let deficiency = Deficiency {
+                lift: def_l[i],
+                moment: def_m[i],
+            };
+            let (alpha_eff, alpha_ss, slow_down) =
+                (alpha_eff_col[i], alpha_ss_col[i], slow_down_col[i]);
+            let prev = std::mem::replace(&mut h.deficiency[i], deficiency);
             moves[i] = false;
-            if !s.stall_active {
+            if !active[i] {
                 ev.reverse = true;
                 continue;
             }
             if ev.reverse {
-                p.quasi_static_state(s.deficiency, 1.0, xs);
+                p.quasi_static_state(deficiency, 1.0, xs);
                 if !state.lev.is_empty() {
                     p.lev_rest(&mut state.lev[i * N_LEV..(i + 1) * N_LEV]);
                 }
                 ev.reverse = false;
-                ev.last_alpha = s.alpha_eff;
+                ev.last_alpha = alpha_eff;
                 continue;
             }
             let mid = Deficiency {
-                lift: s.deficiency.lift + ratio * (s.deficiency.lift - prev.lift),
-                moment: s.deficiency.moment + ratio * (s.deficiency.moment - prev.moment),
+                lift: deficiency.lift + ratio * (deficiency.lift - prev.lift),
+                moment: deficiency.moment + ratio * (deficiency.moment - prev.moment),
             };
-            let dsigma = s.kin.speed * dt / b;
+            let dsigma = speed[i] * dt / b;
             let rate = if dsigma > 0.0 {
-                (s.alpha_eff - ev.last_alpha) / dsigma
+                (alpha_eff - ev.last_alpha) / dsigma
             } else {
                 0.0
             };
@@ -75,26 +87,25 @@ impl Rotor {
             // the last step by linear interpolation (second order in the step, like the rest);
             // the pulse clock counts semichords travelled by this section.
             let clock = ev.pulse_clock;
-            let tau_cross = if rate > 0.0 && s.alpha_eff >= s.alpha_ss && ev.last_alpha < s.alpha_ss
-            {
-                clock - ((s.alpha_eff - s.alpha_ss) / rate).clamp(0.0, dsigma)
+            let tau_cross = if rate > 0.0 && alpha_eff >= alpha_ss && ev.last_alpha < alpha_ss {
+                clock - ((alpha_eff - alpha_ss) / rate).clamp(0.0, dsigma)
             } else {
                 clock
             };
             ev.last_rate = rate;
-            ev.last_alpha = s.alpha_eff;
+            ev.last_alpha = alpha_eff;
             let armed = ev.armed;
-            p.update_events_at(ev, clock, tau_cross, s.alpha_eff, rate, s.alpha_ss);
+            p.update_events_at(ev, clock, tau_cross, alpha_eff, rate, alpha_ss);
             // The filters over [t, t + dt], with the pulse window's mean over the step: the
             // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
             // (the pulse state is not touched by the pair, so the test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
-            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, s.slow_down);
+            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, slow_down);
             h_col[i] = dsigma;
             moves[i] = true;
             mid_col[i] = mid;
             if p.pulse_moves(xs, f_s) {
-                (pulse.r[n_pulse], pulse.a[n_pulse]) = p.pulse_rates(s.slow_down);
+                (pulse.r[n_pulse], pulse.a[n_pulse]) = p.pulse_rates(slow_down);
                 pulse.h[n_pulse] = dsigma;
                 batch.pulse_section[n_pulse] = i;
                 batch.pulse_force[n_pulse] = f_s;
@@ -107,7 +118,7 @@ impl Rotor {
                 if armed && !ev.armed {
                     p.lev_onset(xl, ev.q_star);
                 }
-                p.lev_advance_exact(xl, dsigma, s.slow_down);
+                p.lev_advance_exact(xl, dsigma, slow_down);
             }
             ev.pulse_clock += dsigma;
         }
@@ -151,20 +162,21 @@ impl Rotor {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
         let b = 0.5 * g.chord;
-        let n = ws.sections.len();
+        let c = &ws.lanes.record;
+        let n = c.speed.len();
         let batch = &mut ws.stall_batch;
         let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
         // Segment k of section i = q·K + k counted along (an `i % K` per section was an integer
         // division each, 3 % of the step).
         let dr = &self.segments.dr[..nk];
-        for (i, (s, dr_k)) in ws.sections.iter().zip(dr.iter().cycle()).enumerate() {
+        for (i, dr_k) in (0..n).zip(dr.iter().cycle()) {
             // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
             // speed of such a section are not those of a stall-layer evaluation).
-            (decay[i], carry[i]) = if s.stall_active {
+            (decay[i], carry[i]) = if c.stall_active[i] {
                 (
-                    p.pulse_omega * s.kin.speed / (b * s.slow_down),
-                    s.kin.ur.abs() / dr_k,
+                    p.pulse_omega * c.speed[i] / (b * c.slow_down[i]),
+                    c.ur[i].abs() / dr_k,
                 )
             } else {
                 (0.0, 0.0)
@@ -173,15 +185,14 @@ impl Rotor {
         }
         stall_batch::exp_batch(exp_arg, exp_val);
         for q in 0..nq {
-            let outboard = ws.sections[q * nk].kin.ur >= 0.0;
+            let outboard = c.ur[q * nk] >= 0.0;
             let mut upwind: Option<f64> = None;
             for step in 0..nk {
                 let k = if outboard { step } else { nk - 1 - step };
                 let i = q * nk + k;
-                let s = &ws.sections[i];
                 let source = state.stall[i * N_STALL + 4];
                 let gi = &mut state.vortex[i];
-                if !s.stall_active {
+                if !c.stall_active[i] {
                     *gi = source;
                 } else {
                     let (decay, carry) = (decay[i], carry[i]);

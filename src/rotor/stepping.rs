@@ -272,6 +272,7 @@ impl Rotor {
             &mut ws.inflow,
         );
         *(if second { &mut ws.rate2 } else { &mut ws.rate }) = dx;
+        ws.sections_lent = false;
         r
     }
 
@@ -285,6 +286,11 @@ impl Rotor {
         out: &mut RotorOutputs,
     ) {
         self.evaluate(inp, state, ws);
+        if ws.sections_lent {
+            // The evaluation is cached but its section results went to an earlier `outputs`:
+            // evaluate again (the same bits: nothing has been evaluated since).
+            self.rhs_into(inp, &state.x, state, ws, false);
+        }
         let totals = ws.key.totals;
         let g = &self.params.geometry;
         let tip = self.tip_speed(inp);
@@ -298,8 +304,16 @@ impl Rotor {
         out.inflow_states.clear();
         out.inflow_states.extend(si.iter().map(|v| v / tip));
         out.azimuth = state.x[l.azimuth].rem_euclid(2.0 * PI);
-        out.sections.clear();
-        out.sections.extend_from_slice(&ws.sections);
+        // The section results are handed over, not copied (14 kB at 4 × 20; 6 % of a step): the
+        // caller's buffer becomes the workspace's, which the next evaluation overwrites whole.
+        // The stall layer reads its own columns of the evaluation (`Lanes::record`).
+        if out.sections.len() != ws.sections.len() {
+            out.sections.clear();
+            out.sections
+                .resize(ws.sections.len(), SectionResult::default());
+        }
+        std::mem::swap(&mut out.sections, &mut ws.sections);
+        ws.sections_lent = true;
         out.flap.clear();
         // Hub moments: rigid blades pass the lift moments to the hub; hinged blades only the
         // hinge-spring moments K_β β_q (same signs: a blade held up on the advancing side rolls

@@ -252,12 +252,11 @@ fn radial_coupling_convects_the_stall_vortex_downstream() {
     for sign in [1.0, -1.0] {
         // U_R chosen so that Δr/L = 0.2 (L = U_R T_v, T_v = 1/decay).
         let ur = sign * decay * dr / 0.2;
-        for s in ws.sections.iter_mut() {
-            s.stall_active = true;
-            s.kin.speed = u;
-            s.kin.ur = ur;
-            s.slow_down = 1.0;
-        }
+        let c = &mut ws.lanes.record;
+        c.stall_active.fill(true);
+        c.speed.fill(u);
+        c.ur.fill(ur);
+        c.slow_down.fill(1.0);
         st.stall.fill(0.0);
         st.vortex.fill(0.0);
         st.stall[4 * N_STALL + 4] = 1.0; // blade 1, segment 5
@@ -371,4 +370,56 @@ fn kernel_versions_agree_bitwise() {
         assert!(st.events.iter().any(|e| e.pulses > 0), "no secondary pulse");
         assert!(st.lev.iter().any(|&v| v != 0.0), "no leading-edge vortex");
     }
+}
+
+/// `outputs` hands its section results over instead of copying them: reading the outputs every
+/// step, twice at the same state, or never gives the same states bit for bit, and two reads at
+/// one state the same outputs (the second read evaluates again: its results went to the first).
+/// On the high-thrust pitch law with the section stall parameters (leading-edge vortex) and the
+/// convected vortex, so that the stall layer — which reads the kernel's columns, not the lent
+/// results — moves filters, events, pulses and vortices.
+#[test]
+fn outputs_hand_over_the_results_without_changing_the_run() {
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    let mut p = RotorParams::nasa_langley(4, 20);
+    p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
+    p.stall =
+        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
+    let r = Rotor::new(p, t);
+    assert_eq!(r.params.radial_coupling, RadialCoupling::Convect);
+    let inp = RotorInputs::high_thrust_pitch_law();
+    let h = 2.0 * PI / inp.omega / 90.0;
+    let run = |reads: usize| {
+        let mut ws = r.workspace();
+        let mut s = r.initial_state(&inp, 0.0, &mut ws);
+        let (mut a, mut b) = (RotorOutputs::default(), RotorOutputs::default());
+        for k in 0..270 {
+            r.advance(&inp, &mut s, h, &mut ws).unwrap();
+            if reads >= 1 {
+                r.outputs(&inp, &s, &mut ws, &mut a);
+            }
+            if reads == 2 {
+                r.outputs(&inp, &s, &mut ws, &mut b);
+                assert_eq!(format!("{a:?}"), format!("{b:?}"), "step {k}");
+            }
+        }
+        r.outputs(&inp, &s, &mut ws, &mut a);
+        assert!(s.events.iter().any(|e| e.pulses > 0), "no secondary pulse");
+        assert!(s.lev.iter().any(|&v| v != 0.0), "no leading-edge vortex");
+        assert!(
+            a.sections.iter().any(|s| !s.stall_active),
+            "no section out of the layer"
+        );
+        (format!("{s:?}"), format!("{a:?}"))
+    };
+    let never = run(0);
+    assert!(
+        run(1) == never,
+        "reading the outputs every step changed the run"
+    );
+    assert!(
+        run(2) == never,
+        "reading the outputs twice a step changed the run"
+    );
 }

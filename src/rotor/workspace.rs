@@ -16,6 +16,9 @@ use crate::section::stall::StallEvents;
 #[derive(Debug, Clone)]
 pub struct Workspace {
     pub(super) sections: Vec<SectionResult>,
+    /// `sections` went to the caller's outputs ([`Rotor::outputs`] hands them over) and no longer
+    /// hold the cached evaluation's results.
+    pub(super) sections_lent: bool,
     /// The section kernel's columns (scratch of one evaluation).
     pub(super) lanes: Box<Lanes>,
     /// Derivative at the start of the step, and at the Heun predictor (first step) or with the
@@ -193,6 +196,7 @@ impl Rotor {
         let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
         Workspace {
             sections: vec![SectionResult::default(); n],
+            sections_lent: false,
             lanes: Box::default(),
             rate: vec![0.0; self.layout.len],
             rate2: vec![0.0; self.layout.len],
