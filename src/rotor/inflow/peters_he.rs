@@ -131,6 +131,18 @@ pub fn l_matrices(set: &StateSet, x: f64) -> (Vec<f64>, Vec<f64>) {
 /// the textbook loops.
 #[inline(always)]
 pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
+    // The blocks of the default set (Q_p = 4: 9 cosine, 6 sine states) with their size known
+    // at compile time (unrolled loops, no remainder loops); the same operations in the same order.
+    match n {
+        9 => solve_fixed::<9>(a, b),
+        6 => solve_fixed::<6>(a, b),
+        _ => solve_any(a, b, n),
+    }
+}
+
+/// [`solve_in_place`] for any size.
+#[inline(always)]
+fn solve_any(a: &mut [f64], b: &mut [f64], n: usize) {
     let a = &mut a[..n * n];
     let b = &mut b[..n];
     for c in 0..n {
@@ -168,6 +180,50 @@ pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
     }
 }
 
+/// [`solve_in_place`] for a system of size `N` known at compile time: the matrix copied into an
+/// array of rows, then the same pivoting, elimination and back substitution, operation for
+/// operation (so the same bits).
+#[inline(always)]
+fn solve_fixed<const N: usize>(a: &mut [f64], b: &mut [f64]) {
+    let mut m = [[0.0f64; N]; N];
+    for (row, src) in m.iter_mut().zip(a[..N * N].chunks_exact(N)) {
+        row.copy_from_slice(src);
+    }
+    let mut y = [0.0f64; N];
+    y.copy_from_slice(&b[..N]);
+    for c in 0..N {
+        let mut p = c;
+        for r in c + 1..N {
+            if m[r][c].abs() > m[p][c].abs() {
+                p = r;
+            }
+        }
+        if p != c {
+            m.swap(c, p);
+            y.swap(c, p);
+        }
+        let pivot_row = m[c];
+        let piv = pivot_row[c];
+        for r in c + 1..N {
+            let f = m[r][c] / piv;
+            if f != 0.0 {
+                for k in c..N {
+                    m[r][k] -= f * pivot_row[k];
+                }
+                y[r] -= f * y[c];
+            }
+        }
+    }
+    for c in (0..N).rev() {
+        let mut s = y[c];
+        for k in c + 1..N {
+            s -= m[c][k] * y[k];
+        }
+        y[c] = s / m[c][c];
+    }
+    b[..N].copy_from_slice(&y);
+}
+
 /// The Peters–He model for a state set, with its constant matrices precomputed.
 ///
 /// The matrices are a function of the state set alone: equality compares the set (the rotor's
@@ -183,6 +239,60 @@ pub struct PetersHe {
     /// Γ of the cosine and sine blocks (row-major), precomputed: only the X factors change.
     gamma_c: Vec<f64>,
     gamma_s: Vec<f64>,
+    /// The X factor of each entry of L^c and L^s (row-major, as Γ), by exponent and sign.
+    #[serde(skip)]
+    x_terms_c: Vec<XTerm>,
+    #[serde(skip)]
+    x_terms_s: Vec<XTerm>,
+}
+
+/// The X factor of one entry of L (§3.3): X^a, or X^a + s X^b (s = ±1), so that
+/// [`PetersHe::l_into`] reads each entry's powers without working out exponents and signs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct XTerm {
+    a: u8,
+    b: u8,
+    two: bool,
+    s: f64,
+}
+
+impl XTerm {
+    /// Row (r, ·), column (m, ·) of the cosine block: X^m for r = 0, else
+    /// X^|m−r| + (−1)^min(r,m) X^(m+r).
+    fn cos(r: i64, m: i64) -> XTerm {
+        if r == 0 {
+            XTerm {
+                a: m as u8,
+                ..XTerm::default()
+            }
+        } else {
+            XTerm {
+                a: (m - r).unsigned_abs() as u8,
+                b: (m + r) as u8,
+                two: true,
+                s: if r.min(m) % 2 == 0 { 1.0 } else { -1.0 },
+            }
+        }
+    }
+
+    /// The sine block: X^|m−r| − (−1)^min(r,m) X^(m+r) (the subtraction as the addition of the
+    /// negated term: the same bits).
+    fn sin(r: i64, m: i64) -> XTerm {
+        XTerm {
+            s: -XTerm::cos(r.max(1), m).s,
+            ..XTerm::cos(r.max(1), m)
+        }
+    }
+
+    #[inline(always)]
+    fn eval(&self, xp: &[f64; 20]) -> f64 {
+        let first = xp[self.a as usize];
+        if self.two {
+            first + self.s * xp[self.b as usize]
+        } else {
+            first
+        }
+    }
 }
 
 impl PartialEq for PetersHe {
@@ -244,11 +354,23 @@ impl PetersHe {
             .iter()
             .flat_map(|&(r, j)| set.sin.iter().map(move |&(m, n)| gamma(r, j, m, n)))
             .collect();
+        let x_terms_c = set
+            .cos
+            .iter()
+            .flat_map(|&(r, _)| set.cos.iter().map(move |&(m, _)| XTerm::cos(r, m)))
+            .collect();
+        let x_terms_s = set
+            .sin
+            .iter()
+            .flat_map(|&(r, _)| set.sin.iter().map(move |&(m, _)| XTerm::sin(r, m)))
+            .collect();
         PetersHe {
             set,
             k,
             gamma_c,
             gamma_s,
+            x_terms_c,
+            x_terms_s,
         }
     }
 
@@ -261,34 +383,15 @@ impl PetersHe {
         for i in 1..20 {
             xp[i] = xp[i - 1] * x;
         }
-        // Written by index into buffers of the final size (no push and capacity check per entry).
+        // Written by index into buffers of the final size (no push and capacity check per entry),
+        // each entry from its precomputed exponents and sign (no branch on the state numbers).
         lc.resize(nc * nc, 0.0);
-        for ((row, &(r, _)), gamma) in lc
-            .chunks_exact_mut(nc)
-            .zip(&self.set.cos)
-            .zip(self.gamma_c.chunks_exact(nc))
-        {
-            for ((l, &(m, _)), g) in row.iter_mut().zip(&self.set.cos).zip(gamma) {
-                let f = if r == 0 {
-                    xp[m as usize]
-                } else {
-                    let sign = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
-                    xp[(m - r).unsigned_abs() as usize] + sign * xp[(m + r) as usize]
-                };
-                *l = f * g;
-            }
+        for ((l, t), g) in lc.iter_mut().zip(&self.x_terms_c).zip(&self.gamma_c) {
+            *l = t.eval(&xp) * g;
         }
         ls.resize(ns * ns, 0.0);
-        for ((row, &(r, _)), gamma) in ls
-            .chunks_exact_mut(ns.max(1))
-            .zip(&self.set.sin)
-            .zip(self.gamma_s.chunks_exact(ns.max(1)))
-        {
-            for ((l, &(m, _)), g) in row.iter_mut().zip(&self.set.sin).zip(gamma) {
-                let sign = if r.min(m) % 2 == 0 { 1.0 } else { -1.0 };
-                let f = xp[(m - r).unsigned_abs() as usize] - sign * xp[(m + r) as usize];
-                *l = f * g;
-            }
+        for ((l, t), g) in ls.iter_mut().zip(&self.x_terms_s).zip(&self.gamma_s) {
+            *l = t.eval(&xp) * g;
         }
     }
 
@@ -371,6 +474,37 @@ impl PetersHe {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The fixed-size solve is the general one operation for operation: the same bits, on
+    /// systems that need row exchanges and on the L matrices themselves.
+    #[test]
+    fn fixed_size_solve_gives_the_general_solves_bits() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let ph = PetersHe::new(4);
+        for trial in 0..200 {
+            for n in [9, 6] {
+                let (mut a, mut b): (Vec<f64>, Vec<f64>) = if trial % 4 == 0 {
+                    let (mut lc, mut ls) = (Vec::new(), Vec::new());
+                    ph.l_into(1.5 * next().abs(), &mut lc, &mut ls);
+                    (if n == 9 { lc } else { ls }, (0..n).map(|_| next()).collect())
+                } else {
+                    ((0..n * n).map(|_| next()).collect(), (0..n).map(|_| next()).collect())
+                };
+                let (mut a2, mut b2) = (a.clone(), b.clone());
+                solve_any(&mut a, &mut b, n);
+                match n {
+                    9 => solve_fixed::<9>(&mut a2, &mut b2),
+                    _ => solve_fixed::<6>(&mut a2, &mut b2),
+                }
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&b), bits(&b2), "trial {trial}, n {n}");
+            }
+        }
+    }
 
     #[test]
     // 0.636620 is the spec's printed K_1^0 (= 2/π to six digits), kept as printed.
