@@ -38,13 +38,16 @@ fn atan_pos(x: f64) -> f64 {
     } else {
         (FRAC_PI_4, 0.5 * MOREBITS)
     };
-    let x = if big {
-        -1.0 / x
+    // One division for the three reductions −1/x, x (= x/1, exact) and (x − 1)/(x + 1): the
+    // numerator and denominator are selected first (the kernel's lanes are divider-bound).
+    let (num, den) = if big {
+        (-1.0, x)
     } else if small {
-        x
+        (x, 1.0)
     } else {
-        (x - 1.0) / (x + 1.0)
+        (x - 1.0, x + 1.0)
     };
+    let x = num / den;
     let z = x * x;
     let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
     let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];

@@ -259,17 +259,26 @@ impl Rotor {
         } else {
             (&zeros[..m], &zeros[..m], &zeros[..m], &zeros[..m])
         };
+        // The inputs as locals: read through references, LLVM would have to assume that the
+        // stores to the lanes may change them, and checks that at run time before every run.
+        let RotorInputs {
+            omega,
+            collective,
+            cyclic_cos,
+            cyclic_sin,
+            ..
+        } = *inp;
+        let (beta_dot, flap_up) = (f.beta_dot, f.flap_up);
         for j in 0..m {
-            let mut dup = r[j] * f.beta_dot + f.flap_up;
+            let mut dup = r[j] * beta_dot + flap_up;
             if ELASTIC {
                 dup += e_vn[j];
             }
-            let ut = inp.omega * r[j] + vx * s + e_vi[j];
+            let ut = omega * r[j] + vx * s + e_vi[j];
             let up = vz + l.vi[j] + dup;
             let ur = vx * c;
-            let theta =
-                inp.collective + twist[j] + inp.cyclic_cos * c + inp.cyclic_sin * s + e_tw[j];
-            let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c) + e_twr[j];
+            let theta = collective + twist[j] + cyclic_cos * c + cyclic_sin * s + e_tw[j];
+            let theta_dot = omega * (-cyclic_cos * s + cyclic_sin * c) + e_twr[j];
             let speed = (ut * ut + up * up).sqrt();
             l.ut[j] = ut;
             l.up[j] = up;
@@ -324,6 +333,11 @@ impl Rotor {
             l.alpha_stall[j] = d.alpha_stall;
             l.cm0[j] = d.cm0;
         }
+        // f_L = (dC_L/dα)/2π, which the unsteady terms and the stall layer both use (one
+        // division per lane, in a loop of its own that vectorises).
+        for j in 0..m {
+            l.f_l[j] = l.lift_slope[j] / (2.0 * PI);
+        }
         let Some(p) = &self.params.stall else { return };
         for j in 0..m {
             if !l.stall[j] {
@@ -362,7 +376,7 @@ impl Rotor {
                     l.theta_dot[j],
                     f.ut_dot,
                     f.theta_ddot,
-                    l.lift_slope[j],
+                    l.f_l[j],
                 );
                 let on = w > 0.0;
                 l.d_cl[j] = if on { w * a } else { 0.0 };
@@ -427,7 +441,7 @@ impl Rotor {
             for j in 0..m {
                 let (c, def) = stall_layer::stall_coefficients(
                     p,
-                    l.lift_slope[j],
+                    l.f_l[j],
                     l.alpha[j],
                     l.alpha0[j],
                     l.cm0[j],
@@ -487,14 +501,14 @@ fn unsteady_increments(
     theta_dot: f64,
     ut_dot: f64,
     theta_ddot: f64,
-    lift_slope: f64,
+    f_l: f64,
 ) -> (f64, f64) {
     let u2 = speed * speed;
     let speed_rate = ut * ut_dot / speed;
     let phi_dot = -up * ut_dot / u2;
     let p = section::AttachedParams {
         pivot_a: -0.5,
-        f_l: lift_slope / (2.0 * PI),
+        f_l,
         alpha0: 0.0,
         cm0: 0.0,
     };

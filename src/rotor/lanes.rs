@@ -75,6 +75,8 @@ pub struct Lanes {
     pub(super) slot: [MachSlot; LANES],
     pub(super) alpha0: [f64; LANES],
     pub(super) lift_slope: [f64; LANES],
+    /// f_L = (dC_L/dα)/2π.
+    pub(super) f_l: [f64; LANES],
     pub(super) alpha_stall: [f64; LANES],
     pub(super) cm0: [f64; LANES],
     // The stall states of record the section reads (stall lanes only).
@@ -132,6 +134,7 @@ impl Default for Lanes {
             slot: [MachSlot::default(); LANES],
             alpha0: Z,
             lift_slope: Z,
+            f_l: Z,
             alpha_stall: Z,
             cm0: Z,
             reverse: [false; LANES],

@@ -271,7 +271,7 @@ pub(super) fn stall_angles(
 #[allow(clippy::too_many_arguments)]
 pub(super) fn stall_coefficients(
     p: &StallParams,
-    lift_slope: f64,
+    f_l: f64,
     alpha: f64,
     alpha0: f64,
     cm0: f64,
@@ -283,7 +283,6 @@ pub(super) fn stall_coefficients(
     vortex: Option<f64>,
     (lev_l, lev_m): (f64, f64),
 ) -> (Coeffs, Deficiency) {
-    let f_l = lift_slope / (2.0 * PI);
     let def = Deficiency {
         lift: 2.0 * PI * f_l * (look - alpha0) - table.cl,
         moment: cm0 - table.cm,
