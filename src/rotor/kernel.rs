@@ -130,74 +130,112 @@ impl Rotor {
             let mut j0 = 0;
             while j0 < nk {
                 let m = (nk - j0).min(LANES);
-                let run = j0..j0 + m;
-                self.induced_lanes(&w, run.clone(), lanes);
-                if has_elastic {
-                    self.kinematics_lanes::<true>(inp, &frame, elastic, run.clone(), lanes);
-                } else {
-                    self.kinematics_lanes::<false>(inp, &frame, elastic, run.clone(), lanes);
-                }
-                self.blend_lanes(inp, st, m, lanes);
-                self.table_slot_lanes(st, q * nk + j0, m, lanes);
-                self.angle_lanes(&frame, m, lanes);
-                self.lookup_lanes(m, lanes);
-                self.coefficient_lanes(st, m, lanes);
-                // The totals in segment order (the sum's rounding as before), then the results.
-                for j in 0..m {
-                    let k = j0 + j;
-                    let load = loads::SectionLoad {
-                        f_normal: lanes.f_normal[j],
-                        f_inplane: lanes.f_inplane[j],
-                        m_pitch: lanes.m_pitch[j],
-                    };
-                    totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
-                    let out = &mut sections[q * nk + k];
-                    out.kin = SectionKinematics {
-                        ut: lanes.ut[j],
-                        up: lanes.up[j],
-                        ur: lanes.ur[j],
-                        speed: lanes.speed[j],
-                        phi: lanes.phi[j],
-                        theta: lanes.theta[j],
-                        theta_dot: lanes.theta_dot[j],
-                        alpha: lanes.alpha[j],
-                        mach: lanes.mach[j],
-                    };
-                    out.coeffs = Coeffs {
-                        cl: lanes.cl[j],
-                        cd: lanes.cd[j],
-                        cm: lanes.cm[j],
-                    };
-                    out.load = load;
-                    // The stall layer's columns; its deficiency, α_ss and slow-down only where it
-                    // is active (elsewhere they keep the section's last stall-layer values,
-                    // which nothing reads there).
-                    let i = q * nk + k;
-                    let rec = &mut lanes.record;
-                    let on = lanes.stall[j];
-                    out.stall_active = on;
-                    rec.stall_active[i] = on;
-                    rec.speed[i] = lanes.speed[j];
-                    rec.ur[i] = lanes.ur[j];
-                    out.alpha_eff = if on { lanes.a_eff[j] } else { lanes.alpha[j] };
-                    rec.alpha_eff[i] = out.alpha_eff;
-                    if on {
-                        rec.def_l[i] = lanes.def_l[j];
-                        rec.def_m[i] = lanes.def_m[j];
-                        rec.alpha_ss[i] = lanes.alpha_ss[j];
-                        rec.slow_down[i] = lanes.slow_down[j];
-                    }
-                    out.deficiency = Deficiency {
-                        lift: rec.def_l[i],
-                        moment: rec.def_m[i],
-                    };
-                    out.alpha_ss = rec.alpha_ss[i];
-                    out.slow_down = rec.slow_down[i];
+                // The run with its length known at compile time for the common blade sizes: the
+                // passes then have constant trip counts, so LLVM sees that the columns they read
+                // and write do not overlap (with a run-time length it compares every pair of
+                // columns before each loop: some 1 500 instructions a run; callgrind, issue 13).
+                // The same operations either way.
+                let a = (inp, st, elastic, has_elastic, &frame, &w, j0);
+                match m {
+                    20 => self.eval_run::<20>(a, m, sections, lanes, &mut totals),
+                    10 => self.eval_run::<10>(a, m, sections, lanes, &mut totals),
+                    LANES => self.eval_run::<LANES>(a, m, sections, lanes, &mut totals),
+                    _ => self.eval_run::<0>(a, m, sections, lanes, &mut totals),
                 }
                 j0 += m;
             }
         }
         totals
+    }
+
+    /// One run of `m` sections of a blade, from segment j0 (M > 0: m = M, known at compile time):
+    /// the passes over the columns, then the totals in segment order (the sum's rounding as
+    /// before) and the results.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn eval_run<const M: usize>(
+        &self,
+        (inp, st, elastic, has_elastic, frame, w, j0): (
+            &RotorInputs,
+            StallView,
+            &ElasticInputs,
+            bool,
+            &BladeFrame,
+            &[f64; 64],
+            usize,
+        ),
+        m: usize,
+        sections: &mut [SectionResult],
+        lanes: &mut Lanes,
+        totals: &mut RotorTotals,
+    ) {
+        let m = if M > 0 { M } else { m };
+        let nk = self.params.geometry.n_segments;
+        let q = frame.q;
+        let run = j0..j0 + m;
+        self.induced_lanes(w, run.clone(), lanes);
+        if has_elastic {
+            self.kinematics_lanes::<true>(inp, frame, elastic, run.clone(), lanes);
+        } else {
+            self.kinematics_lanes::<false>(inp, frame, elastic, run.clone(), lanes);
+        }
+        self.blend_lanes(inp, st, m, lanes);
+        self.table_slot_lanes(st, q * nk + j0, m, lanes);
+        self.angle_lanes(frame, m, lanes);
+        self.lookup_lanes(m, lanes);
+        self.coefficient_lanes(st, m, lanes);
+        // The totals in segment order (the sum's rounding as before), then the results.
+        for j in 0..m {
+            let k = j0 + j;
+            let load = loads::SectionLoad {
+                f_normal: lanes.f_normal[j],
+                f_inplane: lanes.f_inplane[j],
+                m_pitch: lanes.m_pitch[j],
+            };
+            totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
+            let out = &mut sections[q * nk + k];
+            out.kin = SectionKinematics {
+                ut: lanes.ut[j],
+                up: lanes.up[j],
+                ur: lanes.ur[j],
+                speed: lanes.speed[j],
+                phi: lanes.phi[j],
+                theta: lanes.theta[j],
+                theta_dot: lanes.theta_dot[j],
+                alpha: lanes.alpha[j],
+                mach: lanes.mach[j],
+            };
+            out.coeffs = Coeffs {
+                cl: lanes.cl[j],
+                cd: lanes.cd[j],
+                cm: lanes.cm[j],
+            };
+            out.load = load;
+            // The stall layer's columns; its deficiency, α_ss and slow-down only where it
+            // is active (elsewhere they keep the section's last stall-layer values,
+            // which nothing reads there).
+            let i = q * nk + k;
+            let rec = &mut lanes.record;
+            let on = lanes.stall[j];
+            out.stall_active = on;
+            rec.stall_active[i] = on;
+            rec.speed[i] = lanes.speed[j];
+            rec.ur[i] = lanes.ur[j];
+            out.alpha_eff = if on { lanes.a_eff[j] } else { lanes.alpha[j] };
+            rec.alpha_eff[i] = out.alpha_eff;
+            if on {
+                rec.def_l[i] = lanes.def_l[j];
+                rec.def_m[i] = lanes.def_m[j];
+                rec.alpha_ss[i] = lanes.alpha_ss[j];
+                rec.slow_down[i] = lanes.slow_down[j];
+            }
+            out.deficiency = Deficiency {
+                lift: rec.def_l[i],
+                moment: rec.def_m[i],
+            };
+            out.alpha_ss = rec.alpha_ss[i];
+            out.slow_down = rec.slow_down[i];
+        }
     }
 
     /// Induced velocity at the run's segments from the blade factors w ([`Self::blade_weights`]):
