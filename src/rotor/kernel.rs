@@ -107,10 +107,15 @@ impl Rotor {
         let has_elastic = elastic.twist.len() == nq * nk;
         lanes.blade_trig.resize(nq, [(0.0, 0.0); 9]);
         lanes.record.resize(nq * nk);
-        for q in 0..nq {
+        // Every blade's harmonics first, in a loop of their own: each is a chain of dependent
+        // multiplications, and the chains of the blades overlap there (inside the blade loop
+        // each waited for the one before).
+        for (q, t) in lanes.blade_trig.iter_mut().enumerate() {
             let psi = x[self.layout.azimuth] + 2.0 * PI * q as f64 / nq as f64;
-            let trig = Self::trig(psi);
-            lanes.blade_trig[q] = trig;
+            *t = Self::trig(psi);
+        }
+        for q in 0..nq {
+            let trig = lanes.blade_trig[q];
             let mut w = [0.0; 64];
             self.blade_weights(si, &trig, &mut w);
             let (beta, beta_dot) = if self.layout.n_flap > 0 {
