@@ -481,7 +481,9 @@ mod tests {
     fn fixed_size_solve_gives_the_general_solves_bits() {
         let mut seed = 7u64;
         let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         let ph = PetersHe::new(4);
@@ -490,9 +492,15 @@ mod tests {
                 let (mut a, mut b): (Vec<f64>, Vec<f64>) = if trial % 4 == 0 {
                     let (mut lc, mut ls) = (Vec::new(), Vec::new());
                     ph.l_into(1.5 * next().abs(), &mut lc, &mut ls);
-                    (if n == 9 { lc } else { ls }, (0..n).map(|_| next()).collect())
+                    (
+                        if n == 9 { lc } else { ls },
+                        (0..n).map(|_| next()).collect(),
+                    )
                 } else {
-                    ((0..n * n).map(|_| next()).collect(), (0..n).map(|_| next()).collect())
+                    (
+                        (0..n * n).map(|_| next()).collect(),
+                        (0..n).map(|_| next()).collect(),
+                    )
                 };
                 let (mut a2, mut b2) = (a.clone(), b.clone());
                 solve_any(&mut a, &mut b, n);
