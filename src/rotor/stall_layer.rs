@@ -184,24 +184,31 @@ impl Rotor {
             exp_arg[i] = -(decay[i] + carry[i]) * dt;
         }
         stall_batch::exp_batch(exp_arg, exp_val);
-        for q in 0..nq {
-            let outboard = c.ur[q * nk] >= 0.0;
-            let mut upwind: Option<f64> = None;
+        // The sweep of each blade is a chain (every segment waits for its upwind neighbour):
+        // four blades are swept side by side, a segment of each in turn, so that their chains
+        // overlap. Each blade's arithmetic is unchanged.
+        const SIDE_BY_SIDE: usize = 4;
+        for q0 in (0..nq).step_by(SIDE_BY_SIDE) {
+            let blades = q0..(q0 + SIDE_BY_SIDE).min(nq);
+            let mut upwind: [Option<f64>; SIDE_BY_SIDE] = [None; SIDE_BY_SIDE];
             for step in 0..nk {
-                let k = if outboard { step } else { nk - 1 - step };
-                let i = q * nk + k;
-                let source = state.stall[i * N_STALL + 4];
-                let gi = &mut state.vortex[i];
-                if !c.stall_active[i] {
-                    *gi = source;
-                } else {
-                    let (decay, carry) = (decay[i], carry[i]);
-                    let g_up = upwind.unwrap_or(source);
-                    let rate = decay + carry;
-                    let eq = (decay * source + carry * g_up) / rate;
-                    *gi = eq + (*gi - eq) * exp_val[i];
+                for (q, up) in blades.clone().zip(upwind.iter_mut()) {
+                    let outboard = c.ur[q * nk] >= 0.0;
+                    let k = if outboard { step } else { nk - 1 - step };
+                    let i = q * nk + k;
+                    let source = state.stall[i * N_STALL + 4];
+                    let gi = &mut state.vortex[i];
+                    if !c.stall_active[i] {
+                        *gi = source;
+                    } else {
+                        let (decay, carry) = (decay[i], carry[i]);
+                        let g_up = up.unwrap_or(source);
+                        let rate = decay + carry;
+                        let eq = (decay * source + carry * g_up) / rate;
+                        *gi = eq + (*gi - eq) * exp_val[i];
+                    }
+                    *up = Some(*gi);
                 }
-                upwind = Some(*gi);
             }
         }
     }
