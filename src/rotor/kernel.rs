@@ -286,7 +286,7 @@ impl Rotor {
         let nk = self.params.geometry.n_segments;
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let (c, s) = f.trig1;
-        let a_inf = self.params.speed_of_sound;
+        let inv_a_inf = 1.0 / self.params.speed_of_sound;
         let r = &self.segments.r[run.clone()];
         let twist = &self.segments.twist[run.clone()];
         let at = f.q * nk + run.start..f.q * nk + run.end;
@@ -331,7 +331,10 @@ impl Rotor {
             l.speed[j] = speed;
             l.phi[j] = fast_math::atan2_lane(up, ut);
             l.phi_exact[j] = fast_math::atan2_lane_exact(up, ut);
-            l.mach[j] = (speed * speed + ur * ur).sqrt() / a_inf;
+            // 1/max(U, U_min), for every term that divides by U (the unsteady terms and the
+            // stall layer's angles need U ≥ U_min, where it is 1/U).
+            l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
+            l.mach[j] = (speed * speed + ur * ur).sqrt() * inv_a_inf;
         }
         // The rare lanes: φ where the lane form does not hold, and α wrapped into [−π, π].
         for j in 0..m {
@@ -413,6 +416,7 @@ impl Rotor {
                 let (a, mm) = unsteady_increments(
                     b,
                     l.speed[j],
+                    l.inv_speed[j],
                     l.ut[j],
                     l.up[j],
                     l.alpha[j],
@@ -440,7 +444,7 @@ impl Rotor {
                 sweep,
                 l.alpha[j],
                 l.theta_dot[j],
-                l.speed[j],
+                l.inv_speed[j],
                 l.ut[j],
                 l.ur[j],
                 l.blend[j] * b,
@@ -538,6 +542,7 @@ impl Rotor {
 fn unsteady_increments(
     semichord: f64,
     speed: f64,
+    inv_speed: f64,
     ut: f64,
     up: f64,
     alpha: f64,
@@ -546,9 +551,9 @@ fn unsteady_increments(
     theta_ddot: f64,
     f_l: f64,
 ) -> (f64, f64) {
-    let u2 = speed * speed;
-    let speed_rate = ut * ut_dot / speed;
-    let phi_dot = -up * ut_dot / u2;
+    // U̇ = U_T U̇_T / U and φ̇ = −U_P U̇_T / U² (U̇_P = 0 with the inputs held), by 1/U.
+    let speed_rate = ut * ut_dot * inv_speed;
+    let phi_dot = -up * ut_dot * (inv_speed * inv_speed);
     let p = section::AttachedParams {
         pivot_a: -0.5,
         f_l,
@@ -556,6 +561,6 @@ fn unsteady_increments(
         cm0: 0.0,
     };
     section::rotor_unsteady_increments(
-        &p, semichord, speed, speed_rate, alpha, theta_dot, theta_ddot, phi_dot,
+        &p, semichord, speed, inv_speed, speed_rate, alpha, theta_dot, theta_ddot, phi_dot,
     )
 }

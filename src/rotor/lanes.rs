@@ -61,6 +61,8 @@ pub struct Lanes {
     pub(super) up: [f64; LANES],
     pub(super) ur: [f64; LANES],
     pub(super) speed: [f64; LANES],
+    /// 1/max(U, U_min).
+    pub(super) inv_speed: [f64; LANES],
     pub(super) phi: [f64; LANES],
     pub(super) theta: [f64; LANES],
     pub(super) theta_dot: [f64; LANES],
@@ -123,6 +125,7 @@ impl Default for Lanes {
             up: Z,
             ur: Z,
             speed: Z,
+            inv_speed: Z,
             phi: Z,
             theta: Z,
             theta_dot: Z,

@@ -10,7 +10,6 @@ use super::stall_batch;
 use super::state::RotorState;
 use super::workspace::Workspace;
 use crate::airfoil::Coeffs;
-use crate::section;
 use crate::section::stall::{Deficiency, StallParams, N_LEV, N_STALL};
 use std::f64::consts::PI;
 
@@ -184,9 +183,28 @@ impl Rotor {
             exp_arg[i] = -(decay[i] + carry[i]) * dt;
         }
         stall_batch::exp_batch(exp_arg, exp_val);
-        // The sweep of each blade is a chain (every segment waits for its upwind neighbour):
-        // four blades are swept side by side, a segment of each in turn, so that their chains
-        // overlap. Each blade's arithmetic is unchanged.
+        // Exactly over the step with g_up held, g ← g_eq + (g − g_eq) E, E = e^{−(decay+carry)dt},
+        // g_eq = (decay Γ_s + carry g_up)/(decay + carry): affine in g_up, g ← C + D g_up, with
+        // C and D computed here for every section (a loop that vectorises), so that the sweep
+        // below is one multiply-add per segment — it is a chain, each segment waiting for its
+        // upwind neighbour. Out of the stall layer C = Γ_s, D = 0.
+        let (affine_c, affine_d) = (&mut batch.affine_c[..n], &mut batch.affine_d[..n]);
+        let (decay, carry, exp_val) = (&decay[..n], &carry[..n], &exp_val[..n]);
+        for i in 0..n {
+            let source = state.stall[i * N_STALL + 4];
+            let e = exp_val[i];
+            let to_eq = (1.0 - e) / (decay[i] + carry[i]);
+            (affine_c[i], affine_d[i]) = if c.stall_active[i] {
+                (
+                    decay[i] * to_eq * source + e * state.vortex[i],
+                    carry[i] * to_eq,
+                )
+            } else {
+                (source, 0.0)
+            };
+        }
+        // Four blades swept side by side, a segment of each in turn, so that their chains
+        // overlap.
         const SIDE_BY_SIDE: usize = 4;
         for q0 in (0..nq).step_by(SIDE_BY_SIDE) {
             let blades = q0..(q0 + SIDE_BY_SIDE).min(nq);
@@ -196,18 +214,11 @@ impl Rotor {
                     let outboard = c.ur[q * nk] >= 0.0;
                     let k = if outboard { step } else { nk - 1 - step };
                     let i = q * nk + k;
-                    let source = state.stall[i * N_STALL + 4];
-                    let gi = &mut state.vortex[i];
-                    if !c.stall_active[i] {
-                        *gi = source;
-                    } else {
-                        let (decay, carry) = (decay[i], carry[i]);
-                        let g_up = up.unwrap_or(source);
-                        let rate = decay + carry;
-                        let eq = (decay * source + carry * g_up) / rate;
-                        *gi = eq + (*gi - eq) * exp_val[i];
-                    }
-                    *up = Some(*gi);
+                    // No vortex enters at the upwind end: there g_up = Γ_s of the segment.
+                    let g_up = up.unwrap_or(state.stall[i * N_STALL + 4]);
+                    let g = affine_c[i] + affine_d[i] * g_up;
+                    state.vortex[i] = g;
+                    *up = Some(g);
                 }
             }
         }
@@ -228,8 +239,8 @@ pub(super) struct StallAngles {
     pub(super) slow_down: f64,
 }
 
-/// [`StallAngles`] of one section (a lane of the kernel: no branches but selects). `wb` = low-speed
-/// blend × semichord, `hysteresis` the latch's look-up shift, `sweep` whether radial coupling
+/// [`StallAngles`] of one section (a lane of the kernel: no branches but selects). `inv_speed` =
+/// 1/max(U, U_min), `wb` = low-speed blend × semichord, `hysteresis` the latch's look-up shift, `sweep` whether radial coupling
 /// (and so the sweep stretch, §2.3) is on, (α_0, α_ss) the table's at this Mach number.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
@@ -238,7 +249,7 @@ pub(super) fn stall_angles(
     sweep: bool,
     alpha: f64,
     theta_dot: f64,
-    speed: f64,
+    inv_speed: f64,
     ut: f64,
     ur: f64,
     wb: f64,
@@ -246,12 +257,12 @@ pub(super) fn stall_angles(
     alpha0: f64,
     alpha_stall: f64,
 ) -> StallAngles {
-    let a_eff = alpha + wb * theta_dot / speed.max(section::MIN_SPEED);
+    let a_eff = alpha + wb * theta_dot * inv_speed;
     let look = a_eff + hysteresis;
-    // cos Λ = |U_T|/√(U_T² + U_R²) (Λ = atan2(U_R, |U_T|), §2.3).
-    let cos_sweep = ut / (ut * ut + ur * ur).sqrt();
+    // 1/cos Λ = √(U_T² + U_R²)/|U_T| (Λ = atan2(U_R, |U_T|), §2.3): one division.
+    let sec_sweep = (ut * ut + ur * ur).sqrt() / ut.abs();
     let (stretch, delay) = if sweep {
-        p.sweep_factors_cos(cos_sweep)
+        p.sweep_factors_sec(sec_sweep)
     } else {
         (1.0, 1.0)
     };

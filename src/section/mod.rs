@@ -291,10 +291,14 @@ impl Section {
 /// w_0 = U(θ − φ) − a b θ̇, w_1 = b θ̇, with ẇ_0 = U̇(θ − φ) + U(θ̇ − φ̇) − a b θ̈.
 #[inline]
 #[allow(clippy::too_many_arguments)]
+///
+/// `inv_speed` = 1/U, which the caller has (the rotor kernel computes it once per section for
+/// every term that divides by U: the divisions were what its lanes waited for).
 pub fn rotor_unsteady_increments(
     p: &AttachedParams,
     semichord: f64,
     speed: f64,
+    inv_speed: f64,
     speed_rate: f64,
     alpha: f64,
     theta_dot: f64,
@@ -304,15 +308,16 @@ pub fn rotor_unsteady_increments(
     if speed < MIN_SPEED {
         return (0.0, 0.0);
     }
-    let (b, u) = (semichord, speed);
+    let b = semichord;
     let a = p.pivot_a;
     // Non-dimensional on U (u = 1 at the instant, u' = b U̇/U²): τ-derivatives are (b/U) d/dt.
-    let rate = b / u * theta_dot;
-    let acc = (b / u) * (b / u) * theta_ddot;
-    let u_rate = b * speed_rate / (u * u);
+    let b_u = b * inv_speed;
+    let rate = b_u * theta_dot;
+    let acc = b_u * b_u * theta_ddot;
+    let u_rate = b_u * speed_rate * inv_speed;
     let w0 = -a * rate; // the α-part of w̄_0 is the quasi-steady lift, kept out of the increment
     let w1 = rate;
-    let w0d = u_rate * alpha + (rate - b / u * phi_dot) - a * acc;
+    let w0d = u_rate * alpha + (rate - b_u * phi_dot) - a * acc;
     let q = w0 + 0.5 * w1;
     let l0 = 2.0 * PI * p.f_l * q + PI * w0d;
     let l1 = -PI * (p.f_l * q - 0.5 * w1) + PI / 8.0 * acc;

@@ -218,6 +218,17 @@ impl StallParams {
         (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
     }
 
+    /// [`Self::sweep_factors_cos`] from 1/cos Λ (the rotor's kernel: one division fewer), with the
+    /// same floor cos Λ ≥ 10⁻³.
+    #[inline]
+    pub fn sweep_factors_sec(&self, sec_sweep: f64) -> (f64, f64) {
+        if !self.sweep_hooks {
+            return (1.0, 1.0);
+        }
+        let s = sec_sweep.min(1e3) - 1.0;
+        (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
+    }
+
     /// The coefficients (r, a) of the lift and moment filters for a lift deficiency Δ_L and
     /// slow-down f_d (of [`Self::rhs`] and [`Self::advance_exact`]'s transition; a caller that
     /// builds the transition itself, like the rotor's batched advance, takes them from here).
