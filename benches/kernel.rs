@@ -81,11 +81,9 @@ fn time_per_step(p: &RotorParams, inp: &RotorInputs, revs: f64, moving: bool) ->
     wall / (n * per_comm) as f64
 }
 
-/// Median of `n` measurements.
-fn median(mut f: impl FnMut() -> f64, n: usize) -> f64 {
-    let mut v: Vec<f64> = (0..n).map(|_| f()).collect();
-    v.sort_by(f64::total_cmp);
-    v[n / 2]
+/// The fastest of `n` measurements (on a shared machine other work only ever adds time).
+fn fastest(mut f: impl FnMut() -> f64, n: usize) -> f64 {
+    (0..n).map(|_| f()).fold(f64::INFINITY, f64::min)
 }
 
 fn main() {
@@ -121,7 +119,7 @@ fn main() {
         );
         return;
     }
-    println!("kernel benchmark (Rust API, one core; median of 5 runs of 20 revolutions)");
+    println!("kernel benchmark (Rust API, one core; fastest of 5 runs of 20 revolutions)");
     println!(
         "section kernel instruction set on this CPU: {}",
         rotor_airloads::rotor::kernel_instruction_set()
@@ -137,16 +135,16 @@ fn main() {
         for (deg, moving) in [(4.0f64, false), (2.0, false), (4.0, true)] {
             let mut p = p0.clone();
             p.max_azimuth_step = deg.to_radians();
-            let full = median(|| time_per_step(&p, &inp, 20.0, moving), 5);
+            let full = fastest(|| time_per_step(&p, &inp, 20.0, moving), 5);
             let mut q = p.clone();
             q.stall = None;
-            let no_stall = median(|| time_per_step(&q, &inp, 20.0, moving), 5);
+            let no_stall = fastest(|| time_per_step(&q, &inp, 20.0, moving), 5);
             let mut u = p.clone();
             u.inflow = InflowModel::Uniform(UniformInflow::default());
-            let uniform = median(|| time_per_step(&u, &inp, 20.0, moving), 5);
+            let uniform = fastest(|| time_per_step(&u, &inp, 20.0, moving), 5);
             let mut a = q.clone();
             a.unsteady_sections = false;
-            let quasi = median(|| time_per_step(&a, &inp, 20.0, moving), 5);
+            let quasi = fastest(|| time_per_step(&a, &inp, 20.0, moving), 5);
             println!(
                 "{:<34} {:>7.0}°{} {:>14.2} {:>12.2} {:>12.2} {:>12.2} {:>12.2}",
                 name,

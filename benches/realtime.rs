@@ -11,8 +11,8 @@
 //! `RotorAirloads_4x20.fmu` packaged from another commit (e.g. a `git worktree` of the commit to
 //! compare with, `cargo run --release -q -p fmu-pack -- --blades 4 --segments 20 --out
 //! DIR/RotorAirloads_4x20.fmu`), every case is also timed with the baseline FMU, alternating
-//! baseline and current run three times each and taking the medians, so that both figures come
-//! from the same run on the same (shared, noisy) machine; the speed-up column is their ratio.
+//! baseline and current run seven times each and taking the fastest of each, so that both figures
+//! come from the same run on the same (shared, noisy) machine; the speed-up column is their ratio.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -119,6 +119,15 @@ fn run(
     (wall, thrust[0], internal)
 }
 
+/// Timed runs of each case and FMU (alternating baseline and current).
+const RUNS: usize = 7;
+
+/// The fastest of the timed runs: on this shared machine other work only ever adds time, and
+/// by up to 2× in a run (medians of three moved by that much between runs of the benchmark).
+fn fastest(v: Vec<f64>) -> f64 {
+    v.into_iter().fold(f64::INFINITY, f64::min)
+}
+
 fn main() {
     let baseline = std::env::var_os("ROTOR_BENCH_BASELINE").map(PathBuf::from);
     let cases = [
@@ -179,11 +188,11 @@ fn main() {
                 let sim = 20.0 * rev;
                 let h = rev / 90.0;
                 let _ = run(&path, c, max_step, moving, 2.0 * rev, h); // warm-up
-                                                                       // Alternate baseline and current runs (three each, medians).
+                                                                       // Alternate baseline and current runs (RUNS each, minima).
                 let mut base = None;
                 let mut cur = Vec::new();
                 let mut last = (0.0, 0);
-                for _ in 0..3 {
+                for _ in 0..RUNS {
                     if let Some(b) = &base_path {
                         let (w, _, _) = run(b, c, max_step, moving, sim, h);
                         base.get_or_insert_with(Vec::new).push(w);
@@ -192,14 +201,10 @@ fn main() {
                     cur.push(w);
                     last = (thrust, steps);
                 }
-                let median = |mut v: Vec<f64>| {
-                    v.sort_by(f64::total_cmp);
-                    v[v.len() / 2]
-                };
-                let (wall, (thrust, steps)) = (median(cur), last);
+                let (wall, (thrust, steps)) = (fastest(cur), last);
                 let base_cols = match base {
                     Some(b) => {
-                        let bw = median(b);
+                        let bw = fastest(b);
                         format!(
                             "{:>12.2} {:>10.1} {:>8.2}x",
                             bw / steps as f64 * 1e6,
