@@ -387,6 +387,7 @@ impl StallParams {
 
     /// [`Self::update_events`] with the time τ_c at which α_eff crossed α_ss, when the caller has
     /// located it inside the step (the pulse window then starts from the crossing itself).
+    #[inline]
     pub fn update_events_at(
         &self,
         ev: &mut StallEvents,
