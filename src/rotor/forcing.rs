@@ -7,7 +7,6 @@ use super::inflow::{self, mass_flow, InflowModel};
 use super::kinematics::RotorInputs;
 use super::loads::RotorTotals;
 use super::model::Rotor;
-use super::state::SectionResult;
 use super::workspace::InflowScratch;
 use std::f64::consts::PI;
 
@@ -126,10 +125,11 @@ impl Rotor {
     #[inline(always)]
     /// `blade_trig` = each blade's harmonics at this evaluation, as the kernel computed them
     /// (`Lanes::blade_trig`).
+    /// `f_normal` = each section's disk-normal load per span (`SectionColumns::f_normal`).
     pub(super) fn ph_forcing(
         &self,
         blade_trig: &[[(f64, f64); 9]],
-        sections: &[SectionResult],
+        f_normal: &[f64],
         tau: &mut [f64],
     ) {
         let g = &self.params.geometry;
@@ -143,9 +143,8 @@ impl Rotor {
             // and blade.
             let mut acc = [0.0f64; 64];
             let acc = &mut acc[..n];
-            let blade = &sections[q * nk..(q + 1) * nk];
-            for (s, row) in blade.iter().zip(self.force_weight.chunks_exact(n)) {
-                let l = s.load.f_normal;
+            let blade = &f_normal[q * nk..(q + 1) * nk];
+            for (&l, row) in blade.iter().zip(self.force_weight.chunks_exact(n)) {
                 for (a, w) in acc.iter_mut().zip(row) {
                     *a += l * w;
                 }
@@ -168,7 +167,7 @@ impl Rotor {
         x: &[f64],
         totals: &RotorTotals,
         dx: &mut [f64],
-        sections: &[SectionResult],
+        f_normal: &[f64],
         blade_trig: &[[(f64, f64); 9]],
         scratch: &mut InflowScratch,
     ) -> bool {
@@ -180,11 +179,7 @@ impl Rotor {
             let nk = g.n_segments;
             for q in 0..g.n_blades {
                 let m: f64 = (0..nk)
-                    .map(|k| {
-                        sections[q * nk + k].load.f_normal
-                            * self.segments.r[k]
-                            * self.segments.dr[k]
-                    })
+                    .map(|k| f_normal[q * nk + k] * self.segments.r[k] * self.segments.dr[k])
                     .sum();
                 let (b, bd) = (x[l.flap + 2 * q], x[l.flap + 2 * q + 1]);
                 dx[l.flap + 2 * q] = bd;
@@ -225,7 +220,7 @@ impl Rotor {
             }
             InflowModel::PetersHe(ph) => {
                 let mf = mass_flow(inp.v_inplane(), inp.v_through(), p.inflow.mean(si), tip);
-                self.ph_forcing(blade_trig, sections, &mut scratch.tau);
+                self.ph_forcing(blade_trig, f_normal, &mut scratch.tau);
                 ph.rhs(si, &scratch.tau, mf.vt, mf.v, mf.x, r, dv, &mut scratch.mat);
                 mf.clamped
             }

@@ -44,7 +44,7 @@ impl Rotor {
             );
             match &p.inflow {
                 InflowModel::PetersHe(_) => {
-                    self.ph_forcing(&ws.lanes.blade_trig, &ws.sections, &mut tau);
+                    self.ph_forcing(&ws.lanes.blade_trig, &ws.lanes.record.f_normal, &mut tau);
                     for k in 0..n {
                         acc[k] += tau[k] / N_PSI as f64;
                     }

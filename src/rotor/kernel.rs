@@ -83,13 +83,15 @@ pub(super) fn eval_sections(
     sections: &mut [SectionResult],
     lanes: &mut Lanes,
 ) -> RotorTotals {
-    rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes)
+    rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes, true)
 }
 
 impl Rotor {
     /// The kernel, for the per-instruction-set entry points ([`eval_sections`] and `stepping`'s
-    /// right-hand side) to inline.
+    /// right-hand side) to inline; the section results into `sections` only if `results` (the
+    /// outputs read them; a step needs the columns of `lanes.record` alone).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn eval_sections_lanes(
         &self,
         inp: &RotorInputs,
@@ -98,6 +100,7 @@ impl Rotor {
         elastic: &ElasticInputs,
         sections: &mut [SectionResult],
         lanes: &mut Lanes,
+        results: bool,
     ) -> RotorTotals {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
@@ -140,7 +143,7 @@ impl Rotor {
                 // and write do not overlap (with a run-time length it compares every pair of
                 // columns before each loop: some 1 500 instructions a run; callgrind, issue 13).
                 // The same operations either way.
-                let a = (inp, st, elastic, has_elastic, &frame, &w, j0);
+                let a = (inp, st, elastic, has_elastic, &frame, &w, j0, results);
                 match m {
                     20 => self.eval_run::<20>(a, m, sections, lanes, &mut totals),
                     10 => self.eval_run::<10>(a, m, sections, lanes, &mut totals),
@@ -160,7 +163,7 @@ impl Rotor {
     #[allow(clippy::type_complexity)]
     fn eval_run<const M: usize>(
         &self,
-        (inp, st, elastic, has_elastic, frame, w, j0): (
+        (inp, st, elastic, has_elastic, frame, w, j0, results): (
             &RotorInputs,
             StallView,
             &ElasticInputs,
@@ -168,6 +171,7 @@ impl Rotor {
             &BladeFrame,
             &[f64; 64],
             usize,
+            bool,
         ),
         m: usize,
         sections: &mut [SectionResult],
@@ -189,57 +193,64 @@ impl Rotor {
         self.angle_lanes(frame, m, lanes);
         self.lookup_lanes(m, lanes);
         self.coefficient_lanes(st, m, lanes);
-        // The totals in segment order (the sum's rounding as before), then the results.
+        // The totals in segment order (the sum's rounding as before), the columns the rest of
+        // the step reads, then (for the outputs) the results.
         for j in 0..m {
             let k = j0 + j;
+            let i = q * nk + k;
             let load = loads::SectionLoad {
                 f_normal: lanes.f_normal[j],
                 f_inplane: lanes.f_inplane[j],
                 m_pitch: lanes.m_pitch[j],
             };
             totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
-            let out = &mut sections[q * nk + k];
-            out.kin = SectionKinematics {
-                ut: lanes.ut[j],
-                up: lanes.up[j],
-                ur: lanes.ur[j],
-                speed: lanes.speed[j],
-                phi: lanes.phi[j],
-                theta: lanes.theta[j],
-                theta_dot: lanes.theta_dot[j],
-                alpha: lanes.alpha[j],
-                mach: lanes.mach[j],
-            };
-            out.coeffs = Coeffs {
-                cl: lanes.cl[j],
-                cd: lanes.cd[j],
-                cm: lanes.cm[j],
-            };
-            out.load = load;
-            // The stall layer's columns; its deficiency, α_ss and slow-down only where it
-            // is active (elsewhere they keep the section's last stall-layer values,
-            // which nothing reads there).
-            let i = q * nk + k;
+            // The stall layer's deficiency, α_ss and slow-down only where it is active
+            // (elsewhere they keep the section's last stall-layer values, which nothing reads
+            // there).
             let rec = &mut lanes.record;
             let on = lanes.stall[j];
-            out.stall_active = on;
+            let alpha_eff = if on { lanes.a_eff[j] } else { lanes.alpha[j] };
+            rec.f_normal[i] = load.f_normal;
             rec.stall_active[i] = on;
             rec.speed[i] = lanes.speed[j];
             rec.ur[i] = lanes.ur[j];
-            out.alpha_eff = if on { lanes.a_eff[j] } else { lanes.alpha[j] };
-            rec.alpha_eff[i] = out.alpha_eff;
+            rec.alpha_eff[i] = alpha_eff;
             if on {
                 rec.def_l[i] = lanes.def_l[j];
                 rec.def_m[i] = lanes.def_m[j];
                 rec.alpha_ss[i] = lanes.alpha_ss[j];
                 rec.slow_down[i] = lanes.slow_down[j];
             }
-            out.deficiency = Deficiency {
-                lift: rec.def_l[i],
-                moment: rec.def_m[i],
+            if !results {
+                continue;
+            }
+            sections[i] = SectionResult {
+                kin: SectionKinematics {
+                    ut: lanes.ut[j],
+                    up: lanes.up[j],
+                    ur: lanes.ur[j],
+                    speed: lanes.speed[j],
+                    phi: lanes.phi[j],
+                    theta: lanes.theta[j],
+                    theta_dot: lanes.theta_dot[j],
+                    alpha: lanes.alpha[j],
+                    mach: lanes.mach[j],
+                },
+                coeffs: Coeffs {
+                    cl: lanes.cl[j],
+                    cd: lanes.cd[j],
+                    cm: lanes.cm[j],
+                },
+                load,
+                alpha_eff,
+                deficiency: Deficiency {
+                    lift: rec.def_l[i],
+                    moment: rec.def_m[i],
+                },
+                stall_active: on,
+                alpha_ss: rec.alpha_ss[i],
+                slow_down: rec.slow_down[i],
             };
-            out.alpha_ss = rec.alpha_ss[i];
-            out.slow_down = rec.slow_down[i];
         }
     }
 

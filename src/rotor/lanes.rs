@@ -10,14 +10,18 @@ use crate::airfoil::MachSlot;
 /// evaluated in several runs).
 pub const LANES: usize = 32;
 
-/// Per section (index q·K + j), what the stall layer (`stall_layer`: the filter advance, the
-/// events, the vortex convection) reads of the last evaluation, written by the kernel beside the
-/// section results so that [`Rotor::outputs`](super::Rotor::outputs) can hand the results
-/// themselves to the caller without a copy. The deficiency, α_ss and slow-down are those of the
+/// Per section (index q·K + j), what the rest of the step reads of the last evaluation — the
+/// inflow forcing and flap moment the normal load, the stall layer (`stall_layer`: the filter
+/// advance, the events, the vortex convection) the rest — written by the kernel beside the
+/// section results, so that the results are written only for the outputs (an evaluation inside a
+/// step skips them) and [`Rotor::outputs`](super::Rotor::outputs) can hand them to the caller
+/// without a copy. The deficiency, α_ss and slow-down are those of the
 /// section's last stall-layer evaluation: the kernel keeps them where the layer is not active
 /// (and the section results report them so).
 #[derive(Debug, Clone, Default)]
 pub struct SectionColumns {
+    /// The section's disk-normal load per span (the Peters–He forcing and the flap moment).
+    pub(super) f_normal: Vec<f64>,
     pub(super) stall_active: Vec<bool>,
     pub(super) speed: Vec<f64>,
     pub(super) ur: Vec<f64>,
@@ -33,6 +37,7 @@ impl SectionColumns {
     pub(super) fn resize(&mut self, n: usize) {
         self.stall_active.resize(n, false);
         for c in [
+            &mut self.f_normal,
             &mut self.speed,
             &mut self.ur,
             &mut self.alpha_eff,

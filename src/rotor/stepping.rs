@@ -29,10 +29,12 @@ pub(super) fn rhs(
     sections: &mut [SectionResult],
     lanes: &mut Lanes,
     scratch: &mut InflowScratch,
+    results: bool,
 ) -> (bool, RotorTotals) {
-    let totals = rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes);
+    let totals = rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes, results);
+    let f_normal = &lanes.record.f_normal;
     (
-        rotor.inflow_rhs(inp, x, &totals, dx, sections, &lanes.blade_trig, scratch),
+        rotor.inflow_rhs(inp, x, &totals, dx, f_normal, &lanes.blade_trig, scratch),
         totals,
     )
 }
@@ -142,13 +144,13 @@ impl Rotor {
             // history below). Diagnostics (clamps) count only the evaluations with `inp`.
             let shifted = match st.history.inputs {
                 Some(old) if history && !same_inputs => {
-                    self.evaluate(&old, st, ws);
+                    self.evaluate(&old, st, ws, false);
                     ws.rate2.clone_from(&ws.rate);
                     true
                 }
                 _ => false,
             };
-            if self.evaluate(inp, st, ws) {
+            if self.evaluate(inp, st, ws, false) {
                 clamps += 1;
             }
             let multistep = history && same_inputs;
@@ -222,14 +224,26 @@ impl Rotor {
         Ok(())
     }
 
-    /// Evaluates the sections and the derivative at `st` into `ws.sections` and `ws.rate`,
-    /// unless they already hold exactly that evaluation; returns whether the momentum closure
-    /// was clamped.
-    pub(super) fn evaluate(&self, inp: &RotorInputs, st: &RotorState, ws: &mut Workspace) -> bool {
+    /// Evaluates the sections and the derivative at `st` into the workspace (`ws.rate`, the
+    /// kernel's columns and, with `results`, the section results `ws.sections`), unless it
+    /// already holds exactly that evaluation; returns whether the momentum closure was clamped.
+    /// A step evaluates without the results (only the outputs read them); asked for them
+    /// later, a cached evaluation without them is evaluated again (the same bits: nothing has
+    /// been evaluated since, or the cache would not hold it).
+    pub(super) fn evaluate(
+        &self,
+        inp: &RotorInputs,
+        st: &RotorState,
+        ws: &mut Workspace,
+        results: bool,
+    ) -> bool {
         if ws.key.matches(&self.params, inp, st, ws.elastic_generation) {
+            if results && ws.sections_lent {
+                self.rhs_into(inp, &st.x, st, ws, false, true);
+            }
             return ws.key.clamped;
         }
-        let (clamped, totals) = self.rhs_into(inp, &st.x, st, ws, false);
+        let (clamped, totals) = self.rhs_into(inp, &st.x, st, ws, false, results);
         let generation = ws.elastic_generation;
         ws.key.store(&self.params, inp, st, generation);
         ws.key.clamped = clamped;
@@ -247,10 +261,11 @@ impl Rotor {
         ws: &mut Workspace,
     ) -> bool {
         ws.key.valid = false;
-        self.rhs_into(inp, x, st, ws, true).0
+        self.rhs_into(inp, x, st, ws, true, false).0
     }
 
-    /// [`rhs`] at `x` (other states from `st`) into `ws.rate`, or `ws.rate2` if `second`.
+    /// [`rhs`] at `x` (other states from `st`) into `ws.rate`, or `ws.rate2` if `second`; the
+    /// section results into `ws.sections` if `results`.
     pub(super) fn rhs_into(
         &self,
         inp: &RotorInputs,
@@ -258,6 +273,7 @@ impl Rotor {
         st: &RotorState,
         ws: &mut Workspace,
         second: bool,
+        results: bool,
     ) -> (bool, RotorTotals) {
         let mut dx = std::mem::take(if second { &mut ws.rate2 } else { &mut ws.rate });
         let r = rhs(
@@ -270,9 +286,10 @@ impl Rotor {
             &mut ws.sections,
             &mut ws.lanes,
             &mut ws.inflow,
+            results,
         );
         *(if second { &mut ws.rate2 } else { &mut ws.rate }) = dx;
-        ws.sections_lent = false;
+        ws.sections_lent = !results;
         r
     }
 
@@ -285,12 +302,7 @@ impl Rotor {
         ws: &mut Workspace,
         out: &mut RotorOutputs,
     ) {
-        self.evaluate(inp, state, ws);
-        if ws.sections_lent {
-            // The evaluation is cached but its section results went to an earlier `outputs`:
-            // evaluate again (the same bits: nothing has been evaluated since).
-            self.rhs_into(inp, &state.x, state, ws, false);
-        }
+        self.evaluate(inp, state, ws, true);
         let totals = ws.key.totals;
         let g = &self.params.geometry;
         let tip = self.tip_speed(inp);

@@ -198,6 +198,7 @@ fn peters_he_hover_initial_state_is_steady() {
         &mut ws.sections,
         &mut ws.lanes,
         &mut scratch,
+        true,
     );
     let mut out = RotorOutputs::default();
     rotor.outputs(&inp, &s, &mut ws, &mut out);
@@ -347,8 +348,15 @@ fn kernel_versions_agree_bitwise() {
             &mut a,
             &mut la,
         );
-        let tb =
-            rotor.eval_sections_lanes(&inp, &st.x, st.stall_view(), &ws.elastic, &mut b, &mut lb);
+        let tb = rotor.eval_sections_lanes(
+            &inp,
+            &st.x,
+            st.stall_view(),
+            &ws.elastic,
+            &mut b,
+            &mut lb,
+            true,
+        );
         // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
         assert_eq!(format!("{ta:?}"), format!("{tb:?}"), "{segments} segments");
         for (i, (x, y)) in a.iter().zip(&b).enumerate() {
@@ -422,4 +430,23 @@ fn outputs_hand_over_the_results_without_changing_the_run() {
         run(2) == never,
         "reading the outputs twice a step changed the run"
     );
+    // A step evaluates without the section results: the outputs at the state it started from
+    // (its cached evaluation) evaluate again, and equal those read before the step (in a second
+    // workspace driven the same way, so that the sections out of the stall layer report the
+    // same last stall-layer values).
+    let (mut w1, mut w2) = (r.workspace(), r.workspace());
+    let mut s1 = r.initial_state(&inp, 0.0, &mut w1);
+    let mut s2 = r.initial_state(&inp, 0.0, &mut w2);
+    for _ in 0..120 {
+        r.advance(&inp, &mut s1, h, &mut w1).unwrap();
+        r.advance(&inp, &mut s2, h, &mut w2).unwrap();
+    }
+    let (mut a, mut b) = (RotorOutputs::default(), RotorOutputs::default());
+    r.outputs(&inp, &s2, &mut w2, &mut b);
+    let before = s1.clone();
+    r.advance(&inp, &mut s1, h, &mut w1).unwrap();
+    r.outputs(&inp, &before, &mut w1, &mut a);
+    assert!(a.sections.iter().any(|s| s.stall_active));
+    assert!(a.sections.iter().any(|s| !s.stall_active));
+    assert_eq!(format!("{a:?}"), format!("{b:?}"));
 }

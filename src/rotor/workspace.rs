@@ -16,8 +16,8 @@ use crate::section::stall::StallEvents;
 #[derive(Debug, Clone)]
 pub struct Workspace {
     pub(super) sections: Vec<SectionResult>,
-    /// `sections` went to the caller's outputs ([`Rotor::outputs`] hands them over) and no longer
-    /// hold the cached evaluation's results.
+    /// `sections` do not hold the cached evaluation's results: they went to the caller's outputs
+    /// ([`Rotor::outputs`] hands them over), or the evaluation (a step's) did not write them.
     pub(super) sections_lent: bool,
     /// The section kernel's columns (scratch of one evaluation).
     pub(super) lanes: Box<Lanes>,
