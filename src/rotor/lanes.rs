@@ -1,8 +1,8 @@
 //! The section kernel's columns ([`Lanes`]): one run of up to [`LANES`] sections of a blade as
 //! a structure of arrays, the scratch every pass of `kernel` reads and writes; each blade's
 //! harmonics cos/sin(mψ_q) of the evaluation, which the Peters–He forcing reads after the kernel;
-//! and, per section, the columns of the evaluation that the stall layer reads ([`SectionColumns`]).
-//! The workspace holds them.
+//! and, per section, the columns of the evaluation that the rest of the step reads
+//! ([`SectionColumns`]). The workspace holds them.
 
 use crate::airfoil::MachSlot;
 
@@ -51,11 +51,12 @@ impl SectionColumns {
     }
 }
 
-/// The columns of one run of sections (lane j = segment j0 + j of the blade); scratch that the
-/// workspace holds (no values survive an evaluation).
+/// The columns of one run of sections (lane j = segment j0 + j of the blade): scratch that the
+/// workspace holds (no lane value survives an evaluation); with them the per-blade harmonics and
+/// the per-section columns of the last evaluation.
 #[derive(Debug, Clone)]
 pub struct Lanes {
-    /// Per section, what the stall layer reads of the last evaluation.
+    /// Per section, what the rest of the step reads of the last evaluation.
     pub(super) record: SectionColumns,
     /// (cos mψ_q, sin mψ_q), m = 0..=8, of each blade q at this evaluation (`Rotor::trig`):
     /// computed once for the kernel and the Peters–He forcing.

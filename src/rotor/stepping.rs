@@ -238,7 +238,7 @@ impl Rotor {
         results: bool,
     ) -> bool {
         if ws.key.matches(&self.params, inp, st, ws.elastic_generation) {
-            if results && ws.sections_lent {
+            if results && ws.results_stale {
                 self.rhs_into(inp, &st.x, st, ws, false, true);
             }
             return ws.key.clamped;
@@ -289,7 +289,7 @@ impl Rotor {
             results,
         );
         *(if second { &mut ws.rate2 } else { &mut ws.rate }) = dx;
-        ws.sections_lent = !results;
+        ws.results_stale = !results;
         r
     }
 
@@ -316,16 +316,16 @@ impl Rotor {
         out.inflow_states.clear();
         out.inflow_states.extend(si.iter().map(|v| v / tip));
         out.azimuth = state.x[l.azimuth].rem_euclid(2.0 * PI);
-        // The section results are handed over, not copied (14 kB at 4 × 20; 6 % of a step): the
-        // caller's buffer becomes the workspace's, which the next evaluation overwrites whole.
-        // The stall layer reads its own columns of the evaluation (`Lanes::record`).
+        // The section results are handed over, not copied (14 kB at 4 × 20): the caller's buffer
+        // becomes the workspace's, which the next evaluation with results overwrites whole. The
+        // rest of a step reads the kernel's own columns of the evaluation (`Lanes::record`).
         if out.sections.len() != ws.sections.len() {
             out.sections.clear();
             out.sections
                 .resize(ws.sections.len(), SectionResult::default());
         }
         std::mem::swap(&mut out.sections, &mut ws.sections);
-        ws.sections_lent = true;
+        ws.results_stale = true;
         out.flap.clear();
         // Hub moments: rigid blades pass the lift moments to the hub; hinged blades only the
         // hinge-spring moments K_β β_q (same signs: a blade held up on the advancing side rolls

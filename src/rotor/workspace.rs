@@ -18,7 +18,7 @@ pub struct Workspace {
     pub(super) sections: Vec<SectionResult>,
     /// `sections` do not hold the cached evaluation's results: they went to the caller's outputs
     /// ([`Rotor::outputs`] hands them over), or the evaluation (a step's) did not write them.
-    pub(super) sections_lent: bool,
+    pub(super) results_stale: bool,
     /// The section kernel's columns (scratch of one evaluation).
     pub(super) lanes: Box<Lanes>,
     /// Derivative at the start of the step, and at the Heun predictor (first step) or with the
@@ -196,7 +196,7 @@ impl Rotor {
         let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
         Workspace {
             sections: vec![SectionResult::default(); n],
-            sections_lent: false,
+            results_stale: false,
             lanes: Box::default(),
             rate: vec![0.0; self.layout.len],
             rate2: vec![0.0; self.layout.len],
