@@ -238,18 +238,21 @@ impl Instance {
 
     /// Makes the outputs current before a Get (initial state in InitializationMode).
     fn prepare_get(&mut self, func: &str, vrs: &[u32], ty: VarType) -> Result<(), fmi2Status> {
+        // One pass over the compact slot table: every reference valid, and whether any is an
+        // output (the message of an invalid one from the full lookup).
+        let mut needs_model = false;
         for &vr in vrs {
-            if let Err(e) = self.lookup(func, ty, vr) {
-                let e = e.clone();
-                return Err(self.fail(func, e.split_once(": ").map(|x| x.1).unwrap_or(&e)));
+            match self.table.slot(ty, vr) {
+                Some(slot) => {
+                    needs_model |=
+                        matches!(slot, Slot::Out(_) | Slot::Section(..) | Slot::Blade(..))
+                }
+                None => {
+                    let e = self.lookup(func, ty, vr).err().unwrap_or_default();
+                    return Err(self.fail(func, e.split_once(": ").map(|x| x.1).unwrap_or(&e)));
+                }
             }
         }
-        let needs_model = vrs.iter().any(|&vr| {
-            matches!(
-                self.table.lookup(ty, vr).map(|v| v.slot),
-                Some(Slot::Out(_) | Slot::Section(..) | Slot::Blade(..))
-            )
-        });
         if needs_model && self.state == FmiState::InitializationMode {
             self.ensure_initialized(func)?;
         }
@@ -263,16 +266,18 @@ impl Instance {
         if let Err(s) = self.prepare_get("fmi2GetReal", vrs, VarType::Real) {
             return s;
         }
-        for (k, &vr) in vrs.iter().enumerate() {
-            let v = self.table.lookup(VarType::Real, vr).expect("checked");
-            out[k] = self.real_value(v.slot);
+        let m = &self.model;
+        let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            let slot = self.table.slot(VarType::Real, vr).expect("checked");
+            *o = self.real_value(slot, have_out);
         }
         fmi2OK
     }
 
-    fn real_value(&self, slot: Slot) -> f64 {
+    /// `have_out`: the model has outputs to read (evaluated, or kept from before).
+    fn real_value(&self, slot: Slot, have_out: bool) -> f64 {
         let m = &self.model;
-        let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
         match slot {
             Slot::Input(id) => id.get(&m.inputs),
             Slot::RealParam(id) => m.params.real(id),

@@ -211,6 +211,9 @@ pub struct VariableTable {
     /// through the wrong type's function (cofmpy sets every start value with fmi2SetReal) would
     /// then silently write another variable; with one numbering it gets "is not of type Real".
     by_vr: Vec<usize>,
+    /// (type, slot) of each value reference, compact (a Get of every section output per step
+    /// reads it; the `Variable`s are hundreds of bytes apart).
+    slots: Vec<(VarType, Slot)>,
 }
 
 struct Builder {
@@ -445,10 +448,22 @@ impl VariableTable {
         }
         let by_vr: Vec<usize> = (0..b.vars.len()).collect();
         debug_assert!(b.vars.iter().enumerate().all(|(i, v)| v.vr as usize == i));
+        let slots = b.vars.iter().map(|v| (v.ty, v.slot)).collect();
         VariableTable {
             config,
             vars: b.vars,
             by_vr,
+            slots,
+        }
+    }
+
+    /// The slot of value reference `vr` if it is of type `ty` ([`Self::lookup`]'s, from the
+    /// compact table).
+    #[inline]
+    pub fn slot(&self, ty: VarType, vr: u32) -> Option<Slot> {
+        match self.slots.get(vr as usize) {
+            Some(&(t, slot)) if t == ty => Some(slot),
+            _ => None,
         }
     }
 
