@@ -99,6 +99,8 @@ pub struct Instance {
     strings: Vec<CString>,
     /// The FMU states this instance handed out; handles are only ever looked up here.
     pub saved_states: StateRegistry<Snapshot>,
+    /// fmi2SetReal's buffer of the slots it sets (reused: no allocation per call).
+    set_slots: Vec<Slot>,
 }
 
 /// Tolerance when comparing a communication point with the FMU time (relative, with a floor).
@@ -126,6 +128,7 @@ impl Instance {
             needs_init: true,
             strings: Vec::new(),
             saved_states: StateRegistry::default(),
+            set_slots: Vec::new(),
         }
     }
 
@@ -408,13 +411,29 @@ impl Instance {
         check: impl Fn(&Variable, T) -> Result<(), String>,
     ) -> Result<Vec<Slot>, String> {
         let mut slots = Vec::with_capacity(vrs.len());
+        self.validate_set_into(func, ty, vrs, vals, check, &mut slots)?;
+        Ok(slots)
+    }
+
+    /// [`Self::validate_set`] into a buffer the caller keeps (fmi2SetReal, called at every
+    /// communication point, allocates nothing).
+    fn validate_set_into<T: Copy>(
+        &self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        vals: &[T],
+        check: impl Fn(&Variable, T) -> Result<(), String>,
+        slots: &mut Vec<Slot>,
+    ) -> Result<(), String> {
+        slots.clear();
         for (&vr, &x) in vrs.iter().zip(vals) {
             let v = self.lookup(func, ty, vr)?;
             self.check_settable(func, v)?;
             check(v, x)?;
             slots.push(v.slot);
         }
-        Ok(slots)
+        Ok(())
     }
 
     fn after_set(&mut self, slots: &[Slot]) {
@@ -437,12 +456,19 @@ impl Instance {
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
         const F: &str = "fmi2SetReal";
-        let slots = match self.validate_set(F, VarType::Real, vrs, vals, |v, x| {
-            Self::check_bounds(F, v, x)
-        }) {
-            Ok(s) => s,
-            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetReal: ")),
-        };
+        let mut slots = std::mem::take(&mut self.set_slots);
+        let checked = self.validate_set_into(
+            F,
+            VarType::Real,
+            vrs,
+            vals,
+            |v, x| Self::check_bounds(F, v, x),
+            &mut slots,
+        );
+        if let Err(e) = checked {
+            self.set_slots = slots;
+            return self.fail(F, e.trim_start_matches("fmi2SetReal: "));
+        }
         for (slot, &x) in slots.iter().zip(vals) {
             match *slot {
                 Slot::Input(id) => id.set(&mut self.model.inputs, x),
@@ -452,6 +478,7 @@ impl Instance {
             }
         }
         self.after_set(&slots);
+        self.set_slots = slots;
         fmi2OK
     }
 
