@@ -17,7 +17,7 @@
 //! iterations and a masked tail against five 4-wide ones).
 
 use super::fast_math;
-use super::kinematics::{RotorInputs, SectionKinematics};
+use super::kinematics::{self, Motion, RotorInputs, SectionKinematics};
 use super::lanes::{Lanes, LANES};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
@@ -281,9 +281,9 @@ impl Rotor {
         }
     }
 
-    /// Blade-element kinematics of the run (rotor-inflow.md §2, as
-    /// [`super::kinematics::section`]): U_T, U_P (+ r β̇ + V_x β cos ψ with flap, + the structural
-    /// velocities), U_R, θ, θ̇, U, φ, α, Mach.
+    /// Blade-element kinematics of the run (rotor-inflow.md §2): [`kinematics::element_flow`] at
+    /// every lane (U_P + r β̇ + V_x β cos ψ with flap, + the structural velocities), then φ (the
+    /// lane form of atan2) and α.
     #[inline(always)]
     fn kinematics_lanes<const ELASTIC: bool>(
         &self,
@@ -296,7 +296,6 @@ impl Rotor {
         let m = run.len();
         let nk = self.params.geometry.n_segments;
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
-        let (c, s) = f.trig1;
         let inv_a_inf = 1.0 / self.params.speed_of_sound;
         let r = &self.segments.r[run.clone()];
         let twist = &self.segments.twist[run.clone()];
@@ -313,39 +312,33 @@ impl Rotor {
         } else {
             (&zeros[..m], &zeros[..m], &zeros[..m], &zeros[..m])
         };
-        // The inputs as locals: read through references, LLVM would have to assume that the
-        // stores to the lanes may change them, and checks that at run time before every run.
-        let RotorInputs {
-            omega,
-            collective,
-            cyclic_cos,
-            cyclic_sin,
-            ..
-        } = *inp;
-        let (beta_dot, flap_up) = (f.beta_dot, f.flap_up);
         for j in 0..m {
-            let mut dup = r[j] * beta_dot + flap_up;
+            let mut dup = r[j] * f.beta_dot + f.flap_up;
             if ELASTIC {
                 dup += e_vn[j];
             }
-            let ut = omega * r[j] + vx * s + e_vi[j];
-            let up = vz + l.vi[j] + dup;
-            let ur = vx * c;
-            let theta = collective + twist[j] + cyclic_cos * c + cyclic_sin * s + e_tw[j];
-            let theta_dot = omega * (-cyclic_cos * s + cyclic_sin * c) + e_twr[j];
-            let speed = (ut * ut + up * up).sqrt();
+            let motion = Motion {
+                dtheta: e_tw[j],
+                dtheta_dot: e_twr[j],
+                dup,
+                dut: e_vi[j],
+            };
+            let k = kinematics::element_flow(
+                inp, vx, vz, f.trig1, r[j], twist[j], l.vi[j], inv_a_inf, &motion,
+            );
+            let (ut, up, speed) = (k.ut, k.up, k.speed);
             l.ut[j] = ut;
             l.up[j] = up;
-            l.ur[j] = ur;
-            l.theta[j] = theta;
-            l.theta_dot[j] = theta_dot;
+            l.ur[j] = k.ur;
+            l.theta[j] = k.theta;
+            l.theta_dot[j] = k.theta_dot;
             l.speed[j] = speed;
             l.phi[j] = fast_math::atan2_lane(up, ut);
             l.phi_exact[j] = fast_math::atan2_lane_exact(up, ut);
             // 1/max(U, U_min), for every term that divides by U (the unsteady terms and the
             // stall layer's angles need U ≥ U_min, where it is 1/U).
             l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
-            l.mach[j] = (speed * speed + ur * ur).sqrt() * inv_a_inf;
+            l.mach[j] = k.mach;
         }
         // The rare lanes: φ where the lane form does not hold, and α wrapped into [−π, π].
         for j in 0..m {

@@ -103,12 +103,25 @@ pub struct Motion {
     pub dut: f64,
 }
 
-/// Kinematics at blade azimuth ψ (given as (cos ψ, sin ψ), computed once per blade), station r (m,
-/// with twist θ_tw at that station) and local induced velocity v_i (m/s, positive down). Rigid
-/// blade, zero flap (rotor-inflow.md §2.2).
-#[inline]
+/// The blade-element flow at a section before the inflow angle: U_T, U_P, U_R, θ, θ̇, U and the
+/// Mach number (rotor-inflow.md §2.1–2.2), at blade azimuth ψ (given as (cos ψ, sin ψ), computed
+/// once per blade), station r (m, with twist θ_tw there), local induced velocity v_i (m/s,
+/// positive down) and the section's `motion`. [`section`] completes it with φ and α; the rotor
+/// kernel evaluates it lane by lane (its atan2 has a lane form).
+#[derive(Debug, Clone, Copy)]
+pub struct ElementFlow {
+    pub ut: f64,
+    pub up: f64,
+    pub ur: f64,
+    pub theta: f64,
+    pub theta_dot: f64,
+    pub speed: f64,
+    pub mach: f64,
+}
+
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub fn section(
+pub fn element_flow(
     inp: &RotorInputs,
     v_inplane: f64,
     v_through: f64,
@@ -116,9 +129,9 @@ pub fn section(
     r: f64,
     twist: f64,
     v_induced: f64,
-    speed_of_sound: f64,
+    inv_speed_of_sound: f64,
     motion: &Motion,
-) -> SectionKinematics {
+) -> ElementFlow {
     let ut = inp.omega * r + v_inplane * s + motion.dut;
     let up = v_through + v_induced + motion.dup;
     let ur = v_inplane * c;
@@ -127,17 +140,54 @@ pub fn section(
     let theta_dot = inp.omega * (-inp.cyclic_cos * s + inp.cyclic_sin * c) + motion.dtheta_dot;
     // (no overflow concern at rotor speeds: plain square roots, not hypot)
     let speed = (ut * ut + up * up).sqrt();
-    let phi = super::fast_math::atan2(up, ut);
-    SectionKinematics {
+    ElementFlow {
         ut,
         up,
         ur,
-        speed,
-        phi,
         theta,
         theta_dot,
-        alpha: wrap_angle(theta - phi),
-        mach: (speed * speed + ur * ur).sqrt() / speed_of_sound,
+        speed,
+        mach: (speed * speed + ur * ur).sqrt() * inv_speed_of_sound,
+    }
+}
+
+/// Kinematics at one section ([`element_flow`] with the inflow angle φ = atan2(U_P, U_T) and
+/// α = θ − φ wrapped into [−π, π]).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub fn section(
+    inp: &RotorInputs,
+    v_inplane: f64,
+    v_through: f64,
+    trig: (f64, f64),
+    r: f64,
+    twist: f64,
+    v_induced: f64,
+    speed_of_sound: f64,
+    motion: &Motion,
+) -> SectionKinematics {
+    let f = element_flow(
+        inp,
+        v_inplane,
+        v_through,
+        trig,
+        r,
+        twist,
+        v_induced,
+        1.0 / speed_of_sound,
+        motion,
+    );
+    let phi = super::fast_math::atan2(f.up, f.ut);
+    SectionKinematics {
+        ut: f.ut,
+        up: f.up,
+        ur: f.ur,
+        speed: f.speed,
+        phi,
+        theta: f.theta,
+        theta_dot: f.theta_dot,
+        alpha: wrap_angle(f.theta - phi),
+        mach: f.mach,
     }
 }
 
