@@ -157,6 +157,16 @@ impl Rotor {
         }
     }
 
+    /// The aerodynamic flap moment of blade q, ∫ r L dr (rotor-inflow.md §2.2), from the
+    /// sections' disk-normal loads per span (index q·K + k).
+    #[inline(always)]
+    pub(super) fn blade_flap_moment(&self, f_normal: &[f64], q: usize) -> f64 {
+        let nk = self.params.geometry.n_segments;
+        (0..nk)
+            .map(|k| f_normal[q * nk + k] * self.segments.r[k] * self.segments.dr[k])
+            .sum()
+    }
+
     /// The inflow part of the right-hand side, from the evaluated sections and totals.
     // Always inlined into the right-hand side that `stepping` compiles per instruction set.
     #[inline(always)]
@@ -176,11 +186,8 @@ impl Rotor {
         if let Some(f) = &self.params.flap {
             // §2.2: I_b β̈ = ∫ r L dr − (I_b Ω² + K_β) β, L the blade's disk-normal load.
             let g = &self.params.geometry;
-            let nk = g.n_segments;
             for q in 0..g.n_blades {
-                let m: f64 = (0..nk)
-                    .map(|k| f_normal[q * nk + k] * self.segments.r[k] * self.segments.dr[k])
-                    .sum();
+                let m = self.blade_flap_moment(f_normal, q);
                 let (b, bd) = (x[l.flap + 2 * q], x[l.flap + 2 * q + 1]);
                 dx[l.flap + 2 * q] = bd;
                 dx[l.flap + 2 * q + 1] =

@@ -6,6 +6,7 @@
 use super::inflow::{self, mass_flow, InflowModel};
 use super::kernel::eval_sections;
 use super::kinematics::RotorInputs;
+use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::RadialCoupling;
 use super::state::{History, RotorState, StallView};
@@ -33,15 +34,7 @@ impl Rotor {
         let mut tau = vec![0.0; n];
         for i in 0..N_PSI {
             xx[l.azimuth] = 2.0 * PI / q * i as f64 / N_PSI as f64;
-            let t = eval_sections(
-                self,
-                inp,
-                &xx,
-                StallView::NONE,
-                &ws.elastic,
-                &mut ws.sections,
-                &mut ws.lanes,
-            );
+            let t = self.quasi_static(inp, &xx, ws);
             match &p.inflow {
                 InflowModel::PetersHe(_) => {
                     self.ph_forcing(&ws.lanes.blade_trig, &ws.lanes.record.f_normal, &mut tau);
@@ -73,6 +66,20 @@ impl Rotor {
         }
     }
 
+    /// The sections at state `x` without the stall layer (the table with the attached-flow
+    /// terms), for the initial-state solves; the rotor totals.
+    fn quasi_static(&self, inp: &RotorInputs, x: &[f64], ws: &mut Workspace) -> RotorTotals {
+        eval_sections(
+            self,
+            inp,
+            x,
+            StallView::NONE,
+            &ws.elastic,
+            &mut ws.sections,
+            &mut ws.lanes,
+        )
+    }
+
     /// Revolution-averaged thrust at a frozen mean inflow `v` (m/s), starting azimuth `psi0`.
     pub(super) fn mean_thrust(
         &self,
@@ -90,16 +97,7 @@ impl Rotor {
             self.params
                 .inflow
                 .uniform_states(v, &mut x[self.layout.inflow..]);
-            sum += eval_sections(
-                self,
-                inp,
-                &x,
-                StallView::NONE,
-                &ws.elastic,
-                &mut ws.sections,
-                &mut ws.lanes,
-            )
-            .thrust;
+            sum += self.quasi_static(inp, &x, ws).thrust;
         }
         sum / N_PSI as f64
     }
@@ -183,27 +181,13 @@ impl Rotor {
             // Flap: start at the coning angle of the azimuth-averaged flap moment,
             // β_0 = M̄/(I_b Ω² + K_β), no rate; the 1/rev flapping settles in a few
             // revolutions (aerodynamic damping γ/8 per radian).
-            let nk = self.params.geometry.n_segments;
             let mut m = 0.0;
             const N_PSI: usize = 24;
             let mut xx = x.clone();
             for k in 0..N_PSI {
                 xx[self.layout.azimuth] = 2.0 * PI * k as f64 / N_PSI as f64;
-                eval_sections(
-                    self,
-                    inp,
-                    &xx,
-                    StallView::NONE,
-                    &ws.elastic,
-                    &mut ws.sections,
-                    &mut ws.lanes,
-                );
-                m += (0..nk)
-                    .map(|j| {
-                        ws.sections[j].load.f_normal * self.segments.r[j] * self.segments.dr[j]
-                    })
-                    .sum::<f64>()
-                    / N_PSI as f64;
+                self.quasi_static(inp, &xx, ws);
+                m += self.blade_flap_moment(&ws.lanes.record.f_normal, 0) / N_PSI as f64;
             }
             let beta0 = m / (f.inertia * inp.omega * inp.omega + f.spring);
             for q in 0..self.params.geometry.n_blades {
