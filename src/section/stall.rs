@@ -205,21 +205,11 @@ impl StallParams {
         if !self.sweep_hooks || sweep == 0.0 {
             return (1.0, 1.0);
         }
-        self.sweep_factors_cos(sweep.cos())
+        self.sweep_factors_sec(1.0 / sweep.cos().abs())
     }
 
-    /// [`Self::sweep_factors`] from cos Λ (the rotor has it from the velocities, no trigonometry).
-    #[inline]
-    pub fn sweep_factors_cos(&self, cos_sweep: f64) -> (f64, f64) {
-        if !self.sweep_hooks {
-            return (1.0, 1.0);
-        }
-        let s = 1.0 / cos_sweep.abs().max(1e-3) - 1.0;
-        (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
-    }
-
-    /// [`Self::sweep_factors_cos`] from 1/cos Λ (the rotor's kernel: one division fewer), with the
-    /// same floor cos Λ ≥ 10⁻³.
+    /// [`Self::sweep_factors`] from 1/cos Λ (the rotor has it from the velocities, in one
+    /// division, without trigonometry), with cos Λ floored at 10⁻³.
     #[inline]
     pub fn sweep_factors_sec(&self, sec_sweep: f64) -> (f64, f64) {
         if !self.sweep_hooks {
