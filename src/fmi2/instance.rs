@@ -99,7 +99,7 @@ pub struct Instance {
     strings: Vec<CString>,
     /// The FMU states this instance handed out; handles are only ever looked up here.
     pub saved_states: StateRegistry<Snapshot>,
-    /// fmi2SetReal's buffer of the slots it sets (reused: no allocation per call).
+    /// The Set functions' buffer of the slots they set (reused: no allocation per call).
     set_slots: Vec<Slot>,
 }
 
@@ -401,42 +401,38 @@ impl Instance {
         Ok(())
     }
 
-    /// Validates a whole Set batch before applying any of it.
+    /// Validates a whole Set batch before applying any of it; the slots to set, in the
+    /// instance's buffer (taken out here and handed back by [`Self::after_set`]: a Set at every
+    /// communication point allocates nothing).
     fn validate_set<T: Copy>(
-        &self,
+        &mut self,
         func: &str,
         ty: VarType,
         vrs: &[u32],
         vals: &[T],
         check: impl Fn(&Variable, T) -> Result<(), String>,
     ) -> Result<Vec<Slot>, String> {
-        let mut slots = Vec::with_capacity(vrs.len());
-        self.validate_set_into(func, ty, vrs, vals, check, &mut slots)?;
+        let mut slots = std::mem::take(&mut self.set_slots);
+        slots.clear();
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let checked = self.lookup(func, ty, vr).and_then(|v| {
+                self.check_settable(func, v)?;
+                check(v, x)?;
+                Ok(v.slot)
+            });
+            match checked {
+                Ok(slot) => slots.push(slot),
+                Err(e) => {
+                    self.set_slots = slots;
+                    return Err(e);
+                }
+            }
+        }
         Ok(slots)
     }
 
-    /// [`Self::validate_set`] into a buffer the caller keeps (fmi2SetReal, called at every
-    /// communication point, allocates nothing).
-    fn validate_set_into<T: Copy>(
-        &self,
-        func: &str,
-        ty: VarType,
-        vrs: &[u32],
-        vals: &[T],
-        check: impl Fn(&Variable, T) -> Result<(), String>,
-        slots: &mut Vec<Slot>,
-    ) -> Result<(), String> {
-        slots.clear();
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let v = self.lookup(func, ty, vr)?;
-            self.check_settable(func, v)?;
-            check(v, x)?;
-            slots.push(v.slot);
-        }
-        Ok(())
-    }
-
-    fn after_set(&mut self, slots: &[Slot]) {
+    /// After a Set: tunables applied, outputs due again; the slot buffer handed back.
+    fn after_set(&mut self, slots: Vec<Slot>) {
         let changes_state = slots.iter().any(|s| {
             matches!(
                 s,
@@ -452,23 +448,17 @@ impl Instance {
             _ => self.needs_init = true,
         }
         self.model.outputs_valid = false;
+        self.set_slots = slots;
     }
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
         const F: &str = "fmi2SetReal";
-        let mut slots = std::mem::take(&mut self.set_slots);
-        let checked = self.validate_set_into(
-            F,
-            VarType::Real,
-            vrs,
-            vals,
-            |v, x| Self::check_bounds(F, v, x),
-            &mut slots,
-        );
-        if let Err(e) = checked {
-            self.set_slots = slots;
-            return self.fail(F, e.trim_start_matches("fmi2SetReal: "));
-        }
+        let slots = match self.validate_set(F, VarType::Real, vrs, vals, |v, x| {
+            Self::check_bounds(F, v, x)
+        }) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetReal: ")),
+        };
         for (slot, &x) in slots.iter().zip(vals) {
             match *slot {
                 Slot::Input(id) => id.set(&mut self.model.inputs, x),
@@ -477,8 +467,7 @@ impl Instance {
                 _ => unreachable!("validated settable"),
             }
         }
-        self.after_set(&slots);
-        self.set_slots = slots;
+        self.after_set(slots);
         fmi2OK
     }
 
@@ -513,7 +502,7 @@ impl Instance {
                 self.model.params.set_int(id, x);
             }
         }
-        self.after_set(&slots);
+        self.after_set(slots);
         fmi2OK
     }
 
@@ -528,7 +517,7 @@ impl Instance {
                 self.model.params.set_boolean(id, x != fmi2False);
             }
         }
-        self.after_set(&slots);
+        self.after_set(slots);
         fmi2OK
     }
 
@@ -574,7 +563,7 @@ impl Instance {
                 self.model.params.set_string(id, s.clone());
             }
         }
-        self.after_set(&slots);
+        self.after_set(slots);
         fmi2OK
     }
 
