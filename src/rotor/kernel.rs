@@ -70,6 +70,29 @@ struct BladeFrame {
     theta_ddot: f64,
 }
 
+/// What every run of sections of one evaluation shares.
+#[derive(Clone, Copy)]
+struct Evaluation<'a> {
+    inp: &'a RotorInputs,
+    st: StallView<'a>,
+    elastic: &'a ElasticInputs,
+    /// Structural inputs given (else rigid blades).
+    has_elastic: bool,
+    /// Whether the section results are written (the outputs read them).
+    results: bool,
+}
+
+/// One run of `m` sections of a blade, from segment `j0`, with the blade's induced-velocity
+/// factors `w`.
+#[derive(Clone, Copy)]
+struct Run<'a> {
+    ev: &'a Evaluation<'a>,
+    frame: &'a BladeFrame,
+    w: &'a [f64; 64],
+    j0: usize,
+    m: usize,
+}
+
 /// Evaluates every section at state `x` (kinematics, coefficients, loads) into `sections`, and
 /// returns the rotor totals: [`Rotor::eval_sections_lanes`] compiled per instruction set (the
 /// version is chosen at the first call and cached; everything below is inlined into it).
@@ -107,7 +130,13 @@ impl Rotor {
         let si = &x[self.layout.inflow..self.layout.inflow + self.layout.n_inflow];
         let vx = inp.v_inplane();
         let mut totals = RotorTotals::default();
-        let has_elastic = elastic.twist.len() == nq * nk;
+        let ev = Evaluation {
+            inp,
+            st,
+            elastic,
+            has_elastic: elastic.twist.len() == nq * nk,
+            results,
+        };
         lanes.blade_trig.resize(nq, [(0.0, 0.0); 9]);
         lanes.record.resize(nq * nk);
         // Every blade's harmonics first, in a loop of their own: each is a chain of dependent
@@ -143,12 +172,18 @@ impl Rotor {
                 // and write do not overlap (with a run-time length it compares every pair of
                 // columns before each loop: some 1 500 instructions a run; callgrind, issue 13).
                 // The same operations either way.
-                let a = (inp, st, elastic, has_elastic, &frame, &w, j0, results);
+                let run = Run {
+                    ev: &ev,
+                    frame: &frame,
+                    w: &w,
+                    j0,
+                    m,
+                };
                 match m {
-                    20 => self.eval_run::<20>(a, m, sections, lanes, &mut totals),
-                    10 => self.eval_run::<10>(a, m, sections, lanes, &mut totals),
-                    LANES => self.eval_run::<LANES>(a, m, sections, lanes, &mut totals),
-                    _ => self.eval_run::<0>(a, m, sections, lanes, &mut totals),
+                    20 => self.eval_run::<20>(&run, sections, lanes, &mut totals),
+                    10 => self.eval_run::<10>(&run, sections, lanes, &mut totals),
+                    LANES => self.eval_run::<LANES>(&run, sections, lanes, &mut totals),
+                    _ => self.eval_run::<0>(&run, sections, lanes, &mut totals),
                 }
                 j0 += m;
             }
@@ -160,24 +195,27 @@ impl Rotor {
     /// the passes over the columns, then the totals in segment order (the sum's rounding as
     /// before) and the results.
     #[inline(always)]
-    #[allow(clippy::type_complexity)]
     fn eval_run<const M: usize>(
         &self,
-        (inp, st, elastic, has_elastic, frame, w, j0, results): (
-            &RotorInputs,
-            StallView,
-            &ElasticInputs,
-            bool,
-            &BladeFrame,
-            &[f64; 64],
-            usize,
-            bool,
-        ),
-        m: usize,
+        run: &Run,
         sections: &mut [SectionResult],
         lanes: &mut Lanes,
         totals: &mut RotorTotals,
     ) {
+        let Run {
+            ev,
+            frame,
+            w,
+            j0,
+            m,
+        } = *run;
+        let Evaluation {
+            inp,
+            st,
+            elastic,
+            has_elastic,
+            results,
+        } = *ev;
         let m = if M > 0 { M } else { m };
         let nk = self.params.geometry.n_segments;
         let q = frame.q;
