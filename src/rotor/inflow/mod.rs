@@ -4,6 +4,7 @@
 pub mod uniform;
 
 pub use uniform::UniformInflow;
+pub mod dense_solve;
 pub mod peters_he;
 pub mod pitt_peters;
 

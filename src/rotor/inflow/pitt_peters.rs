@@ -47,7 +47,7 @@ impl PittPeters {
             l[0][0], l[0][1], l[0][2], l[1][0], l[1][1], l[1][2], l[2][0], l[2][1], l[2][2],
         ];
         let mut y = [v[0], v[1], v[2]];
-        super::peters_he::solve_in_place(&mut a, &mut y, 3);
+        super::dense_solve::solve_in_place(&mut a, &mut y, 3);
         let m = self.masses();
         for i in 0..3 {
             dv[i] = (f[i] - y[i] / radius) / m[i];
