@@ -35,29 +35,70 @@ impl Rotor {
         let (alpha_eff_col, alpha_ss_col, slow_down_col) =
             (&c.alpha_eff[..n], &c.alpha_ss[..n], &c.slow_down[..n]);
         let batch = &mut ws.stall_batch;
-        let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
-        let primary = &mut batch.primary;
-        let (r_col, a_col, h_col) = (
-            &mut primary.r[..n],
-            &mut primary.a[..n],
-            &mut primary.h[..n],
-        );
-        let pulse = &mut batch.pulse;
-        let mut n_pulse = 0;
         let h = &mut state.history;
         let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
         h.deficiency.resize(n, Deficiency::default());
-        for i in 0..n {
-            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
-            let ev = &mut state.events[i];
+        // The arithmetic of every section first, in one loop over columns that vectorises
+        // (`stall_batch::step_rates`; five divisions a section, which one section at a time were
+        // the slowest part of this pass): the step in semichords Δσ = U dt/b, the reduced rate
+        // of α_eff over the last step, the deficiency extrapolated to mid-step and the
+        // lift/moment pair's coefficients there. The last step's α_eff and deficiency are
+        // gathered from the sections' states into columns for it.
+        let (prev_l, prev_m, last_alpha) = (
+            &mut batch.prev_l[..n],
+            &mut batch.prev_m[..n],
+            &mut batch.last_alpha[..n],
+        );
+        for (i, (prev, ev)) in h.deficiency.iter().zip(&state.events).enumerate().take(n) {
+            (prev_l[i], prev_m[i], last_alpha[i]) = (prev.lift, prev.moment, ev.last_alpha);
+        }
+        let primary = &mut batch.primary;
+        let (h_col, rate_col) = (&mut primary.h[..n], &mut batch.rate[..n]);
+        stall_batch::step_rates(
+            p,
+            &stall_batch::StepColumns {
+                active,
+                speed,
+                def_l,
+                def_m,
+                alpha_eff: alpha_eff_col,
+                slow_down: slow_down_col,
+                prev_l,
+                prev_m,
+                last_alpha,
+            },
+            (dt, b, ratio),
+            (h_col, rate_col),
+            (&mut batch.mid_l[..n], &mut batch.mid_m[..n]),
+            (&mut primary.r[..n], &mut primary.a[..n]),
+        );
+        let (h_col, rate_col) = (&primary.h[..n], &batch.rate[..n]);
+        let moves = &mut batch.moves[..n];
+        let pulse = &mut batch.pulse;
+        let (pulse_r, pulse_a, pulse_h) = (&mut pulse.r[..n], &mut pulse.a[..n], &mut pulse.h[..n]);
+        let (pulse_section, pulse_force) =
+            (&mut batch.pulse_section[..n], &mut batch.pulse_force[..n]);
+        let mut n_pulse = 0;
+        // The sections' own states walked alongside the columns (no index arithmetic and bounds
+        // check per access); the leading-edge-vortex states only when the model has them.
+        let has_lev = !state.lev.is_empty();
+        let mut lev = state.lev.chunks_exact_mut(N_LEV);
+        let sections = state
+            .stall
+            .chunks_exact_mut(N_STALL)
+            .zip(state.events.iter_mut())
+            .zip(h.deficiency.iter_mut())
+            .take(n);
+        for (i, ((xs, ev), prev_slot)) in sections.enumerate() {
+            let xl = if has_lev { lev.next() } else { None };
             let deficiency = Deficiency {
                 lift: def_l[i],
                 moment: def_m[i],
             };
             let (alpha_eff, alpha_ss, slow_down) =
                 (alpha_eff_col[i], alpha_ss_col[i], slow_down_col[i]);
-            let prev = std::mem::replace(&mut h.deficiency[i], deficiency);
+            *prev_slot = deficiency;
             moves[i] = false;
             if !active[i] {
                 ev.reverse = true;
@@ -65,23 +106,14 @@ impl Rotor {
             }
             if ev.reverse {
                 p.quasi_static_state(deficiency, 1.0, xs);
-                if !state.lev.is_empty() {
-                    p.lev_rest(&mut state.lev[i * N_LEV..(i + 1) * N_LEV]);
+                if let Some(xl) = xl {
+                    p.lev_rest(xl);
                 }
                 ev.reverse = false;
                 ev.last_alpha = alpha_eff;
                 continue;
             }
-            let mid = Deficiency {
-                lift: deficiency.lift + ratio * (deficiency.lift - prev.lift),
-                moment: deficiency.moment + ratio * (deficiency.moment - prev.moment),
-            };
-            let dsigma = speed[i] * dt / b;
-            let rate = if dsigma > 0.0 {
-                (alpha_eff - ev.last_alpha) / dsigma
-            } else {
-                0.0
-            };
+            let (dsigma, rate) = (h_col[i], rate_col[i]);
             // Events at the start of the step, with an upward crossing of α_ss located inside
             // the last step by linear interpolation (second order in the step, like the rest);
             // the pulse clock counts semichords travelled by this section.
@@ -99,21 +131,18 @@ impl Rotor {
             // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
             // (the pulse state is not touched by the pair, so the test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
-            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, slow_down);
-            h_col[i] = dsigma;
             moves[i] = true;
-            mid_col[i] = mid;
             if p.pulse_moves(xs, f_s) {
-                (pulse.r[n_pulse], pulse.a[n_pulse]) = p.pulse_rates(slow_down);
-                pulse.h[n_pulse] = dsigma;
-                batch.pulse_section[n_pulse] = i;
-                batch.pulse_force[n_pulse] = f_s;
+                // n_pulse ≤ i < n: within the columns.
+                (pulse_r[n_pulse], pulse_a[n_pulse]) = p.pulse_rates(slow_down);
+                pulse_h[n_pulse] = dsigma;
+                pulse_section[n_pulse] = i;
+                pulse_force[n_pulse] = f_s;
                 n_pulse += 1;
             }
-            if !state.lev.is_empty() {
+            if let Some(xl) = xl {
                 // A leading-edge vortex starts at the upward stall crossing (the event that
                 // disarms), with the pitch rate recorded there, as in the section model.
-                let xl = &mut state.lev[i * N_LEV..(i + 1) * N_LEV];
                 if armed && !ev.armed {
                     p.lev_onset(xl, ev.q_star);
                 }
@@ -124,9 +153,14 @@ impl Rotor {
         primary.solve(n);
         pulse.solve(n_pulse);
         batch.n_pulse = n_pulse;
+        let (moves, mid_l, mid_m) = (&batch.moves[..n], &batch.mid_l[..n], &batch.mid_m[..n]);
         for (i, xs) in state.stall.chunks_exact_mut(N_STALL).enumerate().take(n) {
             if moves[i] {
-                p.apply_primary(xs, mid_col[i], &primary.transition(i));
+                let mid = Deficiency {
+                    lift: mid_l[i],
+                    moment: mid_m[i],
+                };
+                p.apply_primary(xs, mid, &primary.transition(i));
             }
         }
         for k in 0..n_pulse {
