@@ -598,8 +598,15 @@ impl Instance {
         state.clone_from(&self.model.state);
         ws.set_elastic(&self.model.elastic);
         let clamps_before = ws.clamp_events;
-        // The scratch copy is the one the rotor steps (its own copy would be a second one).
-        let res = rotor.advance_in_place(&self.model.inputs, &mut state, h, ws);
+        // The scratch copy is the one the rotor steps (its own copy would be a second one). It
+        // equals the state of record, so where the cache holds that one's evaluation the step
+        // vouches for it; from here on the cache moves with the step.
+        let vouched = std::mem::replace(&mut self.model.record_in_cache, false);
+        let res = if vouched {
+            rotor.advance_in_place_vouched(&self.model.inputs, &mut state, h, ws)
+        } else {
+            rotor.advance_in_place(&self.model.inputs, &mut state, h, ws)
+        };
         let clamps = ws.clamp_events - clamps_before;
         match res {
             Ok(()) => {
@@ -628,6 +635,8 @@ impl Instance {
                 self.model.spare_state = std::mem::replace(&mut self.model.state, state);
                 self.model.spare_outputs = std::mem::replace(&mut self.model.outputs, out);
                 self.model.outputs_valid = true;
+                // The outputs were evaluated at the state just accepted.
+                self.model.record_in_cache = true;
                 if clamps > 0 {
                     self.logger.log(
                         fmi2Warning,
@@ -786,6 +795,7 @@ impl Instance {
         if let Some(ws) = &mut m.ws {
             ws.clamp_events = s.clamp_events;
         }
+        m.record_in_cache = false;
         m.outputs_valid = false;
         self.model = m;
         self.start_time = s.start_time;

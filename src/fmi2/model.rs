@@ -757,6 +757,12 @@ pub struct Model {
     pub outputs: RotorOutputs,
     pub outputs_valid: bool,
     pub ws: Option<Workspace>,
+    /// The workspace's cached evaluation is of `state` as it is now: `outputs` evaluated it
+    /// there (at the end of a step or on a read) and nothing was evaluated or replaced since.
+    /// The next step then vouches for its start state (`Rotor::advance_in_place_vouched`).
+    /// Set only where the outputs are evaluated at `state`; cleared wherever `state` or `ws` is
+    /// replaced, and at the start of a step (a failed step leaves the cache elsewhere).
+    pub record_in_cache: bool,
     /// Scratch state and outputs for a step (buffers reused, see `Instance::do_step`).
     pub spare_state: RotorState,
     pub spare_outputs: RotorOutputs,
@@ -788,6 +794,7 @@ impl Model {
             outputs: RotorOutputs::default(),
             outputs_valid: false,
             ws: None,
+            record_in_cache: false,
             spare_state: RotorState::default(),
             spare_outputs: RotorOutputs::default(),
             built_from: None,
@@ -823,6 +830,7 @@ impl Model {
         }
         let rotor = Rotor::new(rp, table);
         self.ws = Some(rotor.workspace());
+        self.record_in_cache = false;
         self.rotor = Some(rotor);
         self.built_from = Some(self.params.clone());
         self.outputs_valid = false;
@@ -846,6 +854,7 @@ impl Model {
         };
         ws.set_elastic(&self.elastic);
         self.state = r.initial_state(&self.inputs, time, ws);
+        self.record_in_cache = false;
         self.outputs_valid = false;
     }
 
@@ -861,6 +870,7 @@ impl Model {
                 ws.set_elastic(&self.elastic);
                 r.outputs(&self.inputs, &self.state, ws, &mut self.outputs);
                 self.outputs_valid = true;
+                self.record_in_cache = true;
             }
         }
     }

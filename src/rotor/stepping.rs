@@ -129,6 +129,35 @@ impl Rotor {
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
+        self.advance_from(inp, st, h, ws, false)
+    }
+
+    /// [`Self::advance_in_place`] for a caller that vouches that `st` is, unchanged, the state
+    /// the workspace's last evaluation was of — it read [`Self::outputs`] at `st` (with these
+    /// inputs or others) and evaluated nothing since, as the FMU does between two steps. The
+    /// step's start evaluation is then recognised in the cache by the inputs, the parameters,
+    /// the structural inputs and the state vector `x` alone, without the bitwise compare of
+    /// the stall filters, events, vortex and leading-edge-vortex states (some 5 k
+    /// instructions, 5 % of a step at 4 × 20). With a state other than the vouched one the
+    /// step is wrong unless its `x` differs (it holds the azimuth, which moves every step).
+    pub fn advance_in_place_vouched(
+        &self,
+        inp: &RotorInputs,
+        st: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+    ) -> Result<(), StepError> {
+        self.advance_from(inp, st, h, ws, true)
+    }
+
+    fn advance_from(
+        &self,
+        inp: &RotorInputs,
+        st: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+        vouched: bool,
+    ) -> Result<(), StepError> {
         let t0 = st.time;
         let n = self.substeps(inp, st, h);
         let dt = h / n as f64;
@@ -136,6 +165,8 @@ impl Rotor {
         let len = self.layout.len;
         for i in 0..n {
             let t = t0 + i as f64 * dt;
+            // Only the first internal step starts from the caller's state.
+            let vouched = vouched && i == 0;
             let same_inputs = st.history.inputs.as_ref() == Some(inp);
             let history = st.history.valid && st.history.rate.len() == len;
             // Inputs changed at this communication point: the derivative at the start with the
@@ -144,13 +175,13 @@ impl Rotor {
             // history below). Diagnostics (clamps) count only the evaluations with `inp`.
             let shifted = match st.history.inputs {
                 Some(old) if history && !same_inputs => {
-                    self.evaluate(&old, st, ws, false);
+                    self.evaluate_at(&old, st, ws, false, vouched);
                     ws.rate2.clone_from(&ws.rate);
                     true
                 }
                 _ => false,
             };
-            if self.evaluate(inp, st, ws, false) {
+            if self.evaluate_at(inp, st, ws, false, vouched) {
                 clamps += 1;
             }
             let multistep = history && same_inputs;
@@ -237,7 +268,23 @@ impl Rotor {
         ws: &mut Workspace,
         results: bool,
     ) -> bool {
-        if ws.key.matches(&self.params, inp, st, ws.elastic_generation) {
+        self.evaluate_at(inp, st, ws, results, false)
+    }
+
+    /// [`Self::evaluate`]; with `vouched` the caller vouches that `st` is the state the cache
+    /// was stored for if its `x` is (see [`Self::advance_in_place_vouched`]).
+    fn evaluate_at(
+        &self,
+        inp: &RotorInputs,
+        st: &RotorState,
+        ws: &mut Workspace,
+        results: bool,
+        vouched: bool,
+    ) -> bool {
+        if ws
+            .key
+            .matches(&self.params, inp, st, ws.elastic_generation, vouched)
+        {
             if results && ws.results_stale {
                 self.rhs_into(inp, &st.x, st, ws, false, true);
             }

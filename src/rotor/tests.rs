@@ -450,3 +450,42 @@ fn outputs_hand_over_the_results_without_changing_the_run() {
     assert!(a.sections.iter().any(|s| !s.stall_active));
     assert_eq!(format!("{a:?}"), format!("{b:?}"));
 }
+
+/// A step that vouches for its start state (`advance_in_place_vouched`, the FMU's step after
+/// reading the outputs there) is the step that compares it, bit for bit: with the outputs read
+/// every step, with the collective changed at some communication points (the shifted-history
+/// restart evaluates with the old inputs from the cache) and with the stall layer, secondary
+/// pulses, the leading-edge vortex and the convected vortex all moving.
+#[test]
+fn a_vouched_step_is_the_compared_step() {
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    let mut p = RotorParams::nasa_langley(4, 20);
+    p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
+    p.stall =
+        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
+    let r = Rotor::new(p, t);
+    let inp0 = RotorInputs::high_thrust_pitch_law();
+    let h = 2.0 * PI / inp0.omega / 90.0;
+    let (mut w1, mut w2) = (r.workspace(), r.workspace());
+    let mut s1 = r.initial_state(&inp0, 0.0, &mut w1);
+    let mut s2 = r.initial_state(&inp0, 0.0, &mut w2);
+    let (mut o1, mut o2) = (RotorOutputs::default(), RotorOutputs::default());
+    r.outputs(&inp0, &s1, &mut w1, &mut o1);
+    r.outputs(&inp0, &s2, &mut w2, &mut o2);
+    let mut inp = inp0;
+    for k in 0..270 {
+        if k % 3 == 0 {
+            inp.collective = inp0.collective + 0.01 * (0.3 * k as f64).sin();
+        }
+        r.advance_in_place(&inp, &mut s1, h, &mut w1).unwrap();
+        r.advance_in_place_vouched(&inp, &mut s2, h, &mut w2)
+            .unwrap();
+        r.outputs(&inp, &s1, &mut w1, &mut o1);
+        r.outputs(&inp, &s2, &mut w2, &mut o2);
+        assert_eq!(format!("{s1:?}"), format!("{s2:?}"), "state, step {k}");
+        assert_eq!(format!("{o1:?}"), format!("{o2:?}"), "outputs, step {k}");
+    }
+    assert!(s2.events.iter().any(|e| e.pulses > 0), "no secondary pulse");
+    assert!(s2.lev.iter().any(|&v| v != 0.0), "no leading-edge vortex");
+}

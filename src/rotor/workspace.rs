@@ -137,19 +137,23 @@ impl EvalKey {
         inp: &RotorInputs,
         st: &RotorState,
         generation: u64,
+        vouched: bool,
     ) -> bool {
         // Cheapest and most likely to differ first: x holds the azimuth, which moves with every
         // step, so a miss costs one comparison; the parameters (a few hundred numbers) last.
         // The state vectors compare bit for bit (blocks the compiler vectorises; stricter than
         // `==` only for ±0 and NaN, where an evaluation at the other bit pattern may differ).
+        // A `vouched` state (the caller knows it is the stored one if its x is:
+        // `Rotor::advance_in_place_vouched`) skips the stall-layer arrays.
         self.valid
             && self.elastic_generation == generation
             && same_bits(&self.x, &st.x)
             && self.inputs.as_ref() == Some(inp)
-            && same_bits(&self.vortex, &st.vortex)
-            && same_bits(&self.lev, &st.lev)
-            && same_bits(&self.stall, &st.stall)
-            && same_events(&self.events, &st.events)
+            && (vouched
+                || (same_bits(&self.vortex, &st.vortex)
+                    && same_bits(&self.lev, &st.lev)
+                    && same_bits(&self.stall, &st.stall)
+                    && same_events(&self.events, &st.events)))
             && self.params.as_ref() == Some(p)
     }
 
