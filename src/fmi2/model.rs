@@ -829,7 +829,11 @@ impl Model {
             rp.stall = Some(stall);
         }
         let rotor = Rotor::new(rp, table);
-        self.ws = Some(rotor.workspace());
+        // Every step vouches for its start state where it can (`record_in_cache`): the cache
+        // needs no copy of the stall-layer arrays.
+        let mut ws = rotor.workspace();
+        ws.keep_only_vouched_evaluations();
+        self.ws = Some(ws);
         self.record_in_cache = false;
         self.rotor = Some(rotor);
         self.built_from = Some(self.params.clone());

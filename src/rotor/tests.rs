@@ -467,12 +467,15 @@ fn a_vouched_step_is_the_compared_step() {
     let r = Rotor::new(p, t);
     let inp0 = RotorInputs::high_thrust_pitch_law();
     let h = 2.0 * PI / inp0.omega / 90.0;
-    let (mut w1, mut w2) = (r.workspace(), r.workspace());
+    let (mut w1, mut w2, mut w3) = (r.workspace(), r.workspace(), r.workspace());
+    w3.keep_only_vouched_evaluations();
     let mut s1 = r.initial_state(&inp0, 0.0, &mut w1);
     let mut s2 = r.initial_state(&inp0, 0.0, &mut w2);
-    let (mut o1, mut o2) = (RotorOutputs::default(), RotorOutputs::default());
-    r.outputs(&inp0, &s1, &mut w1, &mut o1);
-    r.outputs(&inp0, &s2, &mut w2, &mut o2);
+    let mut s3 = r.initial_state(&inp0, 0.0, &mut w3);
+    let mut o = [(); 3].map(|_| RotorOutputs::default());
+    r.outputs(&inp0, &s1, &mut w1, &mut o[0]);
+    r.outputs(&inp0, &s2, &mut w2, &mut o[1]);
+    r.outputs(&inp0, &s3, &mut w3, &mut o[2]);
     let mut inp = inp0;
     for k in 0..270 {
         if k % 3 == 0 {
@@ -481,11 +484,61 @@ fn a_vouched_step_is_the_compared_step() {
         r.advance_in_place(&inp, &mut s1, h, &mut w1).unwrap();
         r.advance_in_place_vouched(&inp, &mut s2, h, &mut w2)
             .unwrap();
-        r.outputs(&inp, &s1, &mut w1, &mut o1);
-        r.outputs(&inp, &s2, &mut w2, &mut o2);
-        assert_eq!(format!("{s1:?}"), format!("{s2:?}"), "state, step {k}");
-        assert_eq!(format!("{o1:?}"), format!("{o2:?}"), "outputs, step {k}");
+        r.advance_in_place_vouched(&inp, &mut s3, h, &mut w3)
+            .unwrap();
+        r.outputs(&inp, &s1, &mut w1, &mut o[0]);
+        r.outputs(&inp, &s2, &mut w2, &mut o[1]);
+        r.outputs(&inp, &s3, &mut w3, &mut o[2]);
+        for (s, out, name) in [
+            (&s2, &o[1], "vouched"),
+            (&s3, &o[2], "vouched, light cache"),
+        ] {
+            assert_eq!(
+                format!("{s1:?}"),
+                format!("{s:?}"),
+                "{name}: state, step {k}"
+            );
+            assert_eq!(
+                format!("{:?}", o[0]),
+                format!("{out:?}"),
+                "{name}: outputs, step {k}"
+            );
+        }
     }
     assert!(s2.events.iter().any(|e| e.pulses > 0), "no secondary pulse");
     assert!(s2.lev.iter().any(|&v| v != 0.0), "no leading-edge vortex");
+}
+
+/// A cache that keeps no stall-layer arrays (`keep_only_vouched_evaluations`) never takes a
+/// state whose x matches for the stored one when nobody vouched for it: with a stall filter
+/// moved and x unchanged, the outputs are those of the moved state (a fresh workspace's), not
+/// the cached ones.
+#[test]
+fn a_light_cache_evaluates_an_unvouched_state_again() {
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    let mut p = RotorParams::nasa_langley(4, 20);
+    p.stall =
+        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
+    let r = Rotor::new(p, t);
+    let inp = RotorInputs::high_thrust_pitch_law();
+    let mut ws = r.workspace();
+    ws.keep_only_vouched_evaluations();
+    let mut s = r.initial_state(&inp, 0.0, &mut ws);
+    let h = 2.0 * PI / inp.omega / 90.0;
+    for _ in 0..30 {
+        r.advance_in_place(&inp, &mut s, h, &mut ws).unwrap();
+    }
+    let (mut before, mut after, mut fresh) = (
+        RotorOutputs::default(),
+        RotorOutputs::default(),
+        RotorOutputs::default(),
+    );
+    r.outputs(&inp, &s, &mut ws, &mut before);
+    s.stall[0] += 0.05; // Γ_L of the first section
+    r.outputs(&inp, &s, &mut ws, &mut after);
+    r.outputs(&inp, &s, &mut r.workspace(), &mut fresh);
+    assert_ne!(before.sections[0].coeffs.cl, after.sections[0].coeffs.cl);
+    assert_eq!(after.sections[0].coeffs.cl, fresh.sections[0].coeffs.cl);
+    assert_eq!(after.totals.thrust, fresh.totals.thrust);
 }

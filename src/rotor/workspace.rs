@@ -55,6 +55,10 @@ pub(super) struct EvalKey {
     pub(super) elastic_generation: u64,
     pub(super) clamped: bool,
     pub(super) totals: RotorTotals,
+    /// Keep no copy of the stall-layer arrays (`Workspace::keep_only_vouched_evaluations`);
+    /// `arrays` says whether the stored key has them.
+    pub(super) light: bool,
+    pub(super) arrays: bool,
 }
 
 /// Bitwise equality of two event arrays, field by field without a branch per field (the derived
@@ -150,7 +154,8 @@ impl EvalKey {
             && same_bits(&self.x, &st.x)
             && self.inputs.as_ref() == Some(inp)
             && (vouched
-                || (same_bits(&self.vortex, &st.vortex)
+                || (self.arrays
+                    && same_bits(&self.vortex, &st.vortex)
                     && same_bits(&self.lev, &st.lev)
                     && same_bits(&self.stall, &st.stall)
                     && same_events(&self.events, &st.events)))
@@ -171,14 +176,27 @@ impl EvalKey {
         self.inputs = Some(*inp);
         self.elastic_generation = generation;
         self.x.clone_from(&st.x);
-        self.stall.clone_from(&st.stall);
-        self.events.clone_from(&st.events);
-        self.vortex.clone_from(&st.vortex);
-        self.lev.clone_from(&st.lev);
+        self.arrays = !self.light;
+        if self.arrays {
+            self.stall.clone_from(&st.stall);
+            self.events.clone_from(&st.events);
+            self.vortex.clone_from(&st.vortex);
+            self.lev.clone_from(&st.lev);
+        }
     }
 }
 
 impl Workspace {
+    /// For a caller that starts every step from the state it last read the outputs at, and says
+    /// so ([`Rotor::advance_in_place_vouched`], as the FMU does): the evaluation cache then
+    /// keeps no copy of the stall filters, events and vortex states (10 kB at 4 × 20, copied
+    /// at every evaluation), and only vouched steps find their start evaluation in it; any
+    /// other evaluation evaluates again (the same bits, one evaluation more).
+    pub fn keep_only_vouched_evaluations(&mut self) {
+        self.key.light = true;
+        self.key.valid = false;
+    }
+
     /// Sets the per-section structural inputs (lengths Q·K, or empty for rigid blades).
     pub fn set_elastic(&mut self, e: &ElasticInputs) {
         if &self.elastic != e {
