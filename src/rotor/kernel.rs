@@ -231,37 +231,58 @@ impl Rotor {
         self.angle_lanes(frame, m, lanes);
         self.lookup_lanes(m, lanes);
         self.coefficient_lanes(st, m, lanes);
-        // The totals in segment order (the sum's rounding as before), the columns the rest of
-        // the step reads, then (for the outputs) the results.
+        // The totals in segment order (the sum's rounding as before).
         for j in 0..m {
             let k = j0 + j;
-            let i = q * nk + k;
             let load = loads::SectionLoad {
                 f_normal: lanes.f_normal[j],
                 f_inplane: lanes.f_inplane[j],
                 m_pitch: lanes.m_pitch[j],
             };
             totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
-            // The stall layer's deficiency, α_ss and slow-down only where it is active
-            // (elsewhere they keep the section's last stall-layer values, which nothing reads
-            // there).
-            let rec = &mut lanes.record;
+        }
+        // The columns the rest of the step reads, a loop per column (copies and selects that
+        // vectorise; inside the totals' loop they were stored one section at a time). The stall
+        // layer's deficiency, α_ss and slow-down only where it is active (elsewhere they keep
+        // the section's last stall-layer values, which nothing reads there).
+        let i0 = q * nk + j0;
+        let rec = &mut lanes.record;
+        let on = &lanes.stall[..m];
+        rec.f_normal[i0..i0 + m].copy_from_slice(&lanes.f_normal[..m]);
+        rec.stall_active[i0..i0 + m].copy_from_slice(on);
+        rec.speed[i0..i0 + m].copy_from_slice(&lanes.speed[..m]);
+        rec.ur[i0..i0 + m].copy_from_slice(&lanes.ur[..m]);
+        let select = |dst: &mut [f64], when: &[bool], a: &[f64], b: &[f64]| {
+            for (((d, &w), &x), &y) in dst.iter_mut().zip(when).zip(a).zip(b) {
+                *d = if w { x } else { y };
+            }
+        };
+        let alpha_eff = &mut rec.alpha_eff[i0..i0 + m];
+        select(alpha_eff, on, &lanes.a_eff[..m], &lanes.alpha[..m]);
+        for (col, lane) in [
+            (&mut rec.def_l, &lanes.def_l),
+            (&mut rec.def_m, &lanes.def_m),
+            (&mut rec.alpha_ss, &lanes.alpha_ss),
+            (&mut rec.slow_down, &lanes.slow_down),
+        ] {
+            for ((d, &w), &x) in col[i0..i0 + m].iter_mut().zip(on).zip(&lane[..m]) {
+                *d = if w { x } else { *d };
+            }
+        }
+        if !results {
+            return;
+        }
+        // The results, for the outputs.
+        for j in 0..m {
+            let i = i0 + j;
+            let rec = &lanes.record;
             let on = lanes.stall[j];
-            let alpha_eff = if on { lanes.a_eff[j] } else { lanes.alpha[j] };
-            rec.f_normal[i] = load.f_normal;
-            rec.stall_active[i] = on;
-            rec.speed[i] = lanes.speed[j];
-            rec.ur[i] = lanes.ur[j];
-            rec.alpha_eff[i] = alpha_eff;
-            if on {
-                rec.def_l[i] = lanes.def_l[j];
-                rec.def_m[i] = lanes.def_m[j];
-                rec.alpha_ss[i] = lanes.alpha_ss[j];
-                rec.slow_down[i] = lanes.slow_down[j];
-            }
-            if !results {
-                continue;
-            }
+            let load = loads::SectionLoad {
+                f_normal: lanes.f_normal[j],
+                f_inplane: lanes.f_inplane[j],
+                m_pitch: lanes.m_pitch[j],
+            };
+            let alpha_eff = rec.alpha_eff[i];
             sections[i] = SectionResult {
                 kin: SectionKinematics {
                     ut: lanes.ut[j],
