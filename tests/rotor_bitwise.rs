@@ -102,7 +102,7 @@ impl Record {
         }
         if sections {
             for (i, s) in o.sections.iter().enumerate() {
-                self.section(step, i, s);
+                self.section(step, i, &s);
             }
         }
     }

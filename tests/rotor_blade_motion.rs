@@ -185,7 +185,7 @@ fn structural_inputs_enter_as_rigid_motion() {
     let worst = oa
         .sections
         .iter()
-        .zip(&ob.sections)
+        .zip(ob.sections.iter())
         .map(|(a, b)| (a.load.f_normal - b.load.f_normal).abs())
         .fold(0.0, f64::max);
     println!(
@@ -227,7 +227,7 @@ fn structural_inputs_enter_as_rigid_motion() {
     let worst = of
         .sections
         .iter()
-        .zip(&or.sections)
+        .zip(or.sections.iter())
         .map(|(a, b)| (a.coeffs.cl - b.coeffs.cl).abs())
         .fold(0.0, f64::max);
     println!("flap motion as v_normal: worst CL difference {worst:.2e}");

@@ -491,7 +491,7 @@ fn retreating_blade_stall() {
         r.advance(&inp, &mut s, rev / n as f64, &mut ws).unwrap();
         if k >= 4 * n {
             r.outputs(&inp, &s, &mut ws, &mut out);
-            let sec = out.sections[j];
+            let sec = out.sections.get(j);
             hist.push((out.azimuth, sec.alpha_eff, sec.coeffs.cl, sec.coeffs.cm));
         }
     }

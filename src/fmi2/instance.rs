@@ -613,14 +613,16 @@ impl Instance {
                 // Never a NaN or infinite output: check them before accepting the step.
                 let mut out = std::mem::take(&mut self.model.spare_outputs);
                 rotor.outputs(&self.model.inputs, &state, ws, &mut out);
-                let bad = out.sections.iter().any(|s| {
-                    !(s.coeffs.cl.is_finite()
-                        && s.coeffs.cm.is_finite()
-                        && s.load.f_normal.is_finite()
-                        && s.load.f_inplane.is_finite())
-                }) || !(out.totals.thrust.is_finite()
-                    && out.ct.is_finite()
-                    && out.totals.torque.is_finite());
+                // A column at a time, without a branch per value (the scan vectorises).
+                let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+                let s = &out.sections;
+                let bad = !(finite(&s.cl)
+                    && finite(&s.cm)
+                    && finite(&s.f_normal)
+                    && finite(&s.f_inplane))
+                    || !(out.totals.thrust.is_finite()
+                        && out.ct.is_finite()
+                        && out.totals.torque.is_finite());
                 if bad {
                     self.model.spare_state = state;
                     self.model.spare_outputs = out;

@@ -393,17 +393,17 @@ impl SectionQty {
         }
     }
     pub fn get(self, o: &RotorOutputs, i: usize) -> f64 {
-        let s = &o.sections[i];
+        let s = &o.sections;
         match self {
-            SectionQty::Cl => s.coeffs.cl,
-            SectionQty::Cd => s.coeffs.cd,
-            SectionQty::Cm => s.coeffs.cm,
-            SectionQty::Alpha => s.kin.alpha,
-            SectionQty::FNormal => s.load.f_normal,
-            SectionQty::FInplane => s.load.f_inplane,
-            SectionQty::MPitch => s.load.m_pitch,
-            SectionQty::Sweep => s.kin.sweep(),
-            SectionQty::Mach => s.kin.mach,
+            SectionQty::Cl => s.cl[i],
+            SectionQty::Cd => s.cd[i],
+            SectionQty::Cm => s.cm[i],
+            SectionQty::Alpha => s.alpha[i],
+            SectionQty::FNormal => s.f_normal[i],
+            SectionQty::FInplane => s.f_inplane[i],
+            SectionQty::MPitch => s.m_pitch[i],
+            SectionQty::Sweep => s.get(i).kin.sweep(),
+            SectionQty::Mach => s.mach[i],
         }
     }
 }

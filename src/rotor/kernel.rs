@@ -23,11 +23,11 @@ use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
 use super::stall_layer;
-use super::state::{SectionResult, StallView};
+use super::state::{SectionOutputs, StallView};
 use crate::airfoil::{wrap_angle, Coeffs};
 use crate::rotor::inflow::InflowModel;
 use crate::section;
-use crate::section::stall::{Deficiency, N_LEV, N_STALL};
+use crate::section::stall::{N_LEV, N_STALL};
 use multiversion::multiversion;
 use std::f64::consts::PI;
 
@@ -103,7 +103,7 @@ pub(super) fn eval_sections(
     x: &[f64],
     st: StallView,
     elastic: &ElasticInputs,
-    sections: &mut [SectionResult],
+    sections: &mut SectionOutputs,
     lanes: &mut Lanes,
 ) -> RotorTotals {
     rotor.eval_sections_lanes(inp, x, st, elastic, sections, lanes, true)
@@ -121,7 +121,7 @@ impl Rotor {
         x: &[f64],
         st: StallView,
         elastic: &ElasticInputs,
-        sections: &mut [SectionResult],
+        sections: &mut SectionOutputs,
         lanes: &mut Lanes,
         results: bool,
     ) -> RotorTotals {
@@ -198,7 +198,7 @@ impl Rotor {
     fn eval_run<const M: usize>(
         &self,
         run: &Run,
-        sections: &mut [SectionResult],
+        sections: &mut SectionOutputs,
         lanes: &mut Lanes,
         totals: &mut RotorTotals,
     ) {
@@ -272,45 +272,41 @@ impl Rotor {
         if !results {
             return;
         }
-        // The results, for the outputs.
-        for j in 0..m {
-            let i = i0 + j;
-            let rec = &lanes.record;
-            let on = lanes.stall[j];
-            let load = loads::SectionLoad {
-                f_normal: lanes.f_normal[j],
-                f_inplane: lanes.f_inplane[j],
-                m_pitch: lanes.m_pitch[j],
-            };
-            let alpha_eff = rec.alpha_eff[i];
-            sections[i] = SectionResult {
-                kin: SectionKinematics {
-                    ut: lanes.ut[j],
-                    up: lanes.up[j],
-                    ur: lanes.ur[j],
-                    speed: lanes.speed[j],
-                    phi: lanes.phi[j],
-                    theta: lanes.theta[j],
-                    theta_dot: lanes.theta_dot[j],
-                    alpha: lanes.alpha[j],
-                    mach: lanes.mach[j],
-                },
-                coeffs: Coeffs {
-                    cl: lanes.cl[j],
-                    cd: lanes.cd[j],
-                    cm: lanes.cm[j],
-                },
-                load,
-                alpha_eff,
-                deficiency: Deficiency {
-                    lift: rec.def_l[i],
-                    moment: rec.def_m[i],
-                },
-                stall_active: on,
-                alpha_ss: rec.alpha_ss[i],
-                slow_down: rec.slow_down[i],
-            };
+        // The results, for the outputs: a copy per column.
+        let r = i0..i0 + m;
+        let s = sections;
+        for (dst, src) in [
+            (&mut s.ut, &lanes.ut),
+            (&mut s.up, &lanes.up),
+            (&mut s.ur, &lanes.ur),
+            (&mut s.speed, &lanes.speed),
+            (&mut s.phi, &lanes.phi),
+            (&mut s.theta, &lanes.theta),
+            (&mut s.theta_dot, &lanes.theta_dot),
+            (&mut s.alpha, &lanes.alpha),
+            (&mut s.mach, &lanes.mach),
+            (&mut s.cl, &lanes.cl),
+            (&mut s.cd, &lanes.cd),
+            (&mut s.cm, &lanes.cm),
+            (&mut s.f_normal, &lanes.f_normal),
+            (&mut s.f_inplane, &lanes.f_inplane),
+            (&mut s.m_pitch, &lanes.m_pitch),
+        ] {
+            dst[r.clone()].copy_from_slice(&src[..m]);
         }
+        // The stall layer's from the columns just written (outside the layer: the section's
+        // last stall-layer values).
+        let rec = &lanes.record;
+        for (dst, src) in [
+            (&mut s.alpha_eff, &rec.alpha_eff),
+            (&mut s.def_l, &rec.def_l),
+            (&mut s.def_m, &rec.def_m),
+            (&mut s.alpha_ss, &rec.alpha_ss),
+            (&mut s.slow_down, &rec.slow_down),
+        ] {
+            dst[r.clone()].copy_from_slice(&src[r.clone()]);
+        }
+        s.stall_active[r.clone()].copy_from_slice(&rec.stall_active[r]);
     }
 
     /// Induced velocity at the run's segments from the blade factors w ([`Self::blade_weights`]):

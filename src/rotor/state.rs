@@ -1,6 +1,7 @@
 //! The rotor's state of record ([`RotorState`]: time, the flat state vector, the stall filters
 //! and events, the vortex field and the integrator history) and what one evaluation yields
-//! ([`SectionResult`] per section, [`RotorOutputs`] for the rotor), and the step error.
+//! ([`SectionOutputs`], a column per quantity over the sections, [`SectionResult`] one section's
+//! row of them, [`RotorOutputs`] for the rotor), and the step error.
 
 use super::kinematics::{RotorInputs, SectionKinematics};
 use super::loads::{RotorTotals, SectionLoad};
@@ -141,6 +142,82 @@ pub struct SectionResult {
     pub slow_down: f64,
 }
 
+/// Declares [`SectionOutputs`]: one column per quantity of a [`SectionResult`], named after the
+/// field it holds, with the path of that field (so `resize` and `get` name every column once).
+macro_rules! section_columns {
+    ($($col:ident: $ty:ty = $($path:ident).+;)+) => {
+        /// The results of one evaluation at every section, a column per quantity (index q·K + j,
+        /// as the sections). The kernel writes its lanes into them a column at a time (copies
+        /// that vectorise; the 168-byte [`SectionResult`] of every section was written field by
+        /// field); [`SectionOutputs::get`] assembles one section's [`SectionResult`].
+        #[derive(Debug, Clone, PartialEq, Default)]
+        pub struct SectionOutputs {
+            $(pub $col: Vec<$ty>,)+
+        }
+
+        impl SectionOutputs {
+            /// Columns of `n` sections (new sections are zero, as a new workspace's).
+            pub fn resize(&mut self, n: usize) {
+                $(self.$col.resize(n, <$ty>::default());)+
+            }
+
+            /// Section `i`'s results.
+            pub fn get(&self, i: usize) -> SectionResult {
+                let mut r = SectionResult::default();
+                $(r.$($path).+ = self.$col[i];)+
+                r
+            }
+        }
+    };
+}
+
+section_columns! {
+    ut: f64 = kin.ut;
+    up: f64 = kin.up;
+    ur: f64 = kin.ur;
+    speed: f64 = kin.speed;
+    phi: f64 = kin.phi;
+    theta: f64 = kin.theta;
+    theta_dot: f64 = kin.theta_dot;
+    alpha: f64 = kin.alpha;
+    mach: f64 = kin.mach;
+    cl: f64 = coeffs.cl;
+    cd: f64 = coeffs.cd;
+    cm: f64 = coeffs.cm;
+    f_normal: f64 = load.f_normal;
+    f_inplane: f64 = load.f_inplane;
+    m_pitch: f64 = load.m_pitch;
+    alpha_eff: f64 = alpha_eff;
+    def_l: f64 = deficiency.lift;
+    def_m: f64 = deficiency.moment;
+    stall_active: bool = stall_active;
+    alpha_ss: f64 = alpha_ss;
+    slow_down: f64 = slow_down;
+}
+
+impl SectionOutputs {
+    /// Columns of `n` sections.
+    pub fn with_len(n: usize) -> SectionOutputs {
+        let mut s = SectionOutputs::default();
+        s.resize(n);
+        s
+    }
+
+    /// Number of sections.
+    pub fn len(&self) -> usize {
+        self.cl.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.cl.is_empty()
+    }
+
+    /// Every section's results in order.
+    pub fn iter(&self) -> impl ExactSizeIterator<Item = SectionResult> + '_ {
+        (0..self.len()).map(|i| self.get(i))
+    }
+}
+
 /// Outputs of the rotor at one instant. Per-section arrays are indexed q·K + j (blade-major).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RotorOutputs {
@@ -155,7 +232,8 @@ pub struct RotorOutputs {
     pub azimuth: f64,
     /// Inflow states nondimensionalised by ΩR (α_j^r, β_j^r; λ_0, λ_s, λ_c; or λ).
     pub inflow_states: Vec<f64>,
-    pub sections: Vec<SectionResult>,
+    /// Per-section results, a column per quantity.
+    pub sections: SectionOutputs,
     /// Flap angle β_q per blade (rad, up; empty for rigid blades).
     pub flap: Vec<f64>,
     /// Moments transmitted to the hub (N m): roll positive for more lift on the advancing

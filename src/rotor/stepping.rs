@@ -9,7 +9,7 @@ use super::lanes::Lanes;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::ElasticInputs;
-use super::state::{RotorOutputs, RotorState, SectionResult, StallView, StepError};
+use super::state::{RotorOutputs, RotorState, SectionOutputs, StallView, StepError};
 use super::workspace::{InflowScratch, Workspace};
 use multiversion::multiversion;
 use std::f64::consts::PI;
@@ -26,7 +26,7 @@ pub(super) fn rhs(
     st: StallView,
     elastic: &ElasticInputs,
     dx: &mut [f64],
-    sections: &mut [SectionResult],
+    sections: &mut SectionOutputs,
     lanes: &mut Lanes,
     scratch: &mut InflowScratch,
     results: bool,
@@ -367,9 +367,7 @@ impl Rotor {
         // becomes the workspace's, which the next evaluation with results overwrites whole. The
         // rest of a step reads the kernel's own columns of the evaluation (`Lanes::record`).
         if out.sections.len() != ws.sections.len() {
-            out.sections.clear();
-            out.sections
-                .resize(ws.sections.len(), SectionResult::default());
+            out.sections.resize(ws.sections.len());
         }
         std::mem::swap(&mut out.sections, &mut ws.sections);
         ws.results_stale = true;

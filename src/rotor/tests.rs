@@ -67,7 +67,7 @@ fn unsteady_increments_follow_the_section_theory() {
     let mut off = RotorOutputs::default();
     rotor.outputs(&inp, &st, &mut ws, &mut off);
     let b = 0.5 * rotor.params.geometry.chord;
-    for (i, (a, q)) in on.sections.iter().zip(&off.sections).enumerate() {
+    for (i, (a, q)) in on.sections.iter().zip(off.sections.iter()).enumerate() {
         let psi = st.x[0] + 2.0 * PI * (i / 10) as f64 / 4.0;
         let u = a.kin.speed;
         let rate = b / u * inp.omega * inp.cyclic_sin * psi.cos();
@@ -359,7 +359,7 @@ fn kernel_versions_agree_bitwise() {
         );
         // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
         assert_eq!(format!("{ta:?}"), format!("{tb:?}"), "{segments} segments");
-        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        for (i, (x, y)) in a.iter().zip(b.iter()).enumerate() {
             assert_eq!(
                 format!("{x:?}"),
                 format!("{y:?}"),
@@ -538,7 +538,7 @@ fn a_light_cache_evaluates_an_unvouched_state_again() {
     s.stall[0] += 0.05; // Γ_L of the first section
     r.outputs(&inp, &s, &mut ws, &mut after);
     r.outputs(&inp, &s, &mut r.workspace(), &mut fresh);
-    assert_ne!(before.sections[0].coeffs.cl, after.sections[0].coeffs.cl);
-    assert_eq!(after.sections[0].coeffs.cl, fresh.sections[0].coeffs.cl);
+    assert_ne!(before.sections.cl[0], after.sections.cl[0]);
+    assert_eq!(after.sections.cl[0], fresh.sections.cl[0]);
     assert_eq!(after.totals.thrust, fresh.totals.thrust);
 }

@@ -9,13 +9,13 @@ use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::{ElasticInputs, RotorParams};
 use super::stall_batch::StallBatch;
-use super::state::{RotorState, SectionResult};
+use super::state::{RotorState, SectionOutputs};
 use crate::section::stall::StallEvents;
 
 /// Scratch space for a rotor: RK4 stages and the per-section results of the last evaluation.
 #[derive(Debug, Clone)]
 pub struct Workspace {
-    pub(super) sections: Vec<SectionResult>,
+    pub(super) sections: SectionOutputs,
     /// `sections` do not hold the cached evaluation's results: they went to the caller's outputs
     /// ([`Rotor::outputs`] hands them over), or the evaluation (a step's) did not write them.
     pub(super) results_stale: bool,
@@ -217,7 +217,7 @@ impl Rotor {
     pub fn workspace(&self) -> Workspace {
         let n = self.params.geometry.n_blades * self.params.geometry.n_segments;
         Workspace {
-            sections: vec![SectionResult::default(); n],
+            sections: SectionOutputs::with_len(n),
             results_stale: false,
             lanes: Box::default(),
             rate: vec![0.0; self.layout.len],
