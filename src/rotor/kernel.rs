@@ -241,72 +241,12 @@ impl Rotor {
             };
             totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
         }
-        // The columns the rest of the step reads, a loop per column (copies and selects that
-        // vectorise; inside the totals' loop they were stored one section at a time). The stall
-        // layer's deficiency, α_ss and slow-down only where it is active (elsewhere they keep
-        // the section's last stall-layer values, which nothing reads there).
+        // The columns the rest of the step reads, then (for the outputs) the results.
         let i0 = q * nk + j0;
-        let rec = &mut lanes.record;
-        let on = &lanes.stall[..m];
-        rec.f_normal[i0..i0 + m].copy_from_slice(&lanes.f_normal[..m]);
-        rec.stall_active[i0..i0 + m].copy_from_slice(on);
-        rec.speed[i0..i0 + m].copy_from_slice(&lanes.speed[..m]);
-        rec.ur[i0..i0 + m].copy_from_slice(&lanes.ur[..m]);
-        let select = |dst: &mut [f64], when: &[bool], a: &[f64], b: &[f64]| {
-            for (((d, &w), &x), &y) in dst.iter_mut().zip(when).zip(a).zip(b) {
-                *d = if w { x } else { y };
-            }
-        };
-        let alpha_eff = &mut rec.alpha_eff[i0..i0 + m];
-        select(alpha_eff, on, &lanes.a_eff[..m], &lanes.alpha[..m]);
-        for (col, lane) in [
-            (&mut rec.def_l, &lanes.def_l),
-            (&mut rec.def_m, &lanes.def_m),
-            (&mut rec.alpha_ss, &lanes.alpha_ss),
-            (&mut rec.slow_down, &lanes.slow_down),
-        ] {
-            for ((d, &w), &x) in col[i0..i0 + m].iter_mut().zip(on).zip(&lane[..m]) {
-                *d = if w { x } else { *d };
-            }
+        lanes.record_run(i0, m);
+        if results {
+            lanes.results_into(sections, i0, m);
         }
-        if !results {
-            return;
-        }
-        // The results, for the outputs: a copy per column.
-        let r = i0..i0 + m;
-        let s = sections;
-        for (dst, src) in [
-            (&mut s.ut, &lanes.ut),
-            (&mut s.up, &lanes.up),
-            (&mut s.ur, &lanes.ur),
-            (&mut s.speed, &lanes.speed),
-            (&mut s.phi, &lanes.phi),
-            (&mut s.theta, &lanes.theta),
-            (&mut s.theta_dot, &lanes.theta_dot),
-            (&mut s.alpha, &lanes.alpha),
-            (&mut s.mach, &lanes.mach),
-            (&mut s.cl, &lanes.cl),
-            (&mut s.cd, &lanes.cd),
-            (&mut s.cm, &lanes.cm),
-            (&mut s.f_normal, &lanes.f_normal),
-            (&mut s.f_inplane, &lanes.f_inplane),
-            (&mut s.m_pitch, &lanes.m_pitch),
-        ] {
-            dst[r.clone()].copy_from_slice(&src[..m]);
-        }
-        // The stall layer's from the columns just written (outside the layer: the section's
-        // last stall-layer values).
-        let rec = &lanes.record;
-        for (dst, src) in [
-            (&mut s.alpha_eff, &rec.alpha_eff),
-            (&mut s.def_l, &rec.def_l),
-            (&mut s.def_m, &rec.def_m),
-            (&mut s.alpha_ss, &rec.alpha_ss),
-            (&mut s.slow_down, &rec.slow_down),
-        ] {
-            dst[r.clone()].copy_from_slice(&src[r.clone()]);
-        }
-        s.stall_active[r.clone()].copy_from_slice(&rec.stall_active[r]);
     }
 
     /// Induced velocity at the run's segments from the blade factors w ([`Self::blade_weights`]):

@@ -2,8 +2,10 @@
 //! a structure of arrays, the scratch every pass of `kernel` reads and writes; each blade's
 //! harmonics cos/sin(mψ_q) of the evaluation, which the Peters–He forcing reads after the kernel;
 //! and, per section, the columns of the evaluation that the rest of the step reads
-//! ([`SectionColumns`]). The workspace holds them.
+//! ([`SectionColumns`]), and how a run's lanes go into those and into the outputs' columns
+//! ([`Lanes::record_run`], [`Lanes::results_into`]). The workspace holds them.
 
+use super::state::SectionOutputs;
 use crate::airfoil::MachSlot;
 
 /// Sections evaluated together (a run of one blade's sections; a blade of more segments is
@@ -173,5 +175,75 @@ impl Default for Lanes {
             f_inplane: Z,
             m_pitch: Z,
         }
+    }
+}
+
+impl Lanes {
+    /// The run's columns that the rest of the step reads into the per-section record (sections
+    /// i0.., lane j = section i0 + j), a loop per column: copies and selects that vectorise
+    /// (stored one section at a time inside the totals' loop they were some 3 k instructions of
+    /// a step). The stall layer's deficiency, α_ss and slow-down only where it is active
+    /// (elsewhere they keep the section's last stall-layer values, which nothing reads there).
+    #[inline(always)]
+    pub(super) fn record_run(&mut self, i0: usize, m: usize) {
+        let r = i0..i0 + m;
+        let rec = &mut self.record;
+        let on = &self.stall[..m];
+        rec.f_normal[r.clone()].copy_from_slice(&self.f_normal[..m]);
+        rec.stall_active[r.clone()].copy_from_slice(on);
+        rec.speed[r.clone()].copy_from_slice(&self.speed[..m]);
+        rec.ur[r.clone()].copy_from_slice(&self.ur[..m]);
+        let lanes = on.iter().zip(&self.a_eff[..m]).zip(&self.alpha[..m]);
+        for (d, ((&w, &a_eff), &alpha)) in rec.alpha_eff[r.clone()].iter_mut().zip(lanes) {
+            *d = if w { a_eff } else { alpha };
+        }
+        for (col, lane) in [
+            (&mut rec.def_l, &self.def_l),
+            (&mut rec.def_m, &self.def_m),
+            (&mut rec.alpha_ss, &self.alpha_ss),
+            (&mut rec.slow_down, &self.slow_down),
+        ] {
+            for ((d, &w), &x) in col[r.clone()].iter_mut().zip(on).zip(&lane[..m]) {
+                *d = if w { x } else { *d };
+            }
+        }
+    }
+
+    /// The run's results into the outputs' columns, a copy per column (after
+    /// [`Self::record_run`]: the stall layer's quantities come from the record, so that a section
+    /// outside the layer reports its last stall-layer values).
+    #[inline(always)]
+    pub(super) fn results_into(&self, s: &mut SectionOutputs, i0: usize, m: usize) {
+        let r = i0..i0 + m;
+        for (dst, src) in [
+            (&mut s.ut, &self.ut),
+            (&mut s.up, &self.up),
+            (&mut s.ur, &self.ur),
+            (&mut s.speed, &self.speed),
+            (&mut s.phi, &self.phi),
+            (&mut s.theta, &self.theta),
+            (&mut s.theta_dot, &self.theta_dot),
+            (&mut s.alpha, &self.alpha),
+            (&mut s.mach, &self.mach),
+            (&mut s.cl, &self.cl),
+            (&mut s.cd, &self.cd),
+            (&mut s.cm, &self.cm),
+            (&mut s.f_normal, &self.f_normal),
+            (&mut s.f_inplane, &self.f_inplane),
+            (&mut s.m_pitch, &self.m_pitch),
+        ] {
+            dst[r.clone()].copy_from_slice(&src[..m]);
+        }
+        let rec = &self.record;
+        for (dst, src) in [
+            (&mut s.alpha_eff, &rec.alpha_eff),
+            (&mut s.def_l, &rec.def_l),
+            (&mut s.def_m, &rec.def_m),
+            (&mut s.alpha_ss, &rec.alpha_ss),
+            (&mut s.slow_down, &rec.slow_down),
+        ] {
+            dst[r.clone()].copy_from_slice(&src[r.clone()]);
+        }
+        s.stall_active[r.clone()].copy_from_slice(&rec.stall_active[r]);
     }
 }
