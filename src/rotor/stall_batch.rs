@@ -17,7 +17,7 @@
 //! only overwrites them (no allocation per step).
 
 use super::lane_math::{self, EXP_LIMIT, TRIG_LIMIT};
-use crate::section::stall::{StallParams, Transition, CRITICAL_BAND};
+use crate::section::stall::{Deficiency, Transition, CRITICAL_BAND};
 
 /// The transition requests of one filter kind as columns: the coefficients r, a and the step
 /// h (semichords) of each request, and after [`Requests::solve`] the entries of exp(M h),
@@ -83,14 +83,7 @@ pub struct StallBatch {
     /// deficiency it moves towards.
     pub(super) primary: Requests,
     pub(super) moves: Vec<bool>,
-    pub(super) mid_l: Vec<f64>,
-    pub(super) mid_m: Vec<f64>,
-    /// Per section: the reduced rate of α_eff over the last step, and the last step's α_eff and
-    /// deficiency gathered from the section states (the inputs of [`step_rates`]).
-    pub(super) rate: Vec<f64>,
-    pub(super) last_alpha: Vec<f64>,
-    pub(super) prev_l: Vec<f64>,
-    pub(super) prev_m: Vec<f64>,
+    pub(super) mid: Vec<Deficiency>,
     /// The pulse filters that move this step, compacted: their sections, mean forcings and
     /// requests (the first `n_pulse` entries).
     pub(super) pulse: Requests,
@@ -114,12 +107,7 @@ impl StallBatch {
         StallBatch {
             primary: Requests::with_len(n),
             moves: vec![false; n],
-            mid_l: vec![0.0; n],
-            mid_m: vec![0.0; n],
-            rate: vec![0.0; n],
-            last_alpha: vec![0.0; n],
-            prev_l: vec![0.0; n],
-            prev_m: vec![0.0; n],
+            mid: vec![Deficiency::default(); n],
             pulse: Requests::with_len(n),
             pulse_section: vec![0; n],
             pulse_force: vec![0.0; n],
@@ -181,70 +169,6 @@ fn transition_lane<const HYPERBOLIC: bool>(r: f64, a: f64, h: f64) -> [f64; 4] {
         Transition::IDENTITY.0
     } else {
         m
-    }
-}
-
-/// The columns [`step_rates`] reads, all of the rotor's sections: whether each is in the
-/// stall layer, its speed U, its deficiencies now and at the last step, its α_eff now and at
-/// the last step, and its filter slow-down.
-pub(super) struct StepColumns<'a> {
-    pub(super) active: &'a [bool],
-    pub(super) speed: &'a [f64],
-    pub(super) def_l: &'a [f64],
-    pub(super) def_m: &'a [f64],
-    pub(super) alpha_eff: &'a [f64],
-    pub(super) slow_down: &'a [f64],
-    pub(super) prev_l: &'a [f64],
-    pub(super) prev_m: &'a [f64],
-    pub(super) last_alpha: &'a [f64],
-}
-
-/// The per-section arithmetic of a stall-layer step (`Rotor::advance_stall`), for every section
-/// in one branch-free loop: the step in semichords h = U dt/b, the reduced rate of α_eff over
-/// the last step (α_eff − α_eff,last)/h (0 where h ≤ 0), the deficiency extrapolated to
-/// mid-step Δ + ratio·(Δ − Δ_last), and the lift/moment pair's coefficients (r, a) there
-/// ([`StallParams::filter_rates`]). Sections out of the stall layer get values that nothing
-/// reads, their (r, a) with slow-down 1 so that their unused transitions stay finite. The same
-/// operations as one section at a time, so the same bits; compiled for AVX2 and baseline x86-64.
-#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-pub(super) fn step_rates(
-    p: &StallParams,
-    c: &StepColumns,
-    (dt, b, ratio): (f64, f64, f64),
-    (h, rate): (&mut [f64], &mut [f64]),
-    (mid_l, mid_m): (&mut [f64], &mut [f64]),
-    (r, a): (&mut [f64], &mut [f64]),
-) {
-    let n = h.len();
-    let (rate, mid_l, mid_m, r, a) = (
-        &mut rate[..n],
-        &mut mid_l[..n],
-        &mut mid_m[..n],
-        &mut r[..n],
-        &mut a[..n],
-    );
-    let (active, speed, def_l, def_m) =
-        (&c.active[..n], &c.speed[..n], &c.def_l[..n], &c.def_m[..n]);
-    let (alpha_eff, slow_down, prev_l, prev_m, last_alpha) = (
-        &c.alpha_eff[..n],
-        &c.slow_down[..n],
-        &c.prev_l[..n],
-        &c.prev_m[..n],
-        &c.last_alpha[..n],
-    );
-    for i in 0..n {
-        let lift = def_l[i] + ratio * (def_l[i] - prev_l[i]);
-        mid_l[i] = lift;
-        mid_m[i] = def_m[i] + ratio * (def_m[i] - prev_m[i]);
-        let dsigma = speed[i] * dt / b;
-        h[i] = dsigma;
-        rate[i] = if dsigma > 0.0 {
-            (alpha_eff[i] - last_alpha[i]) / dsigma
-        } else {
-            0.0
-        };
-        let f_d = if active[i] { slow_down[i] } else { 1.0 };
-        (r[i], a[i]) = p.filter_rates(lift, f_d);
     }
 }
 

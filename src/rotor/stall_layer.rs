@@ -35,51 +35,22 @@ impl Rotor {
         let (alpha_eff_col, alpha_ss_col, slow_down_col) =
             (&c.alpha_eff[..n], &c.alpha_ss[..n], &c.slow_down[..n]);
         let batch = &mut ws.stall_batch;
-        let h = &mut state.history;
-        let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
-        let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
-        h.deficiency.resize(n, Deficiency::default());
-        // The arithmetic of every section first, in one loop over columns that vectorises
-        // (`stall_batch::step_rates`; five divisions a section, which one section at a time were
-        // the slowest part of this pass): the step in semichords Δσ = U dt/b, the reduced rate
-        // of α_eff over the last step, the deficiency extrapolated to mid-step and the
-        // lift/moment pair's coefficients there. The last step's α_eff and deficiency are
-        // gathered from the sections' states into columns for it.
-        let (prev_l, prev_m, last_alpha) = (
-            &mut batch.prev_l[..n],
-            &mut batch.prev_m[..n],
-            &mut batch.last_alpha[..n],
-        );
-        for (i, (prev, ev)) in h.deficiency.iter().zip(&state.events).enumerate().take(n) {
-            (prev_l[i], prev_m[i], last_alpha[i]) = (prev.lift, prev.moment, ev.last_alpha);
-        }
+        let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
         let primary = &mut batch.primary;
-        let (h_col, rate_col) = (&mut primary.h[..n], &mut batch.rate[..n]);
-        stall_batch::step_rates(
-            p,
-            &stall_batch::StepColumns {
-                active,
-                speed,
-                def_l,
-                def_m,
-                alpha_eff: alpha_eff_col,
-                slow_down: slow_down_col,
-                prev_l,
-                prev_m,
-                last_alpha,
-            },
-            (dt, b, ratio),
-            (h_col, rate_col),
-            (&mut batch.mid_l[..n], &mut batch.mid_m[..n]),
-            (&mut primary.r[..n], &mut primary.a[..n]),
+        let (r_col, a_col, h_col) = (
+            &mut primary.r[..n],
+            &mut primary.a[..n],
+            &mut primary.h[..n],
         );
-        let (h_col, rate_col) = (&primary.h[..n], &batch.rate[..n]);
-        let moves = &mut batch.moves[..n];
         let pulse = &mut batch.pulse;
         let (pulse_r, pulse_a, pulse_h) = (&mut pulse.r[..n], &mut pulse.a[..n], &mut pulse.h[..n]);
         let (pulse_section, pulse_force) =
             (&mut batch.pulse_section[..n], &mut batch.pulse_force[..n]);
         let mut n_pulse = 0;
+        let h = &mut state.history;
+        let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
+        let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
+        h.deficiency.resize(n, Deficiency::default());
         // The sections' own states walked alongside the columns (no index arithmetic and bounds
         // check per access); the leading-edge-vortex states only when the model has them.
         let has_lev = !state.lev.is_empty();
@@ -98,7 +69,7 @@ impl Rotor {
             };
             let (alpha_eff, alpha_ss, slow_down) =
                 (alpha_eff_col[i], alpha_ss_col[i], slow_down_col[i]);
-            *prev_slot = deficiency;
+            let prev = std::mem::replace(prev_slot, deficiency);
             moves[i] = false;
             if !active[i] {
                 ev.reverse = true;
@@ -113,7 +84,16 @@ impl Rotor {
                 ev.last_alpha = alpha_eff;
                 continue;
             }
-            let (dsigma, rate) = (h_col[i], rate_col[i]);
+            let mid = Deficiency {
+                lift: deficiency.lift + ratio * (deficiency.lift - prev.lift),
+                moment: deficiency.moment + ratio * (deficiency.moment - prev.moment),
+            };
+            let dsigma = speed[i] * dt / b;
+            let rate = if dsigma > 0.0 {
+                (alpha_eff - ev.last_alpha) / dsigma
+            } else {
+                0.0
+            };
             // Events at the start of the step, with an upward crossing of α_ss located inside
             // the last step by linear interpolation (second order in the step, like the rest);
             // the pulse clock counts semichords travelled by this section.
@@ -131,7 +111,10 @@ impl Rotor {
             // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
             // (the pulse state is not touched by the pair, so the test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
+            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, slow_down);
+            h_col[i] = dsigma;
             moves[i] = true;
+            mid_col[i] = mid;
             if p.pulse_moves(xs, f_s) {
                 // n_pulse ≤ i < n: within the columns.
                 (pulse_r[n_pulse], pulse_a[n_pulse]) = p.pulse_rates(slow_down);
@@ -153,14 +136,9 @@ impl Rotor {
         primary.solve(n);
         pulse.solve(n_pulse);
         batch.n_pulse = n_pulse;
-        let (moves, mid_l, mid_m) = (&batch.moves[..n], &batch.mid_l[..n], &batch.mid_m[..n]);
         for (i, xs) in state.stall.chunks_exact_mut(N_STALL).enumerate().take(n) {
             if moves[i] {
-                let mid = Deficiency {
-                    lift: mid_l[i],
-                    moment: mid_m[i],
-                };
-                p.apply_primary(xs, mid, &primary.transition(i));
+                p.apply_primary(xs, mid_col[i], &primary.transition(i));
             }
         }
         for k in 0..n_pulse {
