@@ -77,7 +77,8 @@ def phase(path, function):
         return "inflow (Peters-He forcing, solve)"
     if "loads.rs" in path:
         return "loads and totals"
-    if "kernel.rs" in path:
+    if "kernel.rs" in path or "rotor/lanes.rs" in path:
+        # lanes.rs: the run's record and results columns the kernel writes.
         return "kernel loop (indexing, iteration)"
     if "workspace" in path:
         return "evaluation cache (compare)"
