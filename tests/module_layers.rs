@@ -2,7 +2,8 @@
 //! (the physics — airfoil, section, rotor — never imports FMI, and the section knows nothing of
 //! the rotor), nor between sibling files of one module (fmi2's attributes → model → variables →
 //! instance → exports; the rotor's parameters → kernel → stepping). Read from the source text:
-//! every `crate::a::b` and `super::b` path, in `use` items and inline, is an edge.
+//! every `crate::a::b` and `super::b` path, in `use` items and inline, is an edge. And the rotor's
+//! files stay within 600 lines each.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -195,4 +196,22 @@ fn module_import_graph_has_no_cycles() {
     // The test sees the fmi2 layering (so it would see a cycle there).
     assert!(siblings["fmi2::variables"].contains("fmi2::model"));
     assert!(siblings["fmi2::instance"].contains("fmi2::variables"));
+}
+
+/// The rotor stays split by responsibility (issue 13): no source file under src/rotor/ grows
+/// past 600 lines, so that a new term lands in the file of its part rather than in one file
+/// that holds everything again (src/rotor/mod.rs had reached 1 700 lines).
+#[test]
+fn no_rotor_source_file_is_over_600_lines() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/rotor");
+    let mut files = Vec::new();
+    rust_files(&dir, &mut files);
+    assert!(files.len() > 10, "{} files", files.len());
+    let long: Vec<String> = files
+        .iter()
+        .map(|f| (f, std::fs::read_to_string(f).unwrap().lines().count()))
+        .filter(|(_, n)| *n > 600)
+        .map(|(f, n)| format!("{} ({n} lines)", f.display()))
+        .collect();
+    assert!(long.is_empty(), "over 600 lines: {long:?}");
 }
