@@ -13,6 +13,20 @@ pub(crate) fn default_rotor() -> Rotor {
     Rotor::new(RotorParams::nasa_langley(4, 10), t)
 }
 
+/// The NASA model rotor at 4 × 20 with the section stall parameters (secondary pulse, leading-edge
+/// vortex; radial convection by default), with Peters–He inflow or the rotor default's.
+fn section_stall_rotor(peters_he: bool) -> Rotor {
+    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+        .unwrap();
+    let mut p = RotorParams::nasa_langley(4, 20);
+    if peters_he {
+        p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
+    }
+    p.stall =
+        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
+    Rotor::new(p, t)
+}
+
 /// Hover, uniform momentum inflow: the steady state is λ = √(C_T/2) (momentum theory) —
 /// exactly, since the dynamic uniform model's equilibrium is that balance.
 #[test]
@@ -388,13 +402,7 @@ fn kernel_versions_agree_bitwise() {
 /// results — moves filters, events, pulses and vortices.
 #[test]
 fn outputs_hand_over_the_results_without_changing_the_run() {
-    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
-        .unwrap();
-    let mut p = RotorParams::nasa_langley(4, 20);
-    p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
-    p.stall =
-        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
-    let r = Rotor::new(p, t);
+    let r = section_stall_rotor(true);
     assert_eq!(r.params.radial_coupling, RadialCoupling::Convect);
     let inp = RotorInputs::high_thrust_pitch_law();
     let h = 2.0 * PI / inp.omega / 90.0;
@@ -458,13 +466,7 @@ fn outputs_hand_over_the_results_without_changing_the_run() {
 /// pulses, the leading-edge vortex and the convected vortex all moving.
 #[test]
 fn a_vouched_step_is_the_compared_step() {
-    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
-        .unwrap();
-    let mut p = RotorParams::nasa_langley(4, 20);
-    p.inflow = InflowModel::PetersHe(inflow::PetersHe::new(4));
-    p.stall =
-        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
-    let r = Rotor::new(p, t);
+    let r = section_stall_rotor(true);
     let inp0 = RotorInputs::high_thrust_pitch_law();
     let h = 2.0 * PI / inp0.omega / 90.0;
     let (mut w1, mut w2, mut w3) = (r.workspace(), r.workspace(), r.workspace());
@@ -515,12 +517,7 @@ fn a_vouched_step_is_the_compared_step() {
 /// the cached ones.
 #[test]
 fn a_light_cache_evaluates_an_unvouched_state_again() {
-    let t = AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
-        .unwrap();
-    let mut p = RotorParams::nasa_langley(4, 20);
-    p.stall =
-        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
-    let r = Rotor::new(p, t);
+    let r = section_stall_rotor(false);
     let inp = RotorInputs::high_thrust_pitch_law();
     let mut ws = r.workspace();
     ws.keep_only_vouched_evaluations();
