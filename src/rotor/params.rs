@@ -109,6 +109,35 @@ impl StateLayout {
             len: 1 + n_inflow + 2 * n_blades_flapping,
         }
     }
+
+    /// What state k of the state vector is, in words (for messages: "inflow state 1 of 15",
+    /// not "state 1").
+    pub fn describe(&self, k: usize) -> String {
+        if k == self.azimuth {
+            "the azimuth".into()
+        } else if (self.inflow..self.inflow + self.n_inflow).contains(&k) {
+            format!("inflow state {} of {}", k - self.inflow + 1, self.n_inflow)
+        } else if (self.flap..self.flap + self.n_flap).contains(&k) {
+            let (q, rate) = ((k - self.flap) / 2, (k - self.flap) % 2 == 1);
+            let what = if rate { "flap rate" } else { "flap angle" };
+            format!("the {what} of blade {}", q + 1)
+        } else {
+            format!("state {k} (outside the layout of {} states)", self.len)
+        }
+    }
+}
+
+/// What stall state k of the rotor's stall states is (6 per section, section q·K + j): the
+/// filter state's name, its blade and segment, counted from 1.
+pub fn describe_stall_state(k: usize, n_segments: usize) -> String {
+    use crate::section::stall::{N_STALL, STALL_STATE_NAMES};
+    let i = k / N_STALL;
+    format!(
+        "stall state {} of blade {}, segment {}",
+        STALL_STATE_NAMES[k % N_STALL],
+        i / n_segments.max(1) + 1,
+        i % n_segments.max(1) + 1
+    )
 }
 
 /// Per-section structural motion (the `--structural-inputs` FMU inputs), added to the rigid

@@ -8,7 +8,7 @@ use super::kinematics::RotorInputs;
 use super::lanes::Lanes;
 use super::loads::RotorTotals;
 use super::model::Rotor;
-use super::params::ElasticInputs;
+use super::params::{describe_stall_state, ElasticInputs};
 use super::state::{RotorOutputs, RotorState, SectionOutputs, StallView, StepError};
 use super::workspace::{InflowScratch, Workspace};
 use multiversion::multiversion;
@@ -234,14 +234,17 @@ impl Rotor {
             let bad = if all_finite(&st.x) && all_finite(&st.stall) {
                 None
             } else {
+                // Named (the first non-finite value found is often a victim: the names say
+                // which part of the model to look at).
+                let nk = self.params.geometry.n_segments;
                 st.x.iter()
                     .position(|v| !v.is_finite())
-                    .map(|k| format!("state {k}"))
+                    .map(|k| self.layout.describe(k))
                     .or_else(|| {
                         st.stall
                             .iter()
                             .position(|v| !v.is_finite())
-                            .map(|k| format!("stall state {k}"))
+                            .map(|k| describe_stall_state(k, nk))
                     })
             };
             if let Some(what) = bad {

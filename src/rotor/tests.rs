@@ -539,3 +539,29 @@ fn a_light_cache_evaluates_an_unvouched_state_again() {
     assert_eq!(after.sections.cl[0], fresh.sections.cl[0]);
     assert_eq!(after.totals.thrust, fresh.totals.thrust);
 }
+
+/// A step that becomes non-finite names the state in words: its part of the model, and for the
+/// stall states the filter, blade and segment (the first non-finite value is often a victim of
+/// another part, so the index alone sent readers to the wrong place).
+#[test]
+fn a_non_finite_step_names_the_state() {
+    let l = StateLayout::with_flap(15, 4);
+    assert_eq!(l.describe(0), "the azimuth");
+    assert_eq!(l.describe(1), "inflow state 1 of 15");
+    assert_eq!(l.describe(15), "inflow state 15 of 15");
+    assert_eq!(l.describe(16), "the flap angle of blade 1");
+    assert_eq!(l.describe(23), "the flap rate of blade 4");
+    assert_eq!(
+        params::describe_stall_state(6 * 21 + 4, 20),
+        "stall state Γ_s of blade 2, segment 2"
+    );
+    // A step from a state with a non-finite inflow state fails and says which.
+    let r = section_stall_rotor(true);
+    let inp = RotorInputs::high_thrust_pitch_law();
+    let mut ws = r.workspace();
+    let mut s = r.initial_state(&inp, 0.0, &mut ws);
+    s.x[r.layout.inflow + 2] = f64::NAN;
+    let e = r.advance(&inp, &mut s, 1e-4, &mut ws).unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.contains("inflow state"), "{msg}");
+}

@@ -137,6 +137,9 @@ impl Default for StallParams {
 /// Continuous stall states: [Γ_L, φ_L, Γ_M, φ_M, Γ_s, χ_s] (see [`StallParams::rhs`]).
 pub const N_STALL: usize = 6;
 
+/// The names of the [`N_STALL`] stall states, in their order (for messages).
+pub const STALL_STATE_NAMES: [&str; N_STALL] = ["Γ_L", "φ_L", "Γ_M", "φ_M", "Γ_s", "χ_s"];
+
 /// Leading-edge-vortex states (section model only): [Γ_v, χ_v, ξ_v, F_v] — the vortex lift,
 /// its distance derivative, the vortex clock (semichords since the vortex started over the
 /// chord; negative during the delay) and the forcing recorded at the stall crossing.
