@@ -138,21 +138,44 @@ impl Rotor {
         tau[..n].fill(0.0);
         let c = 1.0 / (PI * self.params.rho * g.radius * g.radius);
         for (q, trig) in blade_trig[..nq].iter().enumerate() {
-            // Σ_k L_qk w_ki for each state i (summed over k in order; slices without bounds
-            // checks, so the update of the n states vectorises), then one trig factor per state
-            // and blade.
-            let mut acc = [0.0f64; 64];
-            let acc = &mut acc[..n];
+            // Σ_k L_qk w_ki for each state i (summed over k in order), then one trig factor per
+            // state and blade. For the default set (15 states) with the count known at compile
+            // time: the 15 sums then stay in registers across the k loop, where with a run-time
+            // count they went through memory at every segment (a store-to-load chain; perf put
+            // it at the top of the right-hand side). The same operations in the same order.
             let blade = &f_normal[q * nk..(q + 1) * nk];
-            for (&l, row) in blade.iter().zip(self.force_weight.chunks_exact(n)) {
-                for (a, w) in acc.iter_mut().zip(row) {
-                    *a += l * w;
-                }
+            let mut acc = [0.0f64; 64];
+            match n {
+                15 => self.forcing_sums::<15>(blade, &mut acc),
+                _ => self.forcing_sums::<0>(blade, &mut acc),
             }
             for i in 0..n {
                 let (m, sine) = self.harmonic[i];
                 let t = if sine { trig[m].1 } else { trig[m].0 };
                 tau[i] += c * acc[i] * t;
+            }
+        }
+    }
+
+    /// acc[i] = Σ_k L_k w_ki over the blade's segments in order, for the n = harmonic count
+    /// states (N > 0: n = N, known at compile time).
+    #[inline(always)]
+    fn forcing_sums<const N: usize>(&self, blade: &[f64], acc: &mut [f64; 64]) {
+        let n = if N > 0 { N } else { self.harmonic.len() };
+        if N > 0 {
+            let mut sums = [0.0f64; N];
+            for (&l, row) in blade.iter().zip(self.force_weight.chunks_exact(N)) {
+                for (a, w) in sums.iter_mut().zip(row) {
+                    *a += l * w;
+                }
+            }
+            acc[..N].copy_from_slice(&sums);
+        } else {
+            let acc = &mut acc[..n];
+            for (&l, row) in blade.iter().zip(self.force_weight.chunks_exact(n)) {
+                for (a, w) in acc.iter_mut().zip(row) {
+                    *a += l * w;
+                }
             }
         }
     }
