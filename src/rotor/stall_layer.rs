@@ -178,21 +178,32 @@ impl Rotor {
         let batch = &mut ws.stall_batch;
         let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
-        // Segment k of section i = q·K + k counted along (an `i % K` per section was an integer
-        // division each, 3 % of the step).
+        // Blade by blade over its segments (slices of one blade's length, so that the loop
+        // vectorises — its two divisions a section four at a time; a loop over all sections with
+        // the segment's Δr from a cycling iterator stayed scalar).
         let dr = &self.segments.dr[..nk];
-        for (i, dr_k) in (0..n).zip(dr.iter().cycle()) {
-            // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
-            // speed of such a section are not those of a stall-layer evaluation).
-            (decay[i], carry[i]) = if c.stall_active[i] {
-                (
-                    p.pulse_omega * c.speed[i] / (b * c.slow_down[i]),
-                    c.ur[i].abs() / dr_k,
-                )
-            } else {
-                (0.0, 0.0)
-            };
-            exp_arg[i] = -(decay[i] + carry[i]) * dt;
+        for q in 0..nq {
+            let at = q * nk..(q + 1) * nk;
+            let (active, speed, slow_down, ur) = (
+                &c.stall_active[at.clone()],
+                &c.speed[at.clone()],
+                &c.slow_down[at.clone()],
+                &c.ur[at.clone()],
+            );
+            let (decay, carry, exp_arg) = (
+                &mut decay[at.clone()],
+                &mut carry[at.clone()],
+                &mut exp_arg[at],
+            );
+            for k in 0..nk {
+                // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
+                // speed of such a section are not those of a stall-layer evaluation).
+                let on = active[k];
+                let d = p.pulse_omega * speed[k] / (b * slow_down[k]);
+                let r = ur[k].abs() / dr[k];
+                (decay[k], carry[k]) = if on { (d, r) } else { (0.0, 0.0) };
+                exp_arg[k] = -(decay[k] + carry[k]) * dt;
+            }
         }
         stall_batch::exp_batch(exp_arg, exp_val);
         // Exactly over the step with g_up held, g ← g_eq + (g − g_eq) E, E = e^{−(decay+carry)dt},
