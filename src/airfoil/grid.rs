@@ -4,7 +4,7 @@
 //! its own breakpoints and the union grid only refines them, the interpolation is exactly that of
 //! the table (to round-off; tested against [`AirfoilTable::coeffs`]).
 
-use super::{bucket_index, locate, AirfoilTable, Coeffs, Derived};
+use super::{bucket_index, locate, locate_from_hint, AirfoilTable, Coeffs, Derived};
 
 /// Uniform buckets over [−π, π] (0.25° each).
 const BUCKETS: usize = 1440;
@@ -71,6 +71,16 @@ impl GridTable {
         self.coeffs_bracketed(alpha, s.i, s.j, s.w)
     }
 
+    /// [`Self::coeffs_at`] with a guess of the α interval, updated to the one found: the same
+    /// bits, without the bucket search where α is still inside the guessed interval (the rotor
+    /// keeps one per section: between two evaluations a section's angle mostly stays inside
+    /// its interval of the common grid).
+    #[inline(always)]
+    pub fn coeffs_at_hinted(&self, alpha: f64, s: MachSlot, hint: &mut u32) -> Coeffs {
+        let (k, t) = locate_from_hint(&self.alpha, &self.bucket, BUCKETS, alpha, hint);
+        self.interpolate(k, t, s.i, s.j, s.w)
+    }
+
     #[inline]
     pub fn derived_at(&self, s: MachSlot) -> Derived {
         self.derived_bracketed(s.i, s.j, s.w)
@@ -124,6 +134,13 @@ impl GridTable {
     #[inline(always)]
     fn coeffs_bracketed(&self, alpha: f64, mi: usize, mj: usize, w: f64) -> Coeffs {
         let (k, t) = locate(&self.alpha, &self.bucket, BUCKETS, alpha);
+        self.interpolate(k, t, mi, mj, w)
+    }
+
+    /// The coefficients at weight t in α interval k of the grid, between the Mach tables mi, mj
+    /// at weight w.
+    #[inline(always)]
+    fn interpolate(&self, k: usize, t: f64, mi: usize, mj: usize, w: f64) -> Coeffs {
         let n = self.alpha.len();
         let row = |m: usize| {
             let (p, q) = (self.values[m * n + k], self.values[m * n + k + 1]);
@@ -184,5 +201,64 @@ mod tests {
             assert_eq!(d, t.derived(m));
         }
         assert!(worst < 1e-12, "{worst}");
+    }
+
+    /// A guessed interval changes nothing: the hinted look-up gives the plain look-up's bits for
+    /// angles anywhere on (and off) the circle, on the breakpoints themselves and beside them,
+    /// NaN, and guesses that are right, neighbouring, far off or out of range; and it leaves
+    /// the interval it found as the next guess.
+    #[test]
+    fn a_hint_gives_the_same_bits() {
+        let t =
+            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+                .unwrap();
+        let g = GridTable::new(&t);
+        let n = g.alpha.len() as u32;
+        let mut angles: Vec<f64> = (0..4000)
+            .map(|k| -7.0 + 14.0 * (k as f64 * 0.618_034).fract())
+            .collect();
+        // The breakpoints, the bucket starts and the few ulp around both (where the bucket's
+        // rounding picks the neighbouring interval: the margin of `locate_from_hint`).
+        let pi = std::f64::consts::PI;
+        let starts = (0..=BUCKETS).map(|c| -pi + c as f64 * (2.0 * pi / BUCKETS as f64));
+        for a in g.alpha.clone().into_iter().chain(starts) {
+            let (mut up, mut down) = (a, a);
+            for _ in 0..8 {
+                (up, down) = (up.next_up(), down.next_down());
+                angles.extend([up, down]);
+            }
+            angles.extend([a, a + 2.0 * pi, a - 1e-13, a - 1e-12, a - 2e-12]);
+        }
+        angles.push(f64::NAN);
+        let bits = |c: Coeffs| [c.cl.to_bits(), c.cd.to_bits(), c.cm.to_bits()];
+        let mut hits = 0;
+        for (k, &a) in angles.iter().enumerate() {
+            let s = g.slot(0.2 + 0.6 * (k as f64 * 0.414_214).fract());
+            let want = g.coeffs_at(a, s);
+            let (found, _) = locate(&g.alpha, &g.bucket, BUCKETS, a);
+            for guess in [
+                found as u32,
+                found as u32 + 1,
+                found.saturating_sub(1) as u32,
+                0,
+                n - 2,
+                n - 1,
+                n,
+                u32::MAX,
+            ] {
+                let mut hint = guess;
+                let got = g.coeffs_at_hinted(a, s, &mut hint);
+                assert!(
+                    bits(got) == bits(want) || (a.is_nan() && got.cl.is_nan()),
+                    "alpha {a:e}, guess {guess}, found {found}, grid {:?}",
+                    &g.alpha[found.saturating_sub(1)..found + 3]
+                );
+                hits += (hint == guess) as usize;
+                if !a.is_nan() {
+                    assert_eq!(hint as usize, found, "alpha {a:e}, guess {guess}");
+                }
+            }
+        }
+        assert!(hits > angles.len(), "the fast path taken: {hits}");
     }
 }

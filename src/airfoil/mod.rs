@@ -84,7 +84,47 @@ pub(crate) fn bucket_index(alpha: &[f64], buckets: usize) -> Vec<u32> {
 /// through the bucket index, then at most a few steps forward.
 #[inline]
 pub(crate) fn locate(alpha: &[f64], bucket: &[u32], buckets: usize, a: f64) -> (usize, f64) {
+    locate_wrapped(alpha, bucket, buckets, wrap_angle(a))
+}
+
+/// [`locate`] with a guess of the interval (the one a caller found for a nearby angle, as the
+/// rotor's sections do from one evaluation to the next), updated to the interval found. Where
+/// the wrapped angle lies inside the guessed interval, α_k < a < α_{k+1} − [`HINT_MARGIN`],
+/// that is the interval [`locate`] finds: its walk passes every breakpoint below a, and starts
+/// at or before α_k because the bucket's first breakpoint is at or below the bucket's start,
+/// which is a rounded down to the bucket width — to within a few 10⁻¹⁶ rad, which is why
+/// the margin: an angle just below a breakpoint that coincides with a bucket start can round
+/// into the next bucket, and [`locate`] then returns the next interval with t = 0 (found by the
+/// test). So the bucket and the walk are skipped with the same result, bit for bit; anywhere
+/// else (on or next to a breakpoint, a stale or out-of-range guess, NaN) it is [`locate`].
+#[inline(always)]
+pub(crate) fn locate_from_hint(
+    alpha: &[f64],
+    bucket: &[u32],
+    buckets: usize,
+    a: f64,
+    hint: &mut u32,
+) -> (usize, f64) {
     let a = wrap_angle(a);
+    let k = *hint as usize;
+    if let (Some(&a0), Some(&a1)) = (alpha.get(k), alpha.get(k + 1)) {
+        if a0 < a && a < a1 - HINT_MARGIN {
+            return (k, ((a - a0) / (a1 - a0)).clamp(0.0, 1.0));
+        }
+    }
+    let (i, t) = locate_wrapped(alpha, bucket, buckets, a);
+    *hint = i as u32;
+    (i, t)
+}
+
+/// How far below the next breakpoint a hinted angle must lie for [`locate_from_hint`] to skip
+/// the search (rad): far above the bucket start's rounding (~10⁻¹⁵ rad), far below any
+/// breakpoint spacing.
+const HINT_MARGIN: f64 = 1e-12;
+
+/// [`locate`] of an angle already in [−π, π].
+#[inline(always)]
+fn locate_wrapped(alpha: &[f64], bucket: &[u32], buckets: usize, a: f64) -> (usize, f64) {
     let width = 2.0 * PI / buckets as f64;
     let c = (((a + PI) / width) as usize).min(buckets);
     let mut i = bucket[c] as usize;

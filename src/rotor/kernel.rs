@@ -139,6 +139,7 @@ impl Rotor {
         };
         lanes.blade_trig.resize(nq, [(0.0, 0.0); 9]);
         lanes.record.resize(nq * nk);
+        lanes.alpha_hint.resize(nq * nk, 0);
         // Every blade's harmonics first, in a loop of their own: each is a chain of dependent
         // multiplications, and the chains of the blades overlap there (inside the blade loop
         // each waited for the one before).
@@ -229,7 +230,7 @@ impl Rotor {
         self.blend_lanes(inp, st, m, lanes);
         self.table_slot_lanes(st, q * nk + j0, m, lanes);
         self.angle_lanes(frame, m, lanes);
-        self.lookup_lanes(m, lanes);
+        self.lookup_lanes(q * nk + j0, m, lanes);
         self.coefficient_lanes(st, m, lanes);
         // The totals in segment order (the sum's rounding as before).
         for j in 0..m {
@@ -459,15 +460,17 @@ impl Rotor {
         }
     }
 
-    /// The table at each lane's look-up angle (scalar: the α search); none below the minimum
-    /// speed outside the stall layer.
+    /// The table at each lane's look-up angle (scalar: the α search, from the interval the
+    /// section's last look-up found); none below the minimum speed outside the stall layer.
     #[inline(always)]
-    fn lookup_lanes(&self, m: usize, l: &mut Lanes) {
+    fn lookup_lanes(&self, first: usize, m: usize, l: &mut Lanes) {
+        let hints = &mut l.alpha_hint[first..first + m];
         for j in 0..m {
             let t = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
                 Coeffs::default()
             } else {
-                self.grid.coeffs_at(l.table_angle[j], l.slot[j])
+                self.grid
+                    .coeffs_at_hinted(l.table_angle[j], l.slot[j], &mut hints[j])
             };
             (l.table_cl[j], l.table_cd[j], l.table_cm[j]) = (t.cl, t.cd, t.cm);
         }

@@ -63,6 +63,9 @@ pub struct Lanes {
     /// (cos mψ_q, sin mψ_q), m = 0..=8, of each blade q at this evaluation (`Rotor::trig`):
     /// computed once for the kernel and the Peters–He forcing.
     pub(super) blade_trig: Vec<[(f64, f64); 9]>,
+    /// Per section, the α interval of the common grid its last look-up found: a guess for the
+    /// next (`GridTable::coeffs_at_hinted`; it changes no result, only the search).
+    pub(super) alpha_hint: Vec<u32>,
     // Kinematics (§2).
     pub(super) vi: [f64; LANES],
     pub(super) ut: [f64; LANES],
@@ -128,6 +131,7 @@ impl Default for Lanes {
         Lanes {
             record: SectionColumns::default(),
             blade_trig: Vec::new(),
+            alpha_hint: Vec::new(),
             vi: Z,
             ut: Z,
             up: Z,
