@@ -66,6 +66,27 @@ impl GridTable {
         MachSlot { i, j, w }
     }
 
+    /// [`Self::slot`] with a guess of the bracketing pair (i, i + 1), updated to the pair
+    /// found: where the guess brackets the Mach number strictly, M_i < M < M_{i+1}, that is the
+    /// pair the search finds (it walks to the first i with M_{i+1} ≥ M), the same bits.
+    #[inline(always)]
+    pub fn slot_hinted(&self, mach: f64, hint: &mut u32) -> MachSlot {
+        let t = &self.mach;
+        let i = *hint as usize;
+        if let (Some(&m0), Some(&m1)) = (t.get(i), t.get(i + 1)) {
+            if m0 < mach && mach < m1 {
+                return MachSlot {
+                    i,
+                    j: i + 1,
+                    w: (mach - m0) / (m1 - m0),
+                };
+            }
+        }
+        let s = self.slot(mach);
+        *hint = s.i as u32;
+        s
+    }
+
     #[inline]
     pub fn coeffs_at(&self, alpha: f64, s: MachSlot) -> Coeffs {
         self.coeffs_bracketed(alpha, s.i, s.j, s.w)
@@ -260,5 +281,36 @@ mod tests {
             }
         }
         assert!(hits > angles.len(), "the fast path taken: {hits}");
+    }
+
+    /// The hinted Mach bracket is the search's, bit for bit: Mach numbers across and beyond
+    /// the tables, on each table's Mach number and next to it, NaN, every guess.
+    #[test]
+    fn a_mach_hint_gives_the_same_slot() {
+        let t =
+            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+                .unwrap();
+        let g = GridTable::new(&t);
+        let mut machs: Vec<f64> = (0..2000)
+            .map(|k| -0.1 + 1.3 * (k as f64 * 0.618_034).fract())
+            .collect();
+        for &m in &g.mach {
+            machs.extend([m, m.next_up(), m.next_down()]);
+        }
+        machs.push(f64::NAN);
+        let key = |s: MachSlot| (s.i, s.j, s.w.to_bits());
+        let n = g.mach.len() as u32;
+        for &m in &machs {
+            let want = g.slot(m);
+            for guess in 0..n + 2 {
+                let mut hint = guess;
+                let got = g.slot_hinted(m, &mut hint);
+                assert_eq!(key(got), key(want), "Mach {m:e}, guess {guess}");
+                assert!(
+                    hint == guess || hint as usize == want.i,
+                    "Mach {m:e}, guess {guess}"
+                );
+            }
+        }
     }
 }

@@ -140,6 +140,7 @@ impl Rotor {
         lanes.blade_trig.resize(nq, [(0.0, 0.0); 9]);
         lanes.record.resize(nq * nk);
         lanes.alpha_hint.resize(nq * nk, 0);
+        lanes.mach_hint.resize(nq * nk, 0);
         // Every blade's harmonics first, in a loop of their own: each is a chain of dependent
         // multiplications, and the chains of the blades overlap there (inside the blade loop
         // each waited for the one before).
@@ -370,8 +371,9 @@ impl Rotor {
     /// of record a stall lane reads (scalar: data-dependent searches and loads).
     #[inline(always)]
     fn table_slot_lanes(&self, st: StallView, first: usize, m: usize, l: &mut Lanes) {
+        let hints = &mut l.mach_hint[first..first + m];
         for j in 0..m {
-            let slot = self.grid.slot(l.mach[j]);
+            let slot = self.grid.slot_hinted(l.mach[j], &mut hints[j]);
             let d = self.grid.derived_at(slot);
             l.slot[j] = slot;
             l.alpha0[j] = d.alpha0;

@@ -66,6 +66,9 @@ pub struct Lanes {
     /// Per section, the α interval of the common grid its last look-up found: a guess for the
     /// next (`GridTable::coeffs_at_hinted`; it changes no result, only the search).
     pub(super) alpha_hint: Vec<u32>,
+    /// Per section, the first of the two Mach tables its last look-up bracketed by (a guess
+    /// for the next, `GridTable::slot_hinted`).
+    pub(super) mach_hint: Vec<u32>,
     // Kinematics (§2).
     pub(super) vi: [f64; LANES],
     pub(super) ut: [f64; LANES],
@@ -132,6 +135,7 @@ impl Default for Lanes {
             record: SectionColumns::default(),
             blade_trig: Vec::new(),
             alpha_hint: Vec::new(),
+            mach_hint: Vec::new(),
             vi: Z,
             ut: Z,
             up: Z,
