@@ -227,21 +227,35 @@ impl Rotor {
             };
         }
         // Four blades swept side by side, a segment of each in turn, so that their chains
-        // overlap.
+        // overlap. Each blade from its upwind end: segment 0 (root) where the radial flow is
+        // outboard (U_R ≥ 0 at the root), else segment K − 1.
         const SIDE_BY_SIDE: usize = 4;
+        let vortex = &mut state.vortex[..n];
+        let stall = &state.stall[..n * N_STALL];
         for q0 in (0..nq).step_by(SIDE_BY_SIDE) {
-            let blades = q0..(q0 + SIDE_BY_SIDE).min(nq);
-            let mut upwind: [Option<f64>; SIDE_BY_SIDE] = [None; SIDE_BY_SIDE];
-            for step in 0..nk {
-                for (q, up) in blades.clone().zip(upwind.iter_mut()) {
-                    let outboard = c.ur[q * nk] >= 0.0;
-                    let k = if outboard { step } else { nk - 1 - step };
-                    let i = q * nk + k;
-                    // No vortex enters at the upwind end: there g_up = Γ_s of the segment.
-                    let g_up = up.unwrap_or(state.stall[i * N_STALL + 4]);
-                    let g = affine_c[i] + affine_d[i] * g_up;
-                    state.vortex[i] = g;
-                    *up = Some(g);
+            let nb = (nq - q0).min(SIDE_BY_SIDE);
+            let mut first = [0usize; SIDE_BY_SIDE];
+            let mut inward = [false; SIDE_BY_SIDE];
+            let mut g = [0.0f64; SIDE_BY_SIDE];
+            for b in 0..nb {
+                let q = q0 + b;
+                inward[b] = !(c.ur[q * nk] >= 0.0);
+                first[b] = q * nk;
+                let i = if inward[b] {
+                    first[b] + nk - 1
+                } else {
+                    first[b]
+                };
+                // No vortex enters at the upwind end: there g_up = Γ_s of the segment.
+                g[b] = affine_c[i] + affine_d[i] * stall[i * N_STALL + 4];
+                vortex[i] = g[b];
+            }
+            for step in 1..nk {
+                for b in 0..nb {
+                    let k = if inward[b] { nk - 1 - step } else { step };
+                    let i = first[b] + k;
+                    g[b] = affine_c[i] + affine_d[i] * g[b];
+                    vortex[i] = g[b];
                 }
             }
         }
