@@ -22,8 +22,11 @@ pub struct GridTable {
     alpha: Vec<f64>,
     bucket: Vec<u32>,
     mach: Vec<f64>,
-    /// [cl, cd, cm] at (Mach m, grid point i), index m·n_alpha + i.
-    values: Vec<[f64; 3]>,
+    /// Per α interval k of the grid and Mach table m (index k·n_mach + m, so that the two Mach
+    /// tables of a look-up sit side by side): [cl, cd, cm] at the interval's start and their
+    /// differences to its end — the interpolation's operands as it computes them (p + t (q − p)
+    /// with q − p here, the same IEEE operation), so one look-up reads two adjacent 48-byte cells.
+    cells: Vec<[f64; 6]>,
     derived: Vec<Derived>,
 }
 
@@ -42,11 +45,12 @@ impl GridTable {
             .collect();
         alpha.sort_by(f64::total_cmp);
         alpha.dedup_by(|a, b| (*a - *b).abs() <= 1e-12);
-        let n = alpha.len();
-        let mut values = Vec::with_capacity(t.tables.len() * n);
-        for m in &t.tables {
-            for &a in &alpha {
-                values.push([m.cl.eval(a), m.cd.eval(a), m.cm.eval(a)]);
+        let at = |m: &super::MachTable, a: f64| [m.cl.eval(a), m.cd.eval(a), m.cm.eval(a)];
+        let mut cells = Vec::with_capacity(t.tables.len() * alpha.len());
+        for w in alpha.windows(2) {
+            for m in &t.tables {
+                let (p, q) = (at(m, w[0]), at(m, w[1]));
+                cells.push([p[0], p[1], p[2], q[0] - p[0], q[1] - p[1], q[2] - p[2]]);
             }
         }
         let bucket = bucket_index(&alpha, BUCKETS);
@@ -54,7 +58,7 @@ impl GridTable {
             alpha,
             bucket,
             mach: t.tables.iter().map(|m| m.mach).collect(),
-            values,
+            cells,
             derived: t.tables.iter().map(|m| m.derived).collect(),
         }
     }
@@ -162,14 +166,10 @@ impl GridTable {
     /// at weight w.
     #[inline(always)]
     fn interpolate(&self, k: usize, t: f64, mi: usize, mj: usize, w: f64) -> Coeffs {
-        let n = self.alpha.len();
+        let nm = self.mach.len();
         let row = |m: usize| {
-            let (p, q) = (self.values[m * n + k], self.values[m * n + k + 1]);
-            [
-                p[0] + t * (q[0] - p[0]),
-                p[1] + t * (q[1] - p[1]),
-                p[2] + t * (q[2] - p[2]),
-            ]
+            let c = &self.cells[k * nm + m];
+            [c[0] + t * c[3], c[1] + t * c[4], c[2] + t * c[5]]
         };
         let x = row(mi);
         if mi == mj {
