@@ -82,7 +82,7 @@ impl GridTable {
                 return MachSlot {
                     i,
                     j: i + 1,
-                    w: (mach - m0) / (m1 - m0),
+                    w: self.weight(i, mach),
                 };
             }
         }
@@ -127,7 +127,14 @@ impl GridTable {
         while t[i + 1] < mach {
             i += 1;
         }
-        (i, i + 1, (mach - t[i]) / (t[i + 1] - t[i]))
+        (i, i + 1, self.weight(i, mach))
+    }
+
+    /// The weight of Mach number `mach` between tables i and i + 1.
+    #[inline(always)]
+    fn weight(&self, i: usize, mach: f64) -> f64 {
+        let t = &self.mach;
+        (mach - t[i]) / (t[i + 1] - t[i])
     }
 
     /// CL, CD, CM at α (rad, any value) and Mach number, and the derived quantities at that
@@ -201,14 +208,20 @@ impl GridTable {
 mod tests {
     use super::*;
 
-    /// The common grid reproduces the table's own interpolation to round-off, over the whole
-    /// circle and across and beyond the Mach range.
-    #[test]
-    fn grid_equals_the_table() {
+    /// The shipped NACA 0012 table and its grid.
+    fn naca0012() -> (AirfoilTable, GridTable) {
         let t =
             AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
                 .unwrap();
         let g = GridTable::new(&t);
+        (t, g)
+    }
+
+    /// The common grid reproduces the table's own interpolation to round-off, over the whole
+    /// circle and across and beyond the Mach range.
+    #[test]
+    fn grid_equals_the_table() {
+        let (t, g) = naca0012();
         let mut worst: f64 = 0.0;
         for k in 0..20_000 {
             let a = -3.3 + 6.6 * (k as f64 * 0.618_034).fract();
@@ -230,10 +243,7 @@ mod tests {
     /// the interval it found as the next guess.
     #[test]
     fn a_hint_gives_the_same_bits() {
-        let t =
-            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
-                .unwrap();
-        let g = GridTable::new(&t);
+        let (_, g) = naca0012();
         let n = g.alpha.len() as u32;
         let mut angles: Vec<f64> = (0..4000)
             .map(|k| -7.0 + 14.0 * (k as f64 * 0.618_034).fract())
@@ -287,10 +297,7 @@ mod tests {
     /// the tables, on each table's Mach number and next to it, NaN, every guess.
     #[test]
     fn a_mach_hint_gives_the_same_slot() {
-        let t =
-            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
-                .unwrap();
-        let g = GridTable::new(&t);
+        let (_, g) = naca0012();
         let mut machs: Vec<f64> = (0..2000)
             .map(|k| -0.1 + 1.3 * (k as f64 * 0.618_034).fract())
             .collect();

@@ -161,7 +161,6 @@ impl Rotor {
     /// states (N > 0: n = N, known at compile time).
     #[inline(always)]
     fn forcing_sums<const N: usize>(&self, blade: &[f64], acc: &mut [f64; 64]) {
-        let n = if N > 0 { N } else { self.harmonic.len() };
         if N > 0 {
             let mut sums = [0.0f64; N];
             for (&l, row) in blade.iter().zip(self.force_weight.chunks_exact(N)) {
@@ -171,6 +170,7 @@ impl Rotor {
             }
             acc[..N].copy_from_slice(&sums);
         } else {
+            let n = self.harmonic.len();
             let acc = &mut acc[..n];
             for (&l, row) in blade.iter().zip(self.force_weight.chunks_exact(n)) {
                 for (a, w) in acc.iter_mut().zip(row) {

@@ -234,18 +234,12 @@ impl Rotor {
         let stall = &state.stall[..n * N_STALL];
         for q0 in (0..nq).step_by(SIDE_BY_SIDE) {
             let nb = (nq - q0).min(SIDE_BY_SIDE);
-            let mut first = [0usize; SIDE_BY_SIDE];
             let mut inward = [false; SIDE_BY_SIDE];
             let mut g = [0.0f64; SIDE_BY_SIDE];
             for b in 0..nb {
-                let q = q0 + b;
-                inward[b] = !(c.ur[q * nk] >= 0.0);
-                first[b] = q * nk;
-                let i = if inward[b] {
-                    first[b] + nk - 1
-                } else {
-                    first[b]
-                };
+                let root = (q0 + b) * nk;
+                inward[b] = !(c.ur[root] >= 0.0);
+                let i = if inward[b] { root + nk - 1 } else { root };
                 // No vortex enters at the upwind end: there g_up = Γ_s of the segment.
                 g[b] = affine_c[i] + affine_d[i] * stall[i * N_STALL + 4];
                 vortex[i] = g[b];
@@ -253,7 +247,7 @@ impl Rotor {
             for step in 1..nk {
                 for b in 0..nb {
                     let k = if inward[b] { nk - 1 - step } else { step };
-                    let i = first[b] + k;
+                    let i = (q0 + b) * nk + k;
                     g[b] = affine_c[i] + affine_d[i] * g[b];
                     vortex[i] = g[b];
                 }
