@@ -84,6 +84,8 @@ pub struct StallBatch {
     pub(super) primary: Requests,
     pub(super) moves: Vec<bool>,
     pub(super) mid: Vec<Deficiency>,
+    /// Per section: the reduced rate of α_eff over the last step (per semichord travelled).
+    pub(super) rate: Vec<f64>,
     /// The pulse filters that move this step, compacted: their sections, mean forcings and
     /// requests (the first `n_pulse` entries).
     pub(super) pulse: Requests,
@@ -108,6 +110,7 @@ impl StallBatch {
             primary: Requests::with_len(n),
             moves: vec![false; n],
             mid: vec![Deficiency::default(); n],
+            rate: vec![0.0; n],
             pulse: Requests::with_len(n),
             pulse_section: vec![0; n],
             pulse_force: vec![0.0; n],

@@ -46,36 +46,69 @@ impl Rotor {
         let (pulse_r, pulse_a, pulse_h) = (&mut pulse.r[..n], &mut pulse.a[..n], &mut pulse.h[..n]);
         let (pulse_section, pulse_force) =
             (&mut batch.pulse_section[..n], &mut batch.pulse_force[..n]);
+        let rate_col = &mut batch.rate[..n];
         let mut n_pulse = 0;
         let h = &mut state.history;
         let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
         h.deficiency.resize(n, Deficiency::default());
-        // The sections' own states walked alongside the columns (no index arithmetic and bounds
-        // check per access); the leading-edge-vortex states only when the model has them.
+        // First pass, branch-free over all sections (its divisions independent of each other, so
+        // they overlap; before, each section's two dependent divisions held up its events): the
+        // deficiency history, the mid-step deficiency, the distance step, the rate of α_eff and
+        // the filters' coefficients. A section that does not move its filters this step (out of
+        // the stall layer, or restarting from reverse flow) gets the identity's request (h = 0,
+        // and r = a = 0 so that no NaN of a non-stall-layer evaluation reaches the batch).
+        {
+            let events = &state.events[..n];
+            let prev_col = &mut h.deficiency[..n];
+            for i in 0..n {
+                let deficiency = Deficiency {
+                    lift: def_l[i],
+                    moment: def_m[i],
+                };
+                let prev = std::mem::replace(&mut prev_col[i], deficiency);
+                let mid = Deficiency {
+                    lift: deficiency.lift + ratio * (deficiency.lift - prev.lift),
+                    moment: deficiency.moment + ratio * (deficiency.moment - prev.moment),
+                };
+                let ev = &events[i];
+                let dsigma = speed[i] * dt / b;
+                let rate = if dsigma > 0.0 {
+                    (alpha_eff_col[i] - ev.last_alpha) / dsigma
+                } else {
+                    0.0
+                };
+                let (r, a) = p.filter_rates(mid.lift, slow_down_col[i]);
+                let on = active[i] & !ev.reverse;
+                moves[i] = on;
+                mid_col[i] = mid;
+                rate_col[i] = rate;
+                (r_col[i], a_col[i], h_col[i]) = if on { (r, a, dsigma) } else { (0.0, 0.0, 0.0) };
+            }
+        }
+        // Second pass, section by section: events, restarts, the pulse window and the
+        // leading-edge vortex. The sections' own states walked alongside the columns (no index
+        // arithmetic and bounds check per access); the leading-edge-vortex states only when the
+        // model has them.
         let has_lev = !state.lev.is_empty();
         let mut lev = state.lev.chunks_exact_mut(N_LEV);
         let sections = state
             .stall
             .chunks_exact_mut(N_STALL)
             .zip(state.events.iter_mut())
-            .zip(h.deficiency.iter_mut())
             .take(n);
-        for (i, ((xs, ev), prev_slot)) in sections.enumerate() {
+        for (i, (xs, ev)) in sections.enumerate() {
             let xl = if has_lev { lev.next() } else { None };
-            let deficiency = Deficiency {
-                lift: def_l[i],
-                moment: def_m[i],
-            };
-            let (alpha_eff, alpha_ss, slow_down) =
-                (alpha_eff_col[i], alpha_ss_col[i], slow_down_col[i]);
-            let prev = std::mem::replace(prev_slot, deficiency);
-            moves[i] = false;
+            let alpha_eff = alpha_eff_col[i];
             if !active[i] {
                 ev.reverse = true;
                 continue;
             }
             if ev.reverse {
+                let deficiency = Deficiency {
+                    lift: def_l[i],
+                    moment: def_m[i],
+                };
                 p.quasi_static_state(deficiency, 1.0, xs);
                 if let Some(xl) = xl {
                     p.lev_rest(xl);
@@ -84,16 +117,8 @@ impl Rotor {
                 ev.last_alpha = alpha_eff;
                 continue;
             }
-            let mid = Deficiency {
-                lift: deficiency.lift + ratio * (deficiency.lift - prev.lift),
-                moment: deficiency.moment + ratio * (deficiency.moment - prev.moment),
-            };
-            let dsigma = speed[i] * dt / b;
-            let rate = if dsigma > 0.0 {
-                (alpha_eff - ev.last_alpha) / dsigma
-            } else {
-                0.0
-            };
+            let (alpha_ss, slow_down) = (alpha_ss_col[i], slow_down_col[i]);
+            let (dsigma, rate) = (h_col[i], rate_col[i]);
             // Events at the start of the step, with an upward crossing of α_ss located inside
             // the last step by linear interpolation (second order in the step, like the rest);
             // the pulse clock counts semichords travelled by this section.
@@ -108,13 +133,10 @@ impl Rotor {
             let armed = ev.armed;
             p.update_events_at(ev, clock, tau_cross, alpha_eff, rate, alpha_ss);
             // The filters over [t, t + dt], with the pulse window's mean over the step: the
-            // transitions of the lift/moment pair (shared) and of the pulse filter if it moves
-            // (the pulse state is not touched by the pair, so the test can come first).
+            // transitions of the lift/moment pair (shared, requested in the first pass) and of
+            // the pulse filter if it moves (the pulse state is not touched by the pair, so the
+            // test can come first).
             let f_s = p.pulse_mean(ev, clock, dsigma);
-            (r_col[i], a_col[i]) = p.filter_rates(mid.lift, slow_down);
-            h_col[i] = dsigma;
-            moves[i] = true;
-            mid_col[i] = mid;
             if p.pulse_moves(xs, f_s) {
                 // n_pulse ≤ i < n: within the columns.
                 (pulse_r[n_pulse], pulse_a[n_pulse]) = p.pulse_rates(slow_down);
