@@ -271,6 +271,8 @@ mod tests {
                 found as u32,
                 found as u32 + 1,
                 found.saturating_sub(1) as u32,
+                found as u32 + 2,
+                found.saturating_sub(2) as u32,
                 0,
                 n - 2,
                 n - 1,
