@@ -119,8 +119,22 @@ fn run(
     (wall, thrust[0], internal)
 }
 
-/// Timed runs of each case and FMU (alternating baseline and current).
+/// Timed runs of each case and FMU (alternating baseline and current); `ROTOR_BENCH_RUNS`
+/// overrides it.
 const RUNS: usize = 7;
+
+/// The run's selection (for profiling one case or a quick A/B): `ROTOR_BENCH_ONLY=TEXT` keeps
+/// the rows whose case name, segment count ("80") or step ("4°", "2°", "4°*") contains TEXT
+/// (several, comma-separated, must all match, e.g. `UH-60A,80,4°*`).
+fn selected(name: &str, segs: usize, step: &str) -> bool {
+    match std::env::var("ROTOR_BENCH_ONLY") {
+        Ok(f) => f.split(',').all(|t| {
+            let t = t.trim();
+            name.contains(t) || (4 * segs).to_string() == t || step == t
+        }),
+        Err(_) => true,
+    }
+}
 
 /// The fastest of the timed runs: on this shared machine other work only ever adds time, and
 /// by up to 2× in a run (medians of three moved by that much between runs of the benchmark).
@@ -176,13 +190,29 @@ fn main() {
         "speed-up"
     );
     println!("(* = the collective changes at every communication point)");
+    let runs = std::env::var("ROTOR_BENCH_RUNS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+        .unwrap_or(RUNS);
     for segs in [10usize, 20] {
+        let any = cases.iter().any(|c| {
+            ["4°", "2°", "4°*"]
+                .iter()
+                .any(|s| selected(c.name, segs, s))
+        });
+        if !any {
+            continue;
+        }
         let path = fmu(segs);
         let base_path = baseline
             .as_ref()
             .map(|d| d.join(format!("RotorAirloads_4x{segs}.fmu")));
         for c in &cases {
             for (max_deg, moving) in [(4.0f64, false), (2.0, false), (4.0, true)] {
+                let step = format!("{max_deg:.0}°{}", if moving { "*" } else { "" });
+                if !selected(c.name, segs, &step) {
+                    continue;
+                }
                 let max_step = max_deg.to_radians();
                 let rev = 2.0 * std::f64::consts::PI / c.omega;
                 let sim = 20.0 * rev;
@@ -192,7 +222,7 @@ fn main() {
                 let mut base = None;
                 let mut cur = Vec::new();
                 let mut last = (0.0, 0);
-                for _ in 0..RUNS {
+                for _ in 0..runs {
                     if let Some(b) = &base_path {
                         let (w, _, _) = run(b, c, max_step, moving, sim, h);
                         base.get_or_insert_with(Vec::new).push(w);

@@ -614,7 +614,7 @@ impl Instance {
                 let mut out = std::mem::take(&mut self.model.spare_outputs);
                 rotor.outputs(&self.model.inputs, &state, ws, &mut out);
                 // A column at a time, without a branch per value (the scan vectorises).
-                let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+                let finite = crate::rotor::all_finite;
                 let s = &out.sections;
                 let bad = !(finite(&s.cl)
                     && finite(&s.cm)

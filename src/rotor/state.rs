@@ -260,3 +260,46 @@ impl std::fmt::Display for StepError {
         }
     }
 }
+
+/// Whether every value of `v` is finite, in a loop that vectorises on any x86-64 (SSE2): x − x
+/// is +0 for every finite x and NaN for ±∞ and NaN, and a sum with a NaN term stays NaN; eight
+/// independent sums. (A fold of `is_finite` or of the exponent bits stays scalar without a
+/// 64-bit integer compare: some 4 instructions a value, 1.9 k a step on the rotor's state.)
+pub fn all_finite(v: &[f64]) -> bool {
+    let mut acc = [0.0f64; 8];
+    let mut chunks = v.chunks_exact(8);
+    for c in &mut chunks {
+        for k in 0..8 {
+            acc[k] += c[k] - c[k];
+        }
+    }
+    for (a, x) in acc.iter_mut().zip(chunks.remainder()) {
+        *a += x - x;
+    }
+    acc.iter().all(|&a| a == 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    /// `all_finite` agrees with `is_finite` on every value: the extremes of the finite range
+    /// (largest, smallest subnormal, −0) pass; ±∞ and NaN fail at every position of slices of
+    /// every length around the 8-value chunks, and among huge values whose sum would overflow.
+    #[test]
+    fn all_finite_is_is_finite() {
+        let finite = [f64::MAX, -f64::MAX, 5e-324, -0.0, 0.0, 1.0, -3.5, f64::MIN_POSITIVE];
+        for n in 0..20 {
+            let v: Vec<f64> = (0..n).map(|k| finite[k % finite.len()]).collect();
+            assert!(all_finite(&v), "{v:?}");
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN] {
+                for at in 0..n {
+                    let mut w = v.clone();
+                    w[at] = bad;
+                    assert!(!all_finite(&w), "{bad} at {at} of {n}");
+                }
+            }
+        }
+        assert!(all_finite(&[f64::MAX; 17]));
+    }
+}

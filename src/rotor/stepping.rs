@@ -9,7 +9,7 @@ use super::lanes::Lanes;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::{describe_stall_state, ElasticInputs};
-use super::state::{RotorOutputs, RotorState, SectionOutputs, StallView, StepError};
+use super::state::{all_finite, RotorOutputs, RotorState, SectionOutputs, StallView, StepError};
 use super::workspace::{InflowScratch, Workspace};
 use multiversion::multiversion;
 use std::f64::consts::PI;
@@ -226,11 +226,6 @@ impl Rotor {
             st.history.valid = true;
             // A branch-free scan first (it vectorises; `position` stops to test every value),
             // the position only when something is not finite.
-            const EXP: u64 = 0x7ff0_0000_0000_0000; // all-ones exponent: ±∞ or NaN
-            let all_finite = |v: &[f64]| {
-                !v.iter()
-                    .fold(false, |acc, x| acc | (x.to_bits() & EXP == EXP))
-            };
             let bad = if all_finite(&st.x) && all_finite(&st.stall) {
                 None
             } else {
