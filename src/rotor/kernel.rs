@@ -387,21 +387,31 @@ impl Rotor {
             l.f_l[j] = l.lift_slope[j] / (2.0 * PI);
         }
         let Some(p) = &self.params.stall else { return };
+        // The run's slices of the stall states, taken once (not a range computed and checked
+        // per lane). A state without stall-layer states (the initial-state solver's evaluations
+        // before they exist) has no lane in the stall layer; the vortex and
+        // leading-edge-vortex fields are empty where the model has none.
+        let events = st.events.get(first..first + m).unwrap_or(&[]);
+        let stall = st
+            .stall
+            .get(first * N_STALL..(first + m) * N_STALL)
+            .unwrap_or(&[]);
+        let vortex = st.vortex.get(first..first + m);
+        let lev = st.lev.get(first * N_LEV..(first + m) * N_LEV);
         for j in 0..m {
             if !l.stall[j] {
                 continue;
             }
-            let i = first + j;
-            let ev = &st.events[i];
-            let x = &st.stall[i * N_STALL..(i + 1) * N_STALL];
+            let ev = &events[j];
+            let x = &stall[j * N_STALL..(j + 1) * N_STALL];
             l.reverse[j] = ev.reverse;
             l.hysteresis[j] = p.hysteresis_shift(ev, ev.last_rate);
             (l.held_l[j], l.held_m[j], l.held_s[j]) = (x[0], x[2], x[4]);
-            l.vortex[j] = st.vortex.get(i).copied().unwrap_or(0.0);
+            l.vortex[j] = vortex.map_or(0.0, |v| v[j]);
             // Leading-edge vortex (section::stall, `lev`): none while the section restarts
             // from reverse flow (the vortex is reset then).
-            (l.lev_l[j], l.lev_m[j]) = match st.lev.get(i * N_LEV..(i + 1) * N_LEV) {
-                Some(xl) if !ev.reverse => p.lev_loads(xl),
+            (l.lev_l[j], l.lev_m[j]) = match lev {
+                Some(xl) if !ev.reverse => p.lev_loads(&xl[j * N_LEV..(j + 1) * N_LEV]),
                 _ => (0.0, 0.0),
             };
         }
