@@ -67,6 +67,14 @@ impl Requests {
         }
     }
 
+    /// The entries [m00, m01, m10, m11] of the first `n` transitions as columns (after
+    /// [`Self::solve`]).
+    #[inline(always)]
+    pub(super) fn entries(&self, n: usize) -> [&[f64]; 4] {
+        let [m0, m1, m2, m3] = &self.m;
+        [&m0[..n], &m1[..n], &m2[..n], &m3[..n]]
+    }
+
     /// The transition of request `i` (after [`Self::solve`]).
     #[inline(always)]
     pub(super) fn transition(&self, i: usize) -> Transition {

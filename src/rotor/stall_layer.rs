@@ -10,7 +10,7 @@ use super::stall_batch;
 use super::state::RotorState;
 use super::workspace::Workspace;
 use crate::airfoil::Coeffs;
-use crate::section::stall::{Deficiency, StallParams, N_LEV, N_STALL};
+use crate::section::stall::{Deficiency, StallParams, Transition, N_LEV, N_STALL};
 use std::f64::consts::PI;
 
 impl Rotor {
@@ -92,11 +92,9 @@ impl Rotor {
         // model has them.
         let has_lev = !state.lev.is_empty();
         let mut lev = state.lev.chunks_exact_mut(N_LEV);
-        let sections = state
-            .stall
+        let sections = state.stall[..n * N_STALL]
             .chunks_exact_mut(N_STALL)
-            .zip(state.events.iter_mut())
-            .take(n);
+            .zip(&mut state.events[..n]);
         for (i, (xs, ev)) in sections.enumerate() {
             let xl = if has_lev { lev.next() } else { None };
             let alpha_eff = alpha_eff_col[i];
@@ -158,9 +156,13 @@ impl Rotor {
         primary.solve(n);
         pulse.solve(n_pulse);
         batch.n_pulse = n_pulse;
-        for (i, xs) in state.stall.chunks_exact_mut(N_STALL).enumerate().take(n) {
+        // Each moving lift/moment pair by its transition, walking the columns side by side.
+        let [m0, m1, m2, m3] = primary.entries(n);
+        let stall = &mut state.stall[..n * N_STALL];
+        for i in 0..n {
             if moves[i] {
-                p.apply_primary(xs, mid_col[i], &primary.transition(i));
+                let xs = &mut stall[i * N_STALL..(i + 1) * N_STALL];
+                p.apply_primary(xs, mid_col[i], &Transition([m0[i], m1[i], m2[i], m3[i]]));
             }
         }
         for k in 0..n_pulse {
