@@ -106,6 +106,8 @@ pub struct StallBatch {
     pub(super) carry: Vec<f64>,
     pub(super) exp_arg: Vec<f64>,
     pub(super) exp_val: Vec<f64>,
+    /// The secondary-stall lift Γ_s of each section (the convection's source), as a column.
+    pub(super) gamma_s: Vec<f64>,
     /// The convection's update g ← C + D g_up per section.
     pub(super) affine_c: Vec<f64>,
     pub(super) affine_d: Vec<f64>,
@@ -127,6 +129,7 @@ impl StallBatch {
             carry: vec![0.0; n],
             exp_arg: vec![0.0; n],
             exp_val: vec![0.0; n],
+            gamma_s: vec![0.0; n],
             affine_c: vec![0.0; n],
             affine_d: vec![0.0; n],
         }

@@ -235,19 +235,25 @@ impl Rotor {
         // C and D computed here for every section (a loop that vectorises), so that the sweep
         // below is one multiply-add per segment — it is a chain, each segment waiting for its
         // upwind neighbour. Out of the stall layer C = Γ_s, D = 0.
+        // The sources Γ_s gathered into a column first (they are every sixth filter state), so
+        // that the loop over the columns has no strided read and no bounds check.
+        let source = &mut batch.gamma_s[..n];
+        for (s, xs) in source.iter_mut().zip(state.stall.chunks_exact(N_STALL)) {
+            *s = xs[4];
+        }
         let (affine_c, affine_d) = (&mut batch.affine_c[..n], &mut batch.affine_d[..n]);
         let (decay, carry, exp_val) = (&decay[..n], &carry[..n], &exp_val[..n]);
+        let (active, vortex_now, source) = (&c.stall_active[..n], &state.vortex[..n], &source[..n]);
         for i in 0..n {
-            let source = state.stall[i * N_STALL + 4];
             let e = exp_val[i];
             let to_eq = (1.0 - e) / (decay[i] + carry[i]);
-            (affine_c[i], affine_d[i]) = if c.stall_active[i] {
+            (affine_c[i], affine_d[i]) = if active[i] {
                 (
-                    decay[i] * to_eq * source + e * state.vortex[i],
+                    decay[i] * to_eq * source[i] + e * vortex_now[i],
                     carry[i] * to_eq,
                 )
             } else {
-                (source, 0.0)
+                (source[i], 0.0)
             };
         }
         // Four blades swept side by side, a segment of each in turn, so that their chains
@@ -255,7 +261,6 @@ impl Rotor {
         // outboard (U_R ≥ 0 at the root), else segment K − 1.
         const SIDE_BY_SIDE: usize = 4;
         let vortex = &mut state.vortex[..n];
-        let stall = &state.stall[..n * N_STALL];
         for q0 in (0..nq).step_by(SIDE_BY_SIDE) {
             let nb = (nq - q0).min(SIDE_BY_SIDE);
             let mut inward = [false; SIDE_BY_SIDE];
@@ -265,7 +270,7 @@ impl Rotor {
                 inward[b] = !(c.ur[root] >= 0.0);
                 let i = if inward[b] { root + nk - 1 } else { root };
                 // No vortex enters at the upwind end: there g_up = Γ_s of the segment.
-                g[b] = affine_c[i] + affine_d[i] * stall[i * N_STALL + 4];
+                g[b] = affine_c[i] + affine_d[i] * source[i];
                 vortex[i] = g[b];
             }
             for step in 1..nk {
