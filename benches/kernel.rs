@@ -4,7 +4,8 @@
 //! defaults (Peters–He 15, full stall model, radial coupling `Convect`), and a per-phase split
 //! measured by switching the phases off one at a time (stall layer → quasi-static table;
 //! Peters–He → uniform inflow; attached-flow unsteady terms off). A driver for `perf record` too:
-//! `cargo bench --bench kernel -- <n> [moving]` runs the UH-60A case for n communication steps.
+//! `cargo bench --bench kernel -- <n> [moving]` runs the UH-60A case for n communication steps
+//! (`ROTOR_KERNEL_SEGMENTS=K` for K segments a blade).
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, UniformInflow};
@@ -96,7 +97,15 @@ fn main() {
         // state), for `perf record` / callgrind; a second argument `moving` changes the
         // collective at every communication point.
         let moving = args.get(1).is_some_and(|a| a == "moving");
-        let (p, inp) = uh60a();
+        let (mut p, inp) = uh60a();
+        // ROTOR_KERNEL_SEGMENTS=K: K segments a blade instead of 20 (what a step costs per
+        // section and per step).
+        if let Some(k) = std::env::var("ROTOR_KERNEL_SEGMENTS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+        {
+            p.geometry.n_segments = k;
+        }
         let r = Rotor::new(p, table());
         let mut ws = r.workspace();
         let mut st = r.initial_state(&inp, 0.0, &mut ws);
