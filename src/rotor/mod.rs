@@ -46,7 +46,9 @@ pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 pub use model::Rotor;
 pub use params::{ElasticInputs, FlapParams, RadialCoupling, RotorParams, StateLayout};
-pub use state::{all_finite, History, RotorOutputs, RotorState, SectionOutputs, SectionResult, StepError};
+pub use state::{
+    all_finite, History, RotorOutputs, RotorState, SectionOutputs, SectionResult, StepError,
+};
 pub use workspace::{InflowScratch, Workspace};
 
 #[cfg(test)]

@@ -288,7 +288,16 @@ mod tests {
     /// every length around the 8-value chunks, and among huge values whose sum would overflow.
     #[test]
     fn all_finite_is_is_finite() {
-        let finite = [f64::MAX, -f64::MAX, 5e-324, -0.0, 0.0, 1.0, -3.5, f64::MIN_POSITIVE];
+        let finite = [
+            f64::MAX,
+            -f64::MAX,
+            5e-324,
+            -0.0,
+            0.0,
+            1.0,
+            -3.5,
+            f64::MIN_POSITIVE,
+        ];
         for n in 0..20 {
             let v: Vec<f64> = (0..n).map(|k| finite[k % finite.len()]).collect();
             assert!(all_finite(&v), "{v:?}");
