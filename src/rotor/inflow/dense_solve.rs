@@ -63,43 +63,94 @@ fn solve_any(a: &mut [f64], b: &mut [f64], n: usize) {
 /// operation (so the same bits).
 #[inline(always)]
 fn solve_fixed<const N: usize>(a: &mut [f64], b: &mut [f64]) {
+    let (mut m, mut y) = load::<N>(a, b);
+    for c in 0..N {
+        eliminate_column(&mut m, &mut y, c);
+    }
+    for c in (0..N).rev() {
+        substitute_row(&m, &mut y, c);
+    }
+    b[..N].copy_from_slice(&y);
+}
+
+/// Two independent systems, of sizes `N` ≥ `P` known at compile time, solved side by side: each
+/// column of the one eliminated next to the same column of the other, and the same for the
+/// rows of the back substitution. Each system gets exactly the operations of [`solve_fixed`]
+/// (the same bits); interleaved, the two dependency chains (pivot search, divisions, row
+/// updates, each column waiting for the last) overlap instead of running one after the other.
+/// The Peters–He cosine (9) and sine (6) blocks of the default state set.
+#[inline(always)]
+pub fn solve_pair<const N: usize, const P: usize>(
+    a: &mut [f64],
+    b: &mut [f64],
+    c: &mut [f64],
+    d: &mut [f64],
+) {
+    let (mut m1, mut y1) = load::<N>(a, b);
+    let (mut m2, mut y2) = load::<P>(c, d);
+    for k in 0..N {
+        eliminate_column(&mut m1, &mut y1, k);
+        if k < P {
+            eliminate_column(&mut m2, &mut y2, k);
+        }
+    }
+    for k in (0..N).rev() {
+        substitute_row(&m1, &mut y1, k);
+        if k < P {
+            substitute_row(&m2, &mut y2, k);
+        }
+    }
+    b[..N].copy_from_slice(&y1);
+    d[..P].copy_from_slice(&y2);
+}
+
+/// The first N × N entries of `a` (row-major) as rows and the first N of `b`.
+#[inline(always)]
+fn load<const N: usize>(a: &[f64], b: &[f64]) -> ([[f64; N]; N], [f64; N]) {
     let mut m = [[0.0f64; N]; N];
     for (row, src) in m.iter_mut().zip(a[..N * N].chunks_exact(N)) {
         row.copy_from_slice(src);
     }
     let mut y = [0.0f64; N];
     y.copy_from_slice(&b[..N]);
-    for c in 0..N {
-        let mut p = c;
-        for r in c + 1..N {
-            if m[r][c].abs() > m[p][c].abs() {
-                p = r;
-            }
-        }
-        if p != c {
-            m.swap(c, p);
-            y.swap(c, p);
-        }
-        let pivot_row = m[c];
-        let piv = pivot_row[c];
-        for r in c + 1..N {
-            let f = m[r][c] / piv;
-            if f != 0.0 {
-                for k in c..N {
-                    m[r][k] -= f * pivot_row[k];
-                }
-                y[r] -= f * y[c];
-            }
+    (m, y)
+}
+
+/// Column c of the elimination: the pivot (largest |entry| at or below the diagonal, the first
+/// of equals), the row exchange, and the rows below reduced by it.
+#[inline(always)]
+fn eliminate_column<const N: usize>(m: &mut [[f64; N]; N], y: &mut [f64; N], c: usize) {
+    let mut p = c;
+    for r in c + 1..N {
+        if m[r][c].abs() > m[p][c].abs() {
+            p = r;
         }
     }
-    for c in (0..N).rev() {
-        let mut s = y[c];
-        for k in c + 1..N {
-            s -= m[c][k] * y[k];
-        }
-        y[c] = s / m[c][c];
+    if p != c {
+        m.swap(c, p);
+        y.swap(c, p);
     }
-    b[..N].copy_from_slice(&y);
+    let pivot_row = m[c];
+    let piv = pivot_row[c];
+    for r in c + 1..N {
+        let f = m[r][c] / piv;
+        if f != 0.0 {
+            for k in c..N {
+                m[r][k] -= f * pivot_row[k];
+            }
+            y[r] -= f * y[c];
+        }
+    }
+}
+
+/// Row c of the back substitution (the rows below it already solved).
+#[inline(always)]
+fn substitute_row<const N: usize>(m: &[[f64; N]; N], y: &mut [f64; N], c: usize) {
+    let mut s = y[c];
+    for k in c + 1..N {
+        s -= m[c][k] * y[k];
+    }
+    y[c] = s / m[c][c];
 }
 
 #[cfg(test)]
@@ -143,6 +194,38 @@ mod tests {
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&b), bits(&b2), "trial {trial}, n {n}");
             }
+        }
+    }
+
+    /// The side-by-side solve of two systems gives each the bits of its own solve.
+    #[test]
+    fn the_pair_solve_gives_each_systems_bits() {
+        let mut seed = 11u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let ph = PetersHe::new(4);
+        for trial in 0..200 {
+            let (mut lc, mut ls) = (Vec::new(), Vec::new());
+            if trial % 2 == 0 {
+                ph.l_into(1.5 * next().abs(), &mut lc, &mut ls);
+            } else {
+                lc = (0..81).map(|_| next()).collect();
+                ls = (0..36).map(|_| next()).collect();
+            }
+            let mut vc: Vec<f64> = (0..9).map(|_| next()).collect();
+            let mut vs: Vec<f64> = (0..6).map(|_| next()).collect();
+            let (mut lc2, mut ls2, mut vc2, mut vs2) =
+                (lc.clone(), ls.clone(), vc.clone(), vs.clone());
+            solve_any(&mut lc, &mut vc, 9);
+            solve_any(&mut ls, &mut vs, 6);
+            solve_pair::<9, 6>(&mut lc2, &mut vc2, &mut ls2, &mut vs2);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&vc), bits(&vc2), "trial {trial}, cosine");
+            assert_eq!(bits(&vs), bits(&vs2), "trial {trial}, sine");
         }
     }
 
