@@ -13,11 +13,14 @@
 //! [`Transition::assemble`] in both. The vortex convection's exps (`convect_vortex`) go
 //! through [`exp_batch`] the same way.
 //!
+//! The stall advance's first pass, which writes the lift/moment pairs' requests, is a
+//! vectorised loop over columns too ([`primary_requests`]).
+//!
 //! All columns are allocated for every section once ([`StallBatch::for_sections`]); a step
 //! only overwrites them (no allocation per step).
 
 use super::lane_math::{self, EXP_LIMIT, TRIG_LIMIT};
-use crate::section::stall::{Deficiency, Transition, CRITICAL_BAND};
+use crate::section::stall::{Deficiency, StallParams, Transition, CRITICAL_BAND};
 
 /// The transition requests of one filter kind as columns: the coefficients r, a and the step
 /// h (semichords) of each request, and after [`Requests::solve`] the entries of exp(M h),
@@ -94,6 +97,9 @@ pub struct StallBatch {
     pub(super) mid: Vec<Deficiency>,
     /// Per section: the reduced rate of α_eff over the last step (per semichord travelled).
     pub(super) rate: Vec<f64>,
+    /// Per section: the events' last α_eff and reverse-flow flag, gathered as columns.
+    pub(super) last_alpha: Vec<f64>,
+    pub(super) reverse: Vec<bool>,
     /// The pulse filters that move this step, compacted: their sections, mean forcings and
     /// requests (the first `n_pulse` entries).
     pub(super) pulse: Requests,
@@ -121,6 +127,8 @@ impl StallBatch {
             moves: vec![false; n],
             mid: vec![Deficiency::default(); n],
             rate: vec![0.0; n],
+            last_alpha: vec![0.0; n],
+            reverse: vec![false; n],
             pulse: Requests::with_len(n),
             pulse_section: vec![0; n],
             pulse_force: vec![0.0; n],
@@ -133,6 +141,110 @@ impl StallBatch {
             affine_c: vec![0.0; n],
             affine_d: vec![0.0; n],
         }
+    }
+}
+
+/// The columns the first pass of the stall advance reads ([`primary_requests`]), all of the
+/// sections' length: the evaluation's static deficiencies, speeds, α_eff and slow-downs, whether
+/// the section is in the stall layer, and its events' last α_eff and reverse-flow flag gathered
+/// into columns.
+pub(super) struct RequestInputs<'a> {
+    pub(super) def_l: &'a [f64],
+    pub(super) def_m: &'a [f64],
+    pub(super) speed: &'a [f64],
+    pub(super) alpha_eff: &'a [f64],
+    pub(super) last_alpha: &'a [f64],
+    pub(super) slow_down: &'a [f64],
+    pub(super) active: &'a [bool],
+    pub(super) reverse: &'a [bool],
+}
+
+/// What the first pass writes: the deficiency history (the previous step's in, this step's out),
+/// the mid-step deficiency, the rate of α_eff per semichord, the lift/moment pair's request
+/// (r, a, h) and whether the pair moves.
+pub(super) struct RequestOutputs<'a> {
+    pub(super) prev: &'a mut [Deficiency],
+    pub(super) mid: &'a mut [Deficiency],
+    pub(super) rate: &'a mut [f64],
+    pub(super) r: &'a mut [f64],
+    pub(super) a: &'a mut [f64],
+    pub(super) h: &'a mut [f64],
+    pub(super) moves: &'a mut [bool],
+}
+
+/// The first pass of the stall advance (`Rotor::advance_stall`), branch-free over all sections:
+/// the mid-step deficiency Δ + ratio (Δ − Δ_prev), the distance step Δσ = U dt / b, the rate
+/// (α_eff − α_eff,last)/Δσ (0 for Δσ ≤ 0) and the pair's coefficients
+/// ([`StallParams::filter_rates`]). A section that does not move its filters this step (out of
+/// the stall layer, or restarting from reverse flow) gets the identity's request (h = 0, and
+/// r = a = 0 so that no NaN of a non-stall-layer evaluation reaches the batch). Its four
+/// divisions a section were a fifth of the advance's wall time as scalar code (perf by source
+/// line): compiled for AVX2 and baseline x86-64 like [`transitions`] (the same bits: the same
+/// IEEE operations, no fused multiply-add).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn primary_requests(
+    p: &StallParams,
+    b: f64,
+    dt: f64,
+    ratio: f64,
+    i: &RequestInputs,
+    o: &mut RequestOutputs,
+) {
+    primary_requests_lanes(p, b, dt, ratio, i, o)
+}
+
+/// The body of [`primary_requests`] (inlined into each version, and into the tests' baseline
+/// caller).
+#[inline(always)]
+fn primary_requests_lanes(
+    p: &StallParams,
+    b: f64,
+    dt: f64,
+    ratio: f64,
+    i: &RequestInputs,
+    o: &mut RequestOutputs,
+) {
+    let n = i.def_l.len();
+    let (def_m, speed, alpha_eff, last_alpha, slow_down, active, reverse) = (
+        &i.def_m[..n],
+        &i.speed[..n],
+        &i.alpha_eff[..n],
+        &i.last_alpha[..n],
+        &i.slow_down[..n],
+        &i.active[..n],
+        &i.reverse[..n],
+    );
+    let (prev, mid, rate, r, a, h, moves) = (
+        &mut o.prev[..n],
+        &mut o.mid[..n],
+        &mut o.rate[..n],
+        &mut o.r[..n],
+        &mut o.a[..n],
+        &mut o.h[..n],
+        &mut o.moves[..n],
+    );
+    for k in 0..n {
+        let d = Deficiency {
+            lift: i.def_l[k],
+            moment: def_m[k],
+        };
+        let before = std::mem::replace(&mut prev[k], d);
+        let m = Deficiency {
+            lift: d.lift + ratio * (d.lift - before.lift),
+            moment: d.moment + ratio * (d.moment - before.moment),
+        };
+        let dsigma = speed[k] * dt / b;
+        let q = (alpha_eff[k] - last_alpha[k]) / dsigma;
+        let (rr, aa) = p.filter_rates(m.lift, slow_down[k]);
+        let on = active[k] & !reverse[k];
+        moves[k] = on;
+        mid[k] = m;
+        rate[k] = if dsigma > 0.0 { q } else { 0.0 };
+        (r[k], a[k], h[k]) = if on {
+            (rr, aa, dsigma)
+        } else {
+            (0.0, 0.0, 0.0)
+        };
     }
 }
 
@@ -353,6 +465,91 @@ mod tests {
         let (mut ed, mut eb) = (vec![0.0; n], vec![0.0; n]);
         assert_eq!(exp_lanes(&x, &mut ed), exp_lanes_body(&x, &mut eb));
         assert!(ed.iter().zip(&eb).all(|(p, q)| p.to_bits() == q.to_bits()));
+    }
+
+    /// The first pass of the stall advance gives the same bits in its dispatched (AVX2) and
+    /// baseline versions, over sections in and out of the stall layer, restarting, at rest
+    /// (Δσ = 0) and with every sign of the rate.
+    #[test]
+    fn the_request_pass_gives_the_same_bits_on_every_instruction_set() {
+        let n = 1003;
+        let f = |k: usize, s: f64| ((k as f64 * s).fract() - 0.5) * 2.0;
+        let col = |s: f64, scale: f64| (0..n).map(|k| scale * f(k, s)).collect::<Vec<f64>>();
+        let (def_l, def_m) = (col(0.618_034, 1.5), col(0.414_214, 0.2));
+        let speed: Vec<f64> = (0..n)
+            .map(|k| {
+                if k % 17 == 0 {
+                    0.0
+                } else {
+                    200.0 * (1.0 + f(k, 0.732_051))
+                }
+            })
+            .collect();
+        let (alpha_eff, last_alpha) = (col(0.236_068, 0.4), col(0.302_776, 0.4));
+        let slow_down: Vec<f64> = (0..n).map(|k| 1.0 + 0.5 * f(k, 0.1716).abs()).collect();
+        let active: Vec<bool> = (0..n).map(|k| k % 5 != 0).collect();
+        let reverse: Vec<bool> = (0..n).map(|k| k % 7 == 0).collect();
+        let inputs = RequestInputs {
+            def_l: &def_l,
+            def_m: &def_m,
+            speed: &speed,
+            alpha_eff: &alpha_eff,
+            last_alpha: &last_alpha,
+            slow_down: &slow_down,
+            active: &active,
+            reverse: &reverse,
+        };
+        let p = StallParams::default();
+        type Out = (Vec<Deficiency>, Vec<Deficiency>, [Vec<f64>; 4], Vec<bool>);
+        let run = |dispatched: bool| -> Out {
+            let prev0: Vec<Deficiency> = (0..n)
+                .map(|k| Deficiency {
+                    lift: f(k, 0.57),
+                    moment: f(k, 0.31),
+                })
+                .collect();
+            let mut prev = prev0;
+            let mut mid = vec![Deficiency::default(); n];
+            let [mut rate, mut r, mut a, mut h] = [0; 4].map(|_| vec![0.0; n]);
+            let mut moves = vec![false; n];
+            let mut o = RequestOutputs {
+                prev: &mut prev,
+                mid: &mut mid,
+                rate: &mut rate,
+                r: &mut r,
+                a: &mut a,
+                h: &mut h,
+                moves: &mut moves,
+            };
+            if dispatched {
+                primary_requests(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
+            } else {
+                primary_requests_lanes(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
+            }
+            (prev, mid, [rate, r, a, h], moves)
+        };
+        let (d, b) = (run(true), run(false));
+        let bits = |v: &[Deficiency]| {
+            v.iter()
+                .map(|x| (x.lift.to_bits(), x.moment.to_bits()))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&d.0), bits(&b.0));
+        assert_eq!(bits(&d.1), bits(&b.1));
+        for (x, y) in d.2.iter().zip(&b.2) {
+            assert!(x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits()));
+        }
+        assert_eq!(d.3, b.3);
+        // Sections at rest have rate 0 and sections that do not move the identity's request.
+        for k in 0..n {
+            if speed[k] == 0.0 {
+                assert_eq!(d.2[0][k], 0.0);
+            }
+            assert_eq!(d.3[k], active[k] && !reverse[k]);
+            if !d.3[k] {
+                assert_eq!([d.2[1][k], d.2[2][k], d.2[3][k]], [0.0; 3]);
+            }
+        }
     }
 
     #[test]

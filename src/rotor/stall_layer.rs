@@ -52,40 +52,43 @@ impl Rotor {
         let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
         h.deficiency.resize(n, Deficiency::default());
-        // First pass, branch-free over all sections (its divisions independent of each other, so
-        // they overlap; before, each section's two dependent divisions held up its events): the
-        // deficiency history, the mid-step deficiency, the distance step, the rate of α_eff and
-        // the filters' coefficients. A section that does not move its filters this step (out of
-        // the stall layer, or restarting from reverse flow) gets the identity's request (h = 0,
-        // and r = a = 0 so that no NaN of a non-stall-layer evaluation reaches the batch).
+        // First pass, branch-free over all sections (`stall_batch::primary_requests`,
+        // vectorised): the deficiency history, the mid-step deficiency, the distance step, the
+        // rate of α_eff and the lift/moment pair's request; the events' last α_eff and reverse
+        // flag gathered into columns for it first.
+        let (last_alpha, reverse) = (&mut batch.last_alpha[..n], &mut batch.reverse[..n]);
+        for ((l, r), ev) in last_alpha
+            .iter_mut()
+            .zip(reverse.iter_mut())
+            .zip(&state.events[..n])
         {
-            let events = &state.events[..n];
-            let prev_col = &mut h.deficiency[..n];
-            for i in 0..n {
-                let deficiency = Deficiency {
-                    lift: def_l[i],
-                    moment: def_m[i],
-                };
-                let prev = std::mem::replace(&mut prev_col[i], deficiency);
-                let mid = Deficiency {
-                    lift: deficiency.lift + ratio * (deficiency.lift - prev.lift),
-                    moment: deficiency.moment + ratio * (deficiency.moment - prev.moment),
-                };
-                let ev = &events[i];
-                let dsigma = speed[i] * dt / b;
-                let rate = if dsigma > 0.0 {
-                    (alpha_eff_col[i] - ev.last_alpha) / dsigma
-                } else {
-                    0.0
-                };
-                let (r, a) = p.filter_rates(mid.lift, slow_down_col[i]);
-                let on = active[i] & !ev.reverse;
-                moves[i] = on;
-                mid_col[i] = mid;
-                rate_col[i] = rate;
-                (r_col[i], a_col[i], h_col[i]) = if on { (r, a, dsigma) } else { (0.0, 0.0, 0.0) };
-            }
+            (*l, *r) = (ev.last_alpha, ev.reverse);
         }
+        stall_batch::primary_requests(
+            p,
+            b,
+            dt,
+            ratio,
+            &stall_batch::RequestInputs {
+                def_l,
+                def_m,
+                speed,
+                alpha_eff: alpha_eff_col,
+                last_alpha,
+                slow_down: slow_down_col,
+                active,
+                reverse,
+            },
+            &mut stall_batch::RequestOutputs {
+                prev: &mut h.deficiency[..n],
+                mid: mid_col,
+                rate: rate_col,
+                r: r_col,
+                a: a_col,
+                h: h_col,
+                moves,
+            },
+        );
         // Second pass, section by section: events, restarts, the pulse window and the
         // leading-edge vortex. The sections' own states walked alongside the columns (no index
         // arithmetic and bounds check per access); the leading-edge-vortex states only when the
