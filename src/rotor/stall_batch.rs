@@ -248,6 +248,112 @@ fn primary_requests_lanes(
     }
 }
 
+/// What the vortex convection's rates read (`Rotor::convect_vortex`): the pulse filter's ω_s,
+/// the semichord, the step, the segments' widths and, per section, whether it is in the stall
+/// layer, its speed, slow-down and radial velocity.
+pub(super) struct ConvectionInputs<'a> {
+    pub(super) pulse_omega: f64,
+    pub(super) b: f64,
+    pub(super) dt: f64,
+    pub(super) dr: &'a [f64],
+    pub(super) active: &'a [bool],
+    pub(super) speed: &'a [f64],
+    pub(super) slow_down: &'a [f64],
+    pub(super) ur: &'a [f64],
+}
+
+/// The convection's rates per section: decay ω_s U/(b f_d), carry |U_R|/Δr and the exponent
+/// −(decay + carry) dt; 0 out of the stall layer (where g is set to Γ_s, and the slow-down and
+/// speed are not those of a stall-layer evaluation). Blade by blade over its segments (slices
+/// of one blade's length, so that the loop vectorises, its two divisions a section four at a
+/// time; a loop over all sections with the segment's Δr from a cycling iterator stayed
+/// scalar), compiled for AVX2 and baseline x86-64 like [`transitions`] (the same bits).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn convection_rates(
+    i: &ConvectionInputs,
+    nq: usize,
+    decay: &mut [f64],
+    carry: &mut [f64],
+    exp_arg: &mut [f64],
+) {
+    convection_rates_lanes(i, nq, decay, carry, exp_arg)
+}
+
+#[inline(always)]
+fn convection_rates_lanes(
+    i: &ConvectionInputs,
+    nq: usize,
+    decay: &mut [f64],
+    carry: &mut [f64],
+    exp_arg: &mut [f64],
+) {
+    let nk = i.dr.len();
+    for q in 0..nq {
+        let at = q * nk..(q + 1) * nk;
+        let (active, speed, slow_down, ur) = (
+            &i.active[at.clone()],
+            &i.speed[at.clone()],
+            &i.slow_down[at.clone()],
+            &i.ur[at.clone()],
+        );
+        let (decay, carry, exp_arg) = (
+            &mut decay[at.clone()],
+            &mut carry[at.clone()],
+            &mut exp_arg[at],
+        );
+        for k in 0..nk {
+            let d = i.pulse_omega * speed[k] / (i.b * slow_down[k]);
+            let r = ur[k].abs() / i.dr[k];
+            (decay[k], carry[k]) = if active[k] { (d, r) } else { (0.0, 0.0) };
+            exp_arg[k] = -(decay[k] + carry[k]) * i.dt;
+        }
+    }
+}
+
+/// The convection's affine update g ← C + D g_up per section from [decay, carry,
+/// e^{−(decay+carry)dt}, Γ_s, g] (see `Rotor::convect_vortex`): C = decay·T·Γ_s + E g,
+/// D = carry·T with T = (1 − E)/(decay + carry); out of the stall layer C = Γ_s, D = 0.
+/// Compiled for AVX2 and baseline x86-64 like [`transitions`] (the same bits).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn convection_affine(
+    cols: [&[f64]; 5],
+    active: &[bool],
+    affine_c: &mut [f64],
+    affine_d: &mut [f64],
+) {
+    convection_affine_lanes(cols, active, affine_c, affine_d)
+}
+
+#[inline(always)]
+fn convection_affine_lanes(
+    [decay, carry, exp_val, source, vortex]: [&[f64]; 5],
+    active: &[bool],
+    affine_c: &mut [f64],
+    affine_d: &mut [f64],
+) {
+    let n = active.len();
+    let (decay, carry, exp_val, source, vortex) = (
+        &decay[..n],
+        &carry[..n],
+        &exp_val[..n],
+        &source[..n],
+        &vortex[..n],
+    );
+    let (affine_c, affine_d) = (&mut affine_c[..n], &mut affine_d[..n]);
+    for i in 0..n {
+        let e = exp_val[i];
+        let to_eq = (1.0 - e) / (decay[i] + carry[i]);
+        (affine_c[i], affine_d[i]) = if active[i] {
+            (
+                decay[i] * to_eq * source[i] + e * vortex[i],
+                carry[i] * to_eq,
+            )
+        } else {
+            (source[i], 0.0)
+        };
+    }
+}
+
 /// Whether [`transition_lane`] covers (r, a, h): exp(μh) and, in the damping case at hand,
 /// the hyperbolic or trigonometric argument w h inside the lane functions' ranges (false for
 /// any NaN). Branch-free: the vector pass evaluates it for every lane.
@@ -548,6 +654,58 @@ mod tests {
             assert_eq!(d.3[k], active[k] && !reverse[k]);
             if !d.3[k] {
                 assert_eq!([d.2[1][k], d.2[2][k], d.2[3][k]], [0.0; 3]);
+            }
+        }
+    }
+
+    /// The vortex convection's rate and affine passes give the same bits in their dispatched
+    /// (AVX2) and baseline versions, over sections in and out of the stall layer and radial
+    /// flow of either sign.
+    #[test]
+    fn the_convection_passes_give_the_same_bits_on_every_instruction_set() {
+        let (nq, nk) = (4, 23);
+        let n = nq * nk;
+        let f = |k: usize, s: f64| ((k as f64 * s).fract() - 0.5) * 2.0;
+        let col = |s: f64, off: f64, scale: f64| {
+            (0..n).map(|k| off + scale * f(k, s)).collect::<Vec<f64>>()
+        };
+        let (speed, slow_down, ur) = (
+            col(0.618, 150.0, 100.0),
+            col(0.414, 1.3, 0.3),
+            col(0.732, 0.0, 40.0),
+        );
+        let dr: Vec<f64> = (0..nk).map(|k| 0.2 + 0.01 * k as f64).collect();
+        let active: Vec<bool> = (0..n).map(|k| k % 6 != 0).collect();
+        let inputs = ConvectionInputs {
+            pulse_omega: 0.3,
+            b: 0.26,
+            dt: 2.6e-3,
+            dr: &dr,
+            active: &active,
+            speed: &speed,
+            slow_down: &slow_down,
+            ur: &ur,
+        };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let [mut d1, mut c1, mut e1, mut d2, mut c2, mut e2] = [0; 6].map(|_| vec![0.0; n]);
+        convection_rates(&inputs, nq, &mut d1, &mut c1, &mut e1);
+        convection_rates_lanes(&inputs, nq, &mut d2, &mut c2, &mut e2);
+        assert_eq!(
+            (bits(&d1), bits(&c1), bits(&e1)),
+            (bits(&d2), bits(&c2), bits(&e2))
+        );
+        assert!(d1.iter().zip(&active).all(|(&d, &on)| (d > 0.0) == on));
+        let mut ev = vec![0.0; n];
+        exp_batch(&e1, &mut ev);
+        let (source, vortex) = (col(0.271, 0.0, 0.4), col(0.183, 0.0, 0.4));
+        let [mut a1, mut b1, mut a2, mut b2] = [0; 4].map(|_| vec![0.0; n]);
+        let cols = [&d1[..], &c1[..], &ev[..], &source[..], &vortex[..]];
+        convection_affine(cols, &active, &mut a1, &mut b1);
+        convection_affine_lanes(cols, &active, &mut a2, &mut b2);
+        assert_eq!((bits(&a1), bits(&b1)), (bits(&a2), bits(&b2)));
+        for i in 0..n {
+            if !active[i] {
+                assert_eq!((a1[i], b1[i]), (source[i], 0.0));
             }
         }
     }

@@ -205,60 +205,43 @@ impl Rotor {
         let batch = &mut ws.stall_batch;
         let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
-        // Blade by blade over its segments (slices of one blade's length, so that the loop
-        // vectorises — its two divisions a section four at a time; a loop over all sections with
-        // the segment's Δr from a cycling iterator stayed scalar).
-        let dr = &self.segments.dr[..nk];
-        for q in 0..nq {
-            let at = q * nk..(q + 1) * nk;
-            let (active, speed, slow_down, ur) = (
-                &c.stall_active[at.clone()],
-                &c.speed[at.clone()],
-                &c.slow_down[at.clone()],
-                &c.ur[at.clone()],
-            );
-            let (decay, carry, exp_arg) = (
-                &mut decay[at.clone()],
-                &mut carry[at.clone()],
-                &mut exp_arg[at],
-            );
-            for k in 0..nk {
-                // Out of the stall layer g is set to Γ_s below: rates 0 there (the slow-down and
-                // speed of such a section are not those of a stall-layer evaluation).
-                let on = active[k];
-                let d = p.pulse_omega * speed[k] / (b * slow_down[k]);
-                let r = ur[k].abs() / dr[k];
-                (decay[k], carry[k]) = if on { (d, r) } else { (0.0, 0.0) };
-                exp_arg[k] = -(decay[k] + carry[k]) * dt;
-            }
-        }
+        stall_batch::convection_rates(
+            &stall_batch::ConvectionInputs {
+                pulse_omega: p.pulse_omega,
+                b,
+                dt,
+                dr: &self.segments.dr[..nk],
+                active: &c.stall_active[..n],
+                speed: &c.speed[..n],
+                slow_down: &c.slow_down[..n],
+                ur: &c.ur[..n],
+            },
+            nq,
+            decay,
+            carry,
+            exp_arg,
+        );
         stall_batch::exp_batch(exp_arg, exp_val);
         // Exactly over the step with g_up held, g ← g_eq + (g − g_eq) E, E = e^{−(decay+carry)dt},
         // g_eq = (decay Γ_s + carry g_up)/(decay + carry): affine in g_up, g ← C + D g_up, with
-        // C and D computed here for every section (a loop that vectorises), so that the sweep
-        // below is one multiply-add per segment — it is a chain, each segment waiting for its
-        // upwind neighbour. Out of the stall layer C = Γ_s, D = 0.
-        // The sources Γ_s gathered into a column first (they are every sixth filter state), so
-        // that the loop over the columns has no strided read and no bounds check.
+        // C and D computed here for every section (`stall_batch::convection_affine`, a loop over
+        // columns that vectorises), so that the sweep below is one multiply-add per segment — it
+        // is a chain, each segment waiting for its upwind neighbour. Out of the stall layer
+        // C = Γ_s, D = 0. The sources Γ_s gathered into a column first (they are every sixth
+        // filter state).
         let source = &mut batch.gamma_s[..n];
         for (s, xs) in source.iter_mut().zip(state.stall.chunks_exact(N_STALL)) {
             *s = xs[4];
         }
         let (affine_c, affine_d) = (&mut batch.affine_c[..n], &mut batch.affine_d[..n]);
         let (decay, carry, exp_val) = (&decay[..n], &carry[..n], &exp_val[..n]);
-        let (active, vortex_now, source) = (&c.stall_active[..n], &state.vortex[..n], &source[..n]);
-        for i in 0..n {
-            let e = exp_val[i];
-            let to_eq = (1.0 - e) / (decay[i] + carry[i]);
-            (affine_c[i], affine_d[i]) = if active[i] {
-                (
-                    decay[i] * to_eq * source[i] + e * vortex_now[i],
-                    carry[i] * to_eq,
-                )
-            } else {
-                (source[i], 0.0)
-            };
-        }
+        let (active, source) = (&c.stall_active[..n], &source[..n]);
+        stall_batch::convection_affine(
+            [decay, carry, exp_val, source, &state.vortex[..n]],
+            active,
+            affine_c,
+            affine_d,
+        );
         // Four blades swept side by side, a segment of each in turn, so that their chains
         // overlap. Each blade from its upwind end: segment 0 (root) where the radial flow is
         // outboard (U_R ≥ 0 at the root), else segment K − 1.
