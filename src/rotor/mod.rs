@@ -14,8 +14,9 @@
 //! themselves); `params` (parameters, state layout, structural inputs); `state` (state of
 //! record, evaluation results, outputs); `model` (the [`Rotor`] value and its precomputed
 //! tables); `lanes` (the section kernel's columns); `lane_math` (exp and sin/cos for vectorised
-//! loops); `stall_batch` (the filter transitions of a step as one vectorised batch); `workspace`
-//! (scratch and the evaluation cache); `forcing` (induced velocity, inflow forcing, the inflow
+//! loops); `stall_batch` (the filter transitions of a step as one vectorised batch);
+//! `stall_passes` (the stall advance's other column passes: the transition requests, the vortex
+//! convection's rates and update); `workspace` (scratch and the evaluation cache); `forcing` (induced velocity, inflow forcing, the inflow
 //! part of the right-hand side); `stall_layer` (the stall layer at one section as lanes of the
 //! kernel, the filters over a step, the vortex convection); `kernel` (all sections at one
 //! instant, a structure of arrays compiled per instruction set); `initial` (the initial state);
@@ -36,6 +37,7 @@ mod model;
 mod params;
 mod stall_batch;
 mod stall_layer;
+mod stall_passes;
 mod state;
 mod stepping;
 mod workspace;

@@ -7,6 +7,7 @@
 
 use super::model::Rotor;
 use super::stall_batch;
+use super::stall_passes;
 use super::state::RotorState;
 use super::workspace::Workspace;
 use crate::airfoil::Coeffs;
@@ -52,7 +53,7 @@ impl Rotor {
         let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
         let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
         h.deficiency.resize(n, Deficiency::default());
-        // First pass, branch-free over all sections (`stall_batch::primary_requests`,
+        // First pass, branch-free over all sections (`stall_passes::primary_requests`,
         // vectorised): the deficiency history, the mid-step deficiency, the distance step, the
         // rate of α_eff and the lift/moment pair's request; the events' last α_eff and reverse
         // flag gathered into columns for it first.
@@ -64,12 +65,12 @@ impl Rotor {
         {
             (*l, *r) = (ev.last_alpha, ev.reverse);
         }
-        stall_batch::primary_requests(
+        stall_passes::primary_requests(
             p,
             b,
             dt,
             ratio,
-            &stall_batch::RequestInputs {
+            &stall_passes::RequestInputs {
                 def_l,
                 def_m,
                 speed,
@@ -79,7 +80,7 @@ impl Rotor {
                 active,
                 reverse,
             },
-            &mut stall_batch::RequestOutputs {
+            &mut stall_passes::RequestOutputs {
                 prev: &mut h.deficiency[..n],
                 mid: mid_col,
                 rate: rate_col,
@@ -205,8 +206,8 @@ impl Rotor {
         let batch = &mut ws.stall_batch;
         let (decay, carry) = (&mut batch.decay[..n], &mut batch.carry[..n]);
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
-        stall_batch::convection_rates(
-            &stall_batch::ConvectionInputs {
+        stall_passes::convection_rates(
+            &stall_passes::ConvectionInputs {
                 pulse_omega: p.pulse_omega,
                 b,
                 dt,
@@ -224,7 +225,7 @@ impl Rotor {
         stall_batch::exp_batch(exp_arg, exp_val);
         // Exactly over the step with g_up held, g ← g_eq + (g − g_eq) E, E = e^{−(decay+carry)dt},
         // g_eq = (decay Γ_s + carry g_up)/(decay + carry): affine in g_up, g ← C + D g_up, with
-        // C and D computed here for every section (`stall_batch::convection_affine`, a loop over
+        // C and D computed here for every section (`stall_passes::convection_affine`, a loop over
         // columns that vectorises), so that the sweep below is one multiply-add per segment — it
         // is a chain, each segment waiting for its upwind neighbour. Out of the stall layer
         // C = Γ_s, D = 0. The sources Γ_s gathered into a column first (they are every sixth
@@ -236,7 +237,7 @@ impl Rotor {
         let (affine_c, affine_d) = (&mut batch.affine_c[..n], &mut batch.affine_d[..n]);
         let (decay, carry, exp_val) = (&decay[..n], &carry[..n], &exp_val[..n]);
         let (active, source) = (&c.stall_active[..n], &source[..n]);
-        stall_batch::convection_affine(
+        stall_passes::convection_affine(
             [decay, carry, exp_val, source, &state.vortex[..n]],
             active,
             affine_c,
