@@ -16,8 +16,8 @@
 //! tables); `lanes` (the section kernel's columns); `lane_math` (exp and sin/cos for vectorised
 //! loops); `stall_batch` (the filter transitions of a step as one vectorised batch);
 //! `stall_passes` (the stall advance's other column passes: the transition requests, the vortex
-//! convection's rates and update); `workspace` (scratch and the evaluation cache); `forcing` (induced velocity, inflow forcing, the inflow
-//! part of the right-hand side); `stall_layer` (the stall layer at one section as lanes of the
+//! convection's rates and update); `workspace` (scratch and the evaluation cache); `forcing`
+//! (induced velocity, inflow forcing, the inflow part of the right-hand side); `stall_layer` (the stall layer at one section as lanes of the
 //! kernel, the filters over a step, the vortex convection); `kernel` (all sections at one
 //! instant, a structure of arrays compiled per instruction set); `initial` (the initial state);
 //! `stepping` (the integrator, the outputs, the right-hand side per instruction set). The
