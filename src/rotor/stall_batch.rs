@@ -92,6 +92,9 @@ pub struct StallBatch {
     pub(super) primary: Requests,
     pub(super) moves: Vec<bool>,
     pub(super) mid: Vec<Deficiency>,
+    /// The pair's forcing terms (E_L, E_M) at the mid-step deficiency.
+    pub(super) offset_l: Vec<f64>,
+    pub(super) offset_m: Vec<f64>,
     /// Per section: the reduced rate of α_eff over the last step (per semichord travelled).
     pub(super) rate: Vec<f64>,
     /// Per section: the events' last α_eff and reverse-flow flag, gathered as columns.
@@ -123,6 +126,8 @@ impl StallBatch {
             primary: Requests::with_len(n),
             moves: vec![false; n],
             mid: vec![Deficiency::default(); n],
+            offset_l: vec![0.0; n],
+            offset_m: vec![0.0; n],
             rate: vec![0.0; n],
             last_alpha: vec![0.0; n],
             reverse: vec![false; n],

@@ -88,6 +88,8 @@ impl Rotor {
                 a: a_col,
                 h: h_col,
                 moves,
+                offset_l: &mut batch.offset_l[..n],
+                offset_m: &mut batch.offset_m[..n],
             },
         );
         // Second pass, section by section: events, restarts, the pulse window and the
@@ -162,11 +164,14 @@ impl Rotor {
         batch.n_pulse = n_pulse;
         // Each moving lift/moment pair by its transition, walking the columns side by side.
         let [m0, m1, m2, m3] = primary.entries(n);
+        let (offset_l, offset_m) = (&batch.offset_l[..n], &batch.offset_m[..n]);
         let stall = &mut state.stall[..n * N_STALL];
         for i in 0..n {
             if moves[i] {
                 let xs = &mut stall[i * N_STALL..(i + 1) * N_STALL];
-                p.apply_primary(xs, mid_col[i], &Transition([m0[i], m1[i], m2[i], m3[i]]));
+                let offsets = (offset_l[i], offset_m[i]);
+                let t = Transition([m0[i], m1[i], m2[i], m3[i]]);
+                p.apply_primary_offsets(xs, mid_col[i], offsets, &t);
             }
         }
         for k in 0..n_pulse {

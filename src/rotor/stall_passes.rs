@@ -35,6 +35,10 @@ pub(super) struct RequestOutputs<'a> {
     pub(super) a: &'a mut [f64],
     pub(super) h: &'a mut [f64],
     pub(super) moves: &'a mut [bool],
+    /// The pair's forcing terms at the mid-step deficiency
+    /// ([`StallParams::equilibrium_offsets`]).
+    pub(super) offset_l: &'a mut [f64],
+    pub(super) offset_m: &'a mut [f64],
 }
 
 /// The first pass of the stall advance (`Rotor::advance_stall`), branch-free over all sections:
@@ -88,6 +92,7 @@ fn primary_requests_lanes(
         &mut o.h[..n],
         &mut o.moves[..n],
     );
+    let (offset_l, offset_m) = (&mut o.offset_l[..n], &mut o.offset_m[..n]);
     for k in 0..n {
         let d = Deficiency {
             lift: i.def_l[k],
@@ -104,6 +109,7 @@ fn primary_requests_lanes(
         let on = active[k] & !reverse[k];
         moves[k] = on;
         mid[k] = m;
+        (offset_l[k], offset_m[k]) = p.equilibrium_offsets(m);
         rate[k] = if dsigma > 0.0 { q } else { 0.0 };
         (r[k], a[k], h[k]) = if on {
             (rr, aa, dsigma)
@@ -257,7 +263,7 @@ mod tests {
             reverse: &reverse,
         };
         let p = StallParams::default();
-        type Out = (Vec<Deficiency>, Vec<Deficiency>, [Vec<f64>; 4], Vec<bool>);
+        type Out = (Vec<Deficiency>, Vec<Deficiency>, [Vec<f64>; 6], Vec<bool>);
         let run = |dispatched: bool| -> Out {
             let prev0: Vec<Deficiency> = (0..n)
                 .map(|k| Deficiency {
@@ -269,6 +275,7 @@ mod tests {
             let mut mid = vec![Deficiency::default(); n];
             let [mut rate, mut r, mut a, mut h] = [0; 4].map(|_| vec![0.0; n]);
             let mut moves = vec![false; n];
+            let (mut ol, mut om) = (vec![0.0; n], vec![0.0; n]);
             let mut o = RequestOutputs {
                 prev: &mut prev,
                 mid: &mut mid,
@@ -277,13 +284,15 @@ mod tests {
                 a: &mut a,
                 h: &mut h,
                 moves: &mut moves,
+                offset_l: &mut ol,
+                offset_m: &mut om,
             };
             if dispatched {
                 primary_requests(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
             } else {
                 primary_requests_lanes(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
             }
-            (prev, mid, [rate, r, a, h], moves)
+            (prev, mid, [rate, r, a, h, ol, om], moves)
         };
         let (d, b) = (run(true), run(false));
         let bits = |v: &[Deficiency]| {

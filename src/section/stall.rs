@@ -252,10 +252,19 @@ impl StallParams {
         }
     }
 
+    /// The forcing terms (E_L, E_M) of the lift and moment filters for deficiencies `d`:
+    /// E_L = e₂ Δ_L³/3, E_M = e_M2 Δ_L² Δ_M (at rest φ = −E).
+    #[inline(always)]
+    pub fn equilibrium_offsets(&self, d: Deficiency) -> (f64, f64) {
+        (
+            self.e2 * d.lift.powi(3) / 3.0,
+            self.e_m2 * d.lift * d.lift * d.moment,
+        )
+    }
+
     /// The quasi-static state for deficiencies `d`: Γ = Δ, dΓ/dσ = 0 ⇒ φ = −E; no pulse.
     pub fn quasi_static_state(&self, d: Deficiency, _u: f64, x: &mut [f64]) {
-        let el = self.e2 * d.lift.powi(3) / 3.0;
-        let em = self.e_m2 * d.lift * d.lift * d.moment;
+        let (el, em) = self.equilibrium_offsets(d);
         (x[0], x[2], x[4]) = self.quasi_static_outputs(d);
         x[1] = if self.lift_stall { -el } else { 0.0 };
         x[3] = if self.moment_stall { -em } else { 0.0 };
@@ -298,8 +307,7 @@ impl StallParams {
             let gs = phi + e;
             (u * gs, u * (-a * gs - r * (gamma - delta)))
         };
-        let el = self.e2 * d.lift.powi(3) / 3.0;
-        let em = self.e_m2 * d.lift * d.lift * d.moment;
+        let (el, em) = self.equilibrium_offsets(d);
         let (g, p) = if self.lift_stall {
             pair(x[0], x[1], d.lift, el)
         } else {
@@ -459,14 +467,28 @@ impl StallParams {
     /// each pair's deviation from its equilibrium (Γ = Δ, φ = −E) moves by `m`.
     #[inline]
     pub fn apply_primary(&self, x: &mut [f64], d: Deficiency, m: &Transition) {
+        self.apply_primary_offsets(x, d, self.equilibrium_offsets(d), m);
+    }
+
+    /// [`Self::apply_primary`] with the forcing terms [`Self::equilibrium_offsets`] of `d`
+    /// computed by the caller (the rotor computes them for all sections in a loop that
+    /// vectorises).
+    #[inline(always)]
+    pub fn apply_primary_offsets(
+        &self,
+        x: &mut [f64],
+        d: Deficiency,
+        (el, em): (f64, f64),
+        m: &Transition,
+    ) {
         if self.lift_stall {
-            let e = self.e2 * d.lift.powi(3) / 3.0;
+            let e = el;
             let (g, s) = m.apply(x[0] - d.lift, x[1] + e);
             x[0] = g + d.lift;
             x[1] = s - e;
         }
         if self.moment_stall {
-            let e = self.e_m2 * d.lift * d.lift * d.moment;
+            let e = em;
             let (g, s) = m.apply(x[2] - d.moment, x[3] + e);
             x[2] = g + d.moment;
             x[3] = s - e;
