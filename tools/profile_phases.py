@@ -54,7 +54,7 @@ def phase(path, function):
         # Standard-library code inlined into a function of ours: its phase is the caller's.
         if "eval_sections" in function:
             return "kernel loop (indexing, iteration)"
-        if "advance_exact" in function or "stall_layer" in function:
+        if "advance_exact" in function or "stall_layer" in function or "stall_passes" in function:
             return "stall layer"
         if "peters_he" in function or "forcing" in function or "inflow" in function:
             return "inflow (Peters-He forcing, solve)"
