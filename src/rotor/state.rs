@@ -265,6 +265,8 @@ impl std::fmt::Display for StepError {
 /// is +0 for every finite x and NaN for ±∞ and NaN, and a sum with a NaN term stays NaN; eight
 /// independent sums. (A fold of `is_finite` or of the exponent bits stays scalar without a
 /// 64-bit integer compare: some 4 instructions a value, 1.9 k a step on the rotor's state.)
+// x − x on purpose: it is what tells a finite x (+0) from ±∞ and NaN (NaN).
+#[allow(clippy::eq_op)]
 pub fn all_finite(v: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
     let mut chunks = v.chunks_exact(8);
