@@ -21,10 +21,12 @@ impl Rotor {
     /// previous step's — second order in dt, and no step-size limit however fast the filters
     /// are — then the events; on the way out of reverse flow the filters restart quasi-static.
     ///
-    /// In three passes (`stall_batch`): the sections one by one (events, restarts, rates,
-    /// mid-step deficiency, pulse forcing, the leading-edge vortex) writing one transition
-    /// request per moving filter pair; all transitions in one vectorised loop; then each
-    /// section's filters moved by its transitions.
+    /// In passes over the sections: the lift/moment pairs' transition requests (mid-step
+    /// deficiency, distance step, rate of α_eff, coefficients) in one vectorised loop
+    /// (`stall_passes::primary_requests`); the events, restarts, pulse forcing and leading-edge
+    /// vortex section by section, writing a request per moving pulse filter; all transitions in
+    /// one vectorised loop (`stall_batch`); each section's filters moved by its transitions;
+    /// then the vortex convection ([`Self::convect_vortex`]).
     pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
         let Some(p) = &self.params.stall else { return };
         let b = 0.5 * self.params.geometry.chord;

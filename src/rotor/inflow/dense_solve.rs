@@ -75,7 +75,7 @@ fn solve_fixed<const N: usize>(a: &mut [f64], b: &mut [f64]) {
 
 /// Two independent systems, of sizes `N` ≥ `P` known at compile time, solved side by side: each
 /// column of the one eliminated next to the same column of the other, and the same for the
-/// rows of the back substitution. Each system gets exactly the operations of [`solve_fixed`]
+/// rows of the back substitution. Each system gets exactly the operations of `solve_fixed`
 /// (the same bits); interleaved, the two dependency chains (pivot search, divisions, row
 /// updates, each column waiting for the last) overlap instead of running one after the other.
 /// The Peters–He cosine (9) and sine (6) blocks of the default state set.
