@@ -18,6 +18,28 @@ pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
     }
 }
 
+/// Solves the two independent systems A y = b and C z = d in place (sizes n and m, m = 0 for
+/// none), as [`solve_in_place`] each: the blocks of the default Peters–He set (9 cosine, 6 sine
+/// states) side by side ([`solve_pair`], the same bits), any others one after the other.
+#[inline(always)]
+pub fn solve_two_in_place(
+    a: &mut [f64],
+    b: &mut [f64],
+    n: usize,
+    c: &mut [f64],
+    d: &mut [f64],
+    m: usize,
+) {
+    if (n, m) == (9, 6) {
+        solve_pair::<9, 6>(a, b, c, d);
+    } else {
+        solve_in_place(a, b, n);
+        if m > 0 {
+            solve_in_place(c, d, m);
+        }
+    }
+}
+
 /// [`solve_in_place`] for any size.
 #[inline(always)]
 fn solve_any(a: &mut [f64], b: &mut [f64], n: usize) {
@@ -80,7 +102,7 @@ fn solve_fixed<const N: usize>(a: &mut [f64], b: &mut [f64]) {
 /// updates, each column waiting for the last) overlap instead of running one after the other.
 /// The Peters–He cosine (9) and sine (6) blocks of the default state set.
 #[inline(always)]
-pub fn solve_pair<const N: usize, const P: usize>(
+fn solve_pair<const N: usize, const P: usize>(
     a: &mut [f64],
     b: &mut [f64],
     c: &mut [f64],
@@ -158,17 +180,22 @@ mod tests {
     use super::*;
     use crate::rotor::inflow::PetersHe;
 
-    /// The fixed-size solve is the general one operation for operation: the same bits, on
-    /// systems that need row exchanges and on the L matrices themselves.
-    #[test]
-    fn fixed_size_solve_gives_the_general_solves_bits() {
-        let mut seed = 7u64;
-        let mut next = || {
+    /// Reproducible values in [−½, ½) (a 64-bit linear congruential generator, the top 53 bits).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut seed = seed;
+        move || {
             seed = seed
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        }
+    }
+
+    /// The fixed-size solve is the general one operation for operation: the same bits, on
+    /// systems that need row exchanges and on the L matrices themselves.
+    #[test]
+    fn fixed_size_solve_gives_the_general_solves_bits() {
+        let mut next = uniform(7);
         let ph = PetersHe::new(4);
         for trial in 0..200 {
             for n in [9, 6] {
@@ -200,13 +227,7 @@ mod tests {
     /// The side-by-side solve of two systems gives each the bits of its own solve.
     #[test]
     fn the_pair_solve_gives_each_systems_bits() {
-        let mut seed = 11u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = uniform(11);
         let ph = PetersHe::new(4);
         for trial in 0..200 {
             let (mut lc, mut ls) = (Vec::new(), Vec::new());
@@ -222,7 +243,7 @@ mod tests {
                 (lc.clone(), ls.clone(), vc.clone(), vs.clone());
             solve_any(&mut lc, &mut vc, 9);
             solve_any(&mut ls, &mut vs, 6);
-            solve_pair::<9, 6>(&mut lc2, &mut vc2, &mut ls2, &mut vs2);
+            solve_two_in_place(&mut lc2, &mut vc2, 9, &mut ls2, &mut vs2, 6);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&vc), bits(&vc2), "trial {trial}, cosine");
             assert_eq!(bits(&vs), bits(&vs2), "trial {trial}, sine");

@@ -7,7 +7,7 @@
 //! State ordering (normative, §3.1): cosine block by harmonic r = 0..M and j ascending, then the
 //! sine block r = 1..M.
 
-pub use super::dense_solve::{solve_in_place, solve_pair};
+pub use super::dense_solve::{solve_in_place, solve_two_in_place};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -332,20 +332,12 @@ impl PetersHe {
         let ns = self.set.sin.len();
         let (lc, ls) = scratch;
         self.l_into(x, lc, ls);
-        // y = L⁻¹ v, the cosine and sine blocks; those of the default set (Q_p = 4: 9 and 6
-        // states) solved side by side (`solve_pair`: the same bits as one after the other).
+        // y = L⁻¹ v, the cosine and sine blocks (those of the default set side by side).
         let mut y: [f64; 64] = [0.0; 64];
         let mut ys: [f64; 64] = [0.0; 64];
         y[..nc].copy_from_slice(&v[..nc]);
         ys[..ns].copy_from_slice(&v[nc..nc + ns]);
-        if (nc, ns) == (9, 6) {
-            solve_pair::<9, 6>(lc, &mut y[..9], ls, &mut ys[..6]);
-        } else {
-            solve_in_place(lc, &mut y[..nc], nc);
-            if ns > 0 {
-                solve_in_place(ls, &mut ys[..ns], ns);
-            }
-        }
+        solve_two_in_place(lc, &mut y[..nc], nc, ls, &mut ys[..ns], ns);
         for i in 0..nc {
             // [V]: V_T on the first state α_1^0 only, V on every other (§3.5).
             let mf = if i == 0 { vt_d } else { v_d };
