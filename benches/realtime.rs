@@ -123,6 +123,14 @@ fn run(
 /// overrides it.
 const RUNS: usize = 7;
 
+/// The cases' steps: maximum azimuth step (deg) and whether the collective changes at every
+/// communication point, with the label the table and `ROTOR_BENCH_ONLY` use ("4°", "2°", "4°*").
+const STEPS: [(f64, bool); 3] = [(4.0, false), (2.0, false), (4.0, true)];
+
+fn step_label((max_deg, moving): (f64, bool)) -> String {
+    format!("{max_deg:.0}°{}", if moving { "*" } else { "" })
+}
+
 /// The run's selection (for profiling one case or a quick A/B): `ROTOR_BENCH_ONLY=TEXT` keeps
 /// the rows whose case name, segment count ("80") or step ("4°", "2°", "4°*") contains TEXT
 /// (several, comma-separated, must all match, e.g. `UH-60A,80,4°*`).
@@ -196,9 +204,9 @@ fn main() {
         .unwrap_or(RUNS);
     for segs in [10usize, 20] {
         let any = cases.iter().any(|c| {
-            ["4°", "2°", "4°*"]
+            STEPS
                 .iter()
-                .any(|s| selected(c.name, segs, s))
+                .any(|&s| selected(c.name, segs, &step_label(s)))
         });
         if !any {
             continue;
@@ -208,9 +216,8 @@ fn main() {
             .as_ref()
             .map(|d| d.join(format!("RotorAirloads_4x{segs}.fmu")));
         for c in &cases {
-            for (max_deg, moving) in [(4.0f64, false), (2.0, false), (4.0, true)] {
-                let step = format!("{max_deg:.0}°{}", if moving { "*" } else { "" });
-                if !selected(c.name, segs, &step) {
+            for (max_deg, moving) in STEPS {
+                if !selected(c.name, segs, &step_label((max_deg, moving))) {
                     continue;
                 }
                 let max_step = max_deg.to_radians();

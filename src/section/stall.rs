@@ -482,16 +482,14 @@ impl StallParams {
         m: &Transition,
     ) {
         if self.lift_stall {
-            let e = el;
-            let (g, s) = m.apply(x[0] - d.lift, x[1] + e);
+            let (g, s) = m.apply(x[0] - d.lift, x[1] + el);
             x[0] = g + d.lift;
-            x[1] = s - e;
+            x[1] = s - el;
         }
         if self.moment_stall {
-            let e = em;
-            let (g, s) = m.apply(x[2] - d.moment, x[3] + e);
+            let (g, s) = m.apply(x[2] - d.moment, x[3] + em);
             x[2] = g + d.moment;
-            x[3] = s - e;
+            x[3] = s - em;
         }
     }
 
