@@ -28,164 +28,182 @@ impl Rotor {
     /// one vectorised loop (`stall_batch`); each section's filters moved by its transitions;
     /// then the vortex convection ([`Self::convect_vortex`]).
     pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
-        let Some(p) = &self.params.stall else { return };
-        let b = 0.5 * self.params.geometry.chord;
-        let c = &ws.lanes.record;
-        let n = c.speed.len();
-        // The columns at length n (no bounds check per read below).
-        let (active, speed) = (&c.stall_active[..n], &c.speed[..n]);
-        let (def_l, def_m) = (&c.def_l[..n], &c.def_m[..n]);
-        let (alpha_eff_col, alpha_ss_col, slow_down_col) =
-            (&c.alpha_eff[..n], &c.alpha_ss[..n], &c.slow_down[..n]);
-        let batch = &mut ws.stall_batch;
-        let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
-        let primary = &mut batch.primary;
-        let (r_col, a_col, h_col) = (
-            &mut primary.r[..n],
-            &mut primary.a[..n],
-            &mut primary.h[..n],
-        );
-        let pulse = &mut batch.pulse;
-        let (pulse_r, pulse_a, pulse_h) = (&mut pulse.r[..n], &mut pulse.a[..n], &mut pulse.h[..n]);
-        let (pulse_section, pulse_force) =
-            (&mut batch.pulse_section[..n], &mut batch.pulse_force[..n]);
-        let rate_col = &mut batch.rate[..n];
-        let mut n_pulse = 0;
-        let h = &mut state.history;
-        let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
-        let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
-        h.deficiency.resize(n, Deficiency::default());
-        // First pass, branch-free over all sections (`stall_passes::primary_requests`,
-        // vectorised): the deficiency history, the mid-step deficiency, the distance step, the
-        // rate of α_eff and the lift/moment pair's request; the events' last α_eff and reverse
-        // flag gathered into columns for it first.
-        let (last_alpha, reverse) = (&mut batch.last_alpha[..n], &mut batch.reverse[..n]);
-        for ((l, r), ev) in last_alpha
-            .iter_mut()
-            .zip(reverse.iter_mut())
-            .zip(&state.events[..n])
-        {
-            (*l, *r) = (ev.last_alpha, ev.reverse);
+        advance_stall_dispatched(self, state, dt, ws)
+    }
+}
+
+/// [`Rotor::advance_stall`] compiled per instruction set (AVX2, baseline x86-64; chosen at the
+/// first call, as the kernel's). Its event walk and its application of the transitions are
+/// scalar, but in the AVX encoding (three operands, no register copies) they run 2 % fewer
+/// instructions a step. The same IEEE operations on every target (Rust never contracts to a
+/// fused multiply-add), so the same bits (`stall_advance_versions_agree_bitwise`).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn advance_stall_dispatched(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
+    advance_stall_body(rotor, state, dt, ws)
+}
+
+/// The body of [`Rotor::advance_stall`] (inlined into each version, and into the test's
+/// baseline caller).
+#[inline(always)]
+fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
+    let Some(p) = &rotor.params.stall else { return };
+    let b = 0.5 * rotor.params.geometry.chord;
+    let c = &ws.lanes.record;
+    let n = c.speed.len();
+    // The columns at length n (no bounds check per read below).
+    let (active, speed) = (&c.stall_active[..n], &c.speed[..n]);
+    let (def_l, def_m) = (&c.def_l[..n], &c.def_m[..n]);
+    let (alpha_eff_col, alpha_ss_col, slow_down_col) =
+        (&c.alpha_eff[..n], &c.alpha_ss[..n], &c.slow_down[..n]);
+    let batch = &mut ws.stall_batch;
+    let (moves, mid_col) = (&mut batch.moves[..n], &mut batch.mid[..n]);
+    let primary = &mut batch.primary;
+    let (r_col, a_col, h_col) = (
+        &mut primary.r[..n],
+        &mut primary.a[..n],
+        &mut primary.h[..n],
+    );
+    let pulse = &mut batch.pulse;
+    let (pulse_r, pulse_a, pulse_h) = (&mut pulse.r[..n], &mut pulse.a[..n], &mut pulse.h[..n]);
+    let (pulse_section, pulse_force) = (&mut batch.pulse_section[..n], &mut batch.pulse_force[..n]);
+    let rate_col = &mut batch.rate[..n];
+    let mut n_pulse = 0;
+    let h = &mut state.history;
+    let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
+    let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
+    h.deficiency.resize(n, Deficiency::default());
+    // First pass, branch-free over all sections (`stall_passes::primary_requests`,
+    // vectorised): the deficiency history, the mid-step deficiency, the distance step, the
+    // rate of α_eff and the lift/moment pair's request; the events' last α_eff and reverse
+    // flag gathered into columns for it first.
+    let (last_alpha, reverse) = (&mut batch.last_alpha[..n], &mut batch.reverse[..n]);
+    for ((l, r), ev) in last_alpha
+        .iter_mut()
+        .zip(reverse.iter_mut())
+        .zip(&state.events[..n])
+    {
+        (*l, *r) = (ev.last_alpha, ev.reverse);
+    }
+    stall_passes::primary_requests(
+        p,
+        b,
+        dt,
+        ratio,
+        &stall_passes::RequestInputs {
+            def_l,
+            def_m,
+            speed,
+            alpha_eff: alpha_eff_col,
+            last_alpha,
+            slow_down: slow_down_col,
+            active,
+            reverse,
+        },
+        &mut stall_passes::RequestOutputs {
+            prev: &mut h.deficiency[..n],
+            mid: mid_col,
+            rate: rate_col,
+            r: r_col,
+            a: a_col,
+            h: h_col,
+            moves,
+            offset_l: &mut batch.offset_l[..n],
+            offset_m: &mut batch.offset_m[..n],
+        },
+    );
+    // Second pass, section by section: events, restarts, the pulse window and the
+    // leading-edge vortex. The sections' own states walked alongside the columns (no index
+    // arithmetic and bounds check per access); the leading-edge-vortex states only when the
+    // model has them.
+    let has_lev = !state.lev.is_empty();
+    let mut lev = state.lev.chunks_exact_mut(N_LEV);
+    let sections = state.stall[..n * N_STALL]
+        .chunks_exact_mut(N_STALL)
+        .zip(&mut state.events[..n]);
+    for (i, (xs, ev)) in sections.enumerate() {
+        let xl = if has_lev { lev.next() } else { None };
+        let alpha_eff = alpha_eff_col[i];
+        if !active[i] {
+            ev.reverse = true;
+            continue;
         }
-        stall_passes::primary_requests(
-            p,
-            b,
-            dt,
-            ratio,
-            &stall_passes::RequestInputs {
-                def_l,
-                def_m,
-                speed,
-                alpha_eff: alpha_eff_col,
-                last_alpha,
-                slow_down: slow_down_col,
-                active,
-                reverse,
-            },
-            &mut stall_passes::RequestOutputs {
-                prev: &mut h.deficiency[..n],
-                mid: mid_col,
-                rate: rate_col,
-                r: r_col,
-                a: a_col,
-                h: h_col,
-                moves,
-                offset_l: &mut batch.offset_l[..n],
-                offset_m: &mut batch.offset_m[..n],
-            },
-        );
-        // Second pass, section by section: events, restarts, the pulse window and the
-        // leading-edge vortex. The sections' own states walked alongside the columns (no index
-        // arithmetic and bounds check per access); the leading-edge-vortex states only when the
-        // model has them.
-        let has_lev = !state.lev.is_empty();
-        let mut lev = state.lev.chunks_exact_mut(N_LEV);
-        let sections = state.stall[..n * N_STALL]
-            .chunks_exact_mut(N_STALL)
-            .zip(&mut state.events[..n]);
-        for (i, (xs, ev)) in sections.enumerate() {
-            let xl = if has_lev { lev.next() } else { None };
-            let alpha_eff = alpha_eff_col[i];
-            if !active[i] {
-                ev.reverse = true;
-                continue;
-            }
-            if ev.reverse {
-                let deficiency = Deficiency {
-                    lift: def_l[i],
-                    moment: def_m[i],
-                };
-                p.quasi_static_state(deficiency, 1.0, xs);
-                if let Some(xl) = xl {
-                    p.lev_rest(xl);
-                }
-                ev.reverse = false;
-                ev.last_alpha = alpha_eff;
-                continue;
-            }
-            let (alpha_ss, slow_down) = (alpha_ss_col[i], slow_down_col[i]);
-            let (dsigma, rate) = (h_col[i], rate_col[i]);
-            // Events at the start of the step, with an upward crossing of α_ss located inside
-            // the last step by linear interpolation (second order in the step, like the rest);
-            // the pulse clock counts semichords travelled by this section.
-            let clock = ev.pulse_clock;
-            let tau_cross = if rate > 0.0 && alpha_eff >= alpha_ss && ev.last_alpha < alpha_ss {
-                clock - ((alpha_eff - alpha_ss) / rate).clamp(0.0, dsigma)
-            } else {
-                clock
+        if ev.reverse {
+            let deficiency = Deficiency {
+                lift: def_l[i],
+                moment: def_m[i],
             };
-            ev.last_rate = rate;
-            ev.last_alpha = alpha_eff;
-            let armed = ev.armed;
-            p.update_events_at(ev, clock, tau_cross, alpha_eff, rate, alpha_ss);
-            // The filters over [t, t + dt], with the pulse window's mean over the step: the
-            // transitions of the lift/moment pair (shared, requested in the first pass) and of
-            // the pulse filter if it moves (the pulse state is not touched by the pair, so the
-            // test can come first).
-            let f_s = p.pulse_mean(ev, clock, dsigma);
-            if p.pulse_moves(xs, f_s) {
-                // n_pulse ≤ i < n: within the columns.
-                (pulse_r[n_pulse], pulse_a[n_pulse]) = p.pulse_rates(slow_down);
-                pulse_h[n_pulse] = dsigma;
-                pulse_section[n_pulse] = i;
-                pulse_force[n_pulse] = f_s;
-                n_pulse += 1;
-            }
+            p.quasi_static_state(deficiency, 1.0, xs);
             if let Some(xl) = xl {
-                // A leading-edge vortex starts at the upward stall crossing (the event that
-                // disarms), with the pitch rate recorded there, as in the section model.
-                if armed && !ev.armed {
-                    p.lev_onset(xl, ev.q_star);
-                }
-                p.lev_advance_exact(xl, dsigma, slow_down);
+                p.lev_rest(xl);
             }
-            ev.pulse_clock += dsigma;
+            ev.reverse = false;
+            ev.last_alpha = alpha_eff;
+            continue;
         }
-        primary.solve(n);
-        pulse.solve(n_pulse);
-        batch.n_pulse = n_pulse;
-        // Each moving lift/moment pair by its transition, walking the columns side by side.
-        let [m0, m1, m2, m3] = primary.entries(n);
-        let (offset_l, offset_m) = (&batch.offset_l[..n], &batch.offset_m[..n]);
-        let stall = &mut state.stall[..n * N_STALL];
-        for i in 0..n {
-            if moves[i] {
-                let xs = &mut stall[i * N_STALL..(i + 1) * N_STALL];
-                let offsets = (offset_l[i], offset_m[i]);
-                let t = Transition([m0[i], m1[i], m2[i], m3[i]]);
-                p.apply_primary_offsets(xs, mid_col[i], offsets, &t);
+        let (alpha_ss, slow_down) = (alpha_ss_col[i], slow_down_col[i]);
+        let (dsigma, rate) = (h_col[i], rate_col[i]);
+        // Events at the start of the step, with an upward crossing of α_ss located inside
+        // the last step by linear interpolation (second order in the step, like the rest);
+        // the pulse clock counts semichords travelled by this section.
+        let clock = ev.pulse_clock;
+        let tau_cross = if rate > 0.0 && alpha_eff >= alpha_ss && ev.last_alpha < alpha_ss {
+            clock - ((alpha_eff - alpha_ss) / rate).clamp(0.0, dsigma)
+        } else {
+            clock
+        };
+        ev.last_rate = rate;
+        ev.last_alpha = alpha_eff;
+        let armed = ev.armed;
+        p.update_events_at(ev, clock, tau_cross, alpha_eff, rate, alpha_ss);
+        // The filters over [t, t + dt], with the pulse window's mean over the step: the
+        // transitions of the lift/moment pair (shared, requested in the first pass) and of
+        // the pulse filter if it moves (the pulse state is not touched by the pair, so the
+        // test can come first).
+        let f_s = p.pulse_mean(ev, clock, dsigma);
+        if p.pulse_moves(xs, f_s) {
+            // n_pulse ≤ i < n: within the columns.
+            (pulse_r[n_pulse], pulse_a[n_pulse]) = p.pulse_rates(slow_down);
+            pulse_h[n_pulse] = dsigma;
+            pulse_section[n_pulse] = i;
+            pulse_force[n_pulse] = f_s;
+            n_pulse += 1;
+        }
+        if let Some(xl) = xl {
+            // A leading-edge vortex starts at the upward stall crossing (the event that
+            // disarms), with the pitch rate recorded there, as in the section model.
+            if armed && !ev.armed {
+                p.lev_onset(xl, ev.q_star);
             }
+            p.lev_advance_exact(xl, dsigma, slow_down);
         }
-        for k in 0..n_pulse {
-            let i = batch.pulse_section[k];
-            let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
-            p.apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
-        }
-        if !state.vortex.is_empty() {
-            self.convect_vortex(p, state, dt, ws);
+        ev.pulse_clock += dsigma;
+    }
+    primary.solve(n);
+    pulse.solve(n_pulse);
+    batch.n_pulse = n_pulse;
+    // Each moving lift/moment pair by its transition, walking the columns side by side.
+    let [m0, m1, m2, m3] = primary.entries(n);
+    let (offset_l, offset_m) = (&batch.offset_l[..n], &batch.offset_m[..n]);
+    let stall = &mut state.stall[..n * N_STALL];
+    for i in 0..n {
+        if moves[i] {
+            let xs = &mut stall[i * N_STALL..(i + 1) * N_STALL];
+            let offsets = (offset_l[i], offset_m[i]);
+            let t = Transition([m0[i], m1[i], m2[i], m3[i]]);
+            p.apply_primary_offsets(xs, mid_col[i], offsets, &t);
         }
     }
+    for k in 0..n_pulse {
+        let i = batch.pulse_section[k];
+        let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+        p.apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
+    }
+    if !state.vortex.is_empty() {
+        rotor.convect_vortex(p, state, dt, ws);
+    }
+}
 
+impl Rotor {
     /// Radial coupling `Convect` (rotor-inflow.md §4.3, a reconstruction): the stall-vortex lift
     /// g of each segment obeys ∂g/∂t + U_R ∂g/∂r = (Γ_s − g)/T_v, i.e. it relaxes to the
     /// segment's own secondary-stall lift Γ_s with the vortex time T_v = b/(ω_s U) of the pulse
@@ -372,4 +390,51 @@ pub(super) fn stall_coefficients(
         cm: cm0 + d_cm - loss_m + lev_m,
     };
     (c, def)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::airfoil::AirfoilTable;
+    use crate::rotor::inflow::{InflowModel, PetersHe};
+    use crate::rotor::{RotorInputs, RotorParams};
+
+    /// The stall advance's dispatched version (AVX2 where the CPU has it) and its baseline body
+    /// (this test's own target features) give the same bits: every operation is the same IEEE
+    /// operation. Over a revolution and a half of the high-thrust pitch law with the section
+    /// stall parameters (secondary pulse, leading-edge vortex, convected vortex), where
+    /// sections cross into stall, pulse, restart out of reverse flow and leave the layer.
+    #[test]
+    fn stall_advance_versions_agree_bitwise() {
+        let t =
+            AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+                .unwrap();
+        let mut p = RotorParams::nasa_langley(4, 20);
+        p.inflow = InflowModel::PetersHe(PetersHe::new(4));
+        p.stall = Some(
+            serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap(),
+        );
+        let rotor = Rotor::new(p, t);
+        let inp = RotorInputs::high_thrust_pitch_law();
+        let mut ws = rotor.workspace();
+        let mut st = rotor.initial_state(&inp, 0.0, &mut ws);
+        let dt = 2.0 * PI / inp.omega / 90.0;
+        let (mut pulses, mut restarts) = (false, false);
+        for _ in 0..135 {
+            rotor.evaluate(&inp, &st, &mut ws, false);
+            let (mut sa, mut wa) = (st.clone(), ws.clone());
+            let (mut sb, mut wb) = (st.clone(), ws.clone());
+            advance_stall_dispatched(&rotor, &mut sa, dt, &mut wa);
+            advance_stall_body(&rotor, &mut sb, dt, &mut wb);
+            // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
+            assert_eq!(format!("{sa:?}"), format!("{sb:?}"), "t = {}", st.time);
+            pulses |= sa.events.iter().any(|e| e.pulses > 0);
+            restarts |= st.events.iter().zip(&sa.events).any(|(a, b)| a.reverse && !b.reverse);
+            rotor.advance(&inp, &mut st, dt, &mut ws).unwrap();
+        }
+        assert!(pulses, "no secondary pulse");
+        assert!(restarts, "no restart out of reverse flow");
+        assert!(st.lev.iter().any(|&v| v != 0.0), "no leading-edge vortex");
+        assert!(st.vortex.iter().any(|&v| v != 0.0), "no convected vortex");
+    }
 }
