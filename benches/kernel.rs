@@ -5,7 +5,8 @@
 //! measured by switching the phases off one at a time (stall layer → quasi-static table;
 //! Peters–He → uniform inflow; attached-flow unsteady terms off). A driver for `perf record` too:
 //! `cargo bench --bench kernel -- <n> [moving]` runs the UH-60A case for n communication steps
-//! (`ROTOR_KERNEL_SEGMENTS=K` for K segments a blade).
+//! (`ROTOR_KERNEL_SEGMENTS=K` for K segments a blade; `ROTOR_KERNEL_PATH=fmu` for the steps as
+//! the FMU makes them).
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe, UniformInflow};
@@ -106,19 +107,44 @@ fn main() {
         {
             p.geometry.n_segments = k;
         }
+        // ROTOR_KERNEL_PATH=fmu: each step as the FMU's fmi2DoStep makes it (a scratch copy of
+        // the state of record stepped in place with its start evaluation vouched for, the
+        // outputs there checked finite, then accepted; the light evaluation cache), so that a
+        // profile is of the FMU's path without its C layer.
+        let fmu_path = std::env::var("ROTOR_KERNEL_PATH").is_ok_and(|v| v == "fmu");
         let r = Rotor::new(p, table());
         let mut ws = r.workspace();
         let mut st = r.initial_state(&inp, 0.0, &mut ws);
         let mut out = RotorOutputs::default();
         let h = 2.0 * PI / inp.omega / 90.0;
+        let mut spare = st.clone();
+        if fmu_path {
+            ws.keep_only_vouched_evaluations();
+        }
         let t0 = Instant::now();
         for k in 0..n {
             let mut i = inp;
             if moving {
                 i.collective += 0.01 * (0.3 * k as f64).sin();
             }
-            r.advance(&i, &mut st, h, &mut ws).unwrap();
-            r.outputs(&i, &st, &mut ws, &mut out);
+            if fmu_path {
+                spare.clone_from(&st);
+                if k > 0 {
+                    r.advance_in_place_vouched(&i, &mut spare, h, &mut ws)
+                        .unwrap();
+                } else {
+                    r.advance_in_place(&i, &mut spare, h, &mut ws).unwrap();
+                }
+                r.outputs(&i, &spare, &mut ws, &mut out);
+                let s = &out.sections;
+                assert!([&s.cl, &s.cm, &s.f_normal, &s.f_inplane]
+                    .iter()
+                    .all(|c| rotor_airloads::rotor::all_finite(c)));
+                std::mem::swap(&mut st, &mut spare);
+            } else {
+                r.advance(&i, &mut st, h, &mut ws).unwrap();
+                r.outputs(&i, &st, &mut ws, &mut out);
+            }
         }
         let wall = t0.elapsed().as_secs_f64();
         println!(

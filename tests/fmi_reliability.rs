@@ -499,3 +499,61 @@ fn bitwise_state_with_flap_and_other_inflow() {
     b.free_state(s2);
     c.free_state(s3);
 }
+
+/// fmi2GetReal of every Real at once, after a step (the outputs current: the one-pass read)
+/// gives the bits of one Get per variable; a list with a reference that is not a Real in it (an
+/// Integer's, or one past the last variable) is refused as a whole, with a log line naming the
+/// reference, as before the step.
+#[test]
+fn get_real_of_a_list_reads_each_value_and_refuses_a_bad_reference() {
+    use rotor_airloads::fmi2::attributes::VarType;
+    let probe = Fmu::new("probe");
+    let reals: Vec<u32> = probe
+        .table
+        .vars
+        .iter()
+        .filter(|v| v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let integer = probe
+        .table
+        .vars
+        .iter()
+        .find(|v| v.ty == VarType::Integer)
+        .expect("an Integer parameter")
+        .vr;
+    let past_last = probe.table.vars.len() as u32;
+    for (bad, says) in [
+        (
+            integer,
+            format!("value reference {integer} is not of type Real"),
+        ),
+        (past_last, format!("unknown value reference {past_last}")),
+    ] {
+        for stepped in [false, true] {
+            let f = Fmu::new("a");
+            f.init(FORWARD_FLIGHT);
+            if stepped {
+                run(&f, 0.0, 3);
+            }
+            let all = f.all_reals();
+            for (k, &vr) in reals.iter().enumerate() {
+                let mut x = 0.0;
+                assert_eq!(fmi2GetReal(f.c, &vr, 1, &mut x), fmi2OK);
+                assert_eq!(x.to_bits(), all[k].to_bits(), "value reference {vr}");
+            }
+            let mut list = reals[reals.len() - 12..].to_vec();
+            list.insert(6, bad);
+            let mut out = vec![0.0; list.len()];
+            f.clear_log();
+            let st = fmi2GetReal(f.c, list.as_ptr(), list.len(), out.as_mut_ptr());
+            assert_eq!(st, fmi2Error);
+            let log = f.messages();
+            assert!(
+                log.iter()
+                    .any(|(s, m)| *s == fmi2Error && m.contains(&says)),
+                "stepped {stepped}: {log:?}"
+            );
+        }
+    }
+}

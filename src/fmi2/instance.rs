@@ -5,11 +5,11 @@
 use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
 use super::model::{
-    load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, StrParamId,
+    load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, SectionQty, StrParamId,
 };
 pub use super::state_machine::FmiState;
 use super::state_registry::StateRegistry;
-use super::variables::{Slot, Variable, VariableTable};
+use super::variables::{RealRead, Slot, Variable, VariableTable};
 use crate::rotor::{RotorInputs, RotorState};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
@@ -256,6 +256,11 @@ impl Instance {
                 }
             }
         }
+        self.prepare_outputs(func, needs_model)
+    }
+
+    /// The outputs made current if a Get reads them (`needs_model`).
+    fn prepare_outputs(&mut self, func: &str, needs_model: bool) -> Result<(), fmi2Status> {
         if needs_model && self.state == FmiState::InitializationMode {
             self.ensure_initialized(func)?;
         }
@@ -265,15 +270,59 @@ impl Instance {
         Ok(())
     }
 
+    /// The values of Real variables. Through the precomputed reads of the variable table
+    /// ([`RealRead`]): a per-section output is its column at its index (the read of every
+    /// section's loads at every step is some 10 instructions a value instead of 75).
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        if let Err(s) = self.prepare_get("fmi2GetReal", vrs, VarType::Real) {
+        const F: &str = "fmi2GetReal";
+        // The outputs current (after a step, as a master reads them): one pass, reading as it
+        // validates; at a reference that is not a Real, the checked path below reports it.
+        let m = &self.model;
+        if m.outputs_valid && self.state != FmiState::InitializationMode {
+            let columns = SectionQty::columns(&m.outputs);
+            let all_real = out.iter_mut().zip(vrs).all(|(o, &vr)| {
+                *o = match self.table.real_read(vr) {
+                    RealRead::Column(c, i) => columns[c as usize][i as usize],
+                    RealRead::NotReal => return false,
+                    _ => match self.table.slot(VarType::Real, vr) {
+                        Some(slot) => self.real_value(slot, true),
+                        None => return false,
+                    },
+                };
+                true
+            });
+            if all_real {
+                return fmi2OK;
+            }
+        }
+        let (mut valid, mut needs_model) = (true, false);
+        for &vr in vrs {
+            match self.table.real_read(vr) {
+                RealRead::NotReal => valid = false,
+                RealRead::Column(..) | RealRead::Output => needs_model = true,
+                RealRead::Other => {}
+            }
+        }
+        let prepared = if valid {
+            self.prepare_outputs(F, needs_model)
+        } else {
+            // The invalid reference's message.
+            self.prepare_get(F, vrs, VarType::Real)
+        };
+        if let Err(s) = prepared {
             return s;
         }
         let m = &self.model;
         let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
+        let columns = SectionQty::columns(&m.outputs);
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            let slot = self.table.slot(VarType::Real, vr).expect("checked");
-            *o = self.real_value(slot, have_out);
+            *o = match self.table.real_read(vr) {
+                RealRead::Column(c, i) if have_out => columns[c as usize][i as usize],
+                _ => {
+                    let slot = self.table.slot(VarType::Real, vr).expect("checked");
+                    self.real_value(slot, have_out)
+                }
+            };
         }
         fmi2OK
     }

@@ -392,6 +392,38 @@ impl SectionQty {
             SectionQty::Mach => "Section Mach number",
         }
     }
+    /// The quantity's column in [`Self::columns`] (the sweep is computed per read: none).
+    pub fn column(self) -> Option<u8> {
+        match self {
+            SectionQty::Cl => Some(0),
+            SectionQty::Cd => Some(1),
+            SectionQty::Cm => Some(2),
+            SectionQty::Alpha => Some(3),
+            SectionQty::FNormal => Some(4),
+            SectionQty::FInplane => Some(5),
+            SectionQty::MPitch => Some(6),
+            SectionQty::Mach => Some(7),
+            SectionQty::Sweep => None,
+        }
+    }
+
+    /// The outputs' columns in the order of [`Self::column`]: column `q.column()` at i is
+    /// `q.get(o, i)` (tested).
+    #[inline]
+    pub fn columns(o: &RotorOutputs) -> [&[f64]; 8] {
+        let s = &o.sections;
+        [
+            &s.cl,
+            &s.cd,
+            &s.cm,
+            &s.alpha,
+            &s.f_normal,
+            &s.f_inplane,
+            &s.m_pitch,
+            &s.mach,
+        ]
+    }
+
     pub fn get(self, o: &RotorOutputs, i: usize) -> f64 {
         let s = &o.sections;
         match self {

@@ -214,6 +214,37 @@ pub struct VariableTable {
     /// (type, slot) of each value reference, compact (a Get of every section output per step
     /// reads it; the `Variable`s are hundreds of bytes apart).
     slots: Vec<(VarType, Slot)>,
+    /// How fmi2GetReal reads each value reference ([`RealRead`]), from `slots`.
+    real_reads: Vec<RealRead>,
+}
+
+/// How fmi2GetReal reads a value reference, precomputed from its slot, so that the per-step
+/// read of every section's outputs (a structural or load coupling) is a column index and an
+/// element index instead of a match on the slot and the quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RealRead {
+    /// Not a Real variable (or no variable at all).
+    NotReal,
+    /// A per-section output: column [`SectionQty::column`] of the outputs, element i.
+    Column(u8, u32),
+    /// Another output of the model (totals, a per-blade output, the sweep).
+    Output,
+    /// An input, parameter, structural input or geometry value.
+    Other,
+}
+
+impl RealRead {
+    fn of(ty: VarType, slot: Slot) -> RealRead {
+        match (ty, slot) {
+            (VarType::Real, Slot::Section(q, i)) => match (q.column(), u32::try_from(i)) {
+                (Some(c), Ok(i)) => RealRead::Column(c, i),
+                _ => RealRead::Output,
+            },
+            (VarType::Real, Slot::Out(_) | Slot::Blade(..)) => RealRead::Output,
+            (VarType::Real, _) => RealRead::Other,
+            _ => RealRead::NotReal,
+        }
+    }
 }
 
 struct Builder {
@@ -448,13 +479,24 @@ impl VariableTable {
         }
         let by_vr: Vec<usize> = (0..b.vars.len()).collect();
         debug_assert!(b.vars.iter().enumerate().all(|(i, v)| v.vr as usize == i));
-        let slots = b.vars.iter().map(|v| (v.ty, v.slot)).collect();
+        let slots: Vec<(VarType, Slot)> = b.vars.iter().map(|v| (v.ty, v.slot)).collect();
+        let real_reads = slots.iter().map(|&(t, s)| RealRead::of(t, s)).collect();
         VariableTable {
             config,
             vars: b.vars,
             by_vr,
             slots,
+            real_reads,
         }
+    }
+
+    /// How fmi2GetReal reads value reference `vr` ([`RealRead::NotReal`] for none).
+    #[inline]
+    pub fn real_read(&self, vr: u32) -> RealRead {
+        self.real_reads
+            .get(vr as usize)
+            .copied()
+            .unwrap_or(RealRead::NotReal)
     }
 
     /// The slot of value reference `vr` if it is of type `ty` ([`Self::lookup`]'s, from the
@@ -488,6 +530,63 @@ impl VariableTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The precomputed reads of fmi2GetReal are the slots' values: a per-section output's column
+    /// at its index is `SectionQty::get` there (on outputs whose every column and element holds
+    /// a different value), any other Real goes through its slot, and a value reference of
+    /// another type or of none is not a Real.
+    #[test]
+    fn real_reads_read_what_the_slots_name() {
+        use crate::rotor::RotorOutputs;
+        for structural_inputs in [false, true] {
+            let t = VariableTable::new(Config {
+                structural_inputs,
+                ..Config::DEFAULT
+            });
+            let n = t.config.n_blades * t.config.n_segments;
+            let mut o = RotorOutputs::default();
+            o.sections.resize(n);
+            let s = &mut o.sections;
+            for (c, col) in [
+                &mut s.cl,
+                &mut s.cd,
+                &mut s.cm,
+                &mut s.alpha,
+                &mut s.f_normal,
+                &mut s.f_inplane,
+                &mut s.m_pitch,
+                &mut s.mach,
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                for (i, v) in col.iter_mut().enumerate() {
+                    *v = (1000 * c + i) as f64 + 0.5;
+                }
+            }
+            let columns = SectionQty::columns(&o);
+            let mut seen = 0;
+            for v in &t.vars {
+                let read = t.real_read(v.vr);
+                match (v.ty, v.slot) {
+                    (VarType::Real, Slot::Section(q, i)) if q.column().is_some() => {
+                        let RealRead::Column(c, k) = read else {
+                            panic!("{}: {read:?}", v.name)
+                        };
+                        assert_eq!(columns[c as usize][k as usize], q.get(&o, i), "{}", v.name);
+                        seen += 1;
+                    }
+                    (VarType::Real, Slot::Section(..) | Slot::Out(_) | Slot::Blade(..)) => {
+                        assert_eq!(read, RealRead::Output, "{}", v.name)
+                    }
+                    (VarType::Real, _) => assert_eq!(read, RealRead::Other, "{}", v.name),
+                    _ => assert_eq!(read, RealRead::NotReal, "{}", v.name),
+                }
+            }
+            assert_eq!(seen, 8 * n, "every column of every section");
+            assert_eq!(t.real_read(t.vars.len() as u32), RealRead::NotReal);
+        }
+    }
 
     /// Every unit a variable names is declared in UnitDefinitions (importers reject the XML
     /// otherwise), for every build configuration.

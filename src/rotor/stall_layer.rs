@@ -429,7 +429,11 @@ mod tests {
             // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
             assert_eq!(format!("{sa:?}"), format!("{sb:?}"), "t = {}", st.time);
             pulses |= sa.events.iter().any(|e| e.pulses > 0);
-            restarts |= st.events.iter().zip(&sa.events).any(|(a, b)| a.reverse && !b.reverse);
+            restarts |= st
+                .events
+                .iter()
+                .zip(&sa.events)
+                .any(|(a, b)| a.reverse && !b.reverse);
             rotor.advance(&inp, &mut st, dt, &mut ws).unwrap();
         }
         assert!(pulses, "no secondary pulse");
