@@ -87,8 +87,10 @@ impl Rotor {
     /// Per-blade factors of the induced velocity at azimuth ψ (trig = Self::trig(ψ)): for
     /// Peters–He w_i = s_i cos/sin(m_i ψ), so that the induced velocity at segment k is the dot
     /// product of w with the precomputed shape row φ_i(r̄_k) (contiguous, no branch per state);
-    /// for the other models w holds (λ_0, λ_1-weight) as used by [`Self::induced_w`].
-    #[inline]
+    /// for the other models w holds (λ_0, λ_1-weight) as used by [`Self::induced_w`]. Inlined
+    /// into the kernel (compiled per instruction set; left to itself the compiler kept one
+    /// baseline copy).
+    #[inline(always)]
     pub(super) fn blade_weights(&self, s: &[f64], trig: &[(f64, f64); 9], w: &mut [f64; 64]) {
         match &self.params.inflow {
             InflowModel::Uniform(_) => w[0] = s[0],

@@ -215,7 +215,8 @@ impl Rotor {
     ///
     /// The rates and their exponentials e^{−rate·dt} do not depend on g: they are computed for
     /// all sections first (the exps in one vectorised loop, `stall_batch::exp_batch`), then the
-    /// upwind sweep runs.
+    /// upwind sweep runs. Inlined into the stall advance (compiled per instruction set).
+    #[inline(always)]
     pub(super) fn convect_vortex(
         &self,
         p: &StallParams,
