@@ -201,19 +201,21 @@ impl Lanes {
         rec.stall_active[r.clone()].copy_from_slice(on);
         rec.speed[r.clone()].copy_from_slice(&self.speed[..m]);
         rec.ur[r.clone()].copy_from_slice(&self.ur[..m]);
-        let lanes = on.iter().zip(&self.a_eff[..m]).zip(&self.alpha[..m]);
-        for (d, ((&w, &a_eff), &alpha)) in rec.alpha_eff[r.clone()].iter_mut().zip(lanes) {
-            *d = if w { a_eff } else { alpha };
-        }
-        for (col, lane) in [
-            (&mut rec.def_l, &self.def_l),
-            (&mut rec.def_m, &self.def_m),
-            (&mut rec.alpha_ss, &self.alpha_ss),
-            (&mut rec.slow_down, &self.slow_down),
-        ] {
-            for ((d, &w), &x) in col[r.clone()].iter_mut().zip(on).zip(&lane[..m]) {
-                *d = if w { x } else { *d };
-            }
+        // The five selects in one loop: the lane mask is built once for all of them.
+        let (alpha_eff, def_l, def_m, alpha_ss, slow_down) = (
+            &mut rec.alpha_eff[r.clone()],
+            &mut rec.def_l[r.clone()],
+            &mut rec.def_m[r.clone()],
+            &mut rec.alpha_ss[r.clone()],
+            &mut rec.slow_down[r],
+        );
+        for j in 0..m {
+            let w = on[j];
+            alpha_eff[j] = if w { self.a_eff[j] } else { self.alpha[j] };
+            def_l[j] = if w { self.def_l[j] } else { def_l[j] };
+            def_m[j] = if w { self.def_m[j] } else { def_m[j] };
+            alpha_ss[j] = if w { self.alpha_ss[j] } else { alpha_ss[j] };
+            slow_down[j] = if w { self.slow_down[j] } else { slow_down[j] };
         }
     }
 
