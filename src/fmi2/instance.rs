@@ -270,9 +270,9 @@ impl Instance {
         Ok(())
     }
 
-    /// The values of Real variables. Through the precomputed reads of the variable table
-    /// ([`RealRead`]): a per-section output is its column at its index (the read of every
-    /// section's loads at every step is some 10 instructions a value instead of 75).
+    /// The values of Real variables, through the precomputed reads of the variable table
+    /// ([`RealRead`]: a per-section output is its column at its index; the read of every
+    /// section's loads at every step went from some 75 instructions a value to 27).
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
         const F: &str = "fmi2GetReal";
         // The outputs current (after a step, as a master reads them): one pass, reading as it
@@ -280,17 +280,10 @@ impl Instance {
         let m = &self.model;
         if m.outputs_valid && self.state != FmiState::InitializationMode {
             let columns = SectionQty::columns(&m.outputs);
-            let all_real = out.iter_mut().zip(vrs).all(|(o, &vr)| {
-                *o = match self.table.real_read(vr) {
-                    RealRead::Column(c, i) => columns[c as usize][i as usize],
-                    RealRead::NotReal => return false,
-                    _ => match self.table.slot(VarType::Real, vr) {
-                        Some(slot) => self.real_value(slot, true),
-                        None => return false,
-                    },
-                };
-                true
-            });
+            let all_real = out
+                .iter_mut()
+                .zip(vrs)
+                .all(|(o, &vr)| self.read_real(&columns, vr, true).map(|x| *o = x).is_some());
             if all_real {
                 return fmi2OK;
             }
@@ -316,15 +309,23 @@ impl Instance {
         let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
         let columns = SectionQty::columns(&m.outputs);
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = match self.table.real_read(vr) {
-                RealRead::Column(c, i) if have_out => columns[c as usize][i as usize],
-                _ => {
-                    let slot = self.table.slot(VarType::Real, vr).expect("checked");
-                    self.real_value(slot, have_out)
-                }
-            };
+            *o = self.read_real(&columns, vr, have_out).expect("checked");
         }
         fmi2OK
+    }
+
+    /// The value of Real `vr` (None if it is not a Real): a section output from `columns`
+    /// ([`SectionQty::columns`] of the outputs), anything else through its slot.
+    #[inline(always)]
+    fn read_real(&self, columns: &[&[f64]; 8], vr: u32, have_out: bool) -> Option<f64> {
+        match self.table.real_read(vr) {
+            RealRead::Column(c, i) if have_out => Some(columns[c as usize][i as usize]),
+            RealRead::NotReal => None,
+            _ => self
+                .table
+                .slot(VarType::Real, vr)
+                .map(|slot| self.real_value(slot, have_out)),
+        }
     }
 
     /// `have_out`: the model has outputs to read (evaluated, or kept from before).
