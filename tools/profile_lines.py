@@ -5,7 +5,8 @@ ours that it was inlined into (so a bounds check or an iterator adapter is charg
 that uses it, which `tools/profile_phases.py`, by file, cannot do).
 
 Runs the profiling driver of `benches/kernel.rs` (UH-60A size, 4 x 20, FMU defaults, 4 deg
-steps; `ROTOR_KERNEL_SEGMENTS` and a trailing `moving` as the driver takes them):
+steps; `ROTOR_KERNEL_SEGMENTS`, `ROTOR_KERNEL_PATH=fmu` and a trailing `moving` as the driver
+takes them):
 
     CARGO_PROFILE_BENCH_DEBUG=line-tables-only CARGO_PROFILE_BENCH_STRIP=none \\
         cargo bench --bench kernel --no-run

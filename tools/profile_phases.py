@@ -13,7 +13,9 @@ Needs a bench build with line tables and symbols, e.g.
         cargo bench --bench kernel --no-run
     tools/profile_phases.py target/release/deps/kernel-<hash>
 
-(`valgrind` and `callgrind_annotate` on the PATH).
+(`valgrind` and `callgrind_annotate` on the PATH). The driver's environment passes through:
+`ROTOR_KERNEL_PATH=fmu tools/profile_phases.py ...` splits the step as the FMU makes it (no
+Rust-API evaluation cache compare), `ROTOR_KERNEL_SEGMENTS=K` at K segments a blade.
 """
 
 import collections
