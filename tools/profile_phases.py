@@ -88,6 +88,8 @@ def phase(path, function):
 
 
 def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
     binary = sys.argv[1]
     a, b = profile(binary, 1000), profile(binary, 3000)
     split = collections.Counter()
