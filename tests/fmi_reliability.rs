@@ -508,13 +508,7 @@ fn bitwise_state_with_flap_and_other_inflow() {
 fn get_real_of_a_list_reads_each_value_and_refuses_a_bad_reference() {
     use rotor_airloads::fmi2::attributes::VarType;
     let probe = Fmu::new("probe");
-    let reals: Vec<u32> = probe
-        .table
-        .vars
-        .iter()
-        .filter(|v| v.ty == VarType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let reals = probe.real_vrs();
     let integer = probe
         .table
         .vars

@@ -531,6 +531,16 @@ impl VariableTable {
 mod tests {
     use super::*;
 
+    /// The default build's table without and with structural inputs.
+    fn both_tables() -> [VariableTable; 2] {
+        [false, true].map(|structural_inputs| {
+            VariableTable::new(Config {
+                structural_inputs,
+                ..Config::DEFAULT
+            })
+        })
+    }
+
     /// The precomputed reads of fmi2GetReal are the slots' values: a per-section output's column
     /// at its index is `SectionQty::get` there (on outputs whose every column and element holds
     /// a different value), any other Real goes through its slot, and a value reference of
@@ -538,11 +548,7 @@ mod tests {
     #[test]
     fn real_reads_read_what_the_slots_name() {
         use crate::rotor::RotorOutputs;
-        for structural_inputs in [false, true] {
-            let t = VariableTable::new(Config {
-                structural_inputs,
-                ..Config::DEFAULT
-            });
+        for t in both_tables() {
             let n = t.config.n_blades * t.config.n_segments;
             let mut o = RotorOutputs::default();
             o.sections.resize(n);
@@ -592,11 +598,7 @@ mod tests {
     /// otherwise), for every build configuration.
     #[test]
     fn every_unit_is_defined() {
-        for structural_inputs in [false, true] {
-            let t = VariableTable::new(Config {
-                structural_inputs,
-                ..Config::DEFAULT
-            });
+        for t in both_tables() {
             for v in &t.vars {
                 if let Some(u) = v.unit {
                     assert!(UNITS.iter().any(|d| d.name == u), "{}: unit {u}", v.name);
@@ -609,11 +611,7 @@ mod tests {
     /// a Set of the wrong type must hit "is not of type", never another variable).
     #[test]
     fn names_are_unique_and_vrs_unique_across_types() {
-        for structural_inputs in [false, true] {
-            let t = VariableTable::new(Config {
-                structural_inputs,
-                ..Config::DEFAULT
-            });
+        for t in both_tables() {
             let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
             names.sort();
             let n = names.len();

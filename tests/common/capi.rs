@@ -158,15 +158,19 @@ impl Fmu {
         v
     }
 
-    /// Every Real variable, in VR order.
-    pub fn all_reals(&self) -> Vec<f64> {
-        let vrs: Vec<u32> = self
-            .table
+    /// The value references of every Real variable, in VR order.
+    pub fn real_vrs(&self) -> Vec<u32> {
+        self.table
             .vars
             .iter()
             .filter(|v| v.ty == VarType::Real)
             .map(|v| v.vr)
-            .collect();
+            .collect()
+    }
+
+    /// Every Real variable, in VR order.
+    pub fn all_reals(&self) -> Vec<f64> {
+        let vrs = self.real_vrs();
         let mut out = vec![0.0; vrs.len()];
         assert_eq!(
             fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
