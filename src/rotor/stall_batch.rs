@@ -101,11 +101,10 @@ pub struct StallBatch {
     pub(super) last_alpha: Vec<f64>,
     pub(super) reverse: Vec<bool>,
     /// The pulse filters that move this step, compacted: their sections, mean forcings and
-    /// requests (the first `n_pulse` entries).
+    /// requests (the first entries, as many as move).
     pub(super) pulse: Requests,
     pub(super) pulse_section: Vec<usize>,
     pub(super) pulse_force: Vec<f64>,
-    pub(super) n_pulse: usize,
     /// Per section: the vortex convection's decay and carry rates, the exponents
     /// −(decay + carry)·dt and their exponentials.
     pub(super) decay: Vec<f64>,
@@ -134,7 +133,6 @@ impl StallBatch {
             pulse: Requests::with_len(n),
             pulse_section: vec![0; n],
             pulse_force: vec![0.0; n],
-            n_pulse: 0,
             decay: vec![0.0; n],
             carry: vec![0.0; n],
             exp_arg: vec![0.0; n],

@@ -180,7 +180,6 @@ fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut W
     }
     primary.solve(n);
     pulse.solve(n_pulse);
-    batch.n_pulse = n_pulse;
     // Each moving lift/moment pair by its transition, walking the columns side by side.
     let [m0, m1, m2, m3] = primary.entries(n);
     let (offset_l, offset_m) = (&batch.offset_l[..n], &batch.offset_m[..n]);
