@@ -256,11 +256,6 @@ impl Instance {
                 }
             }
         }
-        self.prepare_outputs(func, needs_model)
-    }
-
-    /// The outputs made current if a Get reads them (`needs_model`).
-    fn prepare_outputs(&mut self, func: &str, needs_model: bool) -> Result<(), fmi2Status> {
         if needs_model && self.state == FmiState::InitializationMode {
             self.ensure_initialized(func)?;
         }
@@ -288,21 +283,8 @@ impl Instance {
                 return fmi2OK;
             }
         }
-        let (mut valid, mut needs_model) = (true, false);
-        for &vr in vrs {
-            match self.table.real_read(vr) {
-                RealRead::NotReal => valid = false,
-                RealRead::Column(..) | RealRead::Output => needs_model = true,
-                RealRead::Other => {}
-            }
-        }
-        let prepared = if valid {
-            self.prepare_outputs(F, needs_model)
-        } else {
-            // The invalid reference's message.
-            self.prepare_get(F, vrs, VarType::Real)
-        };
-        if let Err(s) = prepared {
+        // Otherwise (outputs to evaluate, initialisation mode, a bad reference) checked first.
+        if let Err(s) = self.prepare_get(F, vrs, VarType::Real) {
             return s;
         }
         let m = &self.model;

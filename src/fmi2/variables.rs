@@ -227,10 +227,9 @@ pub enum RealRead {
     NotReal,
     /// A per-section output: column [`SectionQty::column`] of the outputs, element i.
     Column(u8, u32),
-    /// Another output of the model (totals, a per-blade output, the sweep).
-    Output,
-    /// An input, parameter, structural input or geometry value.
-    Other,
+    /// Any other Real (totals, per-blade outputs, the sweep, inputs, parameters, geometry):
+    /// read through its slot.
+    Slot,
 }
 
 impl RealRead {
@@ -238,10 +237,9 @@ impl RealRead {
         match (ty, slot) {
             (VarType::Real, Slot::Section(q, i)) => match (q.column(), u32::try_from(i)) {
                 (Some(c), Ok(i)) => RealRead::Column(c, i),
-                _ => RealRead::Output,
+                _ => RealRead::Slot,
             },
-            (VarType::Real, Slot::Out(_) | Slot::Blade(..)) => RealRead::Output,
-            (VarType::Real, _) => RealRead::Other,
+            (VarType::Real, _) => RealRead::Slot,
             _ => RealRead::NotReal,
         }
     }
@@ -582,10 +580,7 @@ mod tests {
                         assert_eq!(columns[c as usize][k as usize], q.get(&o, i), "{}", v.name);
                         seen += 1;
                     }
-                    (VarType::Real, Slot::Section(..) | Slot::Out(_) | Slot::Blade(..)) => {
-                        assert_eq!(read, RealRead::Output, "{}", v.name)
-                    }
-                    (VarType::Real, _) => assert_eq!(read, RealRead::Other, "{}", v.name),
+                    (VarType::Real, _) => assert_eq!(read, RealRead::Slot, "{}", v.name),
                     _ => assert_eq!(read, RealRead::NotReal, "{}", v.name),
                 }
             }
