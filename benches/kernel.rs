@@ -107,9 +107,9 @@ fn main() {
         {
             p.geometry.n_segments = k;
         }
-        // ROTOR_KERNEL_PATH=fmu: each step as the FMU's fmi2DoStep makes it (a scratch copy of
-        // the state of record stepped in place with its start evaluation vouched for, the
-        // outputs there checked finite, then accepted; the light evaluation cache), so that a
+        // ROTOR_KERNEL_PATH=fmu: each step as the FMU's fmi2DoStep makes it (the state of record
+        // stepped into a scratch state with its start evaluation vouched for, the outputs
+        // there checked finite, then accepted; the light evaluation cache), so that a
         // profile is of the FMU's path without its C layer.
         let fmu_path = std::env::var("ROTOR_KERNEL_PATH").is_ok_and(|v| v == "fmu");
         let r = Rotor::new(p, table());
@@ -128,12 +128,11 @@ fn main() {
                 i.collective += 0.01 * (0.3 * k as f64).sin();
             }
             if fmu_path {
-                spare.clone_from(&st);
                 if k > 0 {
-                    r.advance_in_place_vouched(&i, &mut spare, h, &mut ws)
+                    r.advance_into_vouched(&i, &st, &mut spare, h, &mut ws)
                         .unwrap();
                 } else {
-                    r.advance_in_place(&i, &mut spare, h, &mut ws).unwrap();
+                    r.advance_into(&i, &st, &mut spare, h, &mut ws).unwrap();
                 }
                 r.outputs(&i, &spare, &mut ws, &mut out);
                 let s = &out.sections;

@@ -625,19 +625,19 @@ impl Instance {
         let (Some(rotor), Some(ws)) = (&self.model.rotor, &mut self.model.ws) else {
             return self.fail(F, "the model is not initialised");
         };
-        // Scratch copies with reused buffers: no allocation per step.
+        // The step from the state of record into a scratch state (buffers reused: no
+        // allocation per step, and no copy), accepted below only when its outputs are finite.
         let mut state = std::mem::take(&mut self.model.spare_state);
-        state.clone_from(&self.model.state);
         ws.set_elastic(&self.model.elastic);
         let clamps_before = ws.clamp_events;
-        // The scratch copy is the one the rotor steps (its own copy would be a second one). It
-        // equals the state of record, so where the cache holds that one's evaluation the step
-        // vouches for it; from here on the cache moves with the step.
+        // Where the cache holds the evaluation of the state of record the step vouches for it;
+        // from here on the cache moves with the step.
         let vouched = std::mem::replace(&mut self.model.record_in_cache, false);
+        let (inp, from) = (&self.model.inputs, &self.model.state);
         let res = if vouched {
-            rotor.advance_in_place_vouched(&self.model.inputs, &mut state, h, ws)
+            rotor.advance_into_vouched(inp, from, &mut state, h, ws)
         } else {
-            rotor.advance_in_place(&self.model.inputs, &mut state, h, ws)
+            rotor.advance_into(inp, from, &mut state, h, ws)
         };
         let clamps = ws.clamp_events - clamps_before;
         match res {

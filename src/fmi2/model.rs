@@ -791,7 +791,7 @@ pub struct Model {
     pub ws: Option<Workspace>,
     /// The workspace's cached evaluation is of `state` as it is now: `outputs` evaluated it
     /// there (at the end of a step or on a read) and nothing was evaluated or replaced since.
-    /// The next step then vouches for its start state (`Rotor::advance_in_place_vouched`).
+    /// The next step then vouches for its start state (`Rotor::advance_into_vouched`).
     /// Set only where the outputs are evaluated at `state`; cleared wherever `state` or `ws` is
     /// replaced, and at the start of a step (a failed step leaves the cache elsewhere).
     pub record_in_cache: bool,

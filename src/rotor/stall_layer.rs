@@ -11,7 +11,7 @@ use super::stall_passes;
 use super::state::RotorState;
 use super::workspace::Workspace;
 use crate::airfoil::Coeffs;
-use crate::section::stall::{Deficiency, StallParams, Transition, N_LEV, N_STALL};
+use crate::section::stall::{Deficiency, StallEvents, StallParams, Transition, N_LEV, N_STALL};
 use std::f64::consts::PI;
 
 impl Rotor {
@@ -27,8 +27,20 @@ impl Rotor {
     /// vortex section by section, writing a request per moving pulse filter; all transitions in
     /// one vectorised loop (`stall_batch`); each section's filters moved by its transitions;
     /// then the vortex convection ([`Self::convect_vortex`]).
-    pub(super) fn advance_stall(&self, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
-        advance_stall_dispatched(self, state, dt, ws)
+    ///
+    /// Out of place: from the stall-layer states of `src` into those of `dst` (the filters,
+    /// events, vortex and leading-edge-vortex states, and the history's deficiencies; what `dst`
+    /// held is not read), each section's copied as the walk reaches it. `same_inputs`: the
+    /// inputs are those of the last step, so its deficiencies extrapolate to mid-step.
+    pub(super) fn advance_stall(
+        &self,
+        src: &RotorState,
+        dst: &mut RotorState,
+        dt: f64,
+        ws: &mut Workspace,
+        same_inputs: bool,
+    ) {
+        advance_stall_dispatched(self, src, dst, dt, ws, same_inputs)
     }
 }
 
@@ -38,15 +50,48 @@ impl Rotor {
 /// instructions a step. The same IEEE operations on every target (Rust never contracts to a
 /// fused multiply-add), so the same bits (`stall_advance_versions_agree_bitwise`).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn advance_stall_dispatched(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
-    advance_stall_body(rotor, state, dt, ws)
+fn advance_stall_dispatched(
+    rotor: &Rotor,
+    src: &RotorState,
+    dst: &mut RotorState,
+    dt: f64,
+    ws: &mut Workspace,
+    same_inputs: bool,
+) {
+    advance_stall_body(rotor, src, dst, dt, ws, same_inputs)
 }
 
 /// The body of [`Rotor::advance_stall`] (inlined into each version, and into the test's
 /// baseline caller).
 #[inline(always)]
-fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut Workspace) {
-    let Some(p) = &rotor.params.stall else { return };
+fn advance_stall_body(
+    rotor: &Rotor,
+    src: &RotorState,
+    dst: &mut RotorState,
+    dt: f64,
+    ws: &mut Workspace,
+    same_inputs: bool,
+) {
+    // The deficiency history: the previous step's with the same inputs, none otherwise; the
+    // first pass below replaces it by this step's.
+    let h = &mut dst.history;
+    h.deficiency.clear();
+    if same_inputs {
+        h.deficiency.extend_from_slice(&src.history.deficiency);
+    }
+    // Each stall-layer array at its length in `src` (no-ops once `dst` has been stepped into).
+    dst.stall.resize(src.stall.len(), 0.0);
+    dst.events.resize(src.events.len(), StallEvents::default());
+    dst.vortex.resize(src.vortex.len(), 0.0);
+    dst.lev.resize(src.lev.len(), 0.0);
+    let Some(p) = &rotor.params.stall else {
+        // No stall layer: the arrays carry over (empty but for a state built by hand).
+        dst.stall.copy_from_slice(&src.stall);
+        dst.events.copy_from_slice(&src.events);
+        dst.vortex.copy_from_slice(&src.vortex);
+        dst.lev.copy_from_slice(&src.lev);
+        return;
+    };
     let b = 0.5 * rotor.params.geometry.chord;
     let c = &ws.lanes.record;
     let n = c.speed.len();
@@ -68,9 +113,10 @@ fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut W
     let (pulse_section, pulse_force) = (&mut batch.pulse_section[..n], &mut batch.pulse_force[..n]);
     let rate_col = &mut batch.rate[..n];
     let mut n_pulse = 0;
-    let h = &mut state.history;
-    let extrapolate = h.valid && h.deficiency.len() == n && h.dt > 0.0;
-    let ratio = if extrapolate { 0.5 * dt / h.dt } else { 0.0 };
+    let h0 = &src.history;
+    let h = &mut dst.history;
+    let extrapolate = h0.valid && h.deficiency.len() == n && h0.dt > 0.0;
+    let ratio = if extrapolate { 0.5 * dt / h0.dt } else { 0.0 };
     h.deficiency.resize(n, Deficiency::default());
     // First pass, branch-free over all sections (`stall_passes::primary_requests`,
     // vectorised): the deficiency history, the mid-step deficiency, the distance step, the
@@ -80,7 +126,7 @@ fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut W
     for ((l, r), ev) in last_alpha
         .iter_mut()
         .zip(reverse.iter_mut())
-        .zip(&state.events[..n])
+        .zip(&src.events[..n])
     {
         (*l, *r) = (ev.last_alpha, ev.reverse);
     }
@@ -115,13 +161,28 @@ fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut W
     // leading-edge vortex. The sections' own states walked alongside the columns (no index
     // arithmetic and bounds check per access); the leading-edge-vortex states only when the
     // model has them.
-    let has_lev = !state.lev.is_empty();
-    let mut lev = state.lev.chunks_exact_mut(N_LEV);
-    let sections = state.stall[..n * N_STALL]
+    // Each section's states copied from `src` as the walk reaches it (in the cache lines it
+    // reads anyway), then moved in `dst`.
+    let has_lev = !src.lev.is_empty();
+    let mut lev = dst
+        .lev
+        .chunks_exact_mut(N_LEV)
+        .zip(src.lev.chunks_exact(N_LEV));
+    let sections = dst.stall[..n * N_STALL]
         .chunks_exact_mut(N_STALL)
-        .zip(&mut state.events[..n]);
-    for (i, (xs, ev)) in sections.enumerate() {
-        let xl = if has_lev { lev.next() } else { None };
+        .zip(src.stall[..n * N_STALL].chunks_exact(N_STALL))
+        .zip(dst.events[..n].iter_mut().zip(&src.events[..n]));
+    for (i, ((xs, xs0), (ev, ev0))) in sections.enumerate() {
+        xs.copy_from_slice(xs0);
+        *ev = *ev0;
+        let xl = if has_lev {
+            lev.next().map(|(xl, xl0)| {
+                xl.copy_from_slice(xl0);
+                xl
+            })
+        } else {
+            None
+        };
         let alpha_eff = alpha_eff_col[i];
         if !active[i] {
             ev.reverse = true;
@@ -183,7 +244,7 @@ fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut W
     // Each moving lift/moment pair by its transition, walking the columns side by side.
     let [m0, m1, m2, m3] = primary.entries(n);
     let (offset_l, offset_m) = (&batch.offset_l[..n], &batch.offset_m[..n]);
-    let stall = &mut state.stall[..n * N_STALL];
+    let stall = &mut dst.stall[..n * N_STALL];
     for i in 0..n {
         if moves[i] {
             let xs = &mut stall[i * N_STALL..(i + 1) * N_STALL];
@@ -194,11 +255,11 @@ fn advance_stall_body(rotor: &Rotor, state: &mut RotorState, dt: f64, ws: &mut W
     }
     for k in 0..n_pulse {
         let i = batch.pulse_section[k];
-        let xs = &mut state.stall[i * N_STALL..(i + 1) * N_STALL];
+        let xs = &mut dst.stall[i * N_STALL..(i + 1) * N_STALL];
         p.apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
     }
-    if !state.vortex.is_empty() {
-        rotor.convect_vortex(p, state, dt, ws);
+    if !src.vortex.is_empty() {
+        rotor.convect_vortex(p, &src.vortex, dst, dt, ws);
     }
 }
 
@@ -216,9 +277,12 @@ impl Rotor {
     /// all sections first (the exps in one vectorised loop, `stall_batch::exp_batch`), then the
     /// upwind sweep runs. Inlined into the stall advance (compiled per instruction set).
     #[inline(always)]
+    /// From the vortex lifts `vortex0` of the step's start into `state.vortex` (every section
+    /// written), with the sources Γ_s of `state`'s filters already advanced.
     pub(super) fn convect_vortex(
         &self,
         p: &StallParams,
+        vortex0: &[f64],
         state: &mut RotorState,
         dt: f64,
         ws: &mut Workspace,
@@ -263,7 +327,7 @@ impl Rotor {
         let (decay, carry, exp_val) = (&decay[..n], &carry[..n], &exp_val[..n]);
         let (active, source) = (&c.stall_active[..n], &source[..n]);
         stall_passes::convection_affine(
-            [decay, carry, exp_val, source, &state.vortex[..n]],
+            [decay, carry, exp_val, source, &vortex0[..n]],
             active,
             affine_c,
             affine_d,
@@ -422,12 +486,27 @@ mod tests {
         let (mut pulses, mut restarts) = (false, false);
         for _ in 0..135 {
             rotor.evaluate(&inp, &st, &mut ws, false);
-            let (mut sa, mut wa) = (st.clone(), ws.clone());
-            let (mut sb, mut wb) = (st.clone(), ws.clone());
-            advance_stall_dispatched(&rotor, &mut sa, dt, &mut wa);
-            advance_stall_body(&rotor, &mut sb, dt, &mut wb);
+            let (mut sa, mut wa) = (RotorState::default(), ws.clone());
+            let (mut sb, mut wb) = (RotorState::default(), ws.clone());
+            advance_stall_dispatched(&rotor, &st, &mut sa, dt, &mut wa, true);
+            advance_stall_body(&rotor, &st, &mut sb, dt, &mut wb, true);
+            // Only the stall layer's states are the advance's (x and the rest are the step's).
+            let stall_part = |s: &RotorState| {
+                (
+                    s.stall.clone(),
+                    s.events.clone(),
+                    s.vortex.clone(),
+                    s.lev.clone(),
+                    s.history.deficiency.clone(),
+                )
+            };
             // Debug prints each f64 in its shortest round-trip form: equal strings, equal bits.
-            assert_eq!(format!("{sa:?}"), format!("{sb:?}"), "t = {}", st.time);
+            assert_eq!(
+                format!("{:?}", stall_part(&sa)),
+                format!("{:?}", stall_part(&sb)),
+                "t = {}",
+                st.time
+            );
             pulses |= sa.events.iter().any(|e| e.pulses > 0);
             restarts |= st
                 .events

@@ -101,6 +101,9 @@ impl Rotor {
     ///
     /// One evaluation per step instead of RK4's four: the section evaluation is the whole cost,
     /// and the inflow dynamics are slow on the step (rate·dt ≤ ½ is enforced in `substeps`).
+    ///
+    /// The step is made out of place ([`Self::advance_into`], into a buffer the workspace keeps),
+    /// then swapped in: no copy of the state.
     pub fn advance(
         &self,
         inp: &RotorInputs,
@@ -108,149 +111,209 @@ impl Rotor {
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
-        // Work on a copy (buffers reused): on failure the caller's state is unchanged.
-        let mut st = ws.trial.take().unwrap_or_else(|| state.clone());
-        st.clone_from(state);
-        let res = self.advance_in_place(inp, &mut st, h, ws);
+        let mut next = ws.trial.take().unwrap_or_default();
+        let res = self.advance_into(inp, state, &mut next, h, ws);
         if res.is_ok() {
-            std::mem::swap(state, &mut st);
+            std::mem::swap(state, &mut next);
         }
-        ws.trial = Some(st);
+        ws.trial = Some(next);
         res
     }
 
-    /// [`Self::advance`] without its copy of the state: on failure `state` is left where the
-    /// failing internal step stopped, for a caller that keeps its own copy (the FMU steps a
-    /// scratch copy of its state of record and accepts it only when the outputs are finite).
-    pub fn advance_in_place(
+    /// [`Self::advance`] from `from` into `into` (whose buffers are reused; what it held before
+    /// does not matter): `from` is only read, so on failure it is still the state of record and
+    /// `into` holds nothing of use. The FMU steps its state of record into a scratch state this
+    /// way and accepts it only when the outputs are finite, without copying the state first
+    /// (the copy was 4 % of a step at 4 × 20; the out-of-place passes write each value once).
+    pub fn advance_into(
         &self,
         inp: &RotorInputs,
-        st: &mut RotorState,
+        from: &RotorState,
+        into: &mut RotorState,
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
-        self.advance_from(inp, st, h, ws, false)
+        self.advance_from(inp, from, into, h, ws, false)
     }
 
-    /// [`Self::advance_in_place`] for a caller that vouches that `st` is, unchanged, the state
-    /// the workspace's last evaluation was of — it read [`Self::outputs`] at `st` (with these
+    /// [`Self::advance_into`] for a caller that vouches that `from` is, unchanged, the state
+    /// the workspace's last evaluation was of — it read [`Self::outputs`] at `from` (with these
     /// inputs or others) and evaluated nothing since, as the FMU does between two steps. The
     /// step's start evaluation is then recognised in the cache by the inputs, the parameters,
     /// the structural inputs and the state vector `x` alone, without the bitwise compare of
     /// the stall filters, events, vortex and leading-edge-vortex states (some 5 k
     /// instructions, 5 % of a step at 4 × 20). With a state other than the vouched one the
     /// step is wrong unless its `x` differs (it holds the azimuth, which moves every step).
-    pub fn advance_in_place_vouched(
+    pub fn advance_into_vouched(
         &self,
         inp: &RotorInputs,
-        st: &mut RotorState,
+        from: &RotorState,
+        into: &mut RotorState,
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
-        self.advance_from(inp, st, h, ws, true)
+        self.advance_from(inp, from, into, h, ws, true)
     }
 
     fn advance_from(
         &self,
         inp: &RotorInputs,
-        st: &mut RotorState,
+        from: &RotorState,
+        into: &mut RotorState,
         h: f64,
         ws: &mut Workspace,
         vouched: bool,
     ) -> Result<(), StepError> {
-        let t0 = st.time;
-        let n = self.substeps(inp, st, h);
+        let t0 = from.time;
+        let n = self.substeps(inp, from, h);
         let dt = h / n as f64;
         let mut clamps = 0u64;
-        let len = self.layout.len;
+        // The first internal step from `from` into `into`; each later one from `into` into the
+        // workspace's second buffer, the two then swapped (a swap of pointers).
+        let mut pong = if n > 1 {
+            ws.pong.take().unwrap_or_default()
+        } else {
+            RotorState::default()
+        };
+        let mut res = Ok(());
         for i in 0..n {
             let t = t0 + i as f64 * dt;
             // Only the first internal step starts from the caller's state.
-            let vouched = vouched && i == 0;
-            let same_inputs = st.history.inputs.as_ref() == Some(inp);
-            let history = st.history.valid && st.history.rate.len() == len;
-            // Inputs changed at this communication point: the derivative at the start with the
-            // old inputs, f(x_n, u_old) — the evaluation the outputs of the last step were read
-            // from, so in co-simulation the cache holds it — into rate2 (see the shifted
-            // history below). Diagnostics (clamps) count only the evaluations with `inp`.
-            let shifted = match st.history.inputs {
-                Some(old) if history && !same_inputs => {
-                    self.evaluate_at(&old, st, ws, false, vouched);
-                    ws.rate2.clone_from(&ws.rate);
-                    true
-                }
-                _ => false,
-            };
-            if self.evaluate_at(inp, st, ws, false, vouched) {
-                clamps += 1;
-            }
-            let multistep = history && same_inputs;
-            // Stall filters over [t, t + dt] from the evaluation at t.
-            if !same_inputs {
-                st.history.deficiency.clear();
-            }
-            self.advance_stall(st, dt, ws);
-            if multistep {
-                let r = dt / st.history.dt;
-                let (a, b) = (1.0 + 0.5 * r, 0.5 * r);
-                for k in 0..len {
-                    st.x[k] += dt * (a * ws.rate[k] - b * st.history.rate[k]);
-                }
-            } else if shifted {
-                // Adams–Bashforth with the history shifted by the input jump: f_{n−1} + (f_n −
-                // f_n,old) stands for the derivative the new inputs would have given at x_{n−1},
-                // so the formula becomes x += dt[f_n + (r/2)(f_n,old − f_{n−1})] — the new
-                // derivative plus the trend of the old inputs between two states, second order
-                // for small and large changes alike, with one evaluation with the new inputs.
-                let r = dt / st.history.dt;
-                for k in 0..len {
-                    st.x[k] += dt * (ws.rate[k] + 0.5 * r * (ws.rate2[k] - st.history.rate[k]));
-                }
+            let step = if i == 0 {
+                self.internal_step(inp, from, into, dt, ws, vouched)
             } else {
-                // Heun: predictor, then the trapezoidal corrector with the derivative there.
-                ws.x.clear();
-                ws.x.extend(st.x.iter().zip(&ws.rate).map(|(x, f)| x + dt * f));
-                let xp = std::mem::take(&mut ws.x);
-                if self.evaluate_predictor(inp, &xp, st, ws) {
-                    clamps += 1;
-                }
-                ws.x = xp;
-                for k in 0..len {
-                    st.x[k] += 0.5 * dt * (ws.rate[k] + ws.rate2[k]);
-                }
-            }
-            st.history.rate.clear();
-            st.history.rate.extend_from_slice(&ws.rate);
-            st.history.dt = dt;
-            st.history.inputs = Some(*inp);
-            st.history.valid = true;
-            // A branch-free scan first (it vectorises; `position` stops to test every value),
-            // the position only when something is not finite.
-            let bad = if all_finite(&st.x) && all_finite(&st.stall) {
-                None
-            } else {
-                // Named (the first non-finite value found is often a victim: the names say
-                // which part of the model to look at).
-                let nk = self.params.geometry.n_segments;
-                st.x.iter()
-                    .position(|v| !v.is_finite())
-                    .map(|k| self.layout.describe(k))
-                    .or_else(|| {
-                        st.stall
-                            .iter()
-                            .position(|v| !v.is_finite())
-                            .map(|k| describe_stall_state(k, nk))
-                    })
+                let s = self.internal_step(inp, into, &mut pong, dt, ws, false);
+                std::mem::swap(into, &mut pong);
+                s
             };
-            if let Some(what) = bad {
-                return Err(StepError::NonFinite { time: t + dt, what });
+            match step {
+                Ok(clamped) => clamps += clamped,
+                Err(what) => {
+                    res = Err(StepError::NonFinite { time: t + dt, what });
+                    break;
+                }
             }
         }
+        if n > 1 {
+            ws.pong = Some(pong);
+        }
+        res?;
         // Keep the azimuth in [0, 2π) so that long runs keep full precision.
-        st.x[self.layout.azimuth] = st.x[self.layout.azimuth].rem_euclid(2.0 * PI);
-        st.time = t0 + h;
+        into.x[self.layout.azimuth] = into.x[self.layout.azimuth].rem_euclid(2.0 * PI);
+        into.time = t0 + h;
         ws.clamp_events += clamps;
         Ok(())
+    }
+
+    /// One internal step of `dt` from `src` into `dst` (see [`Self::advance`]): every field of
+    /// `dst` is written from `src` and the step, nothing of what `dst` held is read. Returns the
+    /// number of evaluations with `inp` whose momentum closure was clamped, or the name of the
+    /// first non-finite state.
+    fn internal_step(
+        &self,
+        inp: &RotorInputs,
+        src: &RotorState,
+        dst: &mut RotorState,
+        dt: f64,
+        ws: &mut Workspace,
+        vouched: bool,
+    ) -> Result<u64, String> {
+        // Every field of the state, named so that a new one does not compile until this step
+        // writes it: `time` by the caller, `x` and `history` below, the stall-layer arrays
+        // (`stall`, `events`, `vortex`, `lev`, and the history's deficiencies) by the stall
+        // advance.
+        let RotorState {
+            time: _,
+            x: _,
+            stall: _,
+            events: _,
+            history: _,
+            vortex: _,
+            lev: _,
+        } = src;
+        let mut clamps = 0;
+        let len = self.layout.len;
+        let same_inputs = src.history.inputs.as_ref() == Some(inp);
+        let history = src.history.valid && src.history.rate.len() == len;
+        // Inputs changed at this communication point: the derivative at the start with the
+        // old inputs, f(x_n, u_old) — the evaluation the outputs of the last step were read
+        // from, so in co-simulation the cache holds it — into rate2 (see the shifted
+        // history below). Diagnostics (clamps) count only the evaluations with `inp`.
+        let shifted = match src.history.inputs {
+            Some(old) if history && !same_inputs => {
+                self.evaluate_at(&old, src, ws, false, vouched);
+                ws.rate2.clone_from(&ws.rate);
+                true
+            }
+            _ => false,
+        };
+        if self.evaluate_at(inp, src, ws, false, vouched) {
+            clamps += 1;
+        }
+        let multistep = history && same_inputs;
+        // Stall filters over [t, t + dt] from the evaluation at t (the deficiency history
+        // dropped when the inputs changed: the forcing is not extrapolated across the change).
+        self.advance_stall(src, dst, dt, ws, same_inputs);
+        let (x0, h0) = (&src.x[..len], &src.history);
+        dst.x.resize(len, 0.0);
+        let x = &mut dst.x[..len];
+        if multistep {
+            let r = dt / h0.dt;
+            let (a, b) = (1.0 + 0.5 * r, 0.5 * r);
+            for k in 0..len {
+                x[k] = x0[k] + dt * (a * ws.rate[k] - b * h0.rate[k]);
+            }
+        } else if shifted {
+            // Adams–Bashforth with the history shifted by the input jump: f_{n−1} + (f_n −
+            // f_n,old) stands for the derivative the new inputs would have given at x_{n−1},
+            // so the formula becomes x += dt[f_n + (r/2)(f_n,old − f_{n−1})] — the new
+            // derivative plus the trend of the old inputs between two states, second order
+            // for small and large changes alike, with one evaluation with the new inputs.
+            let r = dt / h0.dt;
+            for k in 0..len {
+                x[k] = x0[k] + dt * (ws.rate[k] + 0.5 * r * (ws.rate2[k] - h0.rate[k]));
+            }
+        } else {
+            // Heun: predictor, then the trapezoidal corrector with the derivative there (the
+            // other states those of the end of the step, the stall layer's already advanced).
+            ws.x.clear();
+            ws.x.extend(x0.iter().zip(&ws.rate).map(|(x, f)| x + dt * f));
+            let xp = std::mem::take(&mut ws.x);
+            if self.evaluate_predictor(inp, &xp, dst, ws) {
+                clamps += 1;
+            }
+            ws.x = xp;
+            let x = &mut dst.x[..len];
+            for k in 0..len {
+                x[k] = x0[k] + 0.5 * dt * (ws.rate[k] + ws.rate2[k]);
+            }
+        }
+        let h = &mut dst.history;
+        h.rate.clear();
+        h.rate.extend_from_slice(&ws.rate);
+        h.dt = dt;
+        h.inputs = Some(*inp);
+        h.valid = true;
+        // A branch-free scan first (it vectorises; `position` stops to test every value),
+        // the position only when something is not finite.
+        if all_finite(&dst.x) && all_finite(&dst.stall) {
+            return Ok(clamps);
+        }
+        // Named (the first non-finite value found is often a victim: the names say which part
+        // of the model to look at).
+        let nk = self.params.geometry.n_segments;
+        let what = dst
+            .x
+            .iter()
+            .position(|v| !v.is_finite())
+            .map(|k| self.layout.describe(k))
+            .or_else(|| {
+                dst.stall
+                    .iter()
+                    .position(|v| !v.is_finite())
+                    .map(|k| describe_stall_state(k, nk))
+            });
+        Err(what.unwrap_or_default())
     }
 
     /// Evaluates the sections and the derivative at `st` into the workspace (`ws.rate`, the
@@ -270,7 +333,7 @@ impl Rotor {
     }
 
     /// [`Self::evaluate`]; with `vouched` the caller vouches that `st` is the state the cache
-    /// was stored for if its `x` is (see [`Self::advance_in_place_vouched`]).
+    /// was stored for if its `x` is (see [`Self::advance_into_vouched`]).
     fn evaluate_at(
         &self,
         inp: &RotorInputs,

@@ -276,7 +276,8 @@ fn radial_coupling_convects_the_stall_vortex_downstream() {
         st.vortex.fill(0.0);
         st.stall[4 * N_STALL + 4] = 1.0; // blade 1, segment 5
         for _ in 0..2000 {
-            r.convect_vortex(&p, &mut st, 1e-5, &mut ws);
+            let start = st.vortex.clone();
+            r.convect_vortex(&p, &start, &mut st, 1e-5, &mut ws);
         }
         let g = &st.vortex[0..10];
         println!("U_R {ur:+.0} m/s: g = {g:.4?}");
@@ -459,7 +460,7 @@ fn outputs_hand_over_the_results_without_changing_the_run() {
     assert_eq!(format!("{a:?}"), format!("{b:?}"));
 }
 
-/// A step that vouches for its start state (`advance_in_place_vouched`, the FMU's step after
+/// A step that vouches for its start state (`advance_into_vouched`, the FMU's step after
 /// reading the outputs there) is the step that compares it, bit for bit: with the outputs read
 /// every step, with the collective changed at some communication points (the shifted-history
 /// restart evaluates with the old inputs from the cache) and with the stall layer, secondary
@@ -479,15 +480,17 @@ fn a_vouched_step_is_the_compared_step() {
     r.outputs(&inp0, &s2, &mut w2, &mut o[1]);
     r.outputs(&inp0, &s3, &mut w3, &mut o[2]);
     let mut inp = inp0;
+    // The vouched steps as the FMU makes them: into a scratch state, then swapped in.
+    let mut next = RotorState::default();
     for k in 0..270 {
         if k % 3 == 0 {
             inp.collective = inp0.collective + 0.01 * (0.3 * k as f64).sin();
         }
-        r.advance_in_place(&inp, &mut s1, h, &mut w1).unwrap();
-        r.advance_in_place_vouched(&inp, &mut s2, h, &mut w2)
-            .unwrap();
-        r.advance_in_place_vouched(&inp, &mut s3, h, &mut w3)
-            .unwrap();
+        r.advance(&inp, &mut s1, h, &mut w1).unwrap();
+        for (s, w) in [(&mut s2, &mut w2), (&mut s3, &mut w3)] {
+            r.advance_into_vouched(&inp, s, &mut next, h, w).unwrap();
+            std::mem::swap(s, &mut next);
+        }
         r.outputs(&inp, &s1, &mut w1, &mut o[0]);
         r.outputs(&inp, &s2, &mut w2, &mut o[1]);
         r.outputs(&inp, &s3, &mut w3, &mut o[2]);
@@ -524,7 +527,7 @@ fn a_light_cache_evaluates_an_unvouched_state_again() {
     let mut s = r.initial_state(&inp, 0.0, &mut ws);
     let h = 2.0 * PI / inp.omega / 90.0;
     for _ in 0..30 {
-        r.advance_in_place(&inp, &mut s, h, &mut ws).unwrap();
+        r.advance(&inp, &mut s, h, &mut ws).unwrap();
     }
     let (mut before, mut after, mut fresh) = (
         RotorOutputs::default(),

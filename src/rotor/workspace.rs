@@ -26,7 +26,10 @@ pub struct Workspace {
     pub(super) rate: Vec<f64>,
     pub(super) rate2: Vec<f64>,
     pub(super) x: Vec<f64>,
+    /// The state a step is made into ([`Rotor::advance`]), and the second buffer of a
+    /// communication step of several internal steps (stepped into alternately).
     pub(super) trial: Option<RotorState>,
+    pub(super) pong: Option<RotorState>,
     pub(super) inflow: InflowScratch,
     /// Number of right-hand-side evaluations at which the momentum closure hit its floor.
     pub clamp_events: u64,
@@ -148,7 +151,7 @@ impl EvalKey {
         // The state vectors compare bit for bit (blocks the compiler vectorises; stricter than
         // `==` only for ±0 and NaN, where an evaluation at the other bit pattern may differ).
         // A `vouched` state (the caller knows it is the stored one if its x is:
-        // `Rotor::advance_in_place_vouched`) skips the stall-layer arrays.
+        // `Rotor::advance_into_vouched`) skips the stall-layer arrays.
         self.valid
             && self.elastic_generation == generation
             && same_bits(&self.x, &st.x)
@@ -188,7 +191,7 @@ impl EvalKey {
 
 impl Workspace {
     /// For a caller that starts every step from the state it last read the outputs at, and says
-    /// so ([`Rotor::advance_in_place_vouched`], as the FMU does): the evaluation cache then
+    /// so ([`Rotor::advance_into_vouched`], as the FMU does): the evaluation cache then
     /// keeps no copy of the stall filters, events and vortex states (10 kB at 4 × 20, copied
     /// at every evaluation), and only vouched steps find their start evaluation in it; any
     /// other evaluation evaluates again (the same bits, one evaluation more).
@@ -224,6 +227,7 @@ impl Rotor {
             rate2: vec![0.0; self.layout.len],
             x: vec![0.0; self.layout.len],
             trial: None,
+            pong: None,
             elastic: ElasticInputs::default(),
             elastic_generation: 0,
             key: EvalKey::default(),
