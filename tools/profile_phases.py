@@ -4,8 +4,12 @@ which the shared, noisy machine does not disturb).
 
 Runs the profiling driver of `benches/kernel.rs` (UH-60A size, 4 x 20, FMU defaults, 4 deg steps)
 under callgrind for 1000 and 3000 communication steps and takes the difference, so that building
-the rotor and its initial state drop out; attributes every source line to a phase by its file
-(inlined code keeps its own file in the line tables) and prints instructions per internal step.
+the rotor and its initial state drop out; charges every instruction to the innermost line of our
+source in its inlining chain (objdump's `--inlines`, as `tools/profile_lines.py` does: a bounds
+check or an iterator adapter of the standard library counts where our code uses it, not as
+"other"), attributes that line to a phase by its file (in the section kernel's file by the pass
+it lies in or calls) and prints instructions per internal step.
+Instructions outside the binary go to the copies (memmove, memcpy, memset) or to libm.
 
 Needs a bench build with line tables and symbols, e.g.
 
@@ -13,67 +17,121 @@ Needs a bench build with line tables and symbols, e.g.
         cargo bench --bench kernel --no-run
     tools/profile_phases.py target/release/deps/kernel-<hash>
 
-(`valgrind` and `callgrind_annotate` on the PATH). The driver's environment passes through:
+(`valgrind` and `objdump` on the PATH). The driver's environment passes through:
 `ROTOR_KERNEL_PATH=fmu tools/profile_phases.py ...` splits the step as the FMU makes it (no
-Rust-API evaluation cache compare), `ROTOR_KERNEL_SEGMENTS=K` at K segments a blade.
+Rust-API evaluation cache compare), `ROTOR_KERNEL_SEGMENTS=K` at K segments a blade. A trailing
+`moving` changes the collective at every communication point.
 """
 
 import collections
+import os
 import re
 import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from profile_lines import source_lines  # noqa: E402
 
-def profile(binary, steps):
+
+def callgrind(binary, steps, extra):
+    """Self instructions per address, and the object and function of each address."""
     with tempfile.NamedTemporaryFile(suffix=".callgrind") as out:
         subprocess.run(
-            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out.name}", binary, str(steps)],
+            ["valgrind", "--tool=callgrind", "--dump-instr=yes", f"--callgrind-out-file={out.name}",
+             binary, str(steps)] + extra,
             capture_output=True,
             check=True,
         )
-        text = subprocess.run(
-            ["callgrind_annotate", "--threshold=100", out.name],
-            capture_output=True,
-            text=True,
-            check=True,
-        ).stdout
-    counts = collections.Counter()
-    for line in text.split("\n"):
-        m = re.match(r"\s*([\d,]+) \([ \d.]+%\)\s+(\S+?):(.*)", line)
-        if m and m.group(2) != "PROGRAM":
-            counts[(m.group(2), m.group(3).split(" [")[0])] += int(m.group(1).replace(",", ""))
-    return counts
+        counts, owner = collections.Counter(), {}
+        names = {"ob": {}, "fn": {}}
+        ob = fn = ""
+        addr, after_call = 0, False
+
+        def name(kind, rest):
+            # "(id) name" defines the id, "(id)" refers to it.
+            m = re.match(r"\((\d+)\)(?: (.*))?", rest)
+            if not m:
+                return rest
+            if m.group(2):
+                names[kind][m.group(1)] = m.group(2)
+            return names[kind].get(m.group(1), "")
+
+        for line in open(out.name):
+            if line.startswith("ob="):
+                ob = name("ob", line[3:].strip())
+                continue
+            if line.startswith("fn="):
+                fn = name("fn", line[3:].strip())
+                continue
+            if line.startswith(("cob=", "cfn=")):
+                # A callee's object or function: only its id's name is recorded.
+                name("ob" if line.startswith("cob=") else "fn", line[4:].strip())
+                continue
+            if line.startswith("calls="):
+                after_call = True
+                continue
+            m = re.match(r"^(0x[0-9a-f]+|[+-]\d+|\*)\s+(\S+)(?:\s+(\d+))?", line)
+            if not m:
+                continue
+            a = m.group(1)
+            if a.startswith("0x"):
+                addr = int(a, 16)
+            elif a != "*":
+                addr += int(a)
+            if after_call:
+                # The cost line after `calls=` is the callee's inclusive cost.
+                after_call = False
+                continue
+            if m.group(3):
+                counts[addr] += int(m.group(3))
+                owner[addr] = (ob, fn)
+    return counts, owner
 
 
-def phase(path, function):
-    """The phase of one (source file, function) pair."""
-    if "memmove" in path or "memcpy" in function or "memset" in path:
-        return "copies (outputs, state, cache key)"
-    if "libm" in path or "/math/" in path or "ieee754" in path:
-        return "libm (exp, sin/cos of the filter transition)"
-    if path.startswith("/rustc/") or "/.cargo/" in path:
-        # Standard-library code inlined into a function of ours: its phase is the caller's.
-        if "eval_sections" in function:
-            return "kernel loop (indexing, iteration)"
-        if "advance_exact" in function or "stall_layer" in function or "stall_passes" in function:
-            return "stall layer"
-        if "peters_he" in function or "forcing" in function or "inflow" in function:
-            return "inflow (Peters-He forcing, solve)"
-        if "EvalKey" in function or "PartialEq" in function or "cmp" in function:
-            return "evaluation cache (compare)"
-        if "grid" in function or "airfoil" in function:
-            return "table look-up"
-        return "integrator and other"
+# The section kernel's passes live in one file; each is charged to the phase it computes.
+KERNEL_PASSES = {
+    "induced_lanes": "inflow (Peters-He forcing, solve)",
+    "kinematics_lanes": "kinematics (incl. atan2)",
+    "blend_lanes": "kinematics (incl. atan2)",
+    "table_slot_lanes": "table look-up",
+    "lookup_lanes": "table look-up",
+    "angle_lanes": "stall layer",
+    "coefficient_lanes": "stall layer",
+    "unsteady_increments": "unsteady attached-flow terms",
+}
+
+
+def kernel_functions():
+    """Line -> the function of src/rotor/kernel.rs that the line lies in (by its `fn` lines)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src", "rotor", "kernel.rs")
+    at, current = {}, ""
+    for number, text in enumerate(open(path), start=1):
+        m = re.match(r"\s*(?:pub(?:\(super\))? )?fn (\w+)", text)
+        if m:
+            current = m.group(1)
+        # A pass's call site counts as the pass (code inlined there is charged to that line).
+        call = re.search(r"self\.(\w+)(?:::<\w+>)?\(", text)
+        at[number] = call.group(1) if call and call.group(1) in KERNEL_PASSES else current
+    return at
+
+
+KERNEL_AT = kernel_functions()
+
+
+def phase(path, line=0):
+    """The phase of one line of our source (its path below src/ and its number)."""
+    if path == "rotor/kernel.rs" and KERNEL_AT.get(line) in KERNEL_PASSES:
+        return KERNEL_PASSES[KERNEL_AT[line]]
+    if path.startswith("airfoil/"):
+        return "table look-up"
     if "lane_math" in path:
         return "lane exp, sin/cos (batched filter transitions)"
-    if "rotor/kinematics" in path or "fast_math" in path or "section/kinematics" in path:
+    if path.startswith(("rotor/kinematics", "rotor/fast_math", "section/kinematics")):
         return "kinematics (incl. atan2)"
-    if "airfoil" in path:
-        return "table look-up"
     if "stall" in path:
         return "stall layer"
-    if "/section/" in path:
+    if path.startswith("section/"):
         return "unsteady attached-flow terms"
     if "inflow" in path or "forcing" in path:
         return "inflow (Peters-He forcing, solve)"
@@ -81,25 +139,45 @@ def phase(path, function):
         return "loads and totals"
     if "kernel.rs" in path or "rotor/lanes.rs" in path:
         # lanes.rs: the run's record and results columns the kernel writes.
-        return "kernel loop (indexing, iteration)"
+        return "kernel loop (runs, totals, the run's columns recorded)"
     if "workspace" in path:
         return "evaluation cache (compare)"
-    return "integrator and other"
+    if path.startswith(("rotor/stepping", "rotor/state")):
+        return "integrator, finiteness scans, outputs"
+    return "other"
+
+
+def outside(ob, fn):
+    """The phase of an instruction outside the binary (or without a line of ours)."""
+    if re.search(r"mem(move|cpy|set)", fn):
+        return "copies (memmove, memcpy, memset)"
+    if "libm" in ob:
+        return "libm (exp, sin/cos of the filter transition)"
+    return "other"
 
 
 def main():
-    if len(sys.argv) != 2:
+    args = [a for a in sys.argv[1:] if a != "moving"]
+    if len(args) != 1:
         sys.exit(__doc__)
-    binary = sys.argv[1]
-    a, b = profile(binary, 1000), profile(binary, 3000)
+    binary = args[0]
+    extra = ["moving"] if "moving" in sys.argv[1:] else []
+    where = source_lines(binary)
+    (c1, _), (c3, owner) = callgrind(binary, 1000, extra), callgrind(binary, 3000, extra)
     split = collections.Counter()
-    for key, value in b.items():
-        split[phase(*key)] += (value - a.get(key, 0)) / 2000
+    for addr, value in c3.items():
+        line = where.get(addr)
+        if line and not line.startswith("/rustc"):
+            path, _, number = line.partition(":")
+            key = phase(path, int(number or 0))
+        else:
+            key = outside(*owner.get(addr, ("", "")))
+        split[key] += (value - c1.get(addr, 0)) / 2000
     total = sum(split.values())
-    print(f"{'phase':<46} {'instr/step':>10} {'share':>7}")
+    print(f"{'phase':<50} {'instr/step':>10} {'share':>7}")
     for name, value in split.most_common():
-        print(f"{name:<46} {value:>10.0f} {100 * value / total:>6.1f} %")
-    print(f"{'total':<46} {total:>10.0f}")
+        print(f"{name:<50} {value:>10.0f} {100 * value / total:>6.1f} %")
+    print(f"{'total':<50} {total:>10.0f}")
 
 
 if __name__ == "__main__":
