@@ -42,11 +42,14 @@ def source_lines(binary):
             where[int(m.group(1), 16)] = ours
             fresh = True
             continue
-        m = re.match(r"^(?:inlined by )?(/\S+:\d+)", line)
+        m = re.match(r"^(inlined by )?(/\S+:\d+)", line)
         if m:
             if fresh:
-                chain, fresh = [], False
-            chain.append(re.sub(r"^.*?/src/", "", m.group(1)) if "/rustc" not in m.group(1) else m.group(1))
+                # A chain that starts with "inlined by" has the previous innermost line still
+                # innermost (objdump prints a line only where it changes).
+                chain = chain[:1] if m.group(1) else []
+                fresh = False
+            chain.append(re.sub(r"^.*?/src/", "", m.group(2)) if "/rustc" not in m.group(2) else m.group(2))
     return where
 
 
