@@ -290,9 +290,7 @@ fn instantiate_refuses_bad_arguments() {
     let e = Fmu::with("   ", &g, Some(&uri)).err().expect("blank name");
     assert!(e.lock().unwrap()[0].1.contains("instance name"));
     // A missing resource location is only an error when the table is needed.
-    let f = Fmu::with("x", &g, None)
-        .ok()
-        .expect("instantiate without resources");
+    let f = Fmu::with("x", &g, None).unwrap_or_else(|_| panic!("instantiate without resources"));
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
     assert_eq!(f.exit(), fmi2Error);

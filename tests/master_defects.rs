@@ -145,7 +145,7 @@ fn foreign_fmu_state_handles_are_refused_without_touching_them() {
     assert_eq!(cell, sb);
     // b's state is intact and usable by b.
     assert_eq!(b.set_state(sb), fmi2OK);
-    assert_eq!(b.serialize(sb).len() > 0, true);
+    assert!(!b.serialize(sb).is_empty());
     b.free_state(sb);
 }
 

@@ -24,7 +24,7 @@ fn bessel(x: f64) -> (f64, f64, f64, f64) {
             fact_m *= m as f64;
         }
         let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
-        let p = h.powi(2 * m as i32);
+        let p = h.powi(2 * m);
         let hm1 = harm + 1.0 / (m as f64 + 1.0);
         j0 += sign * p / (fact_m * fact_m);
         j1 += sign * p * h / (fact_m * fact_m * (m as f64 + 1.0));
@@ -99,8 +99,9 @@ fn finite_state_c(n: usize, k: f64) -> C {
         for r in 0..sz {
             if r != col {
                 let f = m[r][col] / m[col][col];
-                for cc in col..=sz {
-                    m[r][cc] -= f * m[col][cc];
+                let pivot_row = m[col].clone();
+                for (x, p) in m[r][col..=sz].iter_mut().zip(&pivot_row[col..=sz]) {
+                    *x -= f * p;
                 }
             }
         }

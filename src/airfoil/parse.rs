@@ -268,7 +268,10 @@ pub fn parse_c81(file: &str, text: &str) -> Result<AirfoilTable, TableError> {
         )
     })?;
     k += 1;
-    let mut subs: Vec<(Vec<f64>, Vec<Vec<(f64, f64, usize)>>)> = Vec::new();
+    // Per coefficient (CL, CD, CM): its Mach numbers and, per Mach number, the points
+    // (α, value, source line).
+    type Points = Vec<(f64, f64, usize)>;
+    let mut subs: Vec<(Vec<f64>, Vec<Points>)> = Vec::new();
     for (s, what) in ["CL", "CD", "CM"].iter().enumerate() {
         let (nm, na) = (counts[2 * s], counts[2 * s + 1]);
         if nm == 0 || na < 2 {

@@ -370,6 +370,8 @@ impl Rotor {
     /// The table's Mach bracket and derived quantities, once per section, and the stall states
     /// of record a stall lane reads (scalar: data-dependent searches and loads).
     #[inline(always)]
+    // The lanes' columns and the hints indexed in lockstep (as every pass here).
+    #[allow(clippy::needless_range_loop)]
     fn table_slot_lanes(&self, st: StallView, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.mach_hint[first..first + m];
         for j in 0..m {
@@ -475,6 +477,7 @@ impl Rotor {
     /// The table at each lane's look-up angle (scalar: the α search, from the interval the
     /// section's last look-up found); none below the minimum speed outside the stall layer.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // the lanes' columns and the hints in lockstep
     fn lookup_lanes(&self, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.alpha_hint[first..first + m];
         for j in 0..m {

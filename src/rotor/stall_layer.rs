@@ -343,7 +343,10 @@ impl Rotor {
             let mut g = [0.0f64; SIDE_BY_SIDE];
             for b in 0..nb {
                 let root = (q0 + b) * nk;
-                inward[b] = !(c.ur[root] >= 0.0);
+                // Written so that a NaN radial flow counts as inward (the sweep then starts at
+                // the tip, as for any U_R < 0).
+                let outward = c.ur[root] >= 0.0;
+                inward[b] = !outward;
                 let i = if inward[b] { root + nk - 1 } else { root };
                 // No vortex enters at the upwind end: there g_up = Γ_s of the segment.
                 g[b] = affine_c[i] + affine_d[i] * source[i];

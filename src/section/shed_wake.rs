@@ -121,13 +121,12 @@ impl ShedWake {
     #[inline]
     pub fn rhs(&self, z: &[f64], w: f64, u: f64, dz: &mut [f64]) {
         let n = self.n;
-        for i in 0..n {
-            let row = &self.ainv[i * n..(i + 1) * n];
+        for (d, row) in dz[..n].iter_mut().zip(self.ainv.chunks_exact(n)) {
             let mut s = 0.0;
             for j in 0..n {
                 s += row[j] * (z[j] + self.ainv_c[j] * w);
             }
-            dz[i] = -u * s;
+            *d = -u * s;
         }
     }
 

@@ -737,13 +737,11 @@ mod tests {
     fn rk4(p: &StallParams, x: &mut [f64; 6], d: Deficiency, f_s: f64, h: f64) {
         let mut k = [[0.0; 6]; 4];
         let mut xt = *x;
-        for s in 0..4 {
-            let mut dx = [0.0; 6];
-            p.rhs(&xt, d, f_s, 1.0, 0.0, 1.0, &mut dx);
-            k[s] = dx;
+        for (s, ks) in k.iter_mut().enumerate() {
+            p.rhs(&xt, d, f_s, 1.0, 0.0, 1.0, ks);
             let f = if s < 2 { 0.5 } else { 1.0 };
-            for i in 0..6 {
-                xt[i] = x[i] + f * h * k[s][i];
+            for ((t, x), k) in xt.iter_mut().zip(x.iter()).zip(ks.iter()) {
+                *t = x + f * h * k;
             }
         }
         for i in 0..6 {

@@ -32,7 +32,7 @@ pub fn h_nm(n: i64, m: i64) -> f64 {
 pub fn shape(r: i64, j: i64, rbar: f64) -> f64 {
     let mut s = 0.0;
     let mut q = r;
-    while q <= j - 1 {
+    while q < j {
         let sign = if ((q - r) / 2) % 2 == 0 { 1.0 } else { -1.0 };
         s += rbar.powi(q as i32) * sign * double_factorial(j + q)
             / (double_factorial(q - r) * double_factorial(q + r) * double_factorial(j - q - 1));
@@ -471,7 +471,7 @@ mod tests {
         let set1 = StateSet::new(2);
         let (lc, ls) = l_matrices(&set1, 0.363970);
         assert!((lc[2] + 0.180795).abs() < 2e-6);
-        assert!((lc[2 * 4 + 0] - 0.361589).abs() < 2e-6);
+        assert!((lc[2 * 4] - 0.361589).abs() < 2e-6);
         assert!((lc[2 * 4 + 2] - 0.542204).abs() < 2e-6);
         assert!((ls[0] - 0.707796).abs() < 2e-6);
         let (lc, ls) = l_matrices(&set1, 0.700208);

@@ -31,6 +31,7 @@ impl PittPeters {
     }
 
     /// dv/dt for states v (m/s), forcing F_d (m/s², see above), dimensional V_T, V (m/s), X.
+    #[allow(clippy::too_many_arguments)] // the model's quantities, each named (as Peters–He's)
     pub fn rhs(
         &self,
         v: &[f64],

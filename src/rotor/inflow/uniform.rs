@@ -40,6 +40,7 @@ pub fn mass_flow_total(v_inplane: f64, v_through: f64, v_mean: f64, tip_speed: f
 impl UniformInflow {
     /// dv/dt for thrust `thrust` (N). Returns (dv/dt, clamped?).
     #[inline]
+    #[allow(clippy::too_many_arguments)] // the momentum balance's quantities, each named
     pub fn rhs(
         &self,
         thrust: f64,
