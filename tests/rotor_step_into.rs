@@ -117,3 +117,34 @@ fn a_step_into_a_state_reads_nothing_of_it() {
         .is_err());
     assert_eq!(format!("{bad:?}"), before);
 }
+
+/// The earlier names of the step (`advance_in_place`, `advance_in_place_vouched`) step the
+/// state they are given as `advance` and `advance_into_vouched` do, bit for bit.
+#[test]
+#[allow(deprecated)]
+fn the_earlier_step_names_make_the_same_step() {
+    let r = Rotor::new(RotorParams::nasa_langley(4, 10), common::naca0012());
+    let inp = RotorInputs::high_thrust_pitch_law();
+    let h = 2.0 * PI / inp.omega / 90.0;
+    let (mut wa, mut wb) = (r.workspace(), r.workspace());
+    let mut a = r.initial_state(&inp, 0.0, &mut wa);
+    let mut b = r.initial_state(&inp, 0.0, &mut wb);
+    let mut out = rotor_airloads::rotor::RotorOutputs::default();
+    for k in 0..40 {
+        if k % 2 == 0 {
+            r.advance(&inp, &mut a, h, &mut wa).unwrap();
+            r.advance_in_place(&inp, &mut b, h, &mut wb).unwrap();
+        } else {
+            // Both vouch for the state the outputs were just read at.
+            r.outputs(&inp, &a, &mut wa, &mut out);
+            r.outputs(&inp, &b, &mut wb, &mut out);
+            let mut next = RotorState::default();
+            r.advance_into_vouched(&inp, &a, &mut next, h, &mut wa)
+                .unwrap();
+            a = next;
+            r.advance_in_place_vouched(&inp, &mut b, h, &mut wb)
+                .unwrap();
+        }
+        assert_eq!(format!("{a:?}"), format!("{b:?}"), "step {k}");
+    }
+}

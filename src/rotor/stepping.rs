@@ -155,6 +155,38 @@ impl Rotor {
         self.advance_from(inp, from, into, h, ws, true)
     }
 
+    /// [`Self::advance`] under its earlier name (kept for its callers; the state is now left
+    /// unchanged on failure, where it used to stop at the failing internal step).
+    #[deprecated(note = "use `advance` (or `advance_into` to step into a state of your own)")]
+    pub fn advance_in_place(
+        &self,
+        inp: &RotorInputs,
+        st: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+    ) -> Result<(), StepError> {
+        self.advance(inp, st, h, ws)
+    }
+
+    /// [`Self::advance_into_vouched`] stepping `st` itself, under its earlier name (kept for
+    /// its callers; `st` is left unchanged on failure).
+    #[deprecated(note = "use `advance_into_vouched`")]
+    pub fn advance_in_place_vouched(
+        &self,
+        inp: &RotorInputs,
+        st: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+    ) -> Result<(), StepError> {
+        let mut next = ws.trial.take().unwrap_or_default();
+        let res = self.advance_into_vouched(inp, st, &mut next, h, ws);
+        if res.is_ok() {
+            std::mem::swap(st, &mut next);
+        }
+        ws.trial = Some(next);
+        res
+    }
+
     fn advance_from(
         &self,
         inp: &RotorInputs,
