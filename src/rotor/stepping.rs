@@ -124,7 +124,8 @@ impl Rotor {
     /// does not matter): `from` is only read, so on failure it is still the state of record and
     /// `into` holds nothing of use. The FMU steps its state of record into a scratch state this
     /// way and accepts it only when the outputs are finite, without copying the state first
-    /// (the copy was 4 % of a step at 4 × 20; the out-of-place passes write each value once).
+    /// (the passes write each value once; as fast as the copy and the step in place were,
+    /// docs/model.md §7).
     pub fn advance_into(
         &self,
         inp: &RotorInputs,
