@@ -54,7 +54,7 @@ def source_lines(binary):
 
 
 def callgrind(binary, steps, extra):
-    """Self instructions per address (the cost lines after a `calls=` line are the callee's)."""
+    """Self instructions per address, and the object and function of each address."""
     with tempfile.NamedTemporaryFile(suffix=".callgrind") as out:
         subprocess.run(
             ["valgrind", "--tool=callgrind", "--dump-instr=yes", f"--callgrind-out-file={out.name}",
@@ -62,8 +62,31 @@ def callgrind(binary, steps, extra):
             capture_output=True,
             check=True,
         )
-        counts, addr, after_call = collections.Counter(), 0, False
+        counts, owner = collections.Counter(), {}
+        names = {"ob": {}, "fn": {}}
+        ob = fn = ""
+        addr, after_call = 0, False
+
+        def name(kind, rest):
+            # "(id) name" defines the id, "(id)" refers to it.
+            m = re.match(r"\((\d+)\)(?: (.*))?", rest)
+            if not m:
+                return rest
+            if m.group(2):
+                names[kind][m.group(1)] = m.group(2)
+            return names[kind].get(m.group(1), "")
+
         for line in open(out.name):
+            if line.startswith("ob="):
+                ob = name("ob", line[3:].strip())
+                continue
+            if line.startswith("fn="):
+                fn = name("fn", line[3:].strip())
+                continue
+            if line.startswith(("cob=", "cfn=")):
+                # A callee's object or function: only its id's name is recorded.
+                name("ob" if line.startswith("cob=") else "fn", line[4:].strip())
+                continue
             if line.startswith("calls="):
                 after_call = True
                 continue
@@ -76,11 +99,13 @@ def callgrind(binary, steps, extra):
             elif a != "*":
                 addr += int(a)
             if after_call:
+                # The cost line after `calls=` is the callee's inclusive cost.
                 after_call = False
                 continue
             if m.group(3):
                 counts[addr] += int(m.group(3))
-    return counts
+                owner[addr] = (ob, fn)
+    return counts, owner
 
 
 def perf_samples(binary, steps, extra, where):
@@ -126,7 +151,7 @@ def main():
         for k, v in per.most_common(a.top):
             print(f"{100 * v / n:6.2f} %  {k}")
         return
-    c1, c3 = callgrind(a.binary, 1000, extra), callgrind(a.binary, 3000, extra)
+    (c1, _), (c3, _) = callgrind(a.binary, 1000, extra), callgrind(a.binary, 3000, extra)
     per = collections.Counter()
     for addr, v in c3.items():
         per[where.get(addr, "(outside the binary: libc, libm)")] += (v - c1.get(addr, 0)) / 2000

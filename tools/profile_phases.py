@@ -26,67 +26,10 @@ Rust-API evaluation cache compare), `ROTOR_KERNEL_SEGMENTS=K` at K segments a bl
 import collections
 import os
 import re
-import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from profile_lines import source_lines  # noqa: E402
-
-
-def callgrind(binary, steps, extra):
-    """Self instructions per address, and the object and function of each address."""
-    with tempfile.NamedTemporaryFile(suffix=".callgrind") as out:
-        subprocess.run(
-            ["valgrind", "--tool=callgrind", "--dump-instr=yes", f"--callgrind-out-file={out.name}",
-             binary, str(steps)] + extra,
-            capture_output=True,
-            check=True,
-        )
-        counts, owner = collections.Counter(), {}
-        names = {"ob": {}, "fn": {}}
-        ob = fn = ""
-        addr, after_call = 0, False
-
-        def name(kind, rest):
-            # "(id) name" defines the id, "(id)" refers to it.
-            m = re.match(r"\((\d+)\)(?: (.*))?", rest)
-            if not m:
-                return rest
-            if m.group(2):
-                names[kind][m.group(1)] = m.group(2)
-            return names[kind].get(m.group(1), "")
-
-        for line in open(out.name):
-            if line.startswith("ob="):
-                ob = name("ob", line[3:].strip())
-                continue
-            if line.startswith("fn="):
-                fn = name("fn", line[3:].strip())
-                continue
-            if line.startswith(("cob=", "cfn=")):
-                # A callee's object or function: only its id's name is recorded.
-                name("ob" if line.startswith("cob=") else "fn", line[4:].strip())
-                continue
-            if line.startswith("calls="):
-                after_call = True
-                continue
-            m = re.match(r"^(0x[0-9a-f]+|[+-]\d+|\*)\s+(\S+)(?:\s+(\d+))?", line)
-            if not m:
-                continue
-            a = m.group(1)
-            if a.startswith("0x"):
-                addr = int(a, 16)
-            elif a != "*":
-                addr += int(a)
-            if after_call:
-                # The cost line after `calls=` is the callee's inclusive cost.
-                after_call = False
-                continue
-            if m.group(3):
-                counts[addr] += int(m.group(3))
-                owner[addr] = (ob, fn)
-    return counts, owner
+from profile_lines import callgrind, source_lines  # noqa: E402
 
 
 # The section kernel's passes live in one file; each is charged to the phase it computes.
