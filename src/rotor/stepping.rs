@@ -111,8 +111,22 @@ impl Rotor {
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
+        self.advance_swapped(inp, state, h, ws, false)
+    }
+
+    /// `state` stepped into the workspace's buffer, which is then swapped in on success (so on
+    /// failure `state` is unchanged): [`Self::advance`], and with `vouched` the earlier
+    /// [`Self::advance_in_place_vouched`].
+    fn advance_swapped(
+        &self,
+        inp: &RotorInputs,
+        state: &mut RotorState,
+        h: f64,
+        ws: &mut Workspace,
+        vouched: bool,
+    ) -> Result<(), StepError> {
         let mut next = ws.trial.take().unwrap_or_default();
-        let res = self.advance_into(inp, state, &mut next, h, ws);
+        let res = self.advance_from(inp, state, &mut next, h, ws, vouched);
         if res.is_ok() {
             std::mem::swap(state, &mut next);
         }
@@ -179,13 +193,7 @@ impl Rotor {
         h: f64,
         ws: &mut Workspace,
     ) -> Result<(), StepError> {
-        let mut next = ws.trial.take().unwrap_or_default();
-        let res = self.advance_into_vouched(inp, st, &mut next, h, ws);
-        if res.is_ok() {
-            std::mem::swap(st, &mut next);
-        }
-        ws.trial = Some(next);
-        res
+        self.advance_swapped(inp, st, h, ws, true)
     }
 
     fn advance_from(
