@@ -407,8 +407,8 @@ impl SectionQty {
         }
     }
 
-    /// The outputs' columns in the order of [`Self::column`]: column `q.column()` at i is
-    /// `q.get(o, i)` (tested).
+    /// The outputs' columns in the order of [`Self::column`] (the one statement of which
+    /// column holds which quantity; [`Self::get`] reads through it).
     #[inline]
     pub fn columns(o: &RotorOutputs) -> [&[f64]; 8] {
         let s = &o.sections;
@@ -424,18 +424,12 @@ impl SectionQty {
         ]
     }
 
+    /// The quantity at section i: its column of [`Self::columns`], or for the sweep (which has
+    /// no column) computed from the section's kinematics.
     pub fn get(self, o: &RotorOutputs, i: usize) -> f64 {
-        let s = &o.sections;
-        match self {
-            SectionQty::Cl => s.cl[i],
-            SectionQty::Cd => s.cd[i],
-            SectionQty::Cm => s.cm[i],
-            SectionQty::Alpha => s.alpha[i],
-            SectionQty::FNormal => s.f_normal[i],
-            SectionQty::FInplane => s.f_inplane[i],
-            SectionQty::MPitch => s.m_pitch[i],
-            SectionQty::Sweep => s.get(i).kin.sweep(),
-            SectionQty::Mach => s.mach[i],
+        match self.column() {
+            Some(c) => Self::columns(o)[c as usize][i],
+            None => o.sections.get(i).kin.sweep(),
         }
     }
 }

@@ -578,6 +578,20 @@ mod tests {
                             panic!("{}: {read:?}", v.name)
                         };
                         assert_eq!(columns[c as usize][k as usize], q.get(&o, i), "{}", v.name);
+                        // And it is the named field's value (the fill order above), stated here
+                        // apart from `SectionQty::column`, which `get` reads through.
+                        let field = match q {
+                            SectionQty::Cl => 0,
+                            SectionQty::Cd => 1,
+                            SectionQty::Cm => 2,
+                            SectionQty::Alpha => 3,
+                            SectionQty::FNormal => 4,
+                            SectionQty::FInplane => 5,
+                            SectionQty::MPitch => 6,
+                            SectionQty::Mach => 7,
+                            SectionQty::Sweep => unreachable!("the sweep has no column"),
+                        };
+                        assert_eq!(q.get(&o, i), (1000 * field + i) as f64 + 0.5, "{}", v.name);
                         seen += 1;
                     }
                     (VarType::Real, _) => assert_eq!(read, RealRead::Slot, "{}", v.name),
