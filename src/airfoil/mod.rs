@@ -1,7 +1,7 @@
 //! Static airfoil tables: CL, CD and CM against angle of attack over −180…180° and,
 //! where the data give several, Mach number.
 //!
-//! Two file forms are read (see [`parse`]):
+//! Two file forms are read (see `parse`):
 //! * the CSV form of `data/`: `#` comment lines, a header with `alpha_deg,CL,CD,CM`
 //!   (and optionally `mach`), one row per angle; a blank cell means "not tabulated at that angle";
 //! * the standard C81 fixed-width format (one sub-table per coefficient, Mach numbers in columns).

@@ -1,5 +1,5 @@
 //! The 34 functions of the FMI 2.0 Co-Simulation C API (fmi-conventions.md §2). Each is one call
-//! into [`guard`], which does the NULL-instance check, the state check, `catch_unwind` and the
+//! into `guard`, which does the NULL-instance check, the state check, `catch_unwind` and the
 //! move to the Error state; the pointer-to-slice conversions are the only other `unsafe` code.
 
 #![allow(non_upper_case_globals, non_snake_case)]

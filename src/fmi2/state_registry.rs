@@ -1,6 +1,6 @@
 //! The FMU states an instance has handed out (fmi2GetFMUstate, fmi2DeSerializeFMUstate).
 //!
-//! A state handle (`fmi2FMUstate`) is the address of a boxed [`Snapshot`] that the instance owns
+//! A state handle (`fmi2FMUstate`) is the address of a boxed [`Snapshot`](crate::fmi2::instance::Snapshot) that the instance owns
 //! here. Every call that receives a handle looks it up in this registry instead of dereferencing
 //! it, so a handle the instance never issued — a stale one, one of another instance, or the state
 //! passed where FMI 2.0 expects a pointer to it (Reference-FMUs' `fmusim` 0.0.39 does that in

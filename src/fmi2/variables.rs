@@ -21,9 +21,9 @@ pub enum Slot {
     IntParam(IntParamId),
     BoolParam(BoolParamId),
     StrParam(StrParamId),
-    /// Segment centre radius r[j] (0-based j).
+    /// Segment centre radius `r[j]` (0-based j).
     SegmentRadius(usize),
-    /// Segment width dr[j].
+    /// Segment width `dr[j]`.
     SegmentWidth(usize),
     Out(OutScalar),
     /// A per-section output at flat index q·K + j.

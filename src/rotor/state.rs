@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 pub struct RotorState {
     /// Simulation time (s).
     pub time: f64,
-    /// Flat state vector, see [`StateLayout`].
+    /// Flat state vector, see [`StateLayout`](crate::rotor::StateLayout).
     pub x: Vec<f64>,
     /// Stall-filter states, 6 per section (q·K + j), advanced exactly after each RK4 step
     /// (empty without the stall layer).

@@ -85,7 +85,7 @@ impl Rotor {
     ///
     /// Each internal step evaluates the blade sections once, at its start (rotor-inflow.md §4.1:
     /// kinematics, section loads, forcing), and then
-    /// * advances the stall filters exactly over the step ([`Self::advance_stall`]);
+    /// * advances the stall filters exactly over the step (`Rotor::advance_stall`);
     /// * advances ψ, the inflow states (and any other states in `x`) with the variable-step
     ///   second-order Adams–Bashforth formula x += dt[(1 + r/2) f_n − (r/2) f_{n−1}],
     ///   r = dt/dt_{n−1}, whose history lives in the state (so save/restore stays exact). When the

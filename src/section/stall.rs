@@ -1,7 +1,7 @@
 //! The stall layer of the section model (airloads-2d.md §5–6), in reference reduced time τ with
 //! speed ratio u. Each feature has its own switch.
 //!
-//! **Primary lift and moment stall** (§5.1–5.2; structure [P], coupling [R]): ONERA /
+//! **Primary lift and moment stall** (§5.1–5.2; structure \[P\], coupling \[R\]): ONERA /
 //! Ahaus–Peters second-order filters of the static deficiencies, in the explicit first-order form
 //! that needs no derivative of the deficiency:
 //!
@@ -17,18 +17,18 @@
 //! deficiency (Petot's practice) and E_M = e_M2 Δ_L² Δ_M. In the quasi-static limit Γ → Δ, so
 //! the loads return to the static table at any angle, including beyond stall.
 //!
-//! **Secondary lift stall** (§5.3, [R]): at the upward crossing α_eff = α_ss with α' > 0 the pitch
+//! **Secondary lift stall** (§5.3, \[R\]): at the upward crossing α_eff = α_ss with α' > 0 the pitch
 //! rate q* is recorded; if q* ≥ q_crit a pulse F_s = h_s + K(q* − q_crit) acts from
 //! τ_i = τ_cross + τ_delay to τ_e = min(τ_i + Δτ, first α_eff < α_end), driving
 //! Γ_s'' = u²ω_s²(F_s − Γ_s) − 2ζ_s ω_s u Γ_s' + (u'/u)Γ_s'; the loads get −Γ_s and −κ_Ms Γ_s.
 //! A negative h_s is a lift *gain* (the secondary vortex). Re-armed after α_eff < α_ss − Δα_rearm.
 //!
-//! **Static hysteresis** (§5.4, [R]): at the stall crossing, H = 1 if q* < q_up, with the weight
+//! **Static hysteresis** (§5.4, \[R\]): at the stall crossing, H = 1 if q* < q_up, with the weight
 //! g(q*) = 1 below q_low, linear to 0 at q_up; on the downstroke (α' < 0) the look-up angle is
 //! α_eff + H g Δα_hys, which delays reattachment. H is reset below α_ss − Δα_hys or at the next
 //! upward crossing.
 //!
-//! **Sweep hooks** (§6, [R]): α_ss(Λ) = α_ss(0)[1 + k_Λs(1/cos Λ − 1)] by stretching the static
+//! **Sweep hooks** (§6, \[R\]): α_ss(Λ) = α_ss(0)[1 + k_Λs(1/cos Λ − 1)] by stretching the static
 //! table in α (C_static(α · α_ss(0)/α_ss(Λ))), and the stall filters slowed by
 //! f_d = 1 + k_Λd(1/cos Λ − 1). Fixed here: §6 says the time constants are *divided* by that
 //! factor yet calls the result "a longer effective delay"; dividing the filter *rates* is what
@@ -92,7 +92,7 @@ pub struct StallParams {
 }
 
 impl Default for StallParams {
-    /// The literature starting values of airloads-2d.md §8 (not calibrated); the [R] features
+    /// The literature starting values of airloads-2d.md §8 (not calibrated); the \[R\] features
     /// are neutral (pulse height 0, hysteresis 0, sweep hooks 0).
     fn default() -> Self {
         StallParams {

@@ -1,4 +1,4 @@
-//! Yawed (swept) flow, independence principle baseline (airloads-2d.md §6, [P]): the section
+//! Yawed (swept) flow, independence principle baseline (airloads-2d.md §6, \[P\]): the section
 //! works with the velocity normal to the leading edge, U_n = U cos Λ, and the angle in the
 //! normal plane, α_n = atan(tan α / cos Λ) for a streamwise angle α; coefficients referred to
 //! the total velocity are cos²Λ times the normal-plane ones. For small α this lowers the lift

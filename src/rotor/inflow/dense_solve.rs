@@ -20,7 +20,7 @@ pub fn solve_in_place(a: &mut [f64], b: &mut [f64], n: usize) {
 
 /// Solves the two independent systems A y = b and C z = d in place (sizes n and m, m = 0 for
 /// none), as [`solve_in_place`] each: the blocks of the default Peters–He set (9 cosine, 6 sine
-/// states) side by side ([`solve_pair`], the same bits), any others one after the other.
+/// states) side by side (`solve_pair`, the same bits), any others one after the other.
 #[inline(always)]
 pub fn solve_two_in_place(
     a: &mut [f64],

@@ -2,7 +2,7 @@
 //! apparent mass K_n^m, influence coefficients Γ, skewed-wake matrices L^c, L^s, and the state
 //! equations in the Ω-free dimensional form of §3.4:
 //!
-//!   [M] dv/dt = ½ τ_d − (ΩR/R)·[V][L]⁻¹ v     (v = ΩR α, m/s; V, L nondimensional)
+//!   \[M\] dv/dt = ½ τ_d − (ΩR/R)·\[V\]\[L\]⁻¹ v     (v = ΩR α, m/s; V, L nondimensional)
 //!
 //! State ordering (normative, §3.1): cosine block by harmonic r = 0..M and j ascending, then the
 //! sine block r = 1..M.

@@ -1,7 +1,7 @@
 //! Pitt–Peters 3-state dynamic inflow (rotor-inflow.md §3.6), states (λ_0, λ_s, λ_c) with
 //! λ_i = λ_0 + r̄(λ_s sin ψ + λ_c cos ψ), in the Ω-free dimensional form (v = ΩR λ):
 //!
-//!   [M] dv/dt = F_d − (ΩR/R) [L̂]⁻¹ v,  F_d = (T, M_s, M_c)/(ρπR³, ρπR⁴, ρπR⁴)
+//!   \[M\] dv/dt = F_d − (ΩR/R) \[L̂\]⁻¹ v,  F_d = (T, M_s, M_c)/(ρπR³, ρπR⁴, ρπR⁴)
 //!
 //! M = diag(M_11, 16/(45π), 16/(45π)); L̂ is L of §3.6 with the mass flows:
 //! L = [[1/(2V_T), 0, −(15π/64)X/V], [0, 2(1+X²)/V, 0], [(15π/64)X/V_T, 0, 2(1−X²)/V]]
