@@ -105,7 +105,7 @@ fn bad_serialised_bytes_are_refused_with_a_message() {
     a.free_state(s);
 }
 
-/// Every bad input of issue 6 item 3: fmi2Error, exactly one error line naming the culprit,
+/// Every kind of bad input: fmi2Error, exactly one error line naming the culprit,
 /// the values unchanged (read in the Error state), and after fmi2SetFMUstate the run continues
 /// bitwise as if the bad call never happened.
 #[test]

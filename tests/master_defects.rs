@@ -1,4 +1,4 @@
-//! Regressions for the defects other masters found (issue 11): libcosim's init-mode
+//! Regressions for the defects other masters found: libcosim's init-mode
 //! read-then-reset (stale section outputs), fmusim's FMUstate mistake (a segfault in
 //! fmi2FreeFMUstate), cofmpy's Set of every start value with fmi2SetReal (value-reference
 //! collisions across types), and a bad `airfoil_file`/`stall_params_file` reported only at

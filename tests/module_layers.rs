@@ -198,7 +198,7 @@ fn module_import_graph_has_no_cycles() {
     assert!(siblings["fmi2::instance"].contains("fmi2::variables"));
 }
 
-/// The rotor stays split by responsibility (issue 13): no source file under src/rotor/ grows
+/// The rotor stays split by responsibility: no source file under src/rotor/ grows
 /// past 600 lines, so that a new term lands in the file of its part rather than in one file
 /// that holds everything again (src/rotor/mod.rs had reached 1 700 lines).
 #[test]

@@ -3,8 +3,8 @@
 //! point, the quasi-steady Pitt–Peters rotor) compared bit for bit with reference outputs stored
 //! in `tests/data/rotor_reference/` (f64 bit patterns, little endian). The references were made
 //! by the rotor before its split into kernel, stall layer, inflow forcing, initial state and time
-//! stepping (issue 13), and re-blessed once since, for the stall filters' transitions computed
-//! as a vectorised batch (issue 13: C_T moved by at most 5.8e-16 relative, the section C_L by at
+//! stepping, and re-blessed once since, for the stall filters' transitions computed
+//! as a vectorised batch (C_T moved by at most 5.8e-16 relative, the section C_L by at
 //! most 1.3e-15): a refactoring must reproduce them exactly.
 //!
 //! The model is driven through the Rust API (`rotor_airloads::rotor`), not through FMI value

@@ -1,4 +1,4 @@
-//! The leading-edge vortex (issue 10's new stall term, `lev`) in the rotor: the rotor's stall
+//! The leading-edge vortex (the stall term `lev`) in the rotor: the rotor's stall
 //! layer starts it at each section's upward stall crossing with the pitch rate there and adds its
 //! lift and moment as the section model does (section::stall `lev_onset`, `lev_advance_exact`,
 //! `lev_loads`). Oracles: (1) its strength is proportional to the pitch rate, so in steady hover

@@ -3,9 +3,8 @@
 //! μ 0.23 with the FMU defaults (Peters–He 15, full stall model, radial coupling). The thrust error
 //! over the two revolutions after the step, as a fraction of the thrust change the step causes,
 //! must stay within what the Heun restart achieved (0.046 % hover, 0.555 % μ 0.23 measured here;
-//! 0.1 % / 0.6 % when it was introduced) — the bounds are set just above those figures. The
-//! shifted-history restart that replaced it (issue 13, one evaluation with the new inputs)
-//! measured 0.027 % / 0.553 %. Run with `--nocapture` for the numbers.
+//! 0.1 % / 0.6 % at first) — the bounds are set just above those figures. The shifted-history
+//! restart the integrator uses (one evaluation with the new inputs) measured 0.027 % / 0.553 %. Run with `--nocapture` for the numbers.
 
 mod common;
 
@@ -88,7 +87,7 @@ fn collective_step_restart_keeps_the_response_accurate() {
 /// 0.57° amplitude, period 21 communication steps): the restart runs at every step, so the
 /// integrator is effectively the restart method. The thrust at 4° steps stays within 0.3 % of
 /// the 0.25° reference's thrust range (peak to peak): the shifted-history restart measured
-/// 0.23 %, the Heun restart before it 0.14 %; the other one-evaluation restarts tried in issue 13
+/// 0.23 %, the Heun restart before it 0.14 %; the other one-evaluation restarts measured
 /// gave 1.0 % (explicit Euler, first order when every step restarts) and 0.55 % (Adams–Bashforth
 /// carrying the unshifted history across the change, 0.9 % on the collective step above).
 #[test]

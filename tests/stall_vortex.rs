@@ -1,5 +1,5 @@
-//! The leading-edge-vortex pulse of the stall layer (issue 10, item 2; docs/model.md, a
-//! reconstruction): off by default (older parameter files unchanged), a vortex lift Γ_v that
+//! The leading-edge-vortex pulse of the stall layer (docs/model.md §3, a reconstruction): off
+//! by default (parameter files without it keep their meaning), a vortex lift Γ_v that
 //! acts at a centre of pressure travelling aft (ΔC_M = −x_cp ΔC_L, x_cp ∈ [0, lev_cp]), that
 //! grows with the pitch rate at the stall crossing and vanishes in the quasi-static limit.
 

@@ -1,4 +1,4 @@
-//! Well-posedness of the stall layer (issue 10, item 1): for random static tables and random
+//! Well-posedness of the stall layer (docs/model.md §3): for random static tables and random
 //! parameter sets inside the identification bounds (`identify::FITTABLE`, a0 through the
 //! damping-ratio bounds), the section model
 //! (a) tends to the static table as k → 0 (first-order convergence: the filter lag and the

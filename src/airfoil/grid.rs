@@ -162,7 +162,7 @@ impl GridTable {
 
     // Always inlined: the rotor kernel calls it from two branches (stall layer, quasi-static
     // table) and the compiler otherwise keeps it out of line (13 % of the kernel's time in a
-    // call with the Mach slot passed through memory; issue 13 profile).
+    // call with the Mach slot passed through memory, by perf).
     #[inline(always)]
     fn coeffs_bracketed(&self, alpha: f64, mi: usize, mj: usize, w: f64) -> Coeffs {
         let (k, t) = locate(&self.alpha, &self.bucket, BUCKETS, alpha);

@@ -616,8 +616,8 @@ mod tests {
         }
     }
 
-    /// Names unique; value references unique across ALL types and dense (issue 11 item 3:
-    /// a Set of the wrong type must hit "is not of type", never another variable).
+    /// Names unique; value references unique across ALL types and dense (a Set
+    /// of the wrong type must hit "is not of type", never another variable).
     #[test]
     fn names_are_unique_and_vrs_unique_across_types() {
         for t in both_tables() {

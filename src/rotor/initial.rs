@@ -109,7 +109,7 @@ impl Rotor {
         // The solves below overwrite `ws.sections` with trial evaluations: whatever the cache
         // key says, the sections no longer belong to the state it names (a master that reads
         // outputs in initialization mode, re-sets a value and exits would otherwise read the
-        // last trial's section loads; issue 11 item 1).
+        // last trial's section loads).
         ws.key.valid = false;
         let mut x = vec![0.0; self.layout.len];
         let tip = self.tip_speed(inp);

@@ -3,7 +3,7 @@
 //! (through [`super::stall_layer`]) and the section loads, summed into the rotor totals. This is
 //! the whole cost of a step.
 //!
-//! Structure of arrays (issue 13): the sections of a blade are evaluated a run of up to
+//! Structure of arrays: the sections of a blade are evaluated a run of up to
 //! [`LANES`] at a time, in passes over columns ([`Lanes`]) — the arithmetic passes (kinematics,
 //! blend, unsteady terms, stall angles, coefficients, loads) are branch-free loops the compiler
 //! vectorises, the data-dependent ones (Mach bracket, α look-up, the stall states of record) are
@@ -172,7 +172,7 @@ impl Rotor {
                 // The run with its length known at compile time for the common blade sizes: the
                 // passes then have constant trip counts, so LLVM sees that the columns they read
                 // and write do not overlap (with a run-time length it compares every pair of
-                // columns before each loop: some 1 500 instructions a run; callgrind, issue 13).
+                // columns before each loop: some 1 500 instructions a run, callgrind).
                 // The same operations either way.
                 let run = Run {
                     ev: &ev,

@@ -198,9 +198,9 @@ fn transition_lane<const HYPERBOLIC: bool>(r: f64, a: f64, h: f64) -> [f64; 4] {
 /// the lane functions' range ([`in_lane_range`]).
 ///
 /// AVX2 and baseline only: an AVX-512 version (512-bit vectors, LLVM's choice with those
-/// features) made the whole internal step slower on the Sapphire Rapids machine here, UH-60A
+/// features) made the whole internal step slower on an Intel Sapphire Rapids machine, UH-60A
 /// 4 × 20 at 4°, best of 12–15 alternating runs: 11.74 µs per step before the batch, 11.40 µs
-/// with AVX-512, 10.67 µs with AVX2 (10.70 / 11.54 / 11.74 in a second session; with the
+/// with AVX-512, 10.67 µs with AVX2 (10.70 / 11.54 / 11.74 in a second run; with the
 /// collective changing every communication point 18.30 AVX2, 19.56 AVX-512, 19.58 before). The
 /// loop itself is 3 % of the step, so the cost is presumably the core's, not the loop's (short
 /// bursts of 512-bit arithmetic between scalar code lowering the clock; not isolated).

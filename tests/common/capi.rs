@@ -146,7 +146,7 @@ impl Fmu {
         v
     }
 
-    /// The FMU time (fmi2LastSuccessfulTime; the model has no `time` variable, issue 11 item 4).
+    /// The FMU time (fmi2LastSuccessfulTime; the model has no `time` variable).
     pub fn time(&self) -> f64 {
         let mut v = f64::NAN;
         assert_eq!(

@@ -1,6 +1,6 @@
 """The packaged binary loads on long-term Linux distributions: fmu-pack links it with zig against
-glibc 2.17 (issue 11 item 7), so no symbol may need a newer glibc. A native link on this machine
-needs GLIBC_2.35 and would not load on RHEL 8/9 or Ubuntu 20.04."""
+glibc 2.17, so no symbol may need a newer glibc. A native link needs the build host's glibc
+(2.35 on Ubuntu 22.04), which RHEL 8/9 and Ubuntu 20.04 do not have."""
 import os
 import platform
 import re

@@ -26,7 +26,7 @@ def run_libcosim(fmu_path, coll0, coll2):
 @pytest.fixture(scope="module")
 def cosim(fmu_path, starts):
     pytest.importorskip("libcosimpy")
-    coll0 = starts["collective"]          # the start value: libcosim re-sets it (issue 11 item 1)
+    coll0 = starts["collective"]          # the start value: libcosim re-sets it
     coll2 = float(coll0 + np.radians(1.0))
     res, err = run_libcosim(fmu_path, coll0, coll2)
     return coll0, coll2, res, err

@@ -1,4 +1,4 @@
-"""A plain clone must build, test and regenerate on its own (issue 11 item 6): no code, test or
+"""A plain clone must build, test and regenerate on its own: no code, test or
 script of the repository may read the project's shared data folder that sits beside the clone
 in the development setup (a plain clone has none).
 Measured data live in data/ (each folder with its source and licence)."""
