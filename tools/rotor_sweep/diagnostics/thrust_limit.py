@@ -1,5 +1,5 @@
-"""The moment-trimmed thrust limit C_T,max(mu) of the rigid rotor through the FMU (issue 12's
-mu 0.35, C_T/sigma 0.1 question), and the comparisons that tell physics from a defect.
+"""The moment-trimmed thrust limit C_T,max(mu) of the rigid rotor through the FMU (can the rotor
+trim to C_T/sigma 0.1 at mu 0.35?), and the comparisons that tell physics from a defect.
 
 At each collective theta_75 the two cyclics are trimmed by Newton (difference Jacobian from one
 settled state) to given revolution-averaged hub moments (zero by default), 3 revolutions settled
