@@ -1,6 +1,8 @@
 //! The 34 functions of the FMI 2.0 Co-Simulation C API (fmi-conventions.md §2). Each is one call
-//! into [`guard`], which does the NULL-instance check, the state check, `catch_unwind` and the
-//! move to the Error state; the pointer-to-slice conversions are the only other `unsafe` code.
+//! into [`guard`], which looks the component up among the live instances ([`INSTANCES`]: an
+//! unknown, freed or NULL component is refused without being dereferenced), then does the state
+//! check, `catch_unwind` and the move to the Error state; the pointer-to-slice conversions are
+//! the only other `unsafe` code.
 
 #![allow(non_upper_case_globals, non_snake_case)]
 // Every export receives the importer's raw pointers under the FMI 2.0 calling contract and must
@@ -11,6 +13,7 @@
 
 use super::ffi::*;
 use super::instance::{FmiState, Instance, Logger, Snapshot};
+use super::live_instances::LiveRegistry;
 use super::model_description::guid;
 use super::variables::Config;
 use std::ffi::CStr;
@@ -37,35 +40,48 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// Runs `f` on the instance behind `c` if the call is legal in its state; panics become a
-/// logged error and the Error state.
+/// An instance as the registry holds it.
+pub struct LiveInstance(Instance);
+
+// SAFETY: the only parts of an Instance that are not Send are the importer's logger callback and
+// its componentEnvironment pointer. FMI 2.0 lets a master call an instance from any thread as
+// long as the calls do not overlap (§2.1.5: "the environment is responsible for serialising
+// calls"), and the registry's per-instance mutex makes overlapping calls impossible; the
+// environment pointer is only ever handed back to the importer's own logger.
+unsafe impl Send for LiveInstance {}
+
+/// Every instance that fmi2Instantiate made and fmi2FreeInstance has not freed; the component
+/// handles are its keys.
+pub static INSTANCES: LiveRegistry<LiveInstance> = LiveRegistry::new();
+
+/// Runs `f` on the instance behind `c` if `c` is a live instance and the call is legal in its
+/// state; panics become a logged error and the Error state. An unknown component (NULL, freed,
+/// foreign) or one that another thread is using gives fmi2Error without touching any memory
+/// behind `c` (there is no logger to tell: the instance's is gone or in use).
 fn guard(
     c: fmi2Component,
     func: &str,
     allowed: &[FmiState],
     f: impl FnOnce(&mut Instance) -> fmi2Status,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Error;
-    }
-    // SAFETY: a non-NULL fmi2Component is the pointer fmi2Instantiate returned from
-    // Box::into_raw(Box<Instance>) and that fmi2FreeInstance has not freed yet (the importer's
-    // obligation under FMI 2.0 §2.1.5); the standard forbids concurrent calls on one instance,
-    // so this is the only live reference.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    if !allowed.contains(&inst.state) {
-        let s = inst.state.name();
-        return inst.fail(func, &format!("illegal call in state {s}"));
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
-        Ok(s) => s,
-        Err(p) => {
-            let msg = panic_text(&*p);
-            inst.logger.log(fmi2Fatal, "logStatusFatal", &format!("{func}: internal error (panic: {msg}); the instance is in the Error state, use fmi2Reset or fmi2SetFMUstate"));
-            inst.state = Error;
-            fmi2Error
-        }
-    }
+    INSTANCES
+        .with(c, |live| {
+            let inst = &mut live.0;
+            if !allowed.contains(&inst.state) {
+                let s = inst.state.name();
+                return inst.fail(func, &format!("illegal call in state {s}"));
+            }
+            match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+                Ok(s) => s,
+                Err(p) => {
+                    let msg = panic_text(&*p);
+                    inst.logger.log(fmi2Fatal, "logStatusFatal", &format!("{func}: internal error (panic: {msg}); the instance is in the Error state, use fmi2Reset or fmi2SetFMUstate"));
+                    inst.state = Error;
+                    fmi2Error
+                }
+            }
+        })
+        .unwrap_or(fmi2Error)
 }
 
 /// Converts a (pointer, count) pair from the importer into a slice; NULL with n > 0 is an error.
@@ -194,20 +210,20 @@ pub extern "C" fn fmi2Instantiate(
         }
         let inst = Instance::new(&name_s, logger, resource_dir(loc));
         inst.info("fmi2Instantiate: instance created");
-        Box::into_raw(Box::new(inst)) as fmi2Component
+        INSTANCES.insert(LiveInstance(inst))
     });
     r.unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed exactly once here (the
-    // importer must not use it afterwards).
-    let b = unsafe { Box::from_raw(c as *mut Instance) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(b)));
+    // A component that is not live (NULL, a second free, a foreign pointer) or that another
+    // thread is still using is left alone: fmi2FreeInstance returns nothing to report it with.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Ok(live) = INSTANCES.remove(c) {
+            drop(live);
+        }
+    }));
 }
 
 #[no_mangle]

@@ -4,14 +4,15 @@
 
 use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
+use super::log_format::{cut, Num};
 use super::model::{
-    load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, SectionQty, StrParamId,
+    load_airfoil, load_stall_params, resolve_resource, Model, SectionQty, StrParamId,
 };
+use super::output_check::OutputCheck;
+pub use super::state_format::{Snapshot, MAX_TIME, STATE_VERSION};
 pub use super::state_machine::FmiState;
 use super::state_registry::StateRegistry;
 use super::variables::{RealRead, Slot, Variable, VariableTable};
-use crate::rotor::{RotorInputs, RotorState};
-use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::PathBuf;
 
@@ -46,7 +47,7 @@ impl Logger {
             return;
         }
         let Some(cb) = self.callback else { return };
-        let text = CString::new(msg.replace('#', "##").replace('\0', " ")).unwrap_or_default();
+        let text = CString::new(cut(msg).replace('#', "##").replace('\0', " ")).unwrap_or_default();
         let cat = CString::new(category).unwrap_or_default();
         // SAFETY: `cb` is the importer's logger from fmi2CallbackFunctions, called as the
         // standard prescribes; every pointer passed is a NUL-terminated string that lives for the
@@ -64,23 +65,13 @@ impl Logger {
     }
 }
 
-/// The saved FMU state: everything needed to continue bitwise the same.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Snapshot {
-    pub fmi_state: FmiState,
-    pub params: FmuParams,
-    pub inputs: RotorInputs,
-    pub elastic: crate::rotor::ElasticInputs,
-    pub state: RotorState,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub needs_init: bool,
-    pub clamp_events: u64,
-}
-
-/// Magic, version and layout of serialised FMU states.
-const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
-pub const STATE_VERSION: u32 = 3;
+/// The most internal steps one fmi2DoStep may take: 10⁵, about 0.8 s of computing on the
+/// benchmark's 4 × 20-section rotor (7.8 µs an internal step, docs/model.md §7) — a master can
+/// rely on every fmi2DoStep returning within seconds. At the default 4° azimuth step that is
+/// 1 100 revolutions in one communication step, far more than a co-simulation takes; a longer
+/// step is refused up front with the estimate instead of blocking for hours (fmi2DoStep is
+/// synchronous and cannot be cancelled).
+pub const MAX_INTERNAL_STEPS: usize = 100_000;
 
 /// An FMU instance.
 pub struct Instance {
@@ -101,6 +92,8 @@ pub struct Instance {
     pub saved_states: StateRegistry<Snapshot>,
     /// The Set functions' buffer of the slots they set (reused: no allocation per call).
     set_slots: Vec<Slot>,
+    /// The check of every output after a step, generated from `table`.
+    output_check: OutputCheck,
 }
 
 /// Tolerance when comparing a communication point with the FMU time (relative, with a floor).
@@ -115,11 +108,13 @@ impl Instance {
             Ok(p) => (Some(p), None),
             Err(e) => (None, Some(e)),
         };
+        let table = VariableTable::new(config);
         Instance {
             name: name.to_string(),
             logger,
             state: FmiState::Instantiated,
-            table: VariableTable::new(config),
+            output_check: OutputCheck::new(&table),
+            table,
             resources,
             resource_error,
             model: Model::new(config),
@@ -146,14 +141,26 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
         const F: &str = "fmi2SetupExperiment";
-        if !start.is_finite() {
-            return self.fail(F, &format!("startTime {start} is not finite"));
+        if !(start.abs() <= MAX_TIME) {
+            return self.fail(
+                F,
+                &format!(
+                    "startTime {} is not finite or beyond +-{} s, where communication steps cannot advance the time in floating point",
+                    Num(start),
+                    Num(MAX_TIME)
+                ),
+            );
         }
         if let Some(s) = stop {
-            if !s.is_finite() || s < start {
+            if !(s <= MAX_TIME) || s < start {
                 return self.fail(
                     F,
-                    &format!("stopTime {s} is not finite or before startTime {start}"),
+                    &format!(
+                        "stopTime {} is not finite, beyond {} s or before startTime {}",
+                        Num(s),
+                        Num(MAX_TIME),
+                        Num(start)
+                    ),
                 );
             }
         }
@@ -188,7 +195,7 @@ impl Instance {
         self.needs_init = false;
         self.info(&format!(
             "{func}: initial state computed at t = {} s (airfoil table '{}'; section kernel: {})",
-            self.start_time,
+            Num(self.start_time),
             self.model.params.airfoil_file,
             crate::rotor::kernel_instruction_set()
         ));
@@ -424,10 +431,14 @@ impl Instance {
         let lo = v.min.unwrap_or(f64::NEG_INFINITY);
         let hi = v.max.unwrap_or(f64::INFINITY);
         if x < lo || x > hi {
-            let unit = v.unit.unwrap_or("");
+            let unit = v.unit.map(|u| format!(" {u}")).unwrap_or_default();
             return Err(format!(
-                "{func}: value {x} {unit} for '{}' (vr {}) is outside its declared range [{lo}, {hi}]",
-                v.name, v.vr
+                "{func}: value {}{unit} for '{}' (vr {}) is outside its declared range [{}, {}]",
+                Num(x),
+                v.name,
+                v.vr,
+                Num(lo),
+                Num(hi)
             ));
         }
         Ok(())
@@ -605,26 +616,62 @@ impl Instance {
         if !h.is_finite() || h <= 0.0 {
             return self.fail(
                 F,
-                &format!("communicationStepSize {h} must be finite and > 0"),
+                &format!("communicationStepSize {} must be finite and > 0", Num(h)),
             );
         }
         if !t.is_finite() || (t - now).abs() > time_tolerance(now, h) {
             return self.fail(
                 F,
-                &format!("currentCommunicationPoint {t} does not match the FMU time {now}"),
+                &format!(
+                    "currentCommunicationPoint {} does not match the FMU time {}",
+                    Num(t),
+                    Num(now)
+                ),
+            );
+        }
+        // The step must move the time by itself (to 10⁻⁶ of it) and stay within MAX_TIME.
+        let next = now + h;
+        if !(next.abs() <= MAX_TIME) || ((next - now) - h).abs() > 1e-6 * h {
+            return self.fail(
+                F,
+                &format!(
+                    "a step of {} s from t = {} s cannot advance the time in floating point (it would move it by {} s; times are limited to +-{} s)",
+                    Num(h),
+                    Num(now),
+                    Num(next - now),
+                    Num(MAX_TIME)
+                ),
             );
         }
         if let Some(stop) = self.stop_time {
             if now + h > stop + time_tolerance(stop, h) {
                 return self.fail(
                     F,
-                    &format!("a step to t = {} goes past the stop time {stop}", now + h),
+                    &format!(
+                        "a step to t = {} goes past the stop time {}",
+                        Num(now + h),
+                        Num(stop)
+                    ),
                 );
             }
         }
         let (Some(rotor), Some(ws)) = (&self.model.rotor, &mut self.model.ws) else {
             return self.fail(F, "the model is not initialised");
         };
+        let n_steps = rotor.substeps(&self.model.inputs, &self.model.state, h);
+        if n_steps > MAX_INTERNAL_STEPS {
+            let max_h = h * MAX_INTERNAL_STEPS as f64 / n_steps as f64;
+            return self.fail(
+                F,
+                &format!(
+                    "a communication step of {} s from t = {} s needs about {} internal steps (azimuth step max_azimuth_step and the inflow dynamics); one fmi2DoStep takes at most {MAX_INTERNAL_STEPS}: take steps of at most {} s",
+                    Num(h),
+                    Num(now),
+                    Num(n_steps as f64),
+                    Num(max_h)
+                ),
+            );
+        }
         // The step from the state of record into a scratch state (buffers reused: no
         // allocation per step, and no copy), accepted below only when its outputs are finite.
         let mut state = std::mem::take(&mut self.model.spare_state);
@@ -642,27 +689,24 @@ impl Instance {
         let clamps = ws.clamp_events - clamps_before;
         match res {
             Ok(()) => {
-                // Never a NaN or infinite output: check them before accepting the step.
+                // Never a NaN or infinite output: every output of the table is checked before
+                // the step is accepted (columns scanned at a time, the scan vectorises).
                 let mut out = std::mem::take(&mut self.model.spare_outputs);
                 rotor.outputs(&self.model.inputs, &state, ws, &mut out);
-                // A column at a time, without a branch per value (the scan vectorises).
-                let finite = crate::rotor::all_finite;
-                let s = &out.sections;
-                let bad = !(finite(&s.cl)
-                    && finite(&s.cm)
-                    && finite(&s.f_normal)
-                    && finite(&s.f_inplane))
-                    || !(out.totals.thrust.is_finite()
-                        && out.ct.is_finite()
-                        && out.totals.torque.is_finite());
-                if bad {
+                if let Some(vr) = self.output_check.first_non_finite(&self.table, &out) {
                     self.model.spare_state = state;
                     self.model.spare_outputs = out;
+                    let name = self
+                        .table
+                        .lookup(VarType::Real, vr)
+                        .map_or("an output", |v| v.name.as_str())
+                        .to_string();
                     return self.fail(
                         F,
                         &format!(
-                            "the outputs became non-finite at t = {}; the state stays at t = {now}",
-                            now + h
+                            "the output '{name}' became non-finite at t = {}; the state stays at t = {}",
+                            Num(now + h),
+                            Num(now)
                         ),
                     );
                 }
@@ -676,8 +720,9 @@ impl Instance {
                         fmi2Warning,
                         "logStatusWarning",
                         &format!(
-                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {now} and {} (vortex-ring state or near-zero mass flow); results there are not physical",
-                            now + h
+                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {} and {} (vortex-ring state or near-zero mass flow); results there are not physical",
+                            Num(now),
+                            Num(now + h)
                         ),
                     );
                     return fmi2Warning;
@@ -686,7 +731,7 @@ impl Instance {
             }
             Err(e) => {
                 self.model.spare_state = state;
-                self.fail(F, &format!("{e}; the state stays at t = {now}"))
+                self.fail(F, &format!("{e}; the state stays at t = {}", Num(now)))
             }
         }
     }
@@ -730,25 +775,7 @@ impl Instance {
             &s.params.airfoil_file,
         )
         .map_err(|e| format!("invalid FMU state: {e}"))?;
-        let times_ok = s.start_time.is_finite()
-            && s.state.time.is_finite()
-            && s.stop_time
-                .map_or(true, |t| t.is_finite() && t >= s.start_time);
-        if !times_ok {
-            return Err("invalid FMU state: non-finite or inconsistent times".into());
-        }
-        if let Some(k) = s
-            .state
-            .x
-            .iter()
-            .chain(&s.state.stall)
-            .chain(&s.state.vortex)
-            .chain(&s.state.lev)
-            .chain(&s.state.history.rate)
-            .position(|x| !x.is_finite())
-        {
-            return Err(format!("invalid FMU state: state {k} is not finite"));
-        }
+        super::state_format::check_physical(s).map_err(|e| format!("invalid FMU state: {e}"))?;
         let e = &s.elastic;
         let n_el = if c.structural_inputs {
             c.n_blades * c.n_segments
@@ -839,59 +866,13 @@ impl Instance {
         fmi2OK
     }
 
-    /// Versioned, checksummed bytes: magic, version, blade and segment counts, payload length,
-    /// postcard payload, CRC-32 of everything before it.
+    /// Versioned, checksummed bytes ([`super::state_format`]).
     pub fn serialize_snapshot(&self, s: &Snapshot) -> Vec<u8> {
-        let payload = postcard::to_stdvec(s).expect("snapshot serialisation cannot fail");
-        let mut out = Vec::with_capacity(payload.len() + 32);
-        out.extend_from_slice(STATE_MAGIC);
-        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
-        out.extend_from_slice(&(self.table.config.n_blades as u32).to_le_bytes());
-        out.extend_from_slice(&(self.table.config.n_segments as u32).to_le_bytes());
-        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        out.extend_from_slice(&payload);
-        let crc = crc32fast::hash(&out);
-        out.extend_from_slice(&crc.to_le_bytes());
-        out
+        super::state_format::encode(self.table.config, s)
     }
 
     pub fn deserialize_snapshot(&self, b: &[u8]) -> Result<Snapshot, String> {
-        const HEAD: usize = 8 + 4 + 4 + 4 + 8;
-        if b.len() < HEAD + 4 {
-            return Err(format!(
-                "serialized FMU state too short ({} bytes)",
-                b.len()
-            ));
-        }
-        if &b[..8] != STATE_MAGIC {
-            return Err("not a rotor-airloads FMU state (bad magic)".into());
-        }
-        let u32_at = |i: usize| u32::from_le_bytes(b[i..i + 4].try_into().unwrap());
-        let version = u32_at(8);
-        if version != STATE_VERSION {
-            return Err(format!("FMU state version {version} is not supported (this FMU writes version {STATE_VERSION})"));
-        }
-        let (nb, ns) = (u32_at(12) as usize, u32_at(16) as usize);
-        if nb != self.table.config.n_blades || ns != self.table.config.n_segments {
-            return Err(format!(
-                "FMU state for {nb} blades x {ns} segments; this FMU has {} x {}",
-                self.table.config.n_blades, self.table.config.n_segments
-            ));
-        }
-        let len = u64::from_le_bytes(b[20..28].try_into().unwrap());
-        if len != (b.len() - HEAD - 4) as u64 {
-            return Err(format!(
-                "FMU state truncated or padded: payload {len} bytes declared, {} present",
-                b.len() - HEAD - 4
-            ));
-        }
-        let crc = u32_at(b.len() - 4);
-        if crc32fast::hash(&b[..b.len() - 4]) != crc {
-            return Err("FMU state checksum mismatch (corrupted bytes)".into());
-        }
-        let s: Snapshot = postcard::from_bytes(&b[HEAD..b.len() - 4])
-            .map_err(|e| format!("FMU state payload unreadable: {e}"))?;
-        Ok(s)
+        super::state_format::decode(self.table.config, b)
     }
 
     pub fn last_successful_time(&self) -> f64 {
