@@ -629,9 +629,10 @@ impl Instance {
                 ),
             );
         }
-        // The step must move the time by itself (to 10⁻⁶ of it) and stay within MAX_TIME.
+        // The step must move the time by itself (to 10⁻⁴ of it, which every step of 1 ms or
+        // more does up to MAX_TIME) and stay within MAX_TIME.
         let next = now + h;
-        if !(next.abs() <= MAX_TIME) || ((next - now) - h).abs() > 1e-6 * h {
+        if !(next.abs() <= MAX_TIME) || ((next - now) - h).abs() > 1e-4 * h {
             return self.fail(
                 F,
                 &format!(
