@@ -2,6 +2,7 @@
 outputs after an init-mode read and a re-set (libcosim), a foreign FMUstate handle (fmusim),
 value references that collided across types (cofmpy), a bad airfoil file reported late."""
 import ctypes
+import numpy as np
 import shutil
 
 import pytest
@@ -101,3 +102,31 @@ def test_bad_airfoil_file_fails_at_set_string(md, broken_resources):
     fmu.exitInitializationMode()
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_double_free_and_calls_after_free_do_not_kill_the_host(slave):
+    """Through the packaged binary, with fmpy's raw C calls (as a misbehaving master makes
+    them): a second fmi2FreeInstance and an fmi2DoStep on the freed instance return (fmi2Error
+    for the step) instead of aborting the Python process; a foreign pointer likewise. Another
+    instance steps on unaffected."""
+    other = slave().init()
+    s = slave().init()
+    s.run(2e-3, 1e-3)
+    lib = s.fmu.dll
+    c = s.fmu.component
+    free = lib.fmi2FreeInstance
+    free.argtypes = [ctypes.c_void_p]
+    free.restype = None
+    step = lib.fmi2DoStep
+    step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+    step.restype = ctypes.c_uint
+    free(c)
+    s.freed = True
+    free(c)                                         # aborted the process before (double free)
+    assert step(c, 2e-3, 1e-3, 1) == 3              # panicked across the boundary before
+    block = (ctypes.c_ubyte * 256)(*([0x5A] * 256))
+    assert step(ctypes.addressof(block), 0.0, 1e-3, 1) == 3
+    free(ctypes.addressof(block))
+    assert all(b == 0x5A for b in block)
+    other.run(2e-3, 1e-3)
+    assert np.isfinite(other.get("thrust"))
