@@ -58,7 +58,9 @@ fn the_fuzz_lockfile_matches_the_crate() {
     let mut seen = BTreeSet::new();
     let mut stale = Vec::new();
     while let Some((name, version)) = todo.pop() {
-        let Some(versions) = fuzz.get(&name) else { continue };
+        let Some(versions) = fuzz.get(&name) else {
+            continue;
+        };
         let Some((v, deps)) = versions
             .iter()
             .find(|(v, _)| version.as_ref().is_none_or(|w| w == v))
@@ -68,7 +70,10 @@ fn the_fuzz_lockfile_matches_the_crate() {
         if !seen.insert((name.clone(), v.clone())) {
             continue;
         }
-        if !main.get(&name).is_some_and(|m| m.iter().any(|(w, _)| w == v)) {
+        if !main
+            .get(&name)
+            .is_some_and(|m| m.iter().any(|(w, _)| w == v))
+        {
             stale.push(format!("{name} {v}"));
         }
         for d in deps {
@@ -78,8 +83,13 @@ fn the_fuzz_lockfile_matches_the_crate() {
         }
     }
     assert!(seen.len() > 20, "{} packages in the closure", seen.len());
-    assert!(stale.is_empty(), "fuzz/Cargo.lock is stale: {stale:?}; {fix}");
-    let ours: BTreeSet<&str> = fuzz.get("rotor-airloads").expect("rotor-airloads in fuzz/Cargo.lock")[0]
+    assert!(
+        stale.is_empty(),
+        "fuzz/Cargo.lock is stale: {stale:?}; {fix}"
+    );
+    let ours: BTreeSet<&str> = fuzz
+        .get("rotor-airloads")
+        .expect("rotor-airloads in fuzz/Cargo.lock")[0]
         .1
         .iter()
         .map(|d| d.split(' ').next().unwrap_or_default())

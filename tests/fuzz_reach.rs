@@ -36,7 +36,7 @@ impl Rng {
 fn seeds_restore_and_step() {
     let dir = std::env::temp_dir().join(format!("rotor-fuzz-seeds-{}", std::process::id()));
     let n = write_seeds(&dir).unwrap();
-    assert!(n >= 3 * 16 + 1, "{n} seeds");
+    assert!(n > 3 * 16, "{n} seeds");
     for k in 0..N_BASE as u8 {
         assert_eq!(state_case(&[k]), StateReach::Stepped, "base {k}");
         let raw = std::fs::read(dir.join(format!("state/raw{k}.bin"))).unwrap();

@@ -525,7 +525,7 @@ pub fn calls_case(data: &[u8]) -> CallsReach {
                 .unwrap();
                 fmi2SetString(c, &vr, 1, &s.as_ptr())
             }
-            6 | 7 | 8 => {
+            6..=8 => {
                 // A step from the instance's time, of 10 µs to 10 ms (or the raw value).
                 let t = time_of(c);
                 let h = if op == 8 { x } else { 1e-5 + (x.abs() % 1e-2) };

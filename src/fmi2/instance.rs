@@ -96,6 +96,11 @@ pub struct Instance {
     output_check: OutputCheck,
 }
 
+/// |t| ≤ MAX_TIME (false for NaN).
+fn within_max_time(t: f64) -> bool {
+    t.abs() <= MAX_TIME
+}
+
 /// Tolerance when comparing a communication point with the FMU time (relative, with a floor).
 fn time_tolerance(t: f64, h: f64) -> f64 {
     1e-9 * t.abs().max(h.abs()).max(1e-3)
@@ -141,7 +146,7 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
         const F: &str = "fmi2SetupExperiment";
-        if !(start.abs() <= MAX_TIME) {
+        if !within_max_time(start) {
             return self.fail(
                 F,
                 &format!(
@@ -152,7 +157,7 @@ impl Instance {
             );
         }
         if let Some(s) = stop {
-            if !(s <= MAX_TIME) || s < start {
+            if !within_max_time(s) || s < start {
                 return self.fail(
                     F,
                     &format!(
@@ -632,7 +637,7 @@ impl Instance {
         // The step must move the time by itself (to 10⁻⁴ of it, which every step of 1 ms or
         // more does up to MAX_TIME) and stay within MAX_TIME.
         let next = now + h;
-        if !(next.abs() <= MAX_TIME) || ((next - now) - h).abs() > 1e-4 * h {
+        if !within_max_time(next) || ((next - now) - h).abs() > 1e-4 * h {
             return self.fail(
                 F,
                 &format!(
