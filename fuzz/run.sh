@@ -12,7 +12,9 @@ cargo afl build --release --locked
 rm -rf out/seeds
 target/release/make_seeds out/seeds
 mkdir -p out/seeds/table && cp in/table/* out/seeds/table/
-export AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_NO_UI=1
+# AFL_AUTORESUME: a second run continues from the earlier corpus in out/ instead of refusing;
+# AFL_NO_AFFINITY: on a shared machine the fuzzers are not pinned to (and do not claim) cores.
+export AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_NO_UI=1 AFL_AUTORESUME=1 AFL_NO_AFFINITY=1
 mkdir -p out
 run() {
   # -t: a case may take up to 5 s (a restore builds the model; a step is capped at 1e5
