@@ -175,3 +175,40 @@ fn random_call_sequences_step_restore_and_recover() {
     assert!(total.recoveries >= 2 * n, "{total:?}");
     assert!(total.errors >= 4 * n, "{total:?}");
 }
+
+/// How far a fuzzing corpus got: `FUZZ_CORPUS=fuzz/out/state/default/queue cargo test --release
+/// --test fuzz_reach -- --ignored corpus_reach --nocapture` (or a calls queue with
+/// FUZZ_TARGET=calls). Not a check: a report of a campaign, so ignored by default.
+#[test]
+#[ignore]
+fn corpus_reach() {
+    let dir = std::env::var("FUZZ_CORPUS").expect("FUZZ_CORPUS");
+    let calls = std::env::var("FUZZ_TARGET").is_ok_and(|t| t == "calls");
+    let mut reach = [0usize; 4];
+    let mut total = CallsReach::default();
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        if !p.is_file() {
+            continue;
+        }
+        let data = std::fs::read(&p).unwrap();
+        n += 1;
+        if calls {
+            let r = calls_case(&data);
+            total.calls += r.calls;
+            total.steps_ok += r.steps_ok;
+            total.restores_ok += r.restores_ok;
+            total.recoveries += r.recoveries;
+            total.errors += r.errors;
+        } else {
+            reach[state_case(&data) as usize] += 1;
+        }
+    }
+    if calls {
+        eprintln!("{n} call sequences: {total:?}");
+    } else {
+        let [refused, decoded, restored, stepped] = reach;
+        eprintln!("{n} states: refused {refused}, decoded {decoded}, restored {restored}, stepped {stepped}");
+    }
+}

@@ -7,7 +7,7 @@
 //! other output (totals, per-blade, inflow states, the computed per-section ones) is read
 //! through its slot.
 
-use super::model::SectionQty;
+use super::model::{BladeQty, SectionQty};
 use super::variables::{Causality, Slot, VarType, VariableTable};
 use crate::rotor::{all_finite, RotorOutputs};
 
@@ -19,6 +19,40 @@ enum Scan {
     /// The sweep, atan2(U_R, |U_T|), has no column: it is finite wherever U_T and U_R are, so
     /// those two columns are scanned instead of evaluating an atan2 per section.
     SweepInputs,
+}
+
+/// A vector of the outputs that a family of output variables reads element by element, scanned
+/// at once (the inflow states, the flap angles).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Family {
+    InflowStates,
+    Blade(BladeQty),
+}
+
+impl Family {
+    fn of(slot: Slot) -> Option<Family> {
+        match slot {
+            Slot::InflowState(_) => Some(Family::InflowStates),
+            Slot::Blade(q, _) => Some(Family::Blade(q)),
+            _ => None,
+        }
+    }
+
+    fn values(self, o: &RotorOutputs) -> &[f64] {
+        match self {
+            Family::InflowStates => &o.inflow_states,
+            Family::Blade(BladeQty::FlapAngle) => &o.flap,
+        }
+    }
+
+    /// Whether the variable of `slot` reads element `i` of this family's vector.
+    fn reads(self, slot: Slot, i: usize) -> bool {
+        match (self, slot) {
+            (Family::InflowStates, Slot::InflowState(k)) => k == i,
+            (Family::Blade(q), Slot::Blade(r, k)) => q == r && k == i,
+            _ => false,
+        }
+    }
 }
 
 impl Scan {
@@ -56,8 +90,12 @@ impl Scan {
 pub struct OutputCheck {
     /// The per-section quantities of the table that are scanned over all sections.
     scans: Vec<(SectionQty, Scan)>,
-    /// Every other Real output: its value reference and slot.
+    /// The families of per-element outputs, each scanned over its whole vector.
+    families: Vec<Family>,
+    /// Every other Real output (the totals): its value reference and slot.
     slots: Vec<(u32, Slot)>,
+    /// Number of output variables covered by the families.
+    n_family_vars: usize,
 }
 
 impl OutputCheck {
@@ -73,15 +111,24 @@ impl OutputCheck {
                         c.scans.push((q, Scan::of(q).expect("checked")));
                     }
                 }
-                slot => c.slots.push((v.vr, slot)),
+                slot => match Family::of(slot) {
+                    Some(f) => {
+                        c.n_family_vars += 1;
+                        if !c.families.contains(&f) {
+                            c.families.push(f);
+                        }
+                    }
+                    None => c.slots.push((v.vr, slot)),
+                },
             }
         }
         c
     }
 
-    /// Number of per-section quantities scanned, and of output variables read one by one.
+    /// Number of per-section quantities scanned, and of other output variables (in families of
+    /// per-element outputs or read one by one).
     pub fn counts(&self) -> (usize, usize) {
-        (self.scans.len(), self.slots.len())
+        (self.scans.len(), self.slots.len() + self.n_family_vars)
     }
 
     /// The value reference of the first output variable of `table` that is not finite in `o`,
@@ -94,6 +141,21 @@ impl OutputCheck {
                     .iter()
                     .find(|v| v.causality == Causality::Output && v.slot == Slot::Section(q, i));
                 return Some(var.map_or(u32::MAX, |v| v.vr));
+            }
+        }
+        for &f in &self.families {
+            let v = f.values(o);
+            if !all_finite(v) {
+                let i = v.iter().position(|x| !x.is_finite()).unwrap_or(0);
+                let var = table
+                    .vars
+                    .iter()
+                    .find(|var| var.causality == Causality::Output && f.reads(var.slot, i));
+                // An element beyond the variables (a longer vector than the table names) is
+                // not an output a master can read.
+                if let Some(var) = var {
+                    return Some(var.vr);
+                }
             }
         }
         self.slots
