@@ -1,4 +1,4 @@
-"""Regressions, through fmpy, for the defects other masters found (issue 11): stale section
+"""Regressions, through fmpy, for the defects other masters found: stale section
 outputs after an init-mode read and a re-set (libcosim), a foreign FMUstate handle (fmusim),
 value references that collided across types (cofmpy), a bad airfoil file reported late."""
 import ctypes
