@@ -38,6 +38,7 @@ mod params;
 mod stall_batch;
 mod stall_layer;
 mod stall_passes;
+mod stall_step;
 mod state;
 mod stepping;
 mod workspace;

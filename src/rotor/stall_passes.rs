@@ -7,7 +7,14 @@
 //! operations, no fused multiply-add; tested). Their divisions, scalar inside the stall
 //! advance, were its largest cost by wall time (perf by source line, issue 13).
 
+use super::stall_step::STALL_STEP_LIMIT;
 use crate::section::stall::{Deficiency, StallParams};
+
+/// The filter turns ω·Δσ (rad) over which the mid-step extrapolation of the deficiency fades
+/// out: full below the first, none above the second (the internal step's bound, so that a
+/// section the bound holds at its limit takes the deficiency held over the step). Attached flow
+/// turns by ω·Δσ ≈ 0.3–0.8 at the default step and keeps its second-order extrapolation.
+pub(super) const EXTRAPOLATION_FADE: (f64, f64) = (1.0, STALL_STEP_LIMIT);
 
 /// The columns the first pass of the stall advance reads ([`primary_requests`]), all of the
 /// sections' length: the evaluation's static deficiencies, speeds, α_eff and slow-downs, whether
@@ -42,7 +49,10 @@ pub(super) struct RequestOutputs<'a> {
 }
 
 /// The first pass of the stall advance (`Rotor::advance_stall`), branch-free over all sections:
-/// the mid-step deficiency Δ + ratio (Δ − Δ_prev), the distance step Δσ = U dt / b, the rate
+/// the mid-step deficiency Δ + ρ (Δ − Δ_prev) with ρ = ratio where the section's filters turn
+/// by ω·Δσ ≤ [`EXTRAPOLATION_FADE`].0 over the step, faded linearly to ρ = 0 (the deficiency held)
+/// at [`EXTRAPOLATION_FADE`].1 and beyond (the extrapolation doubles an alternating forcing,
+/// which a filter that fast amplifies: `stall_step`), the distance step Δσ = U dt / b, the rate
 /// (α_eff − α_eff,last)/Δσ (0 for Δσ ≤ 0) and the pair's coefficients
 /// ([`StallParams::filter_rates`]). A section that does not move its filters this step (out of
 /// the stall layer, or restarting from reverse flow) gets the identity's request (h = 0, and
@@ -99,11 +109,17 @@ fn primary_requests_lanes(
             moment: def_m[k],
         };
         let before = std::mem::replace(&mut prev[k], d);
-        let m = Deficiency {
-            lift: d.lift + ratio * (d.lift - before.lift),
-            moment: d.moment + ratio * (d.moment - before.moment),
-        };
         let dsigma = speed[k] * dt / b;
+        // The filter's turn over the step, ω Δσ, and the extrapolation's weight: exactly 1
+        // (the same bits as without the fade) up to the fade's start.
+        let turn = (p.r0 + p.r2 * d.lift * d.lift) / slow_down[k] * dsigma;
+        let (start, end) = EXTRAPOLATION_FADE;
+        let weight = ((end - turn) / (end - start)).max(0.0).min(1.0);
+        let rho = ratio * weight;
+        let m = Deficiency {
+            lift: d.lift + rho * (d.lift - before.lift),
+            moment: d.moment + rho * (d.moment - before.moment),
+        };
         let q = (alpha_eff[k] - last_alpha[k]) / dsigma;
         let (rr, aa) = p.filter_rates(m.lift, slow_down[k]);
         let on = active[k] & !reverse[k];

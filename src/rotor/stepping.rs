@@ -9,6 +9,7 @@ use super::lanes::Lanes;
 use super::loads::RotorTotals;
 use super::model::Rotor;
 use super::params::{describe_stall_state, ElasticInputs};
+use super::stall_step::STALL_STEP_LIMIT;
 use super::state::{all_finite, RotorOutputs, RotorState, SectionOutputs, StallView, StepError};
 use super::workspace::{InflowScratch, Workspace};
 use multiversion::multiversion;
@@ -40,8 +41,11 @@ pub(super) fn rhs(
 }
 
 impl Rotor {
-    /// Number of internal RK4 steps for a communication step `h`: the azimuth limit and a
-    /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ ½).
+    /// Number of internal steps for a communication step `h`: the azimuth limit, a
+    /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ ½) and the stall filters'
+    /// turn over a step, ω·Δσ ≤ [`STALL_STEP_LIMIT`] on every section in the stall layer
+    /// (`stall_step`: past it the exactly advanced filters and the explicitly advanced blade,
+    /// inflow and flap states amplify a step-to-step alternation; it acts in deep stall only).
     pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
         let by_azimuth = inp.omega.abs() * h / self.params.max_azimuth_step;
         let l = self.layout;
@@ -72,7 +76,8 @@ impl Rotor {
             }
         };
         // Adams–Bashforth 2 is stable for rate·dt < 1 on the real axis; keep a factor 2 margin.
-        let n = by_azimuth.max(2.0 * rate * h).ceil();
+        let by_stall = self.stall_filter_rate(inp, state, h) * h / STALL_STEP_LIMIT;
+        let n = by_azimuth.max(2.0 * rate * h).max(by_stall).ceil();
         if n.is_finite() {
             (n as usize).max(1)
         } else {
@@ -206,19 +211,24 @@ impl Rotor {
         vouched: bool,
     ) -> Result<(), StepError> {
         let t0 = from.time;
-        let n = self.substeps(inp, from, h);
-        let dt = h / n as f64;
+        let mut n = self.substeps(inp, from, h);
+        let mut dt = h / n as f64;
+        // Inputs that changed at this communication point (or a first step) change the
+        // deficiencies the stall bound was taken from: after the first internal step, whose
+        // evaluation had the new inputs, the rest of the step is bounded again.
+        let jumped = from.history.inputs.as_ref() != Some(inp);
+        let mut t = t0;
         let mut clamps = 0u64;
         // The first internal step from `from` into `into`; each later one from `into` into the
         // workspace's second buffer, the two then swapped (a swap of pointers).
-        let mut pong = if n > 1 {
+        let mut pong = if n > 1 || jumped {
             ws.pong.take().unwrap_or_default()
         } else {
             RotorState::default()
         };
         let mut res = Ok(());
-        for i in 0..n {
-            let t = t0 + i as f64 * dt;
+        let mut i = 0;
+        while i < n {
             // Only the first internal step starts from the caller's state.
             let step = if i == 0 {
                 self.internal_step(inp, from, into, dt, ws, vouched)
@@ -234,8 +244,17 @@ impl Rotor {
                     break;
                 }
             }
+            i += 1;
+            t += dt;
+            if jumped && i == 1 && n > 1 {
+                let left = h - dt;
+                let m = self.substeps(inp, into, left);
+                if m > n - 1 {
+                    (n, dt) = (m + 1, left / m as f64);
+                }
+            }
         }
-        if n > 1 {
+        if n > 1 || jumped {
             ws.pong = Some(pong);
         }
         res?;

@@ -18,10 +18,14 @@
 //! the loads return to the static table at any angle, including beyond stall.
 //!
 //! **Secondary lift stall** (§5.3, [R]): at the upward crossing α_eff = α_ss with α' > 0 the pitch
-//! rate q* is recorded; if q* ≥ q_crit a pulse F_s = h_s + K(q* − q_crit) acts from
+//! rate q* is recorded; if q* ≥ q_crit a pulse F_s = v [w h_s + K(q* − q_crit)] acts from
 //! τ_i = τ_cross + τ_delay to τ_e = min(τ_i + Δτ, first α_eff < α_end), driving
 //! Γ_s'' = u²ω_s²(F_s − Γ_s) − 2ζ_s ω_s u Γ_s' + (u'/u)Γ_s'; the loads get −Γ_s and −κ_Ms Γ_s.
-//! A negative h_s is a lift *gain* (the secondary vortex). Re-armed after α_eff < α_ss − Δα_rearm.
+//! A negative h_s is a lift *gain* (the secondary vortex). The onset weights w and v rise linearly
+//! from 0 at q_crit to 1 at q_crit + Δq_onset (`pulse_onset_band`), and from 0 to 1 as the
+//! largest excess of α_eff over α_ss since the crossing grows to Δα_onset (`pulse_onset_deg`),
+//! so the loads are continuous in the inputs at both thresholds (the rate and whether α_eff
+//! reaches α_ss). Re-armed after α_eff < α_ss − Δα_rearm.
 //!
 //! **Static hysteresis** (§5.4, [R]): at the stall crossing, H = 1 if q* < q_up, with the weight
 //! g(q*) = 1 below q_low, linear to 0 at q_up; on the downstroke (α' < 0) the look-up angle is
@@ -60,6 +64,15 @@ pub struct StallParams {
     pub pulse_omega: f64,
     pub pulse_zeta: f64,
     pub q_crit: f64,
+    /// Band of pitch rate above q_crit over which the pulse's height h_s grows from nothing
+    /// to its full value (linearly in q* − q_crit; the gain term K(q* − q_crit) is already 0
+    /// there): the loads are then continuous in the rate at the threshold, where a pulse that
+    /// starts at full height makes them jump (0: that step).
+    pub pulse_onset_band: f64,
+    /// Excess of α_eff over α_ss (degrees) over which the pulse grows from nothing to its
+    /// full force: the force follows the largest excess since the crossing, so that a peak of
+    /// α_eff that only just reaches α_ss starts only a small pulse (0: full at the crossing).
+    pub pulse_onset_deg: f64,
     pub kappa_ms: f64,
     pub alpha_end_deg: Option<f64>,
     pub rearm_deg: f64,
@@ -114,6 +127,8 @@ impl Default for StallParams {
             pulse_omega: 0.3,
             pulse_zeta: 0.7,
             q_crit: 0.01,
+            pulse_onset_band: 0.005,
+            pulse_onset_deg: 0.5,
             kappa_ms: 0.0,
             alpha_end_deg: None,
             rearm_deg: 2.0,
@@ -166,6 +181,11 @@ pub struct StallEvents {
     pub pulse_start: f64,
     pub pulse_end: f64,
     pub pulse_force: f64,
+    /// The pulse's force at full onset, w(q*) h_s + K(q* − q_crit), and the largest excess
+    /// of α_eff over α_ss since its crossing (rad): `pulse_force` is the full force times the
+    /// excess's share of `pulse_onset_deg`.
+    pub pulse_full: f64,
+    pub pulse_excess: f64,
     /// Hysteresis latch H and weight g(q*).
     pub hyst_on: bool,
     pub hyst_weight: f64,
@@ -190,6 +210,8 @@ impl Default for StallEvents {
             pulse_start: 0.0,
             pulse_end: 0.0,
             pulse_force: 0.0,
+            pulse_full: 0.0,
+            pulse_excess: 0.0,
             hyst_on: false,
             hyst_weight: 0.0,
             pulses: 0,
@@ -239,6 +261,29 @@ impl StallParams {
             ev.hyst_weight * self.hysteresis_deg.to_radians()
         } else {
             0.0
+        }
+    }
+
+    /// The share of its full height h_s a pulse started at the pitch rate q* gets: 0 at q_crit,
+    /// rising linearly to 1 at q_crit + `pulse_onset_band` (1 above q_crit for a band of 0).
+    #[inline]
+    pub fn pulse_onset(&self, q_star: f64) -> f64 {
+        if self.pulse_onset_band > 0.0 {
+            ((q_star - self.q_crit) / self.pulse_onset_band).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
+    /// The share of its full force a pulse whose α_eff has exceeded α_ss by at most
+    /// `excess` (rad) gets: linear from 0 to 1 at `pulse_onset_deg` (1 for 0).
+    #[inline]
+    pub fn pulse_excess_share(&self, excess: f64) -> f64 {
+        let band = self.pulse_onset_deg.to_radians();
+        if band > 0.0 {
+            (excess / band).clamp(0.0, 1.0)
+        } else {
+            1.0
         }
     }
 
@@ -406,7 +451,10 @@ impl StallParams {
             if self.secondary_stall && alpha_rate >= self.q_crit {
                 ev.pulse_start = tau_cross + self.pulse_delay;
                 ev.pulse_end = ev.pulse_start + self.pulse_length;
-                ev.pulse_force = self.pulse_height + self.pulse_gain * (alpha_rate - self.q_crit);
+                ev.pulse_full = self.pulse_onset(alpha_rate) * self.pulse_height
+                    + self.pulse_gain * (alpha_rate - self.q_crit);
+                ev.pulse_excess = alpha_eff - alpha_ss;
+                ev.pulse_force = ev.pulse_full * self.pulse_excess_share(ev.pulse_excess);
                 ev.pulses += 1;
             }
             // Static hysteresis latch (§5.4).
@@ -419,6 +467,14 @@ impl StallParams {
             } else {
                 0.0
             };
+        } else if self.secondary_stall
+            && tau < ev.pulse_end
+            && ev.pulse_end > ev.pulse_start
+            && alpha_eff - alpha_ss > ev.pulse_excess
+        {
+            // A pulse pending or running grows with the excess of α_eff over α_ss.
+            ev.pulse_excess = alpha_eff - alpha_ss;
+            ev.pulse_force = ev.pulse_full * self.pulse_excess_share(ev.pulse_excess);
         }
         if let Some(end) = self.alpha_end_deg {
             if tau >= ev.pulse_start && tau < ev.pulse_end && alpha_eff < end.to_radians() {
@@ -824,6 +880,45 @@ mod tests {
             // Shift on the downstroke only.
             assert_eq!(p.hysteresis_shift(&ev, 0.01), 0.0);
             assert!((p.hysteresis_shift(&ev, -0.01) - w * 2f64.to_radians()).abs() < 1e-15);
+        }
+    }
+
+    /// The pulse's force is continuous in the pitch rate at the crossing: nothing at q_crit,
+    /// in proportion to q* − q_crit across the onset band, the full h_s + K(q* − q_crit) above
+    /// it; no pulse below q_crit.
+    #[test]
+    fn pulse_force_is_continuous_in_the_rate() {
+        let p = StallParams {
+            pulse_height: -0.4,
+            pulse_gain: 3.0,
+            q_crit: 0.01,
+            pulse_onset_band: 0.004,
+            ..StallParams::default()
+        };
+        let ss = 13f64.to_radians();
+        let force = |q: f64| {
+            let mut ev = StallEvents::default();
+            p.update_events(&mut ev, 0.0, ss - 0.01, q, ss);
+            p.update_events(&mut ev, 1.0, ss + 0.01, q, ss);
+            if ev.pulses > 0 {
+                ev.pulse_force
+            } else {
+                0.0
+            }
+        };
+        assert_eq!(force(0.0099), 0.0);
+        assert!(force(0.01).abs() < 1e-15);
+        // Half-way across the band: half the height, the gain term at its excess.
+        let half = force(0.012);
+        assert!((half - (-0.2 + 3.0 * 0.002)).abs() < 1e-12, "{half}");
+        let full = force(0.02);
+        assert!((full - (-0.4 + 3.0 * 0.01)).abs() < 1e-12, "{full}");
+        // No jump anywhere: a rate step of 1e-7 changes the force by at most the band's slope
+        // h_s/Δq plus K, times 1e-7 (1e-5 here).
+        let mut q = 0.0095;
+        while q < 0.016 {
+            assert!((force(q + 1e-7) - force(q)).abs() < 1.1e-5, "q* {q}");
+            q += 1e-5;
         }
     }
 

@@ -191,20 +191,23 @@ def test_trim_converges_just_below_the_thrust_limit(fmu_path):
     assert 11.0 < math.degrees(res.controls["collective"]) < 12.0
 
 
-@pytest.mark.xfail(strict=True, reason="model defect for the integrator (src/section/stall.rs, "
-                   "StallParams::update_events_at): the secondary-stall pulse switches on with a "
-                   "fixed height at the alpha_ss/q_crit threshold, so C_T jumps by ~1e-5 with the "
-                   "collective here and the 1e-6 trim cannot converge; see "
-                   "tools/rotor_sweep/diagnostics/README.md section 3")
-def test_trim_converges_across_a_secondary_stall_threshold(fmu_path):
-    """mu 0.2, shaft -3 deg, C_T/sigma 0.1 is far below the thrust limit (0.126) and trims with
-    secondary_stall off (4 iterations), but with the default model the iterates cycle between
-    theta_75 8.963 and 8.969 deg with C_T residuals -4.0e-6 / +8.6e-6 (a jump of the response).
-    Strict xfail: it starts passing (and must lose the mark) once the pulse switches on smoothly."""
-    a = math.radians(-3.0)
-    with RotorFMU(fmu_path, {"V_inf": 0.2 * 190.41434104 / math.cos(a), "shaft_angle": a}) as r:
-        res = trim(r, 0.1 * r.reference()["sigma"], raise_on_failure=False)
+@pytest.mark.parametrize("mu, shaft_deg, ct_sigma", [(0.2, -3.0, 0.1), (0.35, 0.0, 0.09)])
+def test_trim_converges_across_a_secondary_stall_threshold(fmu_path, mu, shaft_deg, ct_sigma):
+    """mu 0.2, shaft -3 deg, C_T/sigma 0.1 is far below the thrust limit (0.126): the retreating
+    side's pitch rate there sits at the secondary-stall pulse's q_crit, and a pulse that started at
+    full height made C_T jump by ~1e-5 with the collective (the iterates cycled between theta_75
+    8.963 and 8.969 deg with C_T residuals -4.0e-6 / +8.6e-6). The pulse starts in proportion to the
+    rate's and the angle's excess over their thresholds (src/section/stall.rs), so the response is
+    continuous to well under the trim's 1e-6 and the trim converges at its default tolerances
+    (measured: 4 iterations, C_T residual 1.6e-8; tools/rotor_sweep/diagnostics/README.md
+    section 3). Likewise mu 0.35, shaft 0 deg, C_T/sigma 0.09 (5 iterations)."""
+    a = math.radians(shaft_deg)
+    with RotorFMU(fmu_path, {"V_inf": mu * 190.41434104 / math.cos(a), "shaft_angle": a}) as r:
+        res = trim(r, ct_sigma * r.reference()["sigma"], raise_on_failure=False)
     assert res.converged
+    # the trim's own default tolerances: 1e-6 on C_T, 1e-7 on the hub moments
+    assert abs(res.residuals["CT_error"]) < 1e-6
+    assert abs(res.residuals["CMx"]) < 1e-7 and abs(res.residuals["CMy"]) < 1e-7
 
 
 def test_thrust_limit_is_the_quasi_static_rotor_limit(fmu_path):

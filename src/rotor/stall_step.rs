@@ -1,0 +1,147 @@
+//! The internal step's bound from the stall layer (rotor-inflow.md §4.3; docs/model.md
+//! "Stability of the coupled step"): each internal step advances the primary stall filters
+//! exactly with the deficiency held (or extrapolated) over the step, and the blade, inflow and
+//! flap states explicitly. Both are stable alone; coupled, they are not once a filter turns
+//! over in one step. The filter's frequency ω = (r_0 + r_2 Δ_L²)/f_d per semichord grows with
+//! the square of the deficiency, so in deep stall (Δ_L ≈ 4 at α ≈ 45°: ω ≈ 4.6) a 2.5° step
+//! is ω·Δσ ≈ 3 rad at the tip: the transition's eigenvalues are near −e^{−ζπ} ≈ −0.85, and
+//! an alternating deficiency reaches Γ_L amplified 30 times (60 with the mid-step
+//! extrapolation, which multiplies an alternating forcing by 1 + 2ρ). Through the section's
+//! lift, the inflow and the flap it comes back as the next deficiency: the loads chatter from
+//! step to step, then grow without bound. Bounded to ω·Δσ ≤ [`STALL_STEP_LIMIT`] the same
+//! amplification is 1–4 (measured loop: tools/rotor_sweep/diagnostics/README.md §2).
+
+use super::kinematics::RotorInputs;
+use super::model::Rotor;
+use super::state::RotorState;
+use crate::section::stall::N_STALL;
+use std::f64::consts::PI;
+
+/// The largest filter turn ω·Δσ (rad) of a section's primary stall filters over one internal
+/// step. At 1.5 an alternating deficiency reaches Γ_L amplified 1.4–3.9 times (Δ_L 1–7, the
+/// rotor's default constants), against 11–33 at π; in attached flow ω ≈ r_0 ≈ 0.28, so the
+/// bound does not act there at the default azimuth step (tip Δσ ≈ 1.1 on the NASA rotor, 2.7 on
+/// a UH-60A-size one at μ 0.23).
+pub const STALL_STEP_LIMIT: f64 = 1.5;
+
+impl Rotor {
+    /// The largest rate ω_i U_i / b (rad/s) at which a section's primary stall filters turn
+    /// over the communication step that starts at `state`: ω_i = (r_0 + r_2 Δ_L,i²) from the
+    /// deficiency of the last evaluation (the history's; the filter output Γ_L, which equals it
+    /// at the quasi-static start, before the first step), over the sections in the stall layer
+    /// (not in reverse flow or the low-speed zone at the last step), U_i the section's speed
+    /// bounded by |Ω r + V_x sin ψ| + |V_z| with sin ψ at its largest over the azimuth range the
+    /// step sweeps (a step of more than a blade spacing takes each segment's fastest filter
+    /// on any blade at the advancing side's speed). The slow-down f_d ≥ 1 is left out (a bound).
+    pub(super) fn stall_filter_rate(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> f64 {
+        let Some(p) = &self.params.stall else {
+            return 0.0;
+        };
+        let g = &self.params.geometry;
+        let (nq, nk) = (g.n_blades, g.n_segments);
+        let n = nq * nk;
+        if state.events.len() < n || state.stall.len() < n * N_STALL {
+            return 0.0;
+        }
+        let hist = &state.history.deficiency;
+        let deficiency = |i: usize| {
+            if hist.len() == n {
+                hist[i].lift
+            } else {
+                state.stall[i * N_STALL]
+            }
+        };
+        let omega = |d: f64| (p.r0 + p.r2 * d * d).abs();
+        let b = 0.5 * g.chord;
+        let (vx, vz) = (inp.v_inplane(), inp.v_through().abs());
+        let sweep = (inp.omega * h).abs();
+        let psi0 = state.x[self.layout.azimuth];
+        let spacing = 2.0 * PI / nq as f64;
+        let mut worst: f64 = 0.0;
+        if sweep >= spacing {
+            for k in 0..nk {
+                let w = (0..nq)
+                    .map(|q| q * nk + k)
+                    .filter(|&i| !state.events[i].reverse)
+                    .map(|i| omega(deficiency(i)))
+                    .fold(0.0, f64::max);
+                let u = inp.omega.abs() * self.segments.r[k] + vx.abs() + vz;
+                worst = worst.max(w * u / b);
+            }
+        } else {
+            for q in 0..nq {
+                let psi = psi0 + spacing * q as f64;
+                // The advancing side's sin ψ over [ψ, ψ + Ωh] (and its retreating side's,
+                // for V_x < 0 or Ω < 0).
+                let (s_hi, s_lo) = sin_range(psi, psi + inp.omega * h);
+                for k in 0..nk {
+                    let i = q * nk + k;
+                    if state.events[i].reverse {
+                        continue;
+                    }
+                    let ut = inp.omega * self.segments.r[k];
+                    let u = (ut + vx * s_hi).abs().max((ut + vx * s_lo).abs()) + vz;
+                    worst = worst.max(omega(deficiency(i)) * u / b);
+                }
+            }
+        }
+        if worst.is_finite() {
+            worst
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The largest and smallest sin ψ over the azimuth interval between `a` and `b`.
+fn sin_range(a: f64, b: f64) -> (f64, f64) {
+    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    let (sa, sb) = (lo.sin(), hi.sin());
+    let contains = |peak: f64| {
+        // A peak at peak + 2πm inside [lo, hi].
+        let m = ((lo - peak) / (2.0 * PI)).ceil();
+        peak + 2.0 * PI * m <= hi
+    };
+    let max = if contains(0.5 * PI) { 1.0 } else { sa.max(sb) };
+    let min = if contains(-0.5 * PI) {
+        -1.0
+    } else {
+        sa.min(sb)
+    };
+    (max, min)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sin_range;
+    use std::f64::consts::PI;
+
+    /// The range of sin over an interval against a dense sampling of it.
+    #[test]
+    fn sin_range_matches_sampling() {
+        for &(a, b) in &[
+            (0.1, 0.2),
+            (1.0, 2.0),
+            (4.0, 5.0),
+            (-1.0, 7.0),
+            (2.0, 1.0),
+            (10.0, 10.3),
+            (4.6, 4.8),
+        ] {
+            let (hi, lo) = sin_range(a, b);
+            let n = 100_000;
+            let (mut shi, mut slo) = (f64::MIN, f64::MAX);
+            for j in 0..=n {
+                let s = (a + (b - a) * j as f64 / n as f64).sin();
+                shi = shi.max(s);
+                slo = slo.min(s);
+            }
+            // Sampled at (b − a)/1e5: within (Δψ)²/8 of the true extremes.
+            assert!(
+                (hi - shi).abs() < 1e-9 && (lo - slo).abs() < 1e-9,
+                "{a} {b}"
+            );
+        }
+        assert_eq!(sin_range(0.0, 2.0 * PI), (1.0, -1.0));
+    }
+}

@@ -1,0 +1,402 @@
+//! The flight envelope as a property (through the C API, the built-in 4 × 10 FMU): random flight
+//! conditions inside the declared ranges — μ 0 to 0.5, θ_0.75 0 to 20°, cyclics ±12°, shaft
+//! angle ±15°, rotor speed 60–120 % of nominal, rigid and hinged blades — with the inputs stepped
+//! (zero-order hold, as a master gives them) at random communication points, each flown for 3
+//! revolutions at 72 communication points a revolution.
+//!
+//! The CI property (64 cases from the seed [`SEED`]; `ENVELOPE_CASES`, `ENVELOPE_SEED` change
+//! them): at the default 4° azimuth step every `fmi2DoStep` returns `fmi2OK` and every Real output
+//! is finite, and the last revolution's mean C_T agrees with the same flight at a 1° step to
+//! 0.5 % (of the larger of |C_T| and 0.005): the time integration's share, which in deep stall at
+//! the default step used to be a factor of 4 (tools/rotor_sweep/diagnostics/README.md §2).
+//!
+//! The section loads are also measured against physical bounds: |C_L| ≤ 3.5 and |C_M| ≤ 1.0 on
+//! every section whose speed is at least 0.3 of the fastest section's (measured dynamic-stall
+//! extremes are about 2.5 and −0.6: McAlister, Carr and McCroskey, NASA TM 84245); slower
+//! sections (near the reverse-flow boundary, where U → 0 and the coefficients of a finite force
+//! are unbounded) by their force per length against the same coefficients at 0.3 of the fastest
+//! speed. The default stall constants do not meet them over the whole envelope, with the same
+//! loads at 1° as at 4° — the model's, not the integrator's (docs/model.md §6) — so the campaign
+//! reports them rather than the CI test asserting them:
+//! `cargo test --release --test flight_envelope -- --ignored --nocapture` flies `ENVELOPE_CASES`
+//! (default 3 000) cases and prints every failure, the cases outside the bounds and the worst
+//! load against its bound (`ENVELOPE_STEP_DEG` flies them at another step only, `ENVELOPE_ONLY`
+//! = case numbers flies only those).
+
+mod common;
+
+use common::capi::Fmu;
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
+use rotor_airloads::fmi2::exports::*;
+use rotor_airloads::fmi2::ffi::*;
+
+/// The seed of the CI cases (any 32 bytes; fixed so that CI flies the same 64 conditions).
+const SEED: [u8; 32] = *b"rotor-airloads flight envelope 1";
+const SAMPLES_PER_REV: usize = 72;
+const REVS: usize = 3;
+/// Bounds on the coefficients (module documentation).
+const CL_MAX: f64 = 3.5;
+const CM_MAX: f64 = 1.0;
+/// Sections slower than this share of the fastest are judged by their force per length.
+const SLOW: f64 = 0.3;
+
+/// One flight condition: the inputs a master sets.
+#[derive(Debug, Clone, Copy)]
+struct Condition {
+    mu: f64,
+    collective_deg: f64,
+    cyclic_cos_deg: f64,
+    cyclic_sin_deg: f64,
+    shaft_deg: f64,
+    omega_ratio: f64,
+}
+
+/// A case: blades, the initial condition, and input steps (communication point, new condition,
+/// which inputs change: a bit each for collective, cyclics, shaft angle, μ, rotor speed).
+#[derive(Debug, Clone)]
+struct Case {
+    hinged: bool,
+    start: Condition,
+    steps: Vec<(usize, Condition, u8)>,
+}
+
+fn condition() -> impl Strategy<Value = Condition> {
+    (
+        0.0f64..=0.5,
+        0.0f64..=20.0,
+        -12.0f64..=12.0,
+        -12.0f64..=12.0,
+        -15.0f64..=15.0,
+        0.6f64..=1.2,
+    )
+        .prop_map(|(mu, c, c1, s1, a, w)| Condition {
+            mu,
+            collective_deg: c,
+            cyclic_cos_deg: c1,
+            cyclic_sin_deg: s1,
+            shaft_deg: a,
+            omega_ratio: w,
+        })
+}
+
+fn case() -> impl Strategy<Value = Case> {
+    (
+        any::<bool>(),
+        condition(),
+        proptest::collection::vec((0..REVS * SAMPLES_PER_REV, condition(), 1u8..32), 0..4),
+    )
+        .prop_map(|(hinged, start, mut steps)| {
+            steps.sort_by_key(|s| s.0);
+            Case {
+                hinged,
+                start,
+                steps,
+            }
+        })
+}
+
+/// What a flight found: an error or a non-finite output (`failure`), the last revolution's mean
+/// C_T, and the worst section load against the bounds (1 = at the bound) with where it was.
+#[derive(Debug, Clone, Default)]
+struct Flight {
+    worst: f64,
+    worst_at: String,
+    failure: Option<String>,
+    ct_last_rev: f64,
+}
+
+struct Vrs {
+    inputs: [u32; 6],
+    cl: Vec<u32>,
+    cm: Vec<u32>,
+    mach: Vec<u32>,
+    f_normal: Vec<u32>,
+    f_inplane: Vec<u32>,
+    m_pitch: Vec<u32>,
+}
+
+fn set_condition(f: &Fmu, vrs: &Vrs, c: &Condition, omega0: f64, radius: f64) -> u32 {
+    let omega = c.omega_ratio * omega0;
+    let shaft = c.shaft_deg.to_radians();
+    // μ = V cos α_s / (Ω R).
+    let v = c.mu * omega * radius / shaft.cos();
+    let vals = [
+        c.collective_deg.to_radians(),
+        c.cyclic_cos_deg.to_radians(),
+        c.cyclic_sin_deg.to_radians(),
+        shaft,
+        v,
+        omega,
+    ];
+    f.set_reals(&vrs.inputs, &vals)
+}
+
+fn get(f: &Fmu, vrs: &[u32]) -> Vec<f64> {
+    let mut out = vec![f64::NAN; vrs.len()];
+    let st = fmi2GetReal(f.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr());
+    assert_eq!(st, fmi2OK);
+    out
+}
+
+fn fly(case: &Case, step_deg: Option<f64>) -> Flight {
+    let f = Fmu::new("envelope");
+    assert_eq!(f.setup(None), fmi2OK);
+    assert_eq!(f.enter(), fmi2OK);
+    let hinged = f.table.by_name("hinged_flap").unwrap().vr;
+    let flag: fmi2Boolean = case.hinged as fmi2Boolean;
+    assert_eq!(fmi2SetBoolean(f.c, &hinged, 1, &flag), fmi2OK);
+    let (omega0, radius, chord, rho, a) = (
+        f.get("Omega"),
+        f.get("radius"),
+        f.get("chord"),
+        f.get("rho"),
+        f.get("speed_of_sound"),
+    );
+    let get_int = |n: &str| {
+        let (vr, mut v) = (f.vr(n), 0);
+        assert_eq!(fmi2GetInteger(f.c, &vr, 1, &mut v), fmi2OK);
+        v as usize
+    };
+    let (nq, nk) = (get_int("n_blades"), get_int("n_segments"));
+    let names = |p: &str| -> Vec<u32> {
+        (1..=nq)
+            .flat_map(|q| (1..=nk).map(move |j| (q, j)))
+            .map(|(q, j)| f.vr(&format!("{p}[{q},{j}]")))
+            .collect()
+    };
+    let vrs = Vrs {
+        inputs: [
+            "collective",
+            "cyclic_cos",
+            "cyclic_sin",
+            "shaft_angle",
+            "V_inf",
+            "Omega",
+        ]
+        .map(|n| f.vr(n)),
+        cl: names("CL"),
+        cm: names("CM"),
+        mach: names("mach"),
+        f_normal: names("f_normal"),
+        f_inplane: names("f_inplane"),
+        m_pitch: names("m_pitch"),
+    };
+    let mut now = case.start;
+    assert_eq!(set_condition(&f, &vrs, &now, omega0, radius), fmi2OK);
+    if let Some(deg) = step_deg {
+        assert_eq!(f.set("max_azimuth_step", deg.to_radians()), fmi2OK);
+    }
+    let mut out = Flight::default();
+    if f.exit() != fmi2OK {
+        out.failure = Some(format!("initialisation: {}", f.last_error()));
+        return out;
+    }
+    let all = f.real_vrs();
+    let ct_vr = f.vr("CT");
+    let h = 2.0 * std::f64::consts::PI / (now.omega_ratio * omega0) / SAMPLES_PER_REV as f64;
+    let mut steps = case.steps.iter().peekable();
+    for k in 0..REVS * SAMPLES_PER_REV {
+        while let Some((_, c, which)) = steps.next_if(|s| s.0 == k) {
+            // The chosen inputs take the new condition's values (μ and the rotor speed set
+            // V_inf together, so that μ stays in its range).
+            let pick = |bit: u8, new: f64, old: f64| if which & bit != 0 { new } else { old };
+            now = Condition {
+                collective_deg: pick(1, c.collective_deg, now.collective_deg),
+                cyclic_cos_deg: pick(2, c.cyclic_cos_deg, now.cyclic_cos_deg),
+                cyclic_sin_deg: pick(2, c.cyclic_sin_deg, now.cyclic_sin_deg),
+                shaft_deg: pick(4, c.shaft_deg, now.shaft_deg),
+                mu: pick(8, c.mu, now.mu),
+                omega_ratio: pick(16, c.omega_ratio, now.omega_ratio),
+            };
+            assert_eq!(set_condition(&f, &vrs, &now, omega0, radius), fmi2OK);
+        }
+        let t = k as f64 * h;
+        if f.step(t, h) != fmi2OK {
+            out.failure = Some(format!("fmi2DoStep at t = {t:.5}: {}", f.last_error()));
+            return out;
+        }
+        let reals = get(&f, &all);
+        if let Some(i) = reals.iter().position(|v| !v.is_finite()) {
+            out.failure = Some(format!(
+                "step {k}: Real output vr {} = {}",
+                all[i], reals[i]
+            ));
+            return out;
+        }
+        if k >= (REVS - 1) * SAMPLES_PER_REV {
+            out.ct_last_rev += get(&f, &[ct_vr])[0] / SAMPLES_PER_REV as f64;
+        }
+        let (cl, cm, mach) = (get(&f, &vrs.cl), get(&f, &vrs.cm), get(&f, &vrs.mach));
+        let (fz, fx, mp) = (
+            get(&f, &vrs.f_normal),
+            get(&f, &vrs.f_inplane),
+            get(&f, &vrs.m_pitch),
+        );
+        let fastest = mach.iter().cloned().fold(0.0, f64::max);
+        // The loads of a section at the slow limit with coefficients at the bounds.
+        let q_slow = 0.5 * rho * (SLOW * fastest * a).powi(2);
+        for i in 0..cl.len() {
+            let (ratio, what) = if mach[i] >= SLOW * fastest {
+                let (l, m) = (cl[i].abs() / CL_MAX, cm[i].abs() / CM_MAX);
+                if l >= m {
+                    (l, format!("CL {:.3}", cl[i]))
+                } else {
+                    (m, format!("CM {:.3}", cm[i]))
+                }
+            } else {
+                let force = fz[i].hypot(fx[i]) / (CL_MAX * q_slow * chord);
+                let moment = mp[i].abs() / (CM_MAX * q_slow * chord * chord);
+                (
+                    force.max(moment),
+                    format!("slow section, force {:.1} N/m", fz[i].hypot(fx[i])),
+                )
+            };
+            if ratio > out.worst {
+                out.worst = ratio;
+                out.worst_at = format!(
+                    "step {k}, blade {}, segment {}, M {:.3} (fastest {fastest:.3}): {what}",
+                    i / nk + 1,
+                    i % nk + 1,
+                    mach[i]
+                );
+            }
+        }
+    }
+    out
+}
+
+/// The CI property for one case (module documentation): no error, finite outputs, and the last
+/// revolution's C_T at the default step within 0.5 % of the 1° step's (the floor 0.005 is the
+/// order of the rotor's thrust in flight, so near-zero thrust is judged on that scale).
+fn integrates(c: &Case) -> Result<Flight, String> {
+    let coarse = fly(c, None);
+    if let Some(why) = coarse.failure {
+        return Err(why);
+    }
+    let fine = fly(c, Some(1.0));
+    if let Some(why) = fine.failure {
+        return Err(format!("at a 1° step: {why}"));
+    }
+    let (a, b) = (coarse.ct_last_rev, fine.ct_last_rev);
+    if (a - b).abs() > 0.005 * b.abs().max(0.005) {
+        return Err(format!(
+            "last revolution C_T {a:.6} at 4° against {b:.6} at 1°"
+        ));
+    }
+    Ok(coarse)
+}
+
+fn cases() -> u32 {
+    std::env::var("ENVELOPE_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(64)
+}
+
+fn runner(cases: u32) -> TestRunner {
+    let seed = match std::env::var("ENVELOPE_SEED") {
+        Ok(s) => {
+            let mut b = [0u8; 32];
+            for (d, c) in b.iter_mut().zip(s.bytes().cycle()) {
+                *d = c;
+            }
+            b
+        }
+        Err(_) => SEED,
+    };
+    let config = Config {
+        cases,
+        // A fixed set of conditions: no regression file (it would add cases of its own).
+        failure_persistence: None,
+        max_shrink_iters: 32,
+        ..Config::default()
+    };
+    TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &seed))
+}
+
+/// 64 random flight conditions with input steps: no error, finite outputs, step-converged C_T.
+#[test]
+fn the_flight_envelope_flies_without_error_and_step_converged() {
+    let mut r = runner(cases());
+    r.run(&case(), |c| {
+        integrates(&c).map(|_| ()).map_err(TestCaseError::fail)
+    })
+    .unwrap();
+}
+
+/// The campaign: `ENVELOPE_CASES` (default 3 000) cases; every failure of the CI property, the
+/// cases outside the load bounds, and the worst load against its bound.
+#[test]
+#[ignore]
+fn envelope_campaign() {
+    let n = std::env::var("ENVELOPE_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3000);
+    let step_deg = std::env::var("ENVELOPE_STEP_DEG")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok());
+    // ENVELOPE_ONLY = a comma-separated list of case numbers to fly (the others are drawn and
+    // skipped, so the numbers stay those of the full campaign).
+    let only: Option<Vec<u32>> = std::env::var("ENVELOPE_ONLY")
+        .ok()
+        .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect());
+    let mut r = runner(n);
+    let strategy = case();
+    let (mut failures, mut outside, mut flown) = (0, 0, 0);
+    let mut worst = (0.0, String::new());
+    let mut ratios = Vec::new();
+    for i in 0..n {
+        let c = strategy.new_tree(&mut r).unwrap().current();
+        if only.as_ref().is_some_and(|o| !o.contains(&i)) {
+            continue;
+        }
+        flown += 1;
+        let flight = match step_deg {
+            None => integrates(&c),
+            Some(d) => {
+                let f = fly(&c, Some(d));
+                match f.failure.clone() {
+                    Some(why) => Err(why),
+                    None => Ok(f),
+                }
+            }
+        };
+        let flight = match flight {
+            Ok(f) => f,
+            Err(why) => {
+                failures += 1;
+                println!("case {i} FAILED: {why}\n    {c:?}");
+                continue;
+            }
+        };
+        ratios.push(flight.worst);
+        if flight.worst > 1.0 {
+            outside += 1;
+            println!(
+                "case {i} outside the bounds at {}\n    {c:?}",
+                flight.worst_at
+            );
+        }
+        if flight.worst > worst.0 {
+            worst = (
+                flight.worst,
+                format!("case {i}: {}\n    {c:?}", flight.worst_at),
+            );
+        }
+    }
+    ratios.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let pct = |p: f64| ratios[((ratios.len().max(1) - 1) as f64 * p) as usize];
+    println!(
+        "{flown} cases: {failures} failed (error, non-finite output or C_T off the 1° step's), \
+         {outside} outside the load bounds; worst load against its bound: median {:.3}, \
+         90 % {:.3}, 99 % {:.3}, max {:.3} at {}",
+        pct(0.5),
+        pct(0.9),
+        pct(0.99),
+        worst.0,
+        worst.1
+    );
+}
