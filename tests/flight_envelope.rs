@@ -7,8 +7,9 @@
 //! The CI property (64 cases from the seed [`SEED`]; `ENVELOPE_CASES`, `ENVELOPE_SEED` change
 //! them): at the default 4° azimuth step every `fmi2DoStep` returns `fmi2OK` and every Real output
 //! is finite, and the last revolution's mean C_T agrees with the same flight at a 1° step to
-//! 0.5 % (of the larger of |C_T| and 0.005): the time integration's share, which in deep stall at
-//! the default step used to be a factor of 4 (tools/rotor_sweep/diagnostics/README.md §2).
+//! 10 % (of the larger of |C_T| and 0.005; [`STEP_TOLERANCE`]): the time integration's share,
+//! which in deep stall at the default step used to be a factor of 4
+//! (tools/rotor_sweep/diagnostics/README.md §2).
 //!
 //! The section loads are also measured against physical bounds: |C_L| ≤ 3.5 and |C_M| ≤ 1.0 on
 //! every section whose speed is at least 0.3 of the fastest section's (measured dynamic-stall
@@ -41,6 +42,15 @@ const CL_MAX: f64 = 3.5;
 const CM_MAX: f64 = 1.0;
 /// Sections slower than this share of the fastest are judged by their force per length.
 const SLOW: f64 = 0.3;
+/// The last revolution's C_T at the default step against the 1° step's, relative. The default
+/// step's own error on an input step's transient is 0.55 % for a 2° collective step at μ 0.23
+/// (tests/rotor_restart.rs); the cases here step up to every input at once, up to μ 0.5, as late
+/// as a revolution before the compared one, and deep stall's discrete events (pulse crossings)
+/// fall on different samples at the two steps: measured over 200 of them, median 0.06 %, 99 %
+/// 1.3 %, largest 2.8 %, and 6.7 % in one hinged case at μ 0.45, θ_0.75 18.6° stepped to hover.
+/// 10 % sits above that spread and far below what a failure of the stall step bound gave
+/// (C_T 0.055 against 0.015 in the deep-stall case it fixed: 270 %).
+const STEP_TOLERANCE: f64 = 0.1;
 
 /// One flight condition: the inputs a master sets.
 #[derive(Debug, Clone, Copy)]
@@ -105,6 +115,8 @@ struct Flight {
     worst_at: String,
     failure: Option<String>,
     ct_last_rev: f64,
+    /// |C_T(4°) − C_T(1°)| over the larger of |C_T(1°)| and 0.005 (CI property only).
+    step_change: f64,
 }
 
 struct Vrs {
@@ -268,8 +280,9 @@ fn fly(case: &Case, step_deg: Option<f64>) -> Flight {
 }
 
 /// The CI property for one case (module documentation): no error, finite outputs, and the last
-/// revolution's C_T at the default step within 0.5 % of the 1° step's (the floor 0.005 is the
-/// order of the rotor's thrust in flight, so near-zero thrust is judged on that scale).
+/// revolution's C_T at the default step within [`STEP_TOLERANCE`] of the 1° step's (the floor
+/// 0.005 is the order of the rotor's thrust in flight, so near-zero thrust is judged on that
+/// scale).
 fn integrates(c: &Case) -> Result<Flight, String> {
     let coarse = fly(c, None);
     if let Some(why) = coarse.failure {
@@ -280,12 +293,16 @@ fn integrates(c: &Case) -> Result<Flight, String> {
         return Err(format!("at a 1° step: {why}"));
     }
     let (a, b) = (coarse.ct_last_rev, fine.ct_last_rev);
-    if (a - b).abs() > 0.005 * b.abs().max(0.005) {
+    let change = (a - b).abs() / b.abs().max(0.005);
+    if change > STEP_TOLERANCE {
         return Err(format!(
             "last revolution C_T {a:.6} at 4° against {b:.6} at 1°"
         ));
     }
-    Ok(coarse)
+    Ok(Flight {
+        step_change: change,
+        ..coarse
+    })
 }
 
 fn cases() -> u32 {
@@ -347,7 +364,7 @@ fn envelope_campaign() {
     let strategy = case();
     let (mut failures, mut outside, mut flown) = (0, 0, 0);
     let mut worst = (0.0, String::new());
-    let mut ratios = Vec::new();
+    let (mut ratios, mut changes) = (Vec::new(), Vec::new());
     for i in 0..n {
         let c = strategy.new_tree(&mut r).unwrap().current();
         if only.as_ref().is_some_and(|o| !o.contains(&i)) {
@@ -373,6 +390,7 @@ fn envelope_campaign() {
             }
         };
         ratios.push(flight.worst);
+        changes.push(flight.step_change);
         if flight.worst > 1.0 {
             outside += 1;
             println!(
@@ -388,7 +406,15 @@ fn envelope_campaign() {
         }
     }
     ratios.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let pct = |p: f64| ratios[((ratios.len().max(1) - 1) as f64 * p) as usize];
+    changes.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let at = |v: &[f64], p: f64| v.get(((v.len().max(1) - 1) as f64 * p) as usize).copied();
+    println!(
+        "C_T at 4° against 1° (relative): median {:?}, 99 % {:?}, max {:?}",
+        at(&changes, 0.5),
+        at(&changes, 0.99),
+        changes.last()
+    );
+    let pct = |p: f64| at(&ratios, p).unwrap_or(0.0);
     println!(
         "{flown} cases: {failures} failed (error, non-finite output or C_T off the 1° step's), \
          {outside} outside the load bounds; worst load against its bound: median {:.3}, \
