@@ -114,7 +114,7 @@ fn primary_requests_lanes(
         // (the same bits as without the fade) up to the fade's start.
         let turn = (p.r0 + p.r2 * d.lift * d.lift) / slow_down[k] * dsigma;
         let (start, end) = EXTRAPOLATION_FADE;
-        let weight = ((end - turn) / (end - start)).max(0.0).min(1.0);
+        let weight = ((end - turn) / (end - start)).clamp(0.0, 1.0);
         let rho = ratio * weight;
         let m = Deficiency {
             lift: d.lift + rho * (d.lift - before.lift),
