@@ -43,7 +43,7 @@ pub(super) fn rhs(
 impl Rotor {
     /// Number of internal steps for a communication step `h`: the azimuth limit, a
     /// stability/accuracy limit of the inflow dynamics (rate·dt ≤ ½) and the stall filters'
-    /// turn over a step, ω·Δσ ≤ [`STALL_STEP_LIMIT`] on every section in the stall layer
+    /// turn over a step, ω·Δσ ≤ `STALL_STEP_LIMIT` on every section in the stall layer
     /// (`stall_step`: past it the exactly advanced filters and the explicitly advanced blade,
     /// inflow and flap states amplify a step-to-step alternation; it acts in deep stall only).
     pub fn substeps(&self, inp: &RotorInputs, state: &RotorState, h: f64) -> usize {
