@@ -5,7 +5,7 @@
 //! compiled for AVX2 and for baseline x86-64 and chosen at run time (`multiversion`, as the
 //! batched transitions of `stall_batch`), with the same bits on every target (the same IEEE
 //! operations, no fused multiply-add; tested). Their divisions, scalar inside the stall
-//! advance, were its largest cost by wall time (perf by source line, issue 13).
+//! advance, were its largest cost by wall time (perf by source line).
 
 use super::stall_step::STALL_STEP_LIMIT;
 use crate::section::stall::{Deficiency, StallParams};

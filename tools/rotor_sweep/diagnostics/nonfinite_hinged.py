@@ -11,13 +11,13 @@ revolution's C_T, the largest |CL| on sections at 0.3 of the fastest section's s
 the default's C_T against the 1 deg step and, should the default fail, the step-to-step chatter
 of the worst section before the blow-up.
 
-Fixed (README.md here, section 2): the internal step is bounded by the stall filters' turn over a
-step and the deficiency is held where the filter is fast. With the fix the default completes
-with C_T within 0.5 % of the 1 deg step (measured: README.md). Before the fix (issue-12b FMU):
+The internal step is bounded by the stall filters' turn over a step and the deficiency is held
+where the filter is fast (README.md here, section 2): the default completes with C_T within
+0.5 % of the 1 deg step (measured: README.md). Without the bound (versions up to 0.3.0):
 non-finite at t = 0.04299 s after 1.51 revolutions, deep-stall sections (alpha 25-70 deg)
 alternating their CL by 2-10 from one step to the next (blade 4, r/R 0.96: CL 5.0, -6.9, -6.4,
-11.6, -58.8, where the static table stays below 1.3); on the later FMU it completed with C_T
-0.0552 against 0.0150 at 1 deg and |CL| up to 4 469.
+11.6, -58.8, where the static table stays below 1.3), or completed with C_T 0.0552 against
+0.0150 at 1 deg and |CL| up to 4 469.
 """
 from __future__ import annotations
 
