@@ -5,7 +5,7 @@
 use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
 use super::model::{
-    load_airfoil, load_stall_params, resolve_resource, FmuParams, Model, SectionQty, StrParamId,
+    load_airfoil, load_blade, load_stall_params, resolve_resource, FmuParams, Model, SectionQty, StrParamId,
 };
 pub use super::state_machine::FmiState;
 use super::state_registry::StateRegistry;
@@ -184,6 +184,9 @@ impl Instance {
                 .unwrap_or_default();
             return Err(self.fail(func, &format!("{e}{extra}")));
         }
+        for note in std::mem::take(&mut self.model.build_notes) {
+            self.info(&format!("{func}: {note}"));
+        }
         self.model.initialize(self.start_time);
         self.needs_init = false;
         self.info(&format!(
@@ -310,19 +313,36 @@ impl Instance {
         }
     }
 
+    /// The segments the parameters describe: the built rotor's where it is built from the
+    /// current parameters, else those of the parameters now (a blade file that does not load
+    /// gives the rectangular blade's here; its error comes where it is set or at initialisation).
+    fn segments(&self) -> std::borrow::Cow<'_, crate::rotor::Segments> {
+        use std::borrow::Cow;
+        let m = &self.model;
+        if let (Some(r), false) = (&m.rotor, self.needs_init) {
+            return Cow::Borrowed(&r.segments);
+        }
+        let g = m.params.rotor_params().geometry;
+        if !m.params.blade_file.is_empty() {
+            if let Ok(lb) = load_blade(self.resources.as_deref(), &m.params.blade_file, &m.params)
+            {
+                if let Ok(s) = crate::rotor::Segments::from_blade(&g, &lb.blade) {
+                    return Cow::Owned(s);
+                }
+            }
+        }
+        Cow::Owned(crate::rotor::Segments::new(&g))
+    }
+
     /// `have_out`: the model has outputs to read (evaluated, or kept from before).
     fn real_value(&self, slot: Slot, have_out: bool) -> f64 {
         let m = &self.model;
         match slot {
             Slot::Input(id) => id.get(&m.inputs),
             Slot::RealParam(id) => m.params.real(id),
-            Slot::SegmentRadius(j) => {
-                let w = (1.0 - m.params.root_cutout) / m.params.n_segments as f64;
-                m.params.radius * (m.params.root_cutout + (j as f64 + 0.5) * w)
-            }
-            Slot::SegmentWidth(_) => {
-                m.params.radius * (1.0 - m.params.root_cutout) / m.params.n_segments as f64
-            }
+            Slot::SegmentRadius(j) => self.segments().r.get(j).copied().unwrap_or(0.0),
+            Slot::SegmentWidth(j) => self.segments().dr.get(j).copied().unwrap_or(0.0),
+            Slot::Segment(q, j) => q.get(&self.segments(), j),
             Slot::Out(id) if have_out => id.get(&m.outputs),
             Slot::Section(q, i) if have_out => q.get(&m.outputs, i),
             Slot::InflowState(i) => m.outputs.inflow_states.get(i).copied().unwrap_or(0.0),
@@ -559,6 +579,7 @@ impl Instance {
         let idx: Vec<usize> = (0..vals.len()).collect();
         let resources = self.resources.clone();
         let resources = resources.as_deref();
+        let params = self.model.params.clone();
         let check = |v: &Variable, k: usize| match &vals[k] {
             None => Err(format!(
                 "{F}: the value for '{}' (vr {}) is NULL or not UTF-8",
@@ -573,6 +594,13 @@ impl Instance {
                 (Slot::StrParam(StrParamId::AirfoilFile), Some(dir)) => load_airfoil(Some(dir), s)
                     .map(|_| ())
                     .map_err(|e| format!("{F}: '{}': {e}", v.name)),
+                // Empty: the rectangular blade of the scalar parameters.
+                (Slot::StrParam(StrParamId::BladeFile), _) if s.is_empty() => Ok(()),
+                (Slot::StrParam(StrParamId::BladeFile), Some(dir)) => {
+                    load_blade(Some(dir), s, &params)
+                        .map(|_| ())
+                        .map_err(|e| format!("{F}: '{}': {e}", v.name))
+                }
                 (Slot::StrParam(StrParamId::StallParamsFile), Some(dir)) => {
                     load_stall_params(Some(dir), s)
                         .map(|_| ())
@@ -730,6 +758,14 @@ impl Instance {
             &s.params.airfoil_file,
         )
         .map_err(|e| format!("invalid FMU state: {e}"))?;
+        if !s.params.blade_file.is_empty() {
+            resolve_resource(
+                Some(std::path::Path::new(".")),
+                "blade_file",
+                &s.params.blade_file,
+            )
+            .map_err(|e| format!("invalid FMU state: {e}"))?;
+        }
         let times_ok = s.start_time.is_finite()
             && s.state.time.is_finite()
             && s.stop_time

@@ -6,8 +6,8 @@ use super::attributes::{Config, Variability};
 use crate::airfoil::AirfoilTable;
 use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
-    ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs, RotorParams, RotorState,
-    Workspace,
+    BladeDefinition, BladeStation, ElasticInputs, GeometryParams, Rotor, RotorInputs,
+    RotorOutputs, RotorParams, RotorState, SegmentSpacing, Segments, Workspace,
 };
 use crate::section::StallParams;
 use serde::{Deserialize, Serialize};
@@ -179,7 +179,8 @@ id_enum!(IntParamId {
     NSegments,
     InflowModel,
     InflowStates,
-    RadialCoupling
+    RadialCoupling,
+    SegmentSpacing
 });
 
 impl IntParamId {
@@ -190,6 +191,7 @@ impl IntParamId {
             IntParamId::InflowModel => "inflow_model",
             IntParamId::InflowStates => "inflow_states",
             IntParamId::RadialCoupling => "radial_coupling",
+            IntParamId::SegmentSpacing => "segment_spacing",
         }
     }
     /// Blade and segment counts are fixed by the build: the only accepted value is the built-in one.
@@ -200,6 +202,7 @@ impl IntParamId {
             IntParamId::InflowModel => (0, 2),
             IntParamId::InflowStates => (3, 28),
             IntParamId::RadialCoupling => (0, 2),
+            IntParamId::SegmentSpacing => (0, 2),
         }
     }
     pub fn description(self) -> &'static str {
@@ -213,6 +216,7 @@ impl IntParamId {
             IntParamId::InflowModel => "Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He",
             IntParamId::InflowStates => "Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)",
             IntParamId::RadialCoupling => "Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex",
+            IntParamId::SegmentSpacing => "Segment spacing from the root cutout to the tip: 0 = equal widths, 1 = equal annulus areas, 2 = cosine toward the tip",
         }
     }
 }
@@ -260,7 +264,8 @@ impl BoolParamId {
 
 id_enum!(StrParamId {
     AirfoilFile,
-    StallParamsFile
+    StallParamsFile,
+    BladeFile
 });
 
 impl StrParamId {
@@ -268,6 +273,7 @@ impl StrParamId {
         match self {
             StrParamId::AirfoilFile => "airfoil_file",
             StrParamId::StallParamsFile => "stall_params_file",
+            StrParamId::BladeFile => "blade_file",
         }
     }
     pub fn description(self) -> &'static str {
@@ -276,7 +282,55 @@ impl StrParamId {
                 "Static airfoil table (CSV or C81), a path relative to the FMU's resources folder"
             }
             StrParamId::StallParamsFile => "Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder",
+            StrParamId::BladeFile => "Blade definition (CSV: r_R, chord, twist_deg, airfoil, stall_params[, sweep_offset, droop_offset] per station), relative to the resources folder; it wins over chord, twist, root_cutout, airfoil_file and stall_params_file. Empty = the rectangular blade of those parameters",
         }
+    }
+}
+
+id_enum!(SegmentQty {
+    Chord,
+    Twist,
+    SweepOffset,
+    DroopOffset,
+    Sweep
+});
+
+/// Per-segment geometry the FMU reports as calculated parameters `name[j]` (the blade it flies,
+/// for a master that places the loads on a structural model).
+impl SegmentQty {
+    pub fn name(self) -> &'static str {
+        match self {
+            SegmentQty::Chord => "chord",
+            SegmentQty::Twist => "twist",
+            SegmentQty::SweepOffset => "sweep_offset",
+            SegmentQty::DroopOffset => "droop_offset",
+            SegmentQty::Sweep => "sweep_angle",
+        }
+    }
+    pub fn unit(self) -> &'static str {
+        match self {
+            SegmentQty::Twist | SegmentQty::Sweep => "rad",
+            _ => "m",
+        }
+    }
+    pub fn description(self) -> &'static str {
+        match self {
+            SegmentQty::Chord => "Chord at the centre of segment",
+            SegmentQty::Twist => "Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment",
+            SegmentQty::SweepOffset => "Quarter chord aft of the pitch axis at the centre of segment",
+            SegmentQty::DroopOffset => "Quarter chord below the pitch axis at the centre of segment",
+            SegmentQty::Sweep => "Local sweep angle of the quarter-chord line (positive aft) at segment",
+        }
+    }
+    pub fn get(self, s: &Segments, j: usize) -> f64 {
+        let col = match self {
+            SegmentQty::Chord => &s.chord,
+            SegmentQty::Twist => &s.twist,
+            SegmentQty::SweepOffset => &s.sweep_offset,
+            SegmentQty::DroopOffset => &s.droop_offset,
+            SegmentQty::Sweep => &s.sweep,
+        };
+        col.get(j).copied().unwrap_or(0.0)
     }
 }
 
@@ -548,8 +602,10 @@ pub struct FmuParams {
     pub flap_inertia: f64,
     pub flap_spring: f64,
     pub radial_coupling: i32,
+    pub segment_spacing: i32,
     pub airfoil_file: String,
     pub stall_params_file: String,
+    pub blade_file: String,
 }
 
 /// The default airfoil table shipped in `resources/`.
@@ -590,8 +646,10 @@ impl FmuParams {
             flap_inertia: 0.0318,
             flap_spring: 0.0,
             radial_coupling: 2,
+            segment_spacing: 0,
             airfoil_file: DEFAULT_AIRFOIL.to_string(),
             stall_params_file: DEFAULT_STALL.to_string(),
+            blade_file: String::new(),
         }
     }
 
@@ -632,6 +690,7 @@ impl FmuParams {
             IntParamId::InflowModel => self.inflow_model,
             IntParamId::InflowStates => self.inflow_states,
             IntParamId::RadialCoupling => self.radial_coupling,
+            IntParamId::SegmentSpacing => self.segment_spacing,
         }
     }
 
@@ -642,6 +701,7 @@ impl FmuParams {
             IntParamId::InflowModel => self.inflow_model = v,
             IntParamId::InflowStates => self.inflow_states = v,
             IntParamId::RadialCoupling => self.radial_coupling = v,
+            IntParamId::SegmentSpacing => self.segment_spacing = v,
         }
     }
 
@@ -677,6 +737,7 @@ impl FmuParams {
         match id {
             StrParamId::AirfoilFile => &self.airfoil_file,
             StrParamId::StallParamsFile => &self.stall_params_file,
+            StrParamId::BladeFile => &self.blade_file,
         }
     }
 
@@ -684,6 +745,7 @@ impl FmuParams {
         match id {
             StrParamId::AirfoilFile => self.airfoil_file = v,
             StrParamId::StallParamsFile => self.stall_params_file = v,
+            StrParamId::BladeFile => self.blade_file = v,
         }
     }
 
@@ -697,6 +759,7 @@ impl FmuParams {
                 chord: self.chord,
                 root_cutout: self.root_cutout,
                 twist: self.twist,
+                spacing: SegmentSpacing::from_index(self.segment_spacing).unwrap_or_default(),
             },
             rho: self.rho,
             speed_of_sound: self.speed_of_sound,
@@ -727,6 +790,7 @@ impl FmuParams {
                 _ => crate::rotor::RadialCoupling::Convect,
             },
             stall: None,
+            blade: None,
         }
     }
 }
@@ -770,6 +834,59 @@ pub fn load_stall_params(resources: Option<&Path>, file: &str) -> Result<StallPa
         .map_err(|e| format!("stall parameters {}: line {}: {e}", sp.display(), e.line()))
 }
 
+/// A blade definition file of the resources folder and what it names, loaded and checked.
+#[derive(Debug, Clone)]
+pub struct LoadedBlade {
+    pub blade: BladeDefinition,
+    /// The airfoil tables and stall sets in the order of `blade.airfoils` / `blade.stall_sets`.
+    pub airfoils: Vec<AirfoilTable>,
+    pub stall_sets: Vec<StallParams>,
+}
+
+/// Loads blade definition `file` of the resources folder and every table it names (relative to
+/// the resources folder), and checks that its geometry builds with the parameters `p` (segment
+/// count, radius, spacing). Messages name the file, line and column.
+pub fn load_blade(
+    resources: Option<&Path>,
+    file: &str,
+    p: &FmuParams,
+) -> Result<LoadedBlade, String> {
+    let path = resolve_resource(resources, "blade_file", file)?;
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("blade file {}: {e}", path.display()))?;
+    let blade = BladeDefinition::parse(file, &text)?;
+    // The first station that names table k (its line and column, for the message).
+    let named_at = |col: &str, k: usize, pick: fn(&BladeStation) -> usize| {
+        let i = blade.stations.iter().position(|s| pick(s) == k).unwrap_or(0);
+        format!("line {}, column '{col}'", blade.lines.get(i).copied().unwrap_or(0))
+    };
+    let mut airfoils = Vec::new();
+    for (k, a) in blade.airfoils.iter().enumerate() {
+        let t = load_airfoil(resources, a)
+            .map_err(|e| format!("{file}: {}: {e}", named_at("airfoil", k, |s| s.airfoil)))?;
+        airfoils.push(t);
+    }
+    let mut stall_sets = Vec::new();
+    for (k, a) in blade.stall_sets.iter().enumerate() {
+        let mut t = load_stall_params(resources, a).map_err(|e| {
+            format!(
+                "{file}: {}: {e}",
+                named_at("stall_params", k, |s| s.stall_params)
+            )
+        })?;
+        t.provenance = None;
+        stall_sets.push(t);
+    }
+    let mut g = p.rotor_params().geometry;
+    g.n_segments = g.n_segments.max(1);
+    Segments::from_blade(&g, &blade)?;
+    Ok(LoadedBlade {
+        blade,
+        airfoils,
+        stall_sets,
+    })
+}
+
 /// The model behind one FMU instance.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -794,6 +911,9 @@ pub struct Model {
     pub spare_outputs: RotorOutputs,
     /// The fixed parameters the current `rotor` was built from.
     built_from: Option<FmuParams>,
+    /// What the last build decided and the log should say (which parameters a blade file
+    /// overrides); taken by the instance.
+    pub build_notes: Vec<String>,
 }
 
 impl Model {
@@ -824,6 +944,7 @@ impl Model {
             spare_state: RotorState::default(),
             spare_outputs: RotorOutputs::default(),
             built_from: None,
+            build_notes: Vec::new(),
         }
     }
 
@@ -841,10 +962,42 @@ impl Model {
             self.apply_tunables();
             return Ok(());
         }
-        let table = load_airfoil(resources, &self.params.airfoil_file)?;
         let mut rp = self.params.rotor_params();
-        if self.params.dynamic_stall {
-            let mut stall = load_stall_params(resources, &self.params.stall_params_file)?;
+        let (tables, stall) = if self.params.blade_file.is_empty() {
+            let table = load_airfoil(resources, &self.params.airfoil_file)?;
+            let stall = if self.params.dynamic_stall {
+                Some(load_stall_params(resources, &self.params.stall_params_file)?)
+            } else {
+                None
+            };
+            (vec![table], stall)
+        } else {
+            let f = &self.params.blade_file;
+            let lb = load_blade(resources, f, &self.params)?;
+            let stall = if self.params.dynamic_stall {
+                // The stall layer takes one set for the whole blade: stations may name
+                // different files only if they hold the same parameters.
+                if let Some((k, _)) = lb.stall_sets.iter().enumerate().find(|(_, s)| **s != lb.stall_sets[0]) {
+                    return Err(format!(
+                        "{f}: column 'stall_params': '{}' and '{}' hold different stall parameters; the stall layer takes one set for the whole blade",
+                        lb.blade.stall_sets[0], lb.blade.stall_sets[k]
+                    ));
+                }
+                lb.stall_sets.first().cloned()
+            } else {
+                None
+            };
+            self.build_notes.push(format!(
+                "blade_file '{f}' ({} stations, {} airfoil table(s)) wins over chord, twist, root_cutout (it gives r/R {} to 1), airfoil_file and stall_params_file; radius {} m scales its r/R",
+                lb.blade.stations.len(),
+                lb.airfoils.len(),
+                lb.blade.stations[0].r_r,
+                self.params.radius
+            ));
+            rp.blade = Some(lb.blade);
+            (lb.airfoils, stall)
+        };
+        if let Some(mut stall) = stall {
             stall.provenance = None;
             // The FMU switches override the file's.
             stall.lift_stall &= self.params.lift_stall;
@@ -854,7 +1007,7 @@ impl Model {
             stall.sweep_hooks &= self.params.sweep_stall_hooks;
             rp.stall = Some(stall);
         }
-        let rotor = Rotor::new(rp, table);
+        let rotor = Rotor::with_tables(rp, tables)?;
         // Every step vouches for its start state where it can (`record_in_cache`): the cache
         // needs no copy of the stall-layer arrays.
         let mut ws = rotor.workspace();

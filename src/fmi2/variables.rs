@@ -6,7 +6,7 @@
 pub use super::attributes::{Causality, Config, Initial, VarType, Variability};
 use super::model::{
     BladeQty, BoolParamId, ElasticQty, FmuParams, InputId, IntParamId, OutScalar, RealParamId,
-    SectionQty, StrParamId,
+    SectionQty, SegmentQty, StrParamId,
 };
 use super::state_machine::FmiState;
 
@@ -25,6 +25,8 @@ pub enum Slot {
     SegmentRadius(usize),
     /// Segment width dr[j].
     SegmentWidth(usize),
+    /// Segment geometry (chord, twist, offsets) of segment j.
+    Segment(SegmentQty, usize),
     Out(OutScalar),
     /// A per-section output at flat index q·K + j.
     Section(SectionQty, usize),
@@ -423,6 +425,22 @@ impl VariableTable {
                 format!("Width of segment {}", j + 1),
                 Slot::SegmentWidth(j),
             );
+        }
+        for &qty in SegmentQty::ALL {
+            for j in 0..config.n_segments {
+                b.add(
+                    format!("{}[{}]", qty.name(), j + 1),
+                    VarType::Real,
+                    C::CalculatedParameter,
+                    V::Fixed,
+                    Initial::Calculated,
+                    None,
+                    Some(qty.unit()),
+                    (None, None),
+                    format!("{} {}", qty.description(), j + 1),
+                    Slot::Segment(qty, j),
+                );
+            }
         }
         for &id in OutScalar::ALL {
             b.add(

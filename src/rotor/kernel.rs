@@ -228,11 +228,11 @@ impl Rotor {
         } else {
             self.kinematics_lanes::<false>(inp, frame, elastic, run.clone(), lanes);
         }
-        self.blend_lanes(inp, st, m, lanes);
-        self.table_slot_lanes(st, q * nk + j0, m, lanes);
-        self.angle_lanes(frame, m, lanes);
-        self.lookup_lanes(q * nk + j0, m, lanes);
-        self.coefficient_lanes(st, m, lanes);
+        self.blend_lanes(inp, st, j0, m, lanes);
+        self.table_slot_lanes(st, j0, q * nk + j0, m, lanes);
+        self.angle_lanes(frame, j0, m, lanes);
+        self.lookup_lanes(j0, q * nk + j0, m, lanes);
+        self.coefficient_lanes(st, j0, m, lanes);
         // The totals in segment order (the sum's rounding as before).
         for j in 0..m {
             let k = j0 + j;
@@ -352,13 +352,13 @@ impl Rotor {
     /// leaves the low-speed zone (the angle there swings through ±90° over a few semichords,
     /// where no filter memory is physical).
     #[inline(always)]
-    fn blend_lanes(&self, inp: &RotorInputs, st: StallView, m: usize, l: &mut Lanes) {
-        let omega_b = inp.omega * (0.5 * self.params.geometry.chord);
+    fn blend_lanes(&self, inp: &RotorInputs, st: StallView, j0: usize, m: usize, l: &mut Lanes) {
+        let chord = &self.segments.chord[j0..j0 + m];
         let stall_layer = self.params.stall.is_some() && !st.stall.is_empty();
         for j in 0..m {
             let forward = l.ut[j] > 0.0 && l.alpha[j].abs() <= 0.5 * PI;
             let w = if forward {
-                low_speed_blend(l.speed[j], omega_b)
+                low_speed_blend(l.speed[j], inp.omega * (0.5 * chord[j]))
             } else {
                 0.0
             };
@@ -372,11 +372,14 @@ impl Rotor {
     #[inline(always)]
     // The lanes' columns and the hints indexed in lockstep (as every pass here).
     #[allow(clippy::needless_range_loop)]
-    fn table_slot_lanes(&self, st: StallView, first: usize, m: usize, l: &mut Lanes) {
+    fn table_slot_lanes(&self, st: StallView, j0: usize, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.mach_hint[first..first + m];
+        let table = &self.segments.airfoil[j0..j0 + m];
         for j in 0..m {
-            let slot = self.grid.slot_hinted(l.mach[j], &mut hints[j]);
-            let d = self.grid.derived_at(slot);
+            // Each segment's own table (one index per lane, no search).
+            let grid = &self.grids[table[j] as usize];
+            let slot = grid.slot_hinted(l.mach[j], &mut hints[j]);
+            let d = grid.derived_at(slot);
             l.slot[j] = slot;
             l.alpha0[j] = d.alpha0;
             l.lift_slope[j] = d.lift_slope;
@@ -422,13 +425,13 @@ impl Rotor {
     /// The attached-flow unsteady increments and the stall layer's angles (the look-up angle of
     /// the table per lane).
     #[inline(always)]
-    fn angle_lanes(&self, f: &BladeFrame, m: usize, l: &mut Lanes) {
-        let b = 0.5 * self.params.geometry.chord;
+    fn angle_lanes(&self, f: &BladeFrame, j0: usize, m: usize, l: &mut Lanes) {
+        let chord = &self.segments.chord[j0..j0 + m];
         if self.params.unsteady_sections {
             for j in 0..m {
                 let w = l.blend[j];
                 let (a, mm) = unsteady_increments(
-                    b,
+                    0.5 * chord[j],
                     l.speed[j],
                     l.inv_speed[j],
                     l.ut[j],
@@ -461,7 +464,7 @@ impl Rotor {
                 l.inv_speed[j],
                 l.ut[j],
                 l.ur[j],
-                l.blend[j] * b,
+                l.blend[j] * (0.5 * chord[j]),
                 l.hysteresis[j],
                 l.alpha0[j],
                 l.alpha_stall[j],
@@ -478,14 +481,18 @@ impl Rotor {
     /// section's last look-up found); none below the minimum speed outside the stall layer.
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // the lanes' columns and the hints in lockstep
-    fn lookup_lanes(&self, first: usize, m: usize, l: &mut Lanes) {
+    fn lookup_lanes(&self, j0: usize, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.alpha_hint[first..first + m];
+        let table = &self.segments.airfoil[j0..j0 + m];
         for j in 0..m {
             let t = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
                 Coeffs::default()
             } else {
-                self.grid
-                    .coeffs_at_hinted(l.table_angle[j], l.slot[j], &mut hints[j])
+                self.grids[table[j] as usize].coeffs_at_hinted(
+                    l.table_angle[j],
+                    l.slot[j],
+                    &mut hints[j],
+                )
             };
             (l.table_cl[j], l.table_cd[j], l.table_cm[j]) = (t.cl, t.cd, t.cm);
         }
@@ -494,7 +501,7 @@ impl Rotor {
     /// The coefficients (quasi-static table + unsteady terms, or the stall layer's) and the
     /// section loads.
     #[inline(always)]
-    fn coefficient_lanes(&self, st: StallView, m: usize, l: &mut Lanes) {
+    fn coefficient_lanes(&self, st: StallView, j0: usize, m: usize, l: &mut Lanes) {
         for j in 0..m {
             l.cl[j] = l.table_cl[j] + l.d_cl[j];
             l.cd[j] = l.table_cd[j];
@@ -528,7 +535,8 @@ impl Rotor {
                 l.cm[j] = if on { c.cm } else { l.cm[j] };
             }
         }
-        let (rho, chord) = (self.params.rho, self.params.geometry.chord);
+        let rho = self.params.rho;
+        let chord = &self.segments.chord[j0..j0 + m];
         for j in 0..m {
             let kin = SectionKinematics {
                 ut: l.ut[j],
@@ -541,7 +549,7 @@ impl Rotor {
                 cd: l.cd[j],
                 cm: l.cm[j],
             };
-            let load = loads::section_load(&kin, &c, rho, chord);
+            let load = loads::section_load(&kin, &c, rho, chord[j]);
             l.f_normal[j] = load.f_normal;
             l.f_inplane[j] = load.f_inplane;
             l.m_pitch[j] = load.m_pitch;

@@ -10,7 +10,7 @@
 //! mid-step forcing), see [`Rotor::advance`].
 //!
 //! The files, bottom layer first (each imports only files above it in this list):
-//! [`geometry`], [`kinematics`], [`loads`], [`fast_math`], [`inflow`] (the inflow models
+//! [`blade`] (the blade definition file), [`geometry`], [`kinematics`], [`loads`], [`fast_math`], [`inflow`] (the inflow models
 //! themselves); `params` (parameters, state layout, structural inputs); `state` (state of
 //! record, evaluation results, outputs); `model` (the [`Rotor`] value and its precomputed
 //! tables); `lanes` (the section kernel's columns); `lane_math` (exp and sin/cos for vectorised
@@ -23,6 +23,7 @@
 //! `stepping` (the integrator, the outputs, the right-hand side per instruction set). The
 //! section model (`crate::section`) knows nothing of the rotor.
 
+pub mod blade;
 pub mod fast_math;
 mod forcing;
 pub mod geometry;
@@ -42,6 +43,7 @@ mod state;
 mod stepping;
 mod workspace;
 
+pub use blade::{BladeDefinition, BladeStation, SegmentSpacing};
 pub use geometry::{GeometryParams, Segments};
 pub use kernel::{kernel_instruction_set, low_speed_blend};
 pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};

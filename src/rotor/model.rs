@@ -7,14 +7,19 @@ use super::kinematics::RotorInputs;
 use super::params::{RotorParams, StateLayout};
 use crate::airfoil::{AirfoilTable, GridTable};
 
-/// The rotor model: parameters, precomputed segments and the airfoil table.
+/// The rotor model: parameters, precomputed segments and the airfoil tables.
 #[derive(Debug, Clone)]
 pub struct Rotor {
     pub params: RotorParams,
     pub segments: Segments,
+    /// The first airfoil table (the only one of a blade without a blade definition).
     pub airfoil: AirfoilTable,
-    /// The airfoil table on one common α grid (the hot-path look-up; built from `airfoil`).
-    pub(super) grid: GridTable,
+    /// Every airfoil table, indexed by `segments.airfoil`.
+    pub airfoils: Vec<AirfoilTable>,
+    /// Each table on one common α grid (the hot-path look-up; built from `airfoils`).
+    pub(super) grids: Vec<GridTable>,
+    /// Per section q·K + j, the semichord b = c_j/2 (m) the stall layer's distance steps use.
+    pub(super) semichord: Vec<f64>,
     pub layout: StateLayout,
     /// Peters–He: φ_i(r̄_k) per segment k and state i (row-major K × n), and each state's
     /// harmonic m and whether it is a sine state.
@@ -29,7 +34,19 @@ pub struct Rotor {
 }
 
 impl Rotor {
-    pub fn new(mut params: RotorParams, airfoil: AirfoilTable) -> Rotor {
+    /// The rotor of `params` with one airfoil table. Panics where `params.blade` is set and
+    /// does not build (use [`Rotor::with_tables`], which reports it).
+    pub fn new(params: RotorParams, airfoil: AirfoilTable) -> Rotor {
+        match Self::with_tables(params, vec![airfoil]) {
+            Ok(r) => r,
+            Err(e) => panic!("Rotor::new: {e}"),
+        }
+    }
+
+    /// The rotor of `params` with the airfoil tables its segments name (`tables[i]` is the
+    /// blade definition's airfoil i; one table without a blade definition). Errors: the blade
+    /// definition's geometry does not build, or a segment names a table not given.
+    pub fn with_tables(mut params: RotorParams, tables: Vec<AirfoilTable>) -> Result<Rotor, String> {
         // The stall parameters' provenance record is documentation, not model input (and would
         // make every parameter comparison of the evaluation cache compare JSON).
         if let Some(s) = &mut params.stall {
@@ -43,18 +60,38 @@ impl Rotor {
                 0
             },
         );
-        Rotor {
-            segments: Segments::new(&params.geometry),
+        let segments = match &params.blade {
+            Some(b) => Segments::from_blade(&params.geometry, b)?,
+            None => Segments::new(&params.geometry),
+        };
+        let Some(first) = tables.first().cloned() else {
+            return Err("no airfoil table".into());
+        };
+        if let Some(&k) = segments.airfoil.iter().find(|&&k| k as usize >= tables.len()) {
+            return Err(format!(
+                "a segment names airfoil table {} of {} given",
+                k + 1,
+                tables.len()
+            ));
+        }
+        let nq = params.geometry.n_blades;
+        let semichord = (0..nq)
+            .flat_map(|_| segments.chord.iter().map(|c| 0.5 * c))
+            .collect();
+        Ok(Rotor {
+            grids: tables.iter().map(GridTable::new).collect(),
+            airfoil: first,
+            airfoils: tables,
+            semichord,
+            segments,
             params,
-            grid: GridTable::new(&airfoil),
-            airfoil,
             layout,
             shape: Vec::new(),
             shape_t: Vec::new(),
             harmonic: Vec::new(),
             force_weight: Vec::new(),
         }
-        .with_inflow_tables()
+        .with_inflow_tables())
     }
 
     pub(super) fn tip_speed(&self, inp: &RotorInputs) -> f64 {

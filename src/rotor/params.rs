@@ -2,6 +2,7 @@
 //! layout of the flat state vector and the per-section structural inputs: plain values, no
 //! behaviour beyond their constructors.
 
+use super::blade::BladeDefinition;
 use super::geometry::GeometryParams;
 use super::inflow::{InflowModel, UniformInflow};
 use crate::section::stall::StallParams;
@@ -39,6 +40,10 @@ pub struct RotorParams {
     /// The dynamic stall layer of every segment (airloads-2d.md §5–6); None = quasi-static stall
     /// (the static table).
     pub stall: Option<StallParams>,
+    /// A blade definition (stations with chord, twist, offsets and tables); None = the
+    /// rectangular blade of `geometry` (constant chord, linear twist, one table).
+    #[serde(default)]
+    pub blade: Option<BladeDefinition>,
 }
 
 impl RotorParams {
@@ -55,6 +60,7 @@ impl RotorParams {
             flap: None,
             radial_coupling: RadialCoupling::default(),
             stall: None,
+            blade: None,
         }
     }
 }

@@ -92,7 +92,6 @@ fn advance_stall_body(
         dst.lev.copy_from_slice(&src.lev);
         return;
     };
-    let b = 0.5 * rotor.params.geometry.chord;
     let c = &ws.lanes.record;
     let n = c.speed.len();
     // The columns at length n (no bounds check per read below).
@@ -132,7 +131,7 @@ fn advance_stall_body(
     }
     stall_passes::primary_requests(
         p,
-        b,
+        &rotor.semichord[..n],
         dt,
         ratio,
         &stall_passes::RequestInputs {
@@ -289,7 +288,6 @@ impl Rotor {
     ) {
         let g = &self.params.geometry;
         let (nq, nk) = (g.n_blades, g.n_segments);
-        let b = 0.5 * g.chord;
         let c = &ws.lanes.record;
         let n = c.speed.len();
         let batch = &mut ws.stall_batch;
@@ -298,7 +296,7 @@ impl Rotor {
         stall_passes::convection_rates(
             &stall_passes::ConvectionInputs {
                 pulse_omega: p.pulse_omega,
-                b,
+                b: &self.semichord[..n],
                 dt,
                 dr: &self.segments.dr[..nk],
                 active: &c.stall_active[..n],

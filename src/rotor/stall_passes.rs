@@ -53,7 +53,7 @@ pub(super) struct RequestOutputs<'a> {
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn primary_requests(
     p: &StallParams,
-    b: f64,
+    b: &[f64],
     dt: f64,
     ratio: f64,
     i: &RequestInputs,
@@ -67,7 +67,7 @@ pub(super) fn primary_requests(
 #[inline(always)]
 fn primary_requests_lanes(
     p: &StallParams,
-    b: f64,
+    b: &[f64],
     dt: f64,
     ratio: f64,
     i: &RequestInputs,
@@ -83,6 +83,7 @@ fn primary_requests_lanes(
         &i.active[..n],
         &i.reverse[..n],
     );
+    let b = &b[..n];
     let (prev, mid, rate, r, a, h, moves) = (
         &mut o.prev[..n],
         &mut o.mid[..n],
@@ -103,7 +104,7 @@ fn primary_requests_lanes(
             lift: d.lift + ratio * (d.lift - before.lift),
             moment: d.moment + ratio * (d.moment - before.moment),
         };
-        let dsigma = speed[k] * dt / b;
+        let dsigma = speed[k] * dt / b[k];
         let q = (alpha_eff[k] - last_alpha[k]) / dsigma;
         let (rr, aa) = p.filter_rates(m.lift, slow_down[k]);
         let on = active[k] & !reverse[k];
@@ -124,7 +125,8 @@ fn primary_requests_lanes(
 /// layer, its speed, slow-down and radial velocity.
 pub(super) struct ConvectionInputs<'a> {
     pub(super) pulse_omega: f64,
-    pub(super) b: f64,
+    /// Per section, the semichord (m).
+    pub(super) b: &'a [f64],
     pub(super) dt: f64,
     pub(super) dr: &'a [f64],
     pub(super) active: &'a [bool],
@@ -161,6 +163,7 @@ fn convection_rates_lanes(
     let nk = i.dr.len();
     for q in 0..nq {
         let at = q * nk..(q + 1) * nk;
+        let b = &i.b[at.clone()];
         let (active, speed, slow_down, ur) = (
             &i.active[at.clone()],
             &i.speed[at.clone()],
@@ -173,7 +176,7 @@ fn convection_rates_lanes(
             &mut exp_arg[at],
         );
         for k in 0..nk {
-            let d = i.pulse_omega * speed[k] / (i.b * slow_down[k]);
+            let d = i.pulse_omega * speed[k] / (b[k] * slow_down[k]);
             let r = ur[k].abs() / i.dr[k];
             (decay[k], carry[k]) = if active[k] { (d, r) } else { (0.0, 0.0) };
             exp_arg[k] = -(decay[k] + carry[k]) * i.dt;
@@ -264,6 +267,7 @@ mod tests {
         };
         let p = StallParams::default();
         type Out = (Vec<Deficiency>, Vec<Deficiency>, [Vec<f64>; 6], Vec<bool>);
+        let semichord = vec![0.26; n];
         let run = |dispatched: bool| -> Out {
             let prev0: Vec<Deficiency> = (0..n)
                 .map(|k| Deficiency {
@@ -288,9 +292,9 @@ mod tests {
                 offset_m: &mut om,
             };
             if dispatched {
-                primary_requests(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
+                primary_requests(&p, &semichord, 1e-3, 0.5, &inputs, &mut o);
             } else {
-                primary_requests_lanes(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
+                primary_requests_lanes(&p, &semichord, 1e-3, 0.5, &inputs, &mut o);
             }
             (prev, mid, [rate, r, a, h, ol, om], moves)
         };
@@ -336,9 +340,10 @@ mod tests {
         );
         let dr: Vec<f64> = (0..nk).map(|k| 0.2 + 0.01 * k as f64).collect();
         let active: Vec<bool> = (0..n).map(|k| k % 6 != 0).collect();
+        let semichord = vec![0.26; n];
         let inputs = ConvectionInputs {
             pulse_omega: 0.3,
-            b: 0.26,
+            b: &semichord,
             dt: 2.6e-3,
             dr: &dr,
             active: &active,
