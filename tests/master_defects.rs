@@ -210,7 +210,9 @@ fn broken_resources() -> (tempdir::Dir, String) {
     let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
     for e in std::fs::read_dir(&src).unwrap() {
         let e = e.unwrap();
-        std::fs::copy(e.path(), d.path.join(e.file_name())).unwrap();
+        if e.path().is_file() {
+            std::fs::copy(e.path(), d.path.join(e.file_name())).unwrap();
+        }
     }
     std::fs::write(
         d.path.join("broken.csv"),

@@ -11,6 +11,9 @@ pub struct Config {
     pub n_blades: usize,
     pub n_segments: usize,
     pub structural_inputs: bool,
+    /// The start value of `blade_file` (a path in resources/; empty = the rectangular blade of
+    /// the scalar parameters): `fmu-pack --blade FILE` builds with ROTOR_AIRLOADS_BLADE_FILE.
+    pub blade_file: &'static str,
 }
 
 impl Config {
@@ -18,6 +21,7 @@ impl Config {
         n_blades: 4,
         n_segments: 10,
         structural_inputs: false,
+        blade_file: "",
     };
 
     /// The counts compiled into this library.
@@ -34,6 +38,10 @@ impl Config {
                 Self::DEFAULT.n_segments,
             ),
             structural_inputs: option_env!("ROTOR_AIRLOADS_STRUCTURAL") == Some("1"),
+            blade_file: match option_env!("ROTOR_AIRLOADS_BLADE_FILE") {
+                Some(f) => f,
+                None => "",
+            },
         }
     }
 }

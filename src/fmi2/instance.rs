@@ -324,7 +324,7 @@ impl Instance {
         }
         let g = m.params.rotor_params().geometry;
         if !m.params.blade_file.is_empty() {
-            if let Ok(lb) = load_blade(self.resources.as_deref(), &m.params.blade_file, &m.params)
+            if let Ok(lb) = load_blade(self.resources.as_deref(), &m.params.blade_file, None)
             {
                 if let Ok(s) = crate::rotor::Segments::from_blade(&g, &lb.blade) {
                     return Cow::Owned(s);
@@ -579,7 +579,6 @@ impl Instance {
         let idx: Vec<usize> = (0..vals.len()).collect();
         let resources = self.resources.clone();
         let resources = resources.as_deref();
-        let params = self.model.params.clone();
         let check = |v: &Variable, k: usize| match &vals[k] {
             None => Err(format!(
                 "{F}: the value for '{}' (vr {}) is NULL or not UTF-8",
@@ -597,7 +596,7 @@ impl Instance {
                 // Empty: the rectangular blade of the scalar parameters.
                 (Slot::StrParam(StrParamId::BladeFile), _) if s.is_empty() => Ok(()),
                 (Slot::StrParam(StrParamId::BladeFile), Some(dir)) => {
-                    load_blade(Some(dir), s, &params)
+                    load_blade(Some(dir), s, None)
                         .map(|_| ())
                         .map_err(|e| format!("{F}: '{}': {e}", v.name))
                 }

@@ -649,7 +649,7 @@ impl FmuParams {
             segment_spacing: 0,
             airfoil_file: DEFAULT_AIRFOIL.to_string(),
             stall_params_file: DEFAULT_STALL.to_string(),
-            blade_file: String::new(),
+            blade_file: c.blade_file.to_string(),
         }
     }
 
@@ -844,12 +844,14 @@ pub struct LoadedBlade {
 }
 
 /// Loads blade definition `file` of the resources folder and every table it names (relative to
-/// the resources folder), and checks that its geometry builds with the parameters `p` (segment
-/// count, radius, spacing). Messages name the file, line and column.
+/// the resources folder), and, with `p`, checks that its geometry builds with those parameters
+/// (segment count, radius, spacing: the offsets' slopes are in metres over R Δ(r/R), so they
+/// are checked where the radius is final, at initialisation). Messages name the file, line
+/// and column.
 pub fn load_blade(
     resources: Option<&Path>,
     file: &str,
-    p: &FmuParams,
+    p: Option<&FmuParams>,
 ) -> Result<LoadedBlade, String> {
     let path = resolve_resource(resources, "blade_file", file)?;
     let text = std::fs::read_to_string(&path)
@@ -877,9 +879,11 @@ pub fn load_blade(
         t.provenance = None;
         stall_sets.push(t);
     }
-    let mut g = p.rotor_params().geometry;
-    g.n_segments = g.n_segments.max(1);
-    Segments::from_blade(&g, &blade)?;
+    if let Some(p) = p {
+        let mut g = p.rotor_params().geometry;
+        g.n_segments = g.n_segments.max(1);
+        Segments::from_blade(&g, &blade)?;
+    }
     Ok(LoadedBlade {
         blade,
         airfoils,
@@ -973,7 +977,7 @@ impl Model {
             (vec![table], stall)
         } else {
             let f = &self.params.blade_file;
-            let lb = load_blade(resources, f, &self.params)?;
+            let lb = load_blade(resources, f, Some(&self.params))?;
             let stall = if self.params.dynamic_stall {
                 // The stall layer takes one set for the whole blade: stations may name
                 // different files only if they hold the same parameters.

@@ -2,14 +2,18 @@
 //! writes modelDescription.xml and documentation/index.html from the variable table, copies
 //! resources/ and zips everything into an FMI 2.0 .fmu (fmi-conventions.md §8).
 //!
-//! `cargo run --release -p fmu-pack [-- --blades N --segments M --structural-inputs --out PATH]`
+//! `cargo run --release -p fmu-pack [-- --blades N --segments M --structural-inputs --blade FILE
+//! --out PATH]`
 //! Same inputs give a byte-identical FMU: entries are sorted, timestamps and permissions fixed,
 //! and generationDateAndTime comes from SOURCE_DATE_EPOCH or the version's fixed date.
 
 use rotor_airloads::fmi2::model_description::{
     documentation_html, model_description_xml, GENERATION_DATE, MODEL_IDENTIFIER,
 };
+use rotor_airloads::fmi2::model::{load_blade, resolve_resource};
 use rotor_airloads::fmi2::variables::Config;
+use rotor_airloads::rotor::BladeDefinition;
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -21,12 +25,16 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 const DEFAULT_GLIBC: &str = "2.17";
 
 const USAGE: &str =
-    "usage: fmu-pack [--blades N] [--segments M] [--structural-inputs] [--out PATH] [--xml-only]
+    "usage: fmu-pack [--blades N] [--segments M] [--structural-inputs] [--blade FILE] [--out PATH] [--xml-only]
   --blades N      number of blades (default 4)
   --segments M    segments per blade (default 10)
   --structural-inputs
                   add the per-segment inputs twist_elastic[q,j], twist_rate[q,j], v_normal[q,j]
                   and v_inplane[q,j] for coupling to a structural blade model
+  --blade FILE    a blade definition (CSV, README \"Your own blade\"): copied into the FMU's
+                  resources/blades/ with the airfoil tables and stall sets it names (each looked
+                  for beside FILE, then in the shipped resources/), and made the start value
+                  of blade_file
   --out PATH      output .fmu (default target/fmu/RotorAirloads.fmu)
   --xml-only      only (re)write modelDescription/modelDescription.xml of the default build
   --glibc X.Y     oldest glibc the Linux x86-64 binary must load on (default 2.17: RHEL 7/8/9,
@@ -35,12 +43,14 @@ const USAGE: &str =
                   machine's glibc or newer)
   --extra DIR     also copy the files of DIR into the FMU's documentation/ (regression files)";
 
+#[derive(Clone)]
 struct Args {
     config: Config,
     out: Option<PathBuf>,
     xml_only: bool,
     extra: Vec<PathBuf>,
     linker: Linker,
+    blade: Option<PathBuf>,
 }
 
 /// How the Linux library is linked: against an old glibc baseline with zig (portable), or with
@@ -57,6 +67,7 @@ fn parse_args() -> Result<Args, String> {
         out: None,
         xml_only: false,
         extra: Vec::new(),
+        blade: None,
         linker: Linker::Zig {
             glibc: DEFAULT_GLIBC.to_string(),
         },
@@ -81,6 +92,7 @@ fn parse_args() -> Result<Args, String> {
             "--structural-inputs" => a.config.structural_inputs = true,
             "--out" => a.out = Some(PathBuf::from(value("--out")?)),
             "--extra" => a.extra.push(PathBuf::from(value("--extra")?)),
+            "--blade" => a.blade = Some(PathBuf::from(value("--blade")?)),
             "--xml-only" => a.xml_only = true,
             "--native" => a.linker = Linker::Native,
             "--glibc" => {
@@ -219,6 +231,7 @@ fn build_library(root: &Path, config: Config, linker: &Linker) -> Result<PathBuf
         .arg(&target)
         .env("ROTOR_AIRLOADS_BLADES", config.n_blades.to_string())
         .env("ROTOR_AIRLOADS_SEGMENTS", config.n_segments.to_string())
+        .env("ROTOR_AIRLOADS_BLADE_FILE", config.blade_file)
         .env(
             "ROTOR_AIRLOADS_STRUCTURAL",
             if config.structural_inputs { "1" } else { "0" },
@@ -294,9 +307,71 @@ fn zip_path(p: &Path) -> String {
         .join("/")
 }
 
+/// The resources of the FMU (path inside resources/ → contents): the shipped resources/, and a
+/// user's blade file with the tables it names, each found beside the blade file or else in the
+/// shipped folder; checked by loading the blade as the FMU will. Returns the blade's path
+/// inside resources/ (the start value of blade_file).
+fn resources_with_blade(
+    root: &Path,
+    config: Config,
+    blade: Option<&Path>,
+    res: &mut BTreeMap<String, Vec<u8>>,
+) -> Result<Option<String>, String> {
+    let shipped = root.join("resources");
+    for f in files_under(&shipped)? {
+        let data = std::fs::read(shipped.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
+        res.insert(zip_path(&f), data);
+    }
+    let Some(blade) = blade else { return Ok(None) };
+    let text = std::fs::read_to_string(blade).map_err(|e| format!("--blade {}: {e}", blade.display()))?;
+    let name = blade
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .ok_or_else(|| format!("--blade {}: not a file name", blade.display()))?;
+    let def = BladeDefinition::parse(&name, &text)?;
+    let beside = blade.parent().unwrap_or(Path::new("."));
+    for t in def.airfoils.iter().chain(&def.stall_sets) {
+        // The names must be paths inside resources/ (as the FMU will resolve them).
+        resolve_resource(Some(Path::new(".")), "a table of the blade file", t)?;
+        let here = beside.join(t);
+        let from = if here.is_file() { here } else { shipped.join(t) };
+        let data = std::fs::read(&from).map_err(|_| {
+            format!(
+                "{name}: table '{t}' found neither beside the blade file ({}) nor in {}",
+                beside.join(t).display(),
+                shipped.display()
+            )
+        })?;
+        res.insert(t.clone(), data);
+    }
+    let inside = format!("blades/{name}");
+    res.insert(inside.clone(), text.into_bytes());
+    // Load it as the FMU will, from a copy of the resources folder.
+    let check = root.join("target").join("fmu-pack-check");
+    let _ = std::fs::remove_dir_all(&check);
+    for (p, data) in res.iter() {
+        let f = check.join(p);
+        if let Some(d) = f.parent() {
+            std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+        }
+        std::fs::write(&f, data).map_err(|e| format!("{}: {e}", f.display()))?;
+    }
+    load_blade(Some(&check), &inside, None)?;
+    let _ = std::fs::remove_dir_all(&check);
+    Ok(Some(inside))
+}
+
 fn pack(args: &Args) -> Result<PathBuf, String> {
     let root = workspace_root();
     let date = generation_date();
+    let mut resources = BTreeMap::new();
+    let mut config = args.config;
+    if let Some(inside) = resources_with_blade(&root, config, args.blade.as_deref(), &mut resources)? {
+        // A 'static string for the configuration (one per run of the tool).
+        config.blade_file = Box::leak(inside.into_boxed_str());
+        eprintln!("fmu-pack: blade_file starts as '{}'", config.blade_file);
+    }
+    let args = &Args { config, ..args.clone() };
     let xml = model_description_xml(args.config, &date);
     if args.xml_only {
         let p = root.join("modelDescription/modelDescription.xml");
@@ -328,10 +403,8 @@ fn pack(args: &Args) -> Result<PathBuf, String> {
         documentation_html(args.config).into_bytes(),
         0o644,
     ));
-    let res = root.join("resources");
-    for f in files_under(&res)? {
-        let data = std::fs::read(res.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;
-        entries.push((format!("resources/{}", zip_path(&f)), data, 0o644));
+    for (f, data) in resources {
+        entries.push((format!("resources/{f}"), data, 0o644));
     }
     // FMI cross-check regression files (RotorAirloads_in.csv, _ref.csv, _ref.opt) travel in
     // documentation/ so users can regression-test the FMU in their own CI.
