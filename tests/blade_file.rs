@@ -53,7 +53,12 @@ fn run(blade: Option<&str>, values: &[(&str, f64)], steps: usize, h: f64) -> Vec
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
     if let Some(b) = blade {
-        assert_eq!(set_string(&f, "blade_file", b), fmi2OK, "{:?}", f.messages());
+        assert_eq!(
+            set_string(&f, "blade_file", b),
+            fmi2OK,
+            "{:?}",
+            f.messages()
+        );
     }
     for (n, v) in values {
         assert_eq!(f.set(n, *v), fmi2OK, "{n}");
@@ -112,7 +117,11 @@ fn nasa_blade_file_equals_the_parameter_path_bit_for_bit() {
 fn each_segment_follows_its_own_stations_table() {
     let dir = TempDir::new();
     let res = Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
-    for t in ["naca0012.csv", "ls417_osu_re1e6.csv", "naca0012_rotor_stall.json"] {
+    for t in [
+        "naca0012.csv",
+        "ls417_osu_re1e6.csv",
+        "naca0012_rotor_stall.json",
+    ] {
         std::fs::copy(res.join(t), dir.path().join(t)).unwrap();
     }
     std::fs::write(
@@ -124,11 +133,18 @@ fn each_segment_follows_its_own_stations_table() {
          1.0,0.06604,0,ls417_osu_re1e6.csv,naca0012_rotor_stall.json\n",
     )
     .unwrap();
-    let uri = url::Url::from_directory_path(dir.path()).unwrap().to_string();
+    let uri = url::Url::from_directory_path(dir.path())
+        .unwrap()
+        .to_string();
     let f = Fmu::with("two", &guid(Config::built_in()), Some(&uri)).unwrap();
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
-    assert_eq!(set_string(&f, "blade_file", "two.csv"), fmi2OK, "{:?}", f.messages());
+    assert_eq!(
+        set_string(&f, "blade_file", "two.csv"),
+        fmi2OK,
+        "{:?}",
+        f.messages()
+    );
     for (name, v) in [("unsteady_sections", false), ("dynamic_stall", false)] {
         let vr = f.vr(name);
         assert_eq!(fmi2SetBoolean(f.c, &vr, 1, &(v as i32)), fmi2OK);
@@ -155,9 +171,15 @@ fn each_segment_follows_its_own_stations_table() {
         let want = own.coeffs(alpha, mach).cl;
         worst = worst.max((cl - want).abs());
         // Round-off of the common-grid resampling (a few ULP of C_L ≈ 0.5).
-        assert!((cl - want).abs() < 1e-12, "segment {j}: C_L {cl} vs its table's {want}");
+        assert!(
+            (cl - want).abs() < 1e-12,
+            "segment {j}: C_L {cl} vs its table's {want}"
+        );
         // The two tables differ by far more here (camber: ΔC_L ≈ 0.4 at the same α).
-        assert!((cl - other.coeffs(alpha, mach).cl).abs() > 0.1, "segment {j}");
+        assert!(
+            (cl - other.coeffs(alpha, mach).cl).abs() > 0.1,
+            "segment {j}"
+        );
     }
     assert!(seen[0] >= 2 && seen[1] >= 2, "{seen:?}");
     println!("largest |C_L - own table| {worst:e}");
@@ -170,7 +192,10 @@ fn calculated_parameters_report_the_blade() {
     let f = Fmu::new("geom");
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
-    assert_eq!(set_string(&f, "blade_file", "blades/uh60a_like.csv"), fmi2OK);
+    assert_eq!(
+        set_string(&f, "blade_file", "blades/uh60a_like.csv"),
+        fmi2OK
+    );
     assert_eq!(f.set("radius", 8.18), fmi2OK);
     assert_eq!(f.set("Omega", 27.0), fmi2OK);
     assert_eq!(f.exit(), fmi2OK, "{:?}", f.messages());
@@ -196,13 +221,23 @@ fn calculated_parameters_report_the_blade() {
         let t = (x - st[i].0) / (st[i + 1].0 - st[i].0);
         let chord = st[i].1 + t * (st[i + 1].1 - st[i].1);
         let twist = (st[i].2 + t * (st[i + 1].2 - st[i].2)).to_radians();
-        assert!((f.get(&format!("chord[{j}]")) - chord).abs() < 1e-12, "chord[{j}]");
-        assert!((f.get(&format!("twist[{j}]")) - twist).abs() < 1e-12, "twist[{j}]");
+        assert!(
+            (f.get(&format!("chord[{j}]")) - chord).abs() < 1e-12,
+            "chord[{j}]"
+        );
+        assert!(
+            (f.get(&format!("twist[{j}]")) - twist).abs() < 1e-12,
+            "twist[{j}]"
+        );
     }
     // The last segment lies on the swept tip: 20° aft (0.2114 m over 0.071 R).
     let sweep = f.get(&format!("sweep_angle[{n}]"));
     assert!((sweep - (0.2114f64 / (0.071 * 8.18)).atan()).abs() < 1e-12);
-    assert!((sweep.to_degrees() - 20.0).abs() < 0.05, "{}", sweep.to_degrees());
+    assert!(
+        (sweep.to_degrees() - 20.0).abs() < 0.05,
+        "{}",
+        sweep.to_degrees()
+    );
 }
 
 /// Every bad blade file of the contract gives fmi2Error at fmi2SetString with a message naming
@@ -217,34 +252,146 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
     }
     std::fs::write(dir.path().join("broken.csv"), "alpha_deg,CL\n0,zero\n").unwrap();
     let head = "# a comment\nr_R,chord,twist_deg,airfoil,stall_params,sweep_offset\n";
-    let row = |r: &str, c: &str, a: &str, s: &str, x: &str| {
-        format!("{r},{c},0,{a},{s},{x}\n")
-    };
+    let row = |r: &str, c: &str, a: &str, s: &str, x: &str| format!("{r},{c},0,{a},{s},{x}\n");
     let ok = |r: &str| row(r, "0.066", "naca0012.csv", "naca0012_rotor_stall.json", "0");
     let good = format!("{head}{}{}", ok("0.2"), ok("1.0"));
     std::fs::write(dir.path().join("good.csv"), &good).unwrap();
     let cases: Vec<(&str, String, &str)> = vec![
-        ("unsorted", format!("{head}{}{}{}", ok("0.5"), ok("0.3"), ok("1.0")), "line 4, column 'r_R'"),
-        ("chord", format!("{head}{}{}", ok("0.2"), row("1.0", "0", "naca0012.csv", "naca0012_rotor_stall.json", "0")), "line 4, column 'chord'"),
-        ("negative", format!("{head}{}{}", ok("0.2"), row("1.0", "-0.1", "naca0012.csv", "naca0012_rotor_stall.json", "0")), "line 4, column 'chord'"),
-        ("beyond tip", format!("{head}{}{}", ok("0.2"), ok("1.2")), "line 4, column 'r_R'"),
-        ("root", format!("{head}{}{}", ok("0"), ok("1.0")), "line 3, column 'r_R'"),
-        ("short of tip", format!("{head}{}{}", ok("0.2"), ok("0.9")), "line 4, column 'r_R'"),
-        ("missing table", format!("{head}{}{}", ok("0.2"), row("1.0", "0.066", "nowhere.csv", "naca0012_rotor_stall.json", "0")), "line 4, column 'airfoil'"),
-        ("broken table", format!("{head}{}{}", row("0.2", "0.066", "broken.csv", "naca0012_rotor_stall.json", "0"), ok("1.0")), "line 3, column 'airfoil'"),
-        ("missing stall", format!("{head}{}{}", ok("0.2"), row("1.0", "0.066", "naca0012.csv", "none.json", "0")), "line 4, column 'stall_params'"),
-        ("offset", format!("{head}{}{}{}", ok("0.2"), ok("0.9"), row("1.0", "0.066", "naca0012.csv", "naca0012_rotor_stall.json", "0.5")), "line 5, column 'sweep_offset'"),
-        ("number", format!("{head}{}{}", ok("0.2"), row("1.0", "wide", "naca0012.csv", "naca0012_rotor_stall.json", "0")), "line 4, column 'chord'"),
-        ("unknown column", format!("r_R,chord,twist,airfoil,stall_params\n{}", ok("1.0")), "line 1, column 'twist'"),
+        (
+            "unsorted",
+            format!("{head}{}{}{}", ok("0.5"), ok("0.3"), ok("1.0")),
+            "line 4, column 'r_R'",
+        ),
+        (
+            "chord",
+            format!(
+                "{head}{}{}",
+                ok("0.2"),
+                row("1.0", "0", "naca0012.csv", "naca0012_rotor_stall.json", "0")
+            ),
+            "line 4, column 'chord'",
+        ),
+        (
+            "negative",
+            format!(
+                "{head}{}{}",
+                ok("0.2"),
+                row(
+                    "1.0",
+                    "-0.1",
+                    "naca0012.csv",
+                    "naca0012_rotor_stall.json",
+                    "0"
+                )
+            ),
+            "line 4, column 'chord'",
+        ),
+        (
+            "beyond tip",
+            format!("{head}{}{}", ok("0.2"), ok("1.2")),
+            "line 4, column 'r_R'",
+        ),
+        (
+            "root",
+            format!("{head}{}{}", ok("0"), ok("1.0")),
+            "line 3, column 'r_R'",
+        ),
+        (
+            "short of tip",
+            format!("{head}{}{}", ok("0.2"), ok("0.9")),
+            "line 4, column 'r_R'",
+        ),
+        (
+            "missing table",
+            format!(
+                "{head}{}{}",
+                ok("0.2"),
+                row(
+                    "1.0",
+                    "0.066",
+                    "nowhere.csv",
+                    "naca0012_rotor_stall.json",
+                    "0"
+                )
+            ),
+            "line 4, column 'airfoil'",
+        ),
+        (
+            "broken table",
+            format!(
+                "{head}{}{}",
+                row(
+                    "0.2",
+                    "0.066",
+                    "broken.csv",
+                    "naca0012_rotor_stall.json",
+                    "0"
+                ),
+                ok("1.0")
+            ),
+            "line 3, column 'airfoil'",
+        ),
+        (
+            "missing stall",
+            format!(
+                "{head}{}{}",
+                ok("0.2"),
+                row("1.0", "0.066", "naca0012.csv", "none.json", "0")
+            ),
+            "line 4, column 'stall_params'",
+        ),
+        (
+            "offset",
+            format!(
+                "{head}{}{}{}",
+                ok("0.2"),
+                ok("0.9"),
+                row(
+                    "1.0",
+                    "0.066",
+                    "naca0012.csv",
+                    "naca0012_rotor_stall.json",
+                    "0.5"
+                )
+            ),
+            "line 5, column 'sweep_offset'",
+        ),
+        (
+            "number",
+            format!(
+                "{head}{}{}",
+                ok("0.2"),
+                row(
+                    "1.0",
+                    "wide",
+                    "naca0012.csv",
+                    "naca0012_rotor_stall.json",
+                    "0"
+                )
+            ),
+            "line 4, column 'chord'",
+        ),
+        (
+            "unknown column",
+            format!("r_R,chord,twist,airfoil,stall_params\n{}", ok("1.0")),
+            "line 1, column 'twist'",
+        ),
     ];
-    let uri = url::Url::from_directory_path(dir.path()).unwrap().to_string();
+    let uri = url::Url::from_directory_path(dir.path())
+        .unwrap()
+        .to_string();
     for (what, text, needle) in cases {
         let name = format!("{}.csv", what.replace(' ', "_"));
         std::fs::write(dir.path().join(&name), text).unwrap();
         let f = Fmu::with(what, &guid(Config::built_in()), Some(&uri)).unwrap();
         assert_eq!(f.setup(None), fmi2OK);
         assert_eq!(f.enter(), fmi2OK);
-        assert_eq!(set_string(&f, "blade_file", "good.csv"), fmi2OK, "{:?}", f.messages());
+        assert_eq!(
+            set_string(&f, "blade_file", "good.csv"),
+            fmi2OK,
+            "{:?}",
+            f.messages()
+        );
         let before = f.all_reals();
         // The offset's slope needs the final radius: that check comes at initialisation.
         let at_init = what == "offset";

@@ -5,7 +5,8 @@
 use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
 use super::model::{
-    load_airfoil, load_blade, load_stall_params, resolve_resource, FmuParams, Model, SectionQty, StrParamId,
+    load_airfoil, load_blade, load_stall_params, resolve_resource, FmuParams, Model, SectionQty,
+    StrParamId,
 };
 pub use super::state_machine::FmiState;
 use super::state_registry::StateRegistry;
@@ -324,8 +325,7 @@ impl Instance {
         }
         let g = m.params.rotor_params().geometry;
         if !m.params.blade_file.is_empty() {
-            if let Ok(lb) = load_blade(self.resources.as_deref(), &m.params.blade_file, None)
-            {
+            if let Ok(lb) = load_blade(self.resources.as_deref(), &m.params.blade_file, None) {
                 if let Ok(s) = crate::rotor::Segments::from_blade(&g, &lb.blade) {
                     return Cow::Owned(s);
                 }

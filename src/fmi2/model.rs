@@ -6,8 +6,8 @@ use super::attributes::{Config, Variability};
 use crate::airfoil::AirfoilTable;
 use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
-    BladeDefinition, BladeStation, ElasticInputs, GeometryParams, Rotor, RotorInputs,
-    RotorOutputs, RotorParams, RotorState, SegmentSpacing, Segments, Workspace,
+    BladeDefinition, BladeStation, ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs,
+    RotorParams, RotorState, SegmentSpacing, Segments, Workspace,
 };
 use crate::section::StallParams;
 use serde::{Deserialize, Serialize};
@@ -859,8 +859,15 @@ pub fn load_blade(
     let blade = BladeDefinition::parse(file, &text)?;
     // The first station that names table k (its line and column, for the message).
     let named_at = |col: &str, k: usize, pick: fn(&BladeStation) -> usize| {
-        let i = blade.stations.iter().position(|s| pick(s) == k).unwrap_or(0);
-        format!("line {}, column '{col}'", blade.lines.get(i).copied().unwrap_or(0))
+        let i = blade
+            .stations
+            .iter()
+            .position(|s| pick(s) == k)
+            .unwrap_or(0);
+        format!(
+            "line {}, column '{col}'",
+            blade.lines.get(i).copied().unwrap_or(0)
+        )
     };
     let mut airfoils = Vec::new();
     for (k, a) in blade.airfoils.iter().enumerate() {
@@ -970,7 +977,10 @@ impl Model {
         let (tables, stall) = if self.params.blade_file.is_empty() {
             let table = load_airfoil(resources, &self.params.airfoil_file)?;
             let stall = if self.params.dynamic_stall {
-                Some(load_stall_params(resources, &self.params.stall_params_file)?)
+                Some(load_stall_params(
+                    resources,
+                    &self.params.stall_params_file,
+                )?)
             } else {
                 None
             };
@@ -981,7 +991,12 @@ impl Model {
             let stall = if self.params.dynamic_stall {
                 // The stall layer takes one set for the whole blade: stations may name
                 // different files only if they hold the same parameters.
-                if let Some((k, _)) = lb.stall_sets.iter().enumerate().find(|(_, s)| **s != lb.stall_sets[0]) {
+                if let Some((k, _)) = lb
+                    .stall_sets
+                    .iter()
+                    .enumerate()
+                    .find(|(_, s)| **s != lb.stall_sets[0])
+                {
                     return Err(format!(
                         "{f}: column 'stall_params': '{}' and '{}' hold different stall parameters; the stall layer takes one set for the whole blade",
                         lb.blade.stall_sets[0], lb.blade.stall_sets[k]

@@ -80,10 +80,15 @@ impl SegmentSpacing {
 
 fn parse_number(file: &str, line: usize, col: &str, cell: &str) -> Result<f64, String> {
     let x: f64 = cell.trim().parse().map_err(|_| {
-        format!("{file}: line {line}, column '{col}': '{}' is not a number", cell.trim())
+        format!(
+            "{file}: line {line}, column '{col}': '{}' is not a number",
+            cell.trim()
+        )
     })?;
     if !x.is_finite() {
-        return Err(format!("{file}: line {line}, column '{col}': {x} is not finite"));
+        return Err(format!(
+            "{file}: line {line}, column '{col}': {x} is not finite"
+        ));
     }
     Ok(x)
 }
@@ -107,9 +112,12 @@ impl BladeDefinition {
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let (hline, header) = lines
-            .next()
-            .ok_or_else(|| format!("{name}: no header line (columns {})", BLADE_COLUMNS.join(", ")))?;
+        let (hline, header) = lines.next().ok_or_else(|| {
+            format!(
+                "{name}: no header line (columns {})",
+                BLADE_COLUMNS.join(", ")
+            )
+        })?;
         let cols: Vec<&str> = header.split(',').map(str::trim).collect();
         for c in &cols {
             if !BLADE_COLUMNS.contains(c) {
@@ -125,7 +133,9 @@ impl BladeDefinition {
         let at = |c: &str| cols.iter().position(|d| *d == c);
         for c in &BLADE_COLUMNS[..5] {
             if at(c).is_none() {
-                return Err(format!("{name}: line {hline}, column '{c}': missing from the header"));
+                return Err(format!(
+                    "{name}: line {hline}, column '{c}': missing from the header"
+                ));
             }
         }
         let mut b = BladeDefinition {

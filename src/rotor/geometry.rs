@@ -84,7 +84,9 @@ fn spacing(root: f64, n: usize, s: SegmentSpacing) -> (Vec<f64>, Vec<f64>) {
             _ => root + (1.0 - root) * (0.5 * std::f64::consts::PI * f).sin(),
         }
     };
-    let e: Vec<f64> = (0..=n).map(|i| if i == n { 1.0 } else { edge(i) }).collect();
+    let e: Vec<f64> = (0..=n)
+        .map(|i| if i == n { 1.0 } else { edge(i) })
+        .collect();
     (
         e.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect(),
         e.windows(2).map(|w| w[1] - w[0]).collect(),
@@ -175,7 +177,8 @@ impl Segments {
             s.sweep_offset.push(lerp(a.sweep_offset, z.sweep_offset));
             s.droop_offset.push(lerp(a.droop_offset, z.droop_offset));
             let span = (z.r_r - a.r_r) * g.radius;
-            s.sweep.push(((z.sweep_offset - a.sweep_offset) / span).atan());
+            s.sweep
+                .push(((z.sweep_offset - a.sweep_offset) / span).atan());
             let near = if x - a.r_r <= z.r_r - x { a } else { z };
             s.airfoil.push(near.airfoil as u32);
             s.stall_set.push(near.stall_params as u32);
@@ -186,7 +189,12 @@ impl Segments {
     /// The blade's mean chord weighted by the segment widths (m).
     pub fn mean_chord(&self) -> f64 {
         let span: f64 = self.dr.iter().sum();
-        self.chord.iter().zip(&self.dr).map(|(c, d)| c * d).sum::<f64>() / span
+        self.chord
+            .iter()
+            .zip(&self.dr)
+            .map(|(c, d)| c * d)
+            .sum::<f64>()
+            / span
     }
 }
 

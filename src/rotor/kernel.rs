@@ -223,10 +223,19 @@ impl Rotor {
         let q = frame.q;
         let run = j0..j0 + m;
         self.induced_lanes(w, run.clone(), lanes);
-        if has_elastic {
-            self.kinematics_lanes::<true>(inp, frame, elastic, run.clone(), lanes);
-        } else {
-            self.kinematics_lanes::<false>(inp, frame, elastic, run.clone(), lanes);
+        match (has_elastic, self.swept) {
+            (true, false) => {
+                self.kinematics_lanes::<true, false>(inp, frame, elastic, run.clone(), lanes)
+            }
+            (false, false) => {
+                self.kinematics_lanes::<false, false>(inp, frame, elastic, run.clone(), lanes)
+            }
+            (true, true) => {
+                self.kinematics_lanes::<true, true>(inp, frame, elastic, run.clone(), lanes)
+            }
+            (false, true) => {
+                self.kinematics_lanes::<false, true>(inp, frame, elastic, run.clone(), lanes)
+            }
         }
         self.blend_lanes(inp, st, j0, m, lanes);
         self.table_slot_lanes(st, j0, q * nk + j0, m, lanes);
@@ -241,7 +250,18 @@ impl Rotor {
                 f_inplane: lanes.f_inplane[j],
                 m_pitch: lanes.m_pitch[j],
             };
-            totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
+            if self.swept {
+                totals.add_offset(
+                    &load,
+                    lanes.f_radial[j],
+                    self.segments.sweep_offset[k],
+                    self.segments.r[k],
+                    self.segments.dr[k],
+                    frame.trig1,
+                );
+            } else {
+                totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
+            }
         }
         // The columns the rest of the step reads, then (for the outputs) the results.
         let i0 = q * nk + j0;
@@ -282,7 +302,7 @@ impl Rotor {
     /// every lane (U_P + r β̇ + V_x β cos ψ with flap, + the structural velocities), then φ (the
     /// lane form of atan2) and α.
     #[inline(always)]
-    fn kinematics_lanes<const ELASTIC: bool>(
+    fn kinematics_lanes<const ELASTIC: bool, const SWEPT: bool>(
         &self,
         inp: &RotorInputs,
         f: &BladeFrame,
@@ -336,6 +356,26 @@ impl Rotor {
             // stall layer's angles need U ≥ U_min, where it is 1/U).
             l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
             l.mach[j] = k.mach;
+        }
+        // A swept section (independence principle, airloads-2d.md §6, src/section/sweep.rs):
+        // the in-plane flow (U_T, U_R) rotated by the geometric sweep Λ into the section's
+        // normal plane, U_T' = U_T cos Λ − U_R sin Λ and U_R' = U_R cos Λ + U_T sin Λ, so that
+        // the yaw angle atan2(U_R', U_T') is the flow's plus Λ; the section's speed, φ and α
+        // are those of the normal plane (the Mach number stays that of the whole flow).
+        if SWEPT {
+            let cs = &self.sweep_cs[run];
+            for j in 0..m {
+                let (c, s) = cs[j];
+                let (ut, ur, up) = (l.ut[j], l.ur[j], l.up[j]);
+                let ut_n = ut * c - ur * s;
+                let speed = (ut_n * ut_n + up * up).sqrt();
+                l.ut[j] = ut_n;
+                l.ur[j] = ur * c + ut * s;
+                l.speed[j] = speed;
+                l.phi[j] = fast_math::atan2_lane(up, ut_n);
+                l.phi_exact[j] = fast_math::atan2_lane_exact(up, ut_n);
+                l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
+            }
         }
         // The rare lanes: φ where the lane form does not hold, and α wrapped into [−π, π].
         for j in 0..m {
@@ -553,6 +593,22 @@ impl Rotor {
             l.f_normal[j] = load.f_normal;
             l.f_inplane[j] = load.f_inplane;
             l.m_pitch[j] = load.m_pitch;
+        }
+        // A swept section's in-plane force lies in its normal plane: its tangential component
+        // f cos Λ opposes the blade's motion and f sin Λ points inboard; the pitching moment is
+        // taken about the pitch axis, the lift acting x aft of it (m_pitch − x f_normal). The
+        // chord is the streamwise one and the loads are per unit radius, so the normal-plane
+        // chord c cos Λ and the swept length dr/cos Λ cancel.
+        if self.swept {
+            let cs = &self.sweep_cs[j0..j0 + m];
+            let x = &self.segments.sweep_offset[j0..j0 + m];
+            for j in 0..m {
+                let (c, s) = cs[j];
+                let f = l.f_inplane[j];
+                l.f_inplane[j] = f * c;
+                l.f_radial[j] = -f * s;
+                l.m_pitch[j] -= x[j] * l.f_normal[j];
+            }
         }
     }
 }

@@ -125,6 +125,8 @@ pub struct Lanes {
     pub(super) def_m: [f64; LANES],
     pub(super) f_normal: [f64; LANES],
     pub(super) f_inplane: [f64; LANES],
+    /// Swept segments: the radial component of the section's in-plane force (N/m, outboard).
+    pub(super) f_radial: [f64; LANES],
     pub(super) m_pitch: [f64; LANES],
 }
 
@@ -181,6 +183,7 @@ impl Default for Lanes {
             def_m: Z,
             f_normal: Z,
             f_inplane: Z,
+            f_radial: Z,
             m_pitch: Z,
         }
     }

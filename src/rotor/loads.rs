@@ -47,6 +47,26 @@ pub struct RotorTotals {
 }
 
 impl RotorTotals {
+    /// [`Self::add`] for a section whose quarter chord lies `x` aft of the pitch axis, with the
+    /// radial in-plane force `f_radial` (outboard): the lift acts at r e_r − x e_ψ, so its hub
+    /// moment arms are (r sin ψ − x cos ψ, r cos ψ + x sin ψ), and the radial force at the
+    /// offset adds −x f_radial to the torque.
+    #[inline]
+    pub fn add_offset(
+        &mut self,
+        l: &SectionLoad,
+        f_radial: f64,
+        x: f64,
+        r: f64,
+        dr: f64,
+        (c, s): (f64, f64),
+    ) {
+        self.thrust += l.f_normal * dr;
+        self.torque += (l.f_inplane * r - x * f_radial) * dr;
+        self.hub_roll += l.f_normal * (r * s - x * c) * dr;
+        self.hub_pitch -= l.f_normal * (r * c + x * s) * dr;
+    }
+
     #[inline]
     pub fn add(&mut self, l: &SectionLoad, r: f64, dr: f64, (c, s): (f64, f64)) {
         self.thrust += l.f_normal * dr;

@@ -20,6 +20,10 @@ pub struct Rotor {
     pub(super) grids: Vec<GridTable>,
     /// Per section q·K + j, the semichord b = c_j/2 (m) the stall layer's distance steps use.
     pub(super) semichord: Vec<f64>,
+    /// Any segment swept or offset (else the kernel skips the swept-section passes), and per
+    /// segment (cos Λ, sin Λ) of the geometric sweep.
+    pub(super) swept: bool,
+    pub(super) sweep_cs: Vec<(f64, f64)>,
     pub layout: StateLayout,
     /// Peters–He: φ_i(r̄_k) per segment k and state i (row-major K × n), and each state's
     /// harmonic m and whether it is a sine state.
@@ -46,7 +50,10 @@ impl Rotor {
     /// The rotor of `params` with the airfoil tables its segments name (`tables[i]` is the
     /// blade definition's airfoil i; one table without a blade definition). Errors: the blade
     /// definition's geometry does not build, or a segment names a table not given.
-    pub fn with_tables(mut params: RotorParams, tables: Vec<AirfoilTable>) -> Result<Rotor, String> {
+    pub fn with_tables(
+        mut params: RotorParams,
+        tables: Vec<AirfoilTable>,
+    ) -> Result<Rotor, String> {
         // The stall parameters' provenance record is documentation, not model input (and would
         // make every parameter comparison of the evaluation cache compare JSON).
         if let Some(s) = &mut params.stall {
@@ -67,7 +74,11 @@ impl Rotor {
         let Some(first) = tables.first().cloned() else {
             return Err("no airfoil table".into());
         };
-        if let Some(&k) = segments.airfoil.iter().find(|&&k| k as usize >= tables.len()) {
+        if let Some(&k) = segments
+            .airfoil
+            .iter()
+            .find(|&&k| k as usize >= tables.len())
+        {
             return Err(format!(
                 "a segment names airfoil table {} of {} given",
                 k + 1,
@@ -78,7 +89,15 @@ impl Rotor {
         let semichord = (0..nq)
             .flat_map(|_| segments.chord.iter().map(|c| 0.5 * c))
             .collect();
+        let swept = segments
+            .sweep
+            .iter()
+            .chain(&segments.sweep_offset)
+            .any(|&x| x != 0.0);
+        let sweep_cs = segments.sweep.iter().map(|l| (l.cos(), l.sin())).collect();
         Ok(Rotor {
+            swept,
+            sweep_cs,
             grids: tables.iter().map(GridTable::new).collect(),
             airfoil: first,
             airfoils: tables,

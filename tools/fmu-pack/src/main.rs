@@ -7,10 +7,10 @@
 //! Same inputs give a byte-identical FMU: entries are sorted, timestamps and permissions fixed,
 //! and generationDateAndTime comes from SOURCE_DATE_EPOCH or the version's fixed date.
 
+use rotor_airloads::fmi2::model::{load_blade, resolve_resource};
 use rotor_airloads::fmi2::model_description::{
     documentation_html, model_description_xml, GENERATION_DATE, MODEL_IDENTIFIER,
 };
-use rotor_airloads::fmi2::model::{load_blade, resolve_resource};
 use rotor_airloads::fmi2::variables::Config;
 use rotor_airloads::rotor::BladeDefinition;
 use std::collections::BTreeMap;
@@ -323,7 +323,8 @@ fn resources_with_blade(
         res.insert(zip_path(&f), data);
     }
     let Some(blade) = blade else { return Ok(None) };
-    let text = std::fs::read_to_string(blade).map_err(|e| format!("--blade {}: {e}", blade.display()))?;
+    let text =
+        std::fs::read_to_string(blade).map_err(|e| format!("--blade {}: {e}", blade.display()))?;
     let name = blade
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -334,7 +335,11 @@ fn resources_with_blade(
         // The names must be paths inside resources/ (as the FMU will resolve them).
         resolve_resource(Some(Path::new(".")), "a table of the blade file", t)?;
         let here = beside.join(t);
-        let from = if here.is_file() { here } else { shipped.join(t) };
+        let from = if here.is_file() {
+            here
+        } else {
+            shipped.join(t)
+        };
         let data = std::fs::read(&from).map_err(|_| {
             format!(
                 "{name}: table '{t}' found neither beside the blade file ({}) nor in {}",
@@ -366,12 +371,17 @@ fn pack(args: &Args) -> Result<PathBuf, String> {
     let date = generation_date();
     let mut resources = BTreeMap::new();
     let mut config = args.config;
-    if let Some(inside) = resources_with_blade(&root, config, args.blade.as_deref(), &mut resources)? {
+    if let Some(inside) =
+        resources_with_blade(&root, config, args.blade.as_deref(), &mut resources)?
+    {
         // A 'static string for the configuration (one per run of the tool).
         config.blade_file = Box::leak(inside.into_boxed_str());
         eprintln!("fmu-pack: blade_file starts as '{}'", config.blade_file);
     }
-    let args = &Args { config, ..args.clone() };
+    let args = &Args {
+        config,
+        ..args.clone()
+    };
     let xml = model_description_xml(args.config, &date);
     if args.xml_only {
         let p = root.join("modelDescription/modelDescription.xml");
