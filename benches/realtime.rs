@@ -1,7 +1,9 @@
 //! Real-time benchmark through the FMU C API (the packaged .fmu loaded by the `fmi` crate's
 //! importer): microseconds per internal step and per rotor revolution, and the real-time factor
 //! (simulated seconds per wall second), for the default NASA model rotor and a UH-60A-size rotor
-//! (R = 8.18 m, c = 0.527 m, 4 blades, Ω = 27 rad/s, −16° twist, μ = 0.23), at 4 × 10 and 4 × 20
+//! (R = 8.18 m, c = 0.527 m, 4 blades, Ω = 27 rad/s, −16° twist, μ = 0.23) and the example
+//! UH-60A-like blade file (resources/blades/uh60a_like.csv: two airfoil tables, nonlinear twist,
+//! swept tip; the same flight condition), at 4 × 10 and 4 × 20
 //! segments, with the FMU defaults (Peters–He 15 states, full stall model with the secondary
 //! pulse, radial coupling), at the default 4° and at a 2° maximum azimuth step. Each
 //! communication step (rev/90) is a co-simulation step as an importer makes it: fmi2DoStep, then
@@ -50,6 +52,8 @@ fn fmu(segments: usize) -> PathBuf {
 struct Case {
     name: &'static str,
     reals: Vec<(&'static str, f64)>,
+    /// String parameters (a blade file).
+    strings: Vec<(&'static str, &'static str)>,
     omega: f64,
 }
 
@@ -81,6 +85,15 @@ fn run(
     }
     inst.set_real(&[vr("max_azimuth_step")], &[max_step])
         .unwrap();
+    for (n, v) in &case.strings {
+        // A baseline FMU from before blade files has no such parameter: the row is then the
+        // current FMU's only.
+        if md.model_variable_by_name(n).is_err() {
+            return (f64::NAN, f64::NAN, 1);
+        }
+        inst.set_string(&[vr(n)], &[std::ffi::CString::new(*v).unwrap()])
+            .unwrap();
+    }
     inst.exit_initialization_mode().unwrap();
     let mut outs: Vec<u32> = ["thrust", "hub_roll_moment", "hub_pitch_moment"]
         .iter()
@@ -162,6 +175,7 @@ fn main() {
                 ("cyclic_cos", 1.52f64.to_radians()),
                 ("cyclic_sin", (-4.13f64).to_radians()),
             ],
+            strings: vec![],
             omega: 221.27,
         },
         Case {
@@ -176,6 +190,20 @@ fn main() {
                 ("collective", 9f64.to_radians()),
                 ("cyclic_sin", (-6f64).to_radians()),
             ],
+            strings: vec![],
+            omega: 27.0,
+        },
+        Case {
+            name: "UH-60A-like blade file (two tables, swept tip)",
+            reals: vec![
+                ("radius", 8.18),
+                ("Omega", 27.0),
+                ("V_inf", 0.23 * 27.0 * 8.18),
+                ("shaft_angle", (-5f64).to_radians()),
+                ("collective", 9f64.to_radians()),
+                ("cyclic_sin", (-6f64).to_radians()),
+            ],
+            strings: vec![("blade_file", "blades/uh60a_like.csv")],
             omega: 27.0,
         },
     ];

@@ -440,9 +440,9 @@ impl SectionQty {
                 "Section force per span in the disk plane, positive opposing the blade motion"
             }
             SectionQty::MPitch => {
-                "Section pitching moment per span about the quarter chord, nose-up positive"
+                "Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade)"
             }
-            SectionQty::Sweep => "Section sweep (yaw) angle atan2(U_R, |U_T|)",
+            SectionQty::Sweep => "Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j]",
             SectionQty::Mach => "Section Mach number",
         }
     }

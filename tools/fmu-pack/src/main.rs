@@ -313,7 +313,6 @@ fn zip_path(p: &Path) -> String {
 /// inside resources/ (the start value of blade_file).
 fn resources_with_blade(
     root: &Path,
-    config: Config,
     blade: Option<&Path>,
     res: &mut BTreeMap<String, Vec<u8>>,
 ) -> Result<Option<String>, String> {
@@ -371,9 +370,7 @@ fn pack(args: &Args) -> Result<PathBuf, String> {
     let date = generation_date();
     let mut resources = BTreeMap::new();
     let mut config = args.config;
-    if let Some(inside) =
-        resources_with_blade(&root, config, args.blade.as_deref(), &mut resources)?
-    {
+    if let Some(inside) = resources_with_blade(&root, args.blade.as_deref(), &mut resources)? {
         // A 'static string for the configuration (one per run of the tool).
         config.blade_file = Box::leak(inside.into_boxed_str());
         eprintln!("fmu-pack: blade_file starts as '{}'", config.blade_file);

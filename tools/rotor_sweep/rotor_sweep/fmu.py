@@ -175,8 +175,14 @@ class RotorFMU:
 
     def reference(self) -> dict:
         """Normalisation of the current condition: rho, R, Omega, tip speed, disk area, solidity
-        sigma = Q c / (pi R), advance ratio mu = V cos(alpha_s)/(Omega R)."""
+        sigma = Q c / (pi R), advance ratio mu = V cos(alpha_s)/(Omega R). With a blade file, c
+        is its thrust-weighted chord sum(c_j r_j^2 dr_j) / sum(r_j^2 dr_j) over the segments
+        (the chord itself for a rectangular blade)."""
         rho, R, om, c = (self.get(n) for n in ("rho", "radius", "Omega", "chord"))
+        if "blade_file" in self.vars and self.get("blade_file"):
+            k = range(1, self.n_segments + 1)
+            cj, rj, dj = (np.array([self.get(f"{q}[{j}]") for j in k]) for q in ("chord", "r", "dr"))
+            c = float(np.sum(cj * rj ** 2 * dj) / np.sum(rj ** 2 * dj))
         v, a_s = self.get("V_inf"), self.get("shaft_angle")
         tip = om * R
         area = math.pi * R * R
