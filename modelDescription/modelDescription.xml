@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{f6392048-e0be-8fc6-c0ad-0020fa3eb418}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{f6b6a3e7-e171-9942-8d79-ff17afcffc33}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1205,244 +1205,244 @@
     <ScalarVariable name="f_inplane[4,10]" valueReference="383" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,1]" valueReference="384" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,1]" valueReference="384" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,2]" valueReference="385" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,2]" valueReference="385" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,3]" valueReference="386" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,3]" valueReference="386" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,4]" valueReference="387" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,4]" valueReference="387" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,5]" valueReference="388" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,5]" valueReference="388" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,6]" valueReference="389" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,6]" valueReference="389" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,7]" valueReference="390" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,7]" valueReference="390" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,8]" valueReference="391" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,8]" valueReference="391" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,9]" valueReference="392" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,9]" valueReference="392" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,10]" valueReference="393" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,10]" valueReference="393" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,1]" valueReference="394" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,1]" valueReference="394" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,2]" valueReference="395" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,2]" valueReference="395" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,3]" valueReference="396" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,3]" valueReference="396" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,4]" valueReference="397" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,4]" valueReference="397" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,5]" valueReference="398" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,5]" valueReference="398" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,6]" valueReference="399" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,6]" valueReference="399" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,7]" valueReference="400" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,7]" valueReference="400" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,8]" valueReference="401" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,8]" valueReference="401" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,9]" valueReference="402" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,9]" valueReference="402" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,10]" valueReference="403" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,10]" valueReference="403" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,1]" valueReference="404" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,1]" valueReference="404" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,2]" valueReference="405" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,2]" valueReference="405" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,3]" valueReference="406" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,3]" valueReference="406" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,4]" valueReference="407" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,4]" valueReference="407" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,5]" valueReference="408" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,5]" valueReference="408" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,6]" valueReference="409" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,6]" valueReference="409" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,7]" valueReference="410" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,7]" valueReference="410" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,8]" valueReference="411" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,8]" valueReference="411" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,9]" valueReference="412" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,9]" valueReference="412" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,10]" valueReference="413" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,10]" valueReference="413" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,1]" valueReference="414" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,1]" valueReference="414" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,2]" valueReference="415" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,2]" valueReference="415" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,3]" valueReference="416" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,3]" valueReference="416" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,4]" valueReference="417" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,4]" valueReference="417" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,5]" valueReference="418" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,5]" valueReference="418" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,6]" valueReference="419" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,6]" valueReference="419" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,7]" valueReference="420" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,7]" valueReference="420" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,8]" valueReference="421" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,8]" valueReference="421" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,9]" valueReference="422" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,9]" valueReference="422" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,10]" valueReference="423" description="Section pitching moment per span about the quarter chord, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,10]" valueReference="423" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,1]" valueReference="424" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,1]" valueReference="424" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,2]" valueReference="425" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,2]" valueReference="425" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,3]" valueReference="426" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,3]" valueReference="426" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,4]" valueReference="427" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,4]" valueReference="427" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,5]" valueReference="428" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,5]" valueReference="428" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,6]" valueReference="429" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,6]" valueReference="429" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,7]" valueReference="430" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,7]" valueReference="430" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,8]" valueReference="431" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,8]" valueReference="431" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,9]" valueReference="432" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,9]" valueReference="432" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,10]" valueReference="433" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,10]" valueReference="433" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,1]" valueReference="434" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,1]" valueReference="434" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,2]" valueReference="435" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,2]" valueReference="435" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,3]" valueReference="436" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,3]" valueReference="436" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,4]" valueReference="437" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,4]" valueReference="437" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,5]" valueReference="438" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,5]" valueReference="438" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,6]" valueReference="439" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,6]" valueReference="439" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,7]" valueReference="440" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,7]" valueReference="440" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,8]" valueReference="441" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,8]" valueReference="441" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,9]" valueReference="442" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,9]" valueReference="442" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,10]" valueReference="443" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,10]" valueReference="443" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,1]" valueReference="444" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,1]" valueReference="444" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,2]" valueReference="445" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,2]" valueReference="445" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,3]" valueReference="446" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,3]" valueReference="446" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,4]" valueReference="447" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,4]" valueReference="447" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,5]" valueReference="448" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,5]" valueReference="448" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,6]" valueReference="449" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,6]" valueReference="449" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,7]" valueReference="450" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,7]" valueReference="450" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,8]" valueReference="451" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,8]" valueReference="451" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,9]" valueReference="452" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,9]" valueReference="452" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,10]" valueReference="453" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,10]" valueReference="453" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,1]" valueReference="454" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,1]" valueReference="454" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,2]" valueReference="455" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,2]" valueReference="455" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,3]" valueReference="456" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,3]" valueReference="456" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,4]" valueReference="457" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,4]" valueReference="457" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,5]" valueReference="458" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,5]" valueReference="458" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,6]" valueReference="459" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,6]" valueReference="459" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,7]" valueReference="460" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,7]" valueReference="460" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,8]" valueReference="461" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,8]" valueReference="461" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,9]" valueReference="462" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,9]" valueReference="462" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,10]" valueReference="463" description="Section sweep (yaw) angle atan2(U_R, |U_T|), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,10]" valueReference="463" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="mach[1,1]" valueReference="464" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">

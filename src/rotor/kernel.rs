@@ -23,6 +23,7 @@ use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
 use super::stall_layer;
+use super::unsteady_terms::{low_speed_blend, unsteady_increments};
 use super::state::{SectionOutputs, StallView};
 use crate::airfoil::{wrap_angle, Coeffs};
 use crate::rotor::inflow::InflowModel;
@@ -30,16 +31,6 @@ use crate::section;
 use crate::section::stall::{N_LEV, N_STALL};
 use multiversion::multiversion;
 use std::f64::consts::PI;
-
-/// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
-/// section reduced frequency k = Ω b / U. Near the reverse-flow boundary U → 0 and the pitch-rate
-/// term b θ̇ / U would grow without bound, so the terms fade out (C¹ smoothstep) between
-/// k = 0.5 and k = 0.25, i.e. U from 2Ωb to 4Ωb; below it the section is quasi-steady.
-#[inline]
-pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
-    let x = ((speed - 2.0 * omega_b) / (2.0 * omega_b)).clamp(0.0, 1.0);
-    x * x * (3.0 - 2.0 * x)
-}
 
 /// The instruction set the kernel runs with on this CPU, for benchmarks and logs: asked of the
 /// same `multiversion` dispatch, with the same targets, as the kernel's (not detected again).
@@ -357,25 +348,8 @@ impl Rotor {
             l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
             l.mach[j] = k.mach;
         }
-        // A swept section (independence principle, airloads-2d.md §6, src/section/sweep.rs):
-        // the in-plane flow (U_T, U_R) rotated by the geometric sweep Λ into the section's
-        // normal plane, U_T' = U_T cos Λ − U_R sin Λ and U_R' = U_R cos Λ + U_T sin Λ, so that
-        // the yaw angle atan2(U_R', U_T') is the flow's plus Λ; the section's speed, φ and α
-        // are those of the normal plane (the Mach number stays that of the whole flow).
         if SWEPT {
-            let cs = &self.sweep_cs[run];
-            for j in 0..m {
-                let (c, s) = cs[j];
-                let (ut, ur, up) = (l.ut[j], l.ur[j], l.up[j]);
-                let ut_n = ut * c - ur * s;
-                let speed = (ut_n * ut_n + up * up).sqrt();
-                l.ut[j] = ut_n;
-                l.ur[j] = ur * c + ut * s;
-                l.speed[j] = speed;
-                l.phi[j] = fast_math::atan2_lane(up, ut_n);
-                l.phi_exact[j] = fast_math::atan2_lane_exact(up, ut_n);
-                l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
-            }
+            self.swept_flow_lanes(run, l);
         }
         // The rare lanes: φ where the lane form does not hold, and α wrapped into [−π, π].
         for j in 0..m {
@@ -594,54 +568,8 @@ impl Rotor {
             l.f_inplane[j] = load.f_inplane;
             l.m_pitch[j] = load.m_pitch;
         }
-        // A swept section's in-plane force lies in its normal plane: its tangential component
-        // f cos Λ opposes the blade's motion and f sin Λ points inboard; the pitching moment is
-        // taken about the pitch axis, the lift acting x aft of it (m_pitch − x f_normal). The
-        // chord is the streamwise one and the loads are per unit radius, so the normal-plane
-        // chord c cos Λ and the swept length dr/cos Λ cancel.
         if self.swept {
-            let cs = &self.sweep_cs[j0..j0 + m];
-            let x = &self.segments.sweep_offset[j0..j0 + m];
-            for j in 0..m {
-                let (c, s) = cs[j];
-                let f = l.f_inplane[j];
-                l.f_inplane[j] = f * c;
-                l.f_radial[j] = -f * s;
-                l.m_pitch[j] -= x[j] * l.f_normal[j];
-            }
+            self.swept_load_lanes(j0, m, l);
         }
     }
-}
-
-/// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
-/// (section::rotor_unsteady_increments): pitch rate and apparent mass, with the rates of the held
-/// inputs — U̇_T = Ω V_x cos ψ, θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ). The segment has no shed-wake
-/// states of its own: the rotor inflow model carries the wake (rotor-inflow.md §4.1,
-/// `shed_wake = rotor`). Reverse flow (U_T ≤ 0) stays quasi-steady (the caller's blend is 0).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn unsteady_increments(
-    semichord: f64,
-    speed: f64,
-    inv_speed: f64,
-    ut: f64,
-    up: f64,
-    alpha: f64,
-    theta_dot: f64,
-    ut_dot: f64,
-    theta_ddot: f64,
-    f_l: f64,
-) -> (f64, f64) {
-    // U̇ = U_T U̇_T / U and φ̇ = −U_P U̇_T / U² (U̇_P = 0 with the inputs held), by 1/U.
-    let speed_rate = ut * ut_dot * inv_speed;
-    let phi_dot = -up * ut_dot * (inv_speed * inv_speed);
-    let p = section::AttachedParams {
-        pivot_a: -0.5,
-        f_l,
-        alpha0: 0.0,
-        cm0: 0.0,
-    };
-    section::rotor_unsteady_increments(
-        &p, semichord, speed, inv_speed, speed_rate, alpha, theta_dot, theta_ddot, phi_dot,
-    )
 }

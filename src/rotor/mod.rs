@@ -20,7 +20,8 @@
 //! (induced velocity, inflow forcing, the inflow part of the right-hand side); `stall_layer` (the stall layer at one section as lanes of the
 //! kernel, the filters over a step, the vortex convection); `kernel` (all sections at one
 //! instant, a structure of arrays compiled per instruction set); `initial` (the initial state);
-//! `stepping` (the integrator, the outputs, the right-hand side per instruction set). The
+//! `unsteady_terms` (the attached-flow unsteady terms per lane); `swept` (the kernel's
+//! swept-section passes); `stepping` (the integrator, the outputs, the right-hand side per instruction set). The
 //! section model (`crate::section`) knows nothing of the rotor.
 
 pub mod blade;
@@ -41,11 +42,14 @@ mod stall_layer;
 mod stall_passes;
 mod state;
 mod stepping;
+mod swept;
+mod unsteady_terms;
 mod workspace;
 
 pub use blade::{BladeDefinition, BladeStation, SegmentSpacing};
 pub use geometry::{GeometryParams, Segments};
-pub use kernel::{kernel_instruction_set, low_speed_blend};
+pub use kernel::kernel_instruction_set;
+pub use unsteady_terms::low_speed_blend;
 pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 pub use model::Rotor;
