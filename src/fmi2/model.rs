@@ -790,6 +790,7 @@ impl FmuParams {
                 _ => crate::rotor::RadialCoupling::Convect,
             },
             stall: None,
+            stall_sets: Vec::new(),
             blade: None,
         }
     }
@@ -989,19 +990,25 @@ impl Model {
             let f = &self.params.blade_file;
             let lb = load_blade(resources, f, Some(&self.params))?;
             let stall = if self.params.dynamic_stall {
-                // The stall layer takes one set for the whole blade: stations may name
-                // different files only if they hold the same parameters.
+                // Per-station sets must agree on the layer's structure (which states a section
+                // has): name the two files that do not.
+                let s0 = &lb.stall_sets[0];
                 if let Some((k, _)) = lb
                     .stall_sets
                     .iter()
                     .enumerate()
-                    .find(|(_, s)| **s != lb.stall_sets[0])
+                    .find(|(_, s)| s.lev != s0.lev || s.secondary_stall != s0.secondary_stall)
                 {
                     return Err(format!(
-                        "{f}: column 'stall_params': '{}' and '{}' hold different stall parameters; the stall layer takes one set for the whole blade",
+                        "{f}: column 'stall_params': '{}' and '{}' differ in lev or secondary_stall; the stations' stall sets must agree on them",
                         lb.blade.stall_sets[0], lb.blade.stall_sets[k]
                     ));
                 }
+                rp.stall_sets = lb
+                    .stall_sets
+                    .iter()
+                    .map(|s| self.switched(s.clone()))
+                    .collect();
                 lb.stall_sets.first().cloned()
             } else {
                 None
@@ -1016,15 +1023,8 @@ impl Model {
             rp.blade = Some(lb.blade);
             (lb.airfoils, stall)
         };
-        if let Some(mut stall) = stall {
-            stall.provenance = None;
-            // The FMU switches override the file's.
-            stall.lift_stall &= self.params.lift_stall;
-            stall.moment_stall &= self.params.moment_stall;
-            stall.secondary_stall &= self.params.secondary_stall;
-            stall.hysteresis &= self.params.static_hysteresis;
-            stall.sweep_hooks &= self.params.sweep_stall_hooks;
-            rp.stall = Some(stall);
+        if let Some(stall) = stall {
+            rp.stall = Some(self.switched(stall));
         }
         let rotor = Rotor::with_tables(rp, tables)?;
         // Every step vouches for its start state where it can (`record_in_cache`): the cache
@@ -1037,6 +1037,17 @@ impl Model {
         self.built_from = Some(self.params.clone());
         self.outputs_valid = false;
         Ok(())
+    }
+
+    /// A stall set with the FMU's switches applied (they override the file's), no provenance.
+    fn switched(&self, mut stall: StallParams) -> StallParams {
+        stall.provenance = None;
+        stall.lift_stall &= self.params.lift_stall;
+        stall.moment_stall &= self.params.moment_stall;
+        stall.secondary_stall &= self.params.secondary_stall;
+        stall.hysteresis &= self.params.static_hysteresis;
+        stall.sweep_hooks &= self.params.sweep_stall_hooks;
+        stall
     }
 
     /// Copies the tunable parameters into the built rotor.

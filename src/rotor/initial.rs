@@ -215,7 +215,8 @@ impl Rotor {
                 // No vortex over any chord at the start.
                 st.lev = vec![0.0; n * N_LEV];
                 for i in 0..n {
-                    p.lev_rest(&mut st.lev[i * N_LEV..(i + 1) * N_LEV]);
+                    self.stall_at(i, p)
+                        .lev_rest(&mut st.lev[i * N_LEV..(i + 1) * N_LEV]);
                 }
             }
             eval_sections(
@@ -236,7 +237,7 @@ impl Rotor {
                 ev.last_alpha = s.alpha_eff;
                 ev.reverse = !s.stall_active;
                 if s.stall_active {
-                    p.quasi_static_state(
+                    self.stall_at(i, p).quasi_static_state(
                         s.deficiency,
                         1.0,
                         &mut st.stall[i * N_STALL..(i + 1) * N_STALL],

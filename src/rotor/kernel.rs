@@ -22,9 +22,8 @@ use super::lanes::{Lanes, LANES};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
-use super::stall_layer;
-use super::unsteady_terms::{low_speed_blend, unsteady_increments};
 use super::state::{SectionOutputs, StallView};
+use super::unsteady_terms::{low_speed_blend, unsteady_increments};
 use crate::airfoil::{wrap_angle, Coeffs};
 use crate::rotor::inflow::InflowModel;
 use crate::section;
@@ -230,9 +229,9 @@ impl Rotor {
         }
         self.blend_lanes(inp, st, j0, m, lanes);
         self.table_slot_lanes(st, j0, q * nk + j0, m, lanes);
-        self.angle_lanes(frame, j0, m, lanes);
+        self.angle_lanes(frame, q * nk + j0, j0, m, lanes);
         self.lookup_lanes(j0, q * nk + j0, m, lanes);
-        self.coefficient_lanes(st, j0, m, lanes);
+        self.coefficient_lanes(st, q * nk + j0, j0, m, lanes);
         // The totals in segment order (the sum's rounding as before).
         for j in 0..m {
             let k = j0 + j;
@@ -421,6 +420,7 @@ impl Rotor {
             if !l.stall[j] {
                 continue;
             }
+            let p = self.stall_at(first + j, p);
             let ev = &events[j];
             let x = &stall[j * N_STALL..(j + 1) * N_STALL];
             l.reverse[j] = ev.reverse;
@@ -439,7 +439,7 @@ impl Rotor {
     /// The attached-flow unsteady increments and the stall layer's angles (the look-up angle of
     /// the table per lane).
     #[inline(always)]
-    fn angle_lanes(&self, f: &BladeFrame, j0: usize, m: usize, l: &mut Lanes) {
+    fn angle_lanes(&self, f: &BladeFrame, first: usize, j0: usize, m: usize, l: &mut Lanes) {
         let chord = &self.segments.chord[j0..j0 + m];
         if self.params.unsteady_sections {
             for j in 0..m {
@@ -469,25 +469,17 @@ impl Rotor {
             return;
         };
         let sweep = self.params.radial_coupling != RadialCoupling::Off;
-        for j in 0..m {
-            let a = stall_layer::stall_angles(
-                p,
-                sweep,
-                l.alpha[j],
-                l.theta_dot[j],
-                l.inv_speed[j],
-                l.ut[j],
-                l.ur[j],
-                l.blend[j] * (0.5 * chord[j]),
-                l.hysteresis[j],
-                l.alpha0[j],
-                l.alpha_stall[j],
-            );
-            l.table_angle[j] = if l.stall[j] { a.table } else { l.alpha[j] };
-            l.a_eff[j] = a.a_eff;
-            l.look[j] = a.look;
-            l.alpha_ss[j] = a.alpha_ss;
-            l.slow_down[j] = a.slow_down;
+        if self.section_stall.is_empty() {
+            for j in 0..m {
+                self.stall_angle_lane(p, sweep, 0.5 * chord[j], j, l);
+            }
+        } else {
+            // Per-station stall sets: each lane's own (one index per lane).
+            let sets = &self.section_stall[first..first + m];
+            for j in 0..m {
+                let p = &self.params.stall_sets[sets[j] as usize];
+                self.stall_angle_lane(p, sweep, 0.5 * chord[j], j, l);
+            }
         }
     }
 
@@ -515,7 +507,7 @@ impl Rotor {
     /// The coefficients (quasi-static table + unsteady terms, or the stall layer's) and the
     /// section loads.
     #[inline(always)]
-    fn coefficient_lanes(&self, st: StallView, j0: usize, m: usize, l: &mut Lanes) {
+    fn coefficient_lanes(&self, st: StallView, first: usize, j0: usize, m: usize, l: &mut Lanes) {
         for j in 0..m {
             l.cl[j] = l.table_cl[j] + l.d_cl[j];
             l.cd[j] = l.table_cd[j];
@@ -523,30 +515,16 @@ impl Rotor {
         }
         if let Some(p) = &self.params.stall {
             let with_vortex = !st.vortex.is_empty();
-            for j in 0..m {
-                let (c, def) = stall_layer::stall_coefficients(
-                    p,
-                    l.f_l[j],
-                    l.alpha[j],
-                    l.alpha0[j],
-                    l.cm0[j],
-                    l.look[j],
-                    Coeffs {
-                        cl: l.table_cl[j],
-                        cd: l.table_cd[j],
-                        cm: l.table_cm[j],
-                    },
-                    (l.d_cl[j], l.d_cm[j]),
-                    [l.held_l[j], l.held_m[j], l.held_s[j]],
-                    l.reverse[j],
-                    with_vortex.then_some(l.vortex[j]),
-                    (l.lev_l[j], l.lev_m[j]),
-                );
-                let on = l.stall[j];
-                l.def_l[j] = def.lift;
-                l.def_m[j] = def.moment;
-                l.cl[j] = if on { c.cl } else { l.cl[j] };
-                l.cm[j] = if on { c.cm } else { l.cm[j] };
+            if self.section_stall.is_empty() {
+                for j in 0..m {
+                    Self::stall_coefficient_lane(p, with_vortex, j, l);
+                }
+            } else {
+                let sets = &self.section_stall[first..first + m];
+                for j in 0..m {
+                    let p = &self.params.stall_sets[sets[j] as usize];
+                    Self::stall_coefficient_lane(p, with_vortex, j, l);
+                }
             }
         }
         let rho = self.params.rho;

@@ -15,7 +15,7 @@
 //! record, evaluation results, outputs); `model` (the [`Rotor`] value and its precomputed
 //! tables); `lanes` (the section kernel's columns); `lane_math` (exp and sin/cos for vectorised
 //! loops); `stall_batch` (the filter transitions of a step as one vectorised batch);
-//! `stall_passes` (the stall advance's other column passes: the transition requests, the vortex
+//! `stall_sets` (per-station stall sets); `stall_passes` (the stall advance's other column passes: the transition requests, the vortex
 //! convection's rates and update); `workspace` (scratch and the evaluation cache); `forcing`
 //! (induced velocity, inflow forcing, the inflow part of the right-hand side); `stall_layer` (the stall layer at one section as lanes of the
 //! kernel, the filters over a step, the vortex convection); `kernel` (all sections at one
@@ -40,6 +40,7 @@ mod params;
 mod stall_batch;
 mod stall_layer;
 mod stall_passes;
+mod stall_sets;
 mod state;
 mod stepping;
 mod swept;
@@ -49,7 +50,6 @@ mod workspace;
 pub use blade::{BladeDefinition, BladeStation, SegmentSpacing};
 pub use geometry::{GeometryParams, Segments};
 pub use kernel::kernel_instruction_set;
-pub use unsteady_terms::low_speed_blend;
 pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
 pub use model::Rotor;
@@ -57,6 +57,7 @@ pub use params::{ElasticInputs, FlapParams, RadialCoupling, RotorParams, StateLa
 pub use state::{
     all_finite, History, RotorOutputs, RotorState, SectionOutputs, SectionResult, StepError,
 };
+pub use unsteady_terms::low_speed_blend;
 pub use workspace::{InflowScratch, Workspace};
 
 #[cfg(test)]

@@ -20,6 +20,11 @@ pub struct Rotor {
     pub(super) grids: Vec<GridTable>,
     /// Per section q·K + j, the semichord b = c_j/2 (m) the stall layer's distance steps use.
     pub(super) semichord: Vec<f64>,
+    /// Per section, the index of its stall set in `params.stall_sets` where the blade has
+    /// sets that differ; empty = `params.stall` everywhere.
+    pub(super) section_stall: Vec<u32>,
+    /// Per section, ω_s of its stall set (the vortex convection's decay); empty without stall.
+    pub(super) pulse_omega: Vec<f64>,
     /// Any segment swept or offset (else the kernel skips the swept-section passes), and per
     /// segment (cos Λ, sin Λ) of the geometric sweep.
     pub(super) swept: bool,
@@ -59,6 +64,29 @@ impl Rotor {
         if let Some(s) = &mut params.stall {
             s.provenance = None;
         }
+        for s in &mut params.stall_sets {
+            s.provenance = None;
+        }
+        if let (Some(p), false) = (&params.stall, params.stall_sets.is_empty()) {
+            if let Some(s) = params
+                .stall_sets
+                .iter()
+                .find(|s| s.lev != p.lev || s.secondary_stall != p.secondary_stall)
+            {
+                return Err(format!(
+                    "the stall sets of a blade must agree on lev ({} vs {}) and secondary_stall ({} vs {}): they decide which stall states a section has",
+                    p.lev, s.lev, p.secondary_stall, s.secondary_stall
+                ));
+            }
+        }
+        // Sets that are all the same are one set.
+        if params
+            .stall_sets
+            .iter()
+            .all(|s| Some(s) == params.stall.as_ref())
+        {
+            params.stall_sets.clear();
+        }
         let layout = StateLayout::with_flap(
             params.inflow.n_states(),
             if params.flap.is_some() {
@@ -89,6 +117,31 @@ impl Rotor {
         let semichord = (0..nq)
             .flat_map(|_| segments.chord.iter().map(|c| 0.5 * c))
             .collect();
+        let section_stall: Vec<u32> = if params.stall.is_some() && !params.stall_sets.is_empty() {
+            (0..nq)
+                .flat_map(|_| segments.stall_set.iter().copied())
+                .collect()
+        } else {
+            Vec::new()
+        };
+        if let Some(&k) = section_stall
+            .iter()
+            .find(|&&k| k as usize >= params.stall_sets.len())
+        {
+            return Err(format!(
+                "a segment names stall set {} of {} given",
+                k + 1,
+                params.stall_sets.len()
+            ));
+        }
+        let pulse_omega = match &params.stall {
+            Some(p) if section_stall.is_empty() => vec![p.pulse_omega; nq * segments.r.len()],
+            Some(_) => section_stall
+                .iter()
+                .map(|&k| params.stall_sets[k as usize].pulse_omega)
+                .collect(),
+            None => Vec::new(),
+        };
         let swept = segments
             .sweep
             .iter()
@@ -96,6 +149,8 @@ impl Rotor {
             .any(|&x| x != 0.0);
         let sweep_cs = segments.sweep.iter().map(|l| (l.cos(), l.sin())).collect();
         Ok(Rotor {
+            section_stall,
+            pulse_omega,
             swept,
             sweep_cs,
             grids: tables.iter().map(GridTable::new).collect(),

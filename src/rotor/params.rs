@@ -40,6 +40,11 @@ pub struct RotorParams {
     /// The dynamic stall layer of every segment (airloads-2d.md §5–6); None = quasi-static stall
     /// (the static table).
     pub stall: Option<StallParams>,
+    /// Per-station stall sets of a blade definition whose stations name sets with different
+    /// parameters (indexed by `Segments::stall_set`; each with the structure of `stall`: the same
+    /// `lev` and `secondary_stall`); empty = `stall` at every segment.
+    #[serde(default)]
+    pub stall_sets: Vec<StallParams>,
     /// A blade definition (stations with chord, twist, offsets and tables); None = the
     /// rectangular blade of `geometry` (constant chord, linear twist, one table).
     #[serde(default)]
@@ -60,6 +65,7 @@ impl RotorParams {
             flap: None,
             radial_coupling: RadialCoupling::default(),
             stall: None,
+            stall_sets: Vec::new(),
             blade: None,
         }
     }

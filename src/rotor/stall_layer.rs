@@ -84,7 +84,7 @@ fn advance_stall_body(
     dst.events.resize(src.events.len(), StallEvents::default());
     dst.vortex.resize(src.vortex.len(), 0.0);
     dst.lev.resize(src.lev.len(), 0.0);
-    let Some(p) = &rotor.params.stall else {
+    let Some(p0) = &rotor.params.stall else {
         // No stall layer: the arrays carry over (empty but for a state built by hand).
         dst.stall.copy_from_slice(&src.stall);
         dst.events.copy_from_slice(&src.events);
@@ -129,33 +129,33 @@ fn advance_stall_body(
     {
         (*l, *r) = (ev.last_alpha, ev.reverse);
     }
-    stall_passes::primary_requests(
-        p,
-        &rotor.semichord[..n],
-        dt,
-        ratio,
-        &stall_passes::RequestInputs {
-            def_l,
-            def_m,
-            speed,
-            alpha_eff: alpha_eff_col,
-            last_alpha,
-            slow_down: slow_down_col,
-            active,
-            reverse,
-        },
-        &mut stall_passes::RequestOutputs {
-            prev: &mut h.deficiency[..n],
-            mid: mid_col,
-            rate: rate_col,
-            r: r_col,
-            a: a_col,
-            h: h_col,
-            moves,
-            offset_l: &mut batch.offset_l[..n],
-            offset_m: &mut batch.offset_m[..n],
-        },
-    );
+    let inputs = stall_passes::RequestInputs {
+        def_l,
+        def_m,
+        speed,
+        alpha_eff: alpha_eff_col,
+        last_alpha,
+        slow_down: slow_down_col,
+        active,
+        reverse,
+    };
+    let mut outputs = stall_passes::RequestOutputs {
+        prev: &mut h.deficiency[..n],
+        mid: mid_col,
+        rate: rate_col,
+        r: r_col,
+        a: a_col,
+        h: h_col,
+        moves,
+        offset_l: &mut batch.offset_l[..n],
+        offset_m: &mut batch.offset_m[..n],
+    };
+    if rotor.section_stall.is_empty() {
+        let b = &rotor.semichord[..n];
+        stall_passes::primary_requests(p0, b, dt, ratio, &inputs, &mut outputs);
+    } else {
+        rotor.primary_requests_by_set(dt, ratio, &inputs, &mut outputs);
+    }
     // Second pass, section by section: events, restarts, the pulse window and the
     // leading-edge vortex. The sections' own states walked alongside the columns (no index
     // arithmetic and bounds check per access); the leading-edge-vortex states only when the
@@ -174,6 +174,7 @@ fn advance_stall_body(
     for (i, ((xs, xs0), (ev, ev0))) in sections.enumerate() {
         xs.copy_from_slice(xs0);
         *ev = *ev0;
+        let p = rotor.stall_at(i, p0);
         let xl = if has_lev {
             lev.next().map(|(xl, xl0)| {
                 xl.copy_from_slice(xl0);
@@ -249,16 +250,20 @@ fn advance_stall_body(
             let xs = &mut stall[i * N_STALL..(i + 1) * N_STALL];
             let offsets = (offset_l[i], offset_m[i]);
             let t = Transition([m0[i], m1[i], m2[i], m3[i]]);
-            p.apply_primary_offsets(xs, mid_col[i], offsets, &t);
+            rotor
+                .stall_at(i, p0)
+                .apply_primary_offsets(xs, mid_col[i], offsets, &t);
         }
     }
     for k in 0..n_pulse {
         let i = batch.pulse_section[k];
         let xs = &mut dst.stall[i * N_STALL..(i + 1) * N_STALL];
-        p.apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
+        rotor
+            .stall_at(i, p0)
+            .apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
     }
     if !src.vortex.is_empty() {
-        rotor.convect_vortex(p, &src.vortex, dst, dt, ws);
+        rotor.convect_vortex(&src.vortex, dst, dt, ws);
     }
 }
 
@@ -280,7 +285,6 @@ impl Rotor {
     /// written), with the sources Γ_s of `state`'s filters already advanced.
     pub(super) fn convect_vortex(
         &self,
-        p: &StallParams,
         vortex0: &[f64],
         state: &mut RotorState,
         dt: f64,
@@ -295,7 +299,7 @@ impl Rotor {
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
         stall_passes::convection_rates(
             &stall_passes::ConvectionInputs {
-                pulse_omega: p.pulse_omega,
+                pulse_omega: &self.pulse_omega[..n],
                 b: &self.semichord[..n],
                 dt,
                 dr: &self.segments.dr[..nk],

@@ -24,6 +24,22 @@ pub(super) struct RequestInputs<'a> {
     pub(super) reverse: &'a [bool],
 }
 
+impl RequestInputs<'_> {
+    /// The sections `r` of every column.
+    pub(super) fn at(&self, r: std::ops::Range<usize>) -> RequestInputs<'_> {
+        RequestInputs {
+            def_l: &self.def_l[r.clone()],
+            def_m: &self.def_m[r.clone()],
+            speed: &self.speed[r.clone()],
+            alpha_eff: &self.alpha_eff[r.clone()],
+            last_alpha: &self.last_alpha[r.clone()],
+            slow_down: &self.slow_down[r.clone()],
+            active: &self.active[r.clone()],
+            reverse: &self.reverse[r],
+        }
+    }
+}
+
 /// What the first pass writes: the deficiency history (the previous step's in, this step's out),
 /// the mid-step deficiency, the rate of α_eff per semichord, the lift/moment pair's request
 /// (r, a, h) and whether the pair moves.
@@ -39,6 +55,23 @@ pub(super) struct RequestOutputs<'a> {
     /// ([`StallParams::equilibrium_offsets`]).
     pub(super) offset_l: &'a mut [f64],
     pub(super) offset_m: &'a mut [f64],
+}
+
+impl RequestOutputs<'_> {
+    /// The sections `r` of every column.
+    pub(super) fn at(&mut self, r: std::ops::Range<usize>) -> RequestOutputs<'_> {
+        RequestOutputs {
+            prev: &mut self.prev[r.clone()],
+            mid: &mut self.mid[r.clone()],
+            rate: &mut self.rate[r.clone()],
+            r: &mut self.r[r.clone()],
+            a: &mut self.a[r.clone()],
+            h: &mut self.h[r.clone()],
+            moves: &mut self.moves[r.clone()],
+            offset_l: &mut self.offset_l[r.clone()],
+            offset_m: &mut self.offset_m[r],
+        }
+    }
 }
 
 /// The first pass of the stall advance (`Rotor::advance_stall`), branch-free over all sections:
@@ -124,7 +157,8 @@ fn primary_requests_lanes(
 /// the semichord, the step, the segments' widths and, per section, whether it is in the stall
 /// layer, its speed, slow-down and radial velocity.
 pub(super) struct ConvectionInputs<'a> {
-    pub(super) pulse_omega: f64,
+    /// Per section, ω_s of its stall set.
+    pub(super) pulse_omega: &'a [f64],
     /// Per section, the semichord (m).
     pub(super) b: &'a [f64],
     pub(super) dt: f64,
@@ -164,6 +198,7 @@ fn convection_rates_lanes(
     for q in 0..nq {
         let at = q * nk..(q + 1) * nk;
         let b = &i.b[at.clone()];
+        let po = &i.pulse_omega[at.clone()];
         let (active, speed, slow_down, ur) = (
             &i.active[at.clone()],
             &i.speed[at.clone()],
@@ -176,7 +211,7 @@ fn convection_rates_lanes(
             &mut exp_arg[at],
         );
         for k in 0..nk {
-            let d = i.pulse_omega * speed[k] / (b[k] * slow_down[k]);
+            let d = po[k] * speed[k] / (b[k] * slow_down[k]);
             let r = ur[k].abs() / i.dr[k];
             (decay[k], carry[k]) = if active[k] { (d, r) } else { (0.0, 0.0) };
             exp_arg[k] = -(decay[k] + carry[k]) * i.dt;
@@ -341,8 +376,9 @@ mod tests {
         let dr: Vec<f64> = (0..nk).map(|k| 0.2 + 0.01 * k as f64).collect();
         let active: Vec<bool> = (0..n).map(|k| k % 6 != 0).collect();
         let semichord = vec![0.26; n];
+        let pulse_omega = vec![0.3; n];
         let inputs = ConvectionInputs {
-            pulse_omega: 0.3,
+            pulse_omega: &pulse_omega,
             b: &semichord,
             dt: 2.6e-3,
             dr: &dr,
