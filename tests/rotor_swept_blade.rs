@@ -168,3 +168,80 @@ fn an_aft_quarter_chord_moves_m_pitch_by_minus_x_times_the_lift() {
     assert!((offset.totals.hub_pitch - straight.totals.hub_pitch - dmy).abs() < tol);
     assert!(dmx.abs() > 1e-3, "the check needs an offset moment: {dmx}");
 }
+
+/// Per-station stall sets: a straight blade whose inboard stations name set A (sweep hook
+/// k_Λs = 0) and outboard ones set B (k_Λs = 0.8). In forward flight the flow's yaw angle Λ =
+/// atan2(U_R, U_T) is large on the retreating side, and each section's static stall angle is
+/// α_0 + (α_ss(0) − α_0)(1 + k_Λs (1/cos Λ − 1)) with its own set's k_Λs (airloads-2d.md §6);
+/// the sets that are the same file's parameters under two names give the one-set rotor bit for
+/// bit.
+#[test]
+fn each_segment_uses_its_own_stations_stall_set() {
+    let text = "r_R,chord,twist_deg,airfoil,stall_params\n\
+                0.2,0.06604,4.4,naca0012.csv,a.json\n\
+                0.6,0.06604,1.2,naca0012.csv,a.json\n\
+                0.61,0.06604,1.12,naca0012.csv,b.json\n\
+                1.0,0.06604,-2.0,naca0012.csv,b.json\n";
+    let b = BladeDefinition::parse("sets.csv", text).unwrap();
+    let make = |ka: f64, kb: f64| {
+        let mut p = RotorParams::nasa_langley(4, 20);
+        p.inflow = InflowModel::PetersHe(PetersHe::new(4));
+        p.stall = Some(stall(ka));
+        p.stall_sets = vec![stall(ka), stall(kb)];
+        p.blade = Some(b.clone());
+        Rotor::with_tables(p, vec![table()]).unwrap()
+    };
+    let inp = RotorInputs::nasa_langley_test(rotor_airloads::rotor::NasaLangleyTest::Mu035);
+    let r = make(0.0, 0.8);
+    let out = outputs(&r, &inp);
+    let t = table();
+    let (mut a_seen, mut b_seen) = (0, 0);
+    for i in 0..80 {
+        let s = out.sections.get(i);
+        if !s.stall_active {
+            continue;
+        }
+        let k = if r.segments.rbar[i % 20] > 0.605 {
+            b_seen += 1;
+            0.8
+        } else {
+            a_seen += 1;
+            0.0
+        };
+        let sec = 1.0 / s.kin.sweep().cos();
+        let d = t.derived(s.kin.mach);
+        let want = d.alpha0 + (d.alpha_stall - d.alpha0) * (1.0 + k * (sec - 1.0));
+        // 1/cos Λ from the velocities (the layer's √(U_T² + U_R²)/|U_T|) against cos of the
+        // output angle: round-off.
+        assert!(
+            (s.alpha_ss - want).abs() < 1e-10,
+            "section {i}: alpha_ss {} vs {}",
+            s.alpha_ss,
+            want
+        );
+    }
+    assert!(a_seen > 10 && b_seen > 10, "{a_seen} {b_seen}");
+    // Two names for the same parameters: the one-set rotor, bit for bit.
+    let same = outputs(&make(0.3, 0.3), &inp);
+    let mut p = RotorParams::nasa_langley(4, 20);
+    p.inflow = InflowModel::PetersHe(PetersHe::new(4));
+    p.stall = Some(stall(0.3));
+    p.blade = Some(b.clone());
+    let one = outputs(&Rotor::with_tables(p, vec![table()]).unwrap(), &inp);
+    assert_eq!(same.totals.thrust.to_bits(), one.totals.thrust.to_bits());
+    // And the sets matter: B's delay moves the thrust of a stalled μ 0.35 rotor after a
+    // revolution.
+    let step = |r: &Rotor| {
+        let mut ws = r.workspace();
+        let mut s = r.initial_state(&inp, 0.0, &mut ws);
+        let h = 2.0 * std::f64::consts::PI / inp.omega / 90.0;
+        for _ in 0..90 {
+            r.advance(&inp, &mut s, h, &mut ws).unwrap();
+        }
+        let mut o = RotorOutputs::default();
+        r.outputs(&inp, &s, &mut ws, &mut o);
+        o.totals.thrust
+    };
+    let (t0, t1) = (step(&make(0.0, 0.0)), step(&make(0.0, 0.8)));
+    assert!(t0 != t1, "{t0} {t1}");
+}
