@@ -38,10 +38,7 @@ impl Config {
                 Self::DEFAULT.n_segments,
             ),
             structural_inputs: option_env!("ROTOR_AIRLOADS_STRUCTURAL") == Some("1"),
-            blade_file: match option_env!("ROTOR_AIRLOADS_BLADE_FILE") {
-                Some(f) => f,
-                None => "",
-            },
+            blade_file: option_env!("ROTOR_AIRLOADS_BLADE_FILE").unwrap_or_default(),
         }
     }
 }

@@ -365,6 +365,8 @@ impl Rotor {
     /// leaves the low-speed zone (the angle there swings through ±90° over a few semichords,
     /// where no filter memory is physical).
     #[inline(always)]
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
     fn blend_lanes(&self, inp: &RotorInputs, st: StallView, j0: usize, m: usize, l: &mut Lanes) {
         let chord = &self.segments.chord[j0..j0 + m];
         let stall_layer = self.params.stall.is_some() && !st.stall.is_empty();
@@ -439,6 +441,8 @@ impl Rotor {
     /// The attached-flow unsteady increments and the stall layer's angles (the look-up angle of
     /// the table per lane).
     #[inline(always)]
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
     fn angle_lanes(&self, f: &BladeFrame, first: usize, j0: usize, m: usize, l: &mut Lanes) {
         let chord = &self.segments.chord[j0..j0 + m];
         if self.params.unsteady_sections {
@@ -507,6 +511,8 @@ impl Rotor {
     /// The coefficients (quasi-static table + unsteady terms, or the stall layer's) and the
     /// section loads.
     #[inline(always)]
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
     fn coefficient_lanes(&self, st: StallView, first: usize, j0: usize, m: usize, l: &mut Lanes) {
         for j in 0..m {
             l.cl[j] = l.table_cl[j] + l.d_cl[j];

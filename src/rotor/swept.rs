@@ -14,6 +14,8 @@ impl Rotor {
     /// angle atan2(U_R', U_T') is the flow's plus Λ; the section's speed and φ (α follows) are
     /// those of the normal plane; the Mach number stays that of the whole flow.
     #[inline(always)]
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
     pub(super) fn swept_flow_lanes(&self, run: std::ops::Range<usize>, l: &mut Lanes) {
         let m = run.len();
         let cs = &self.sweep_cs[run];
@@ -37,6 +39,8 @@ impl Rotor {
     /// is the streamwise one and the loads are per unit radius, so the normal-plane chord
     /// c cos Λ and the swept length dr/cos Λ cancel.
     #[inline(always)]
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
     pub(super) fn swept_load_lanes(&self, j0: usize, m: usize, l: &mut Lanes) {
         let cs = &self.sweep_cs[j0..j0 + m];
         let x = &self.segments.sweep_offset[j0..j0 + m];
