@@ -23,7 +23,8 @@ pub struct Rotor {
     /// Per section, the index of its stall set in `params.stall_sets` where the blade has
     /// sets that differ; empty = `params.stall` everywhere.
     pub(super) section_stall: Vec<u32>,
-    /// Per section, ω_s of its stall set (the vortex convection's decay); empty without stall.
+    /// Per section, ω_s of its stall set (the vortex convection's decay) where the blade has
+    /// several sets; empty = that of `params.stall`.
     pub(super) pulse_omega: Vec<f64>,
     /// Any segment swept or offset (else the kernel skips the swept-section passes), and per
     /// segment (cos Λ, sin Λ) of the geometric sweep.
@@ -134,14 +135,10 @@ impl Rotor {
                 params.stall_sets.len()
             ));
         }
-        let pulse_omega = match &params.stall {
-            Some(p) if section_stall.is_empty() => vec![p.pulse_omega; nq * segments.r.len()],
-            Some(_) => section_stall
-                .iter()
-                .map(|&k| params.stall_sets[k as usize].pulse_omega)
-                .collect(),
-            None => Vec::new(),
-        };
+        let pulse_omega = section_stall
+            .iter()
+            .map(|&k| params.stall_sets[k as usize].pulse_omega)
+            .collect();
         let swept = segments
             .sweep
             .iter()

@@ -263,7 +263,7 @@ fn advance_stall_body(
             .apply_pulse(xs, batch.pulse_force[k], &pulse.transition(k));
     }
     if !src.vortex.is_empty() {
-        rotor.convect_vortex(&src.vortex, dst, dt, ws);
+        rotor.convect_vortex(p0, &src.vortex, dst, dt, ws);
     }
 }
 
@@ -285,6 +285,7 @@ impl Rotor {
     /// written), with the sources Γ_s of `state`'s filters already advanced.
     pub(super) fn convect_vortex(
         &self,
+        p: &StallParams,
         vortex0: &[f64],
         state: &mut RotorState,
         dt: f64,
@@ -299,7 +300,8 @@ impl Rotor {
         let (exp_arg, exp_val) = (&mut batch.exp_arg[..n], &mut batch.exp_val[..n]);
         stall_passes::convection_rates(
             &stall_passes::ConvectionInputs {
-                pulse_omega: &self.pulse_omega[..n],
+                pulse_omega: p.pulse_omega,
+                pulse_omega_sections: &self.pulse_omega,
                 b: &self.semichord[..n],
                 dt,
                 dr: &self.segments.dr[..nk],

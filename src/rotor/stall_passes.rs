@@ -157,8 +157,10 @@ fn primary_requests_lanes(
 /// the semichord, the step, the segments' widths and, per section, whether it is in the stall
 /// layer, its speed, slow-down and radial velocity.
 pub(super) struct ConvectionInputs<'a> {
-    /// Per section, ω_s of its stall set.
-    pub(super) pulse_omega: &'a [f64],
+    /// ω_s of the rotor's stall set, and per section that of its own where the blade has
+    /// several (empty: `pulse_omega` everywhere).
+    pub(super) pulse_omega: f64,
+    pub(super) pulse_omega_sections: &'a [f64],
     /// Per section, the semichord (m).
     pub(super) b: &'a [f64],
     pub(super) dt: f64,
@@ -198,7 +200,7 @@ fn convection_rates_lanes(
     for q in 0..nq {
         let at = q * nk..(q + 1) * nk;
         let b = &i.b[at.clone()];
-        let po = &i.pulse_omega[at.clone()];
+        let po = i.pulse_omega_sections.get(at.clone());
         let (active, speed, slow_down, ur) = (
             &i.active[at.clone()],
             &i.speed[at.clone()],
@@ -211,7 +213,8 @@ fn convection_rates_lanes(
             &mut exp_arg[at],
         );
         for k in 0..nk {
-            let d = po[k] * speed[k] / (b[k] * slow_down[k]);
+            let omega_s = po.map_or(i.pulse_omega, |p| p[k]);
+            let d = omega_s * speed[k] / (b[k] * slow_down[k]);
             let r = ur[k].abs() / i.dr[k];
             (decay[k], carry[k]) = if active[k] { (d, r) } else { (0.0, 0.0) };
             exp_arg[k] = -(decay[k] + carry[k]) * i.dt;
@@ -376,9 +379,9 @@ mod tests {
         let dr: Vec<f64> = (0..nk).map(|k| 0.2 + 0.01 * k as f64).collect();
         let active: Vec<bool> = (0..n).map(|k| k % 6 != 0).collect();
         let semichord = vec![0.26; n];
-        let pulse_omega = vec![0.3; n];
         let inputs = ConvectionInputs {
-            pulse_omega: &pulse_omega,
+            pulse_omega: 0.3,
+            pulse_omega_sections: &[],
             b: &semichord,
             dt: 2.6e-3,
             dr: &dr,

@@ -277,7 +277,7 @@ fn radial_coupling_convects_the_stall_vortex_downstream() {
         st.stall[4 * N_STALL + 4] = 1.0; // blade 1, segment 5
         for _ in 0..2000 {
             let start = st.vortex.clone();
-            r.convect_vortex(&start, &mut st, 1e-5, &mut ws);
+            r.convect_vortex(&p, &start, &mut st, 1e-5, &mut ws);
         }
         let g = &st.vortex[0..10];
         println!("U_R {ur:+.0} m/s: g = {g:.4?}");
