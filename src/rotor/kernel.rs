@@ -390,9 +390,15 @@ impl Rotor {
     fn table_slot_lanes(&self, st: StallView, j0: usize, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.mach_hint[first..first + m];
         let table = &self.segments.airfoil[j0..j0 + m];
+        let (single, g0) = (self.grids.len() == 1, &self.grids[0]);
         for j in 0..m {
-            // Each segment's own table (one index per lane, no search).
-            let grid = &self.grids[table[j] as usize];
+            // Each segment's own table (one index per lane, no search; the one table of a
+            // blade without a blade file read directly).
+            let grid = if single {
+                g0
+            } else {
+                &self.grids[table[j] as usize]
+            };
             let slot = grid.slot_hinted(l.mach[j], &mut hints[j]);
             let d = grid.derived_at(slot);
             l.slot[j] = slot;
@@ -418,11 +424,12 @@ impl Rotor {
             .unwrap_or(&[]);
         let vortex = st.vortex.get(first..first + m);
         let lev = st.lev.get(first * N_LEV..(first + m) * N_LEV);
+        let sets = self.section_stall.get(first..first + m);
         for j in 0..m {
             if !l.stall[j] {
                 continue;
             }
-            let p = self.stall_at(first + j, p);
+            let p = sets.map_or(p, |k| &self.params.stall_sets[k[j] as usize]);
             let ev = &events[j];
             let x = &stall[j * N_STALL..(j + 1) * N_STALL];
             l.reverse[j] = ev.reverse;
@@ -494,15 +501,17 @@ impl Rotor {
     fn lookup_lanes(&self, j0: usize, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.alpha_hint[first..first + m];
         let table = &self.segments.airfoil[j0..j0 + m];
+        let (single, g0) = (self.grids.len() == 1, &self.grids[0]);
         for j in 0..m {
             let t = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
                 Coeffs::default()
             } else {
-                self.grids[table[j] as usize].coeffs_at_hinted(
-                    l.table_angle[j],
-                    l.slot[j],
-                    &mut hints[j],
-                )
+                let grid = if single {
+                    g0
+                } else {
+                    &self.grids[table[j] as usize]
+                };
+                grid.coeffs_at_hinted(l.table_angle[j], l.slot[j], &mut hints[j])
             };
             (l.table_cl[j], l.table_cd[j], l.table_cm[j]) = (t.cl, t.cd, t.cm);
         }
