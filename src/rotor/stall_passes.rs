@@ -31,6 +31,22 @@ pub(super) struct RequestInputs<'a> {
     pub(super) reverse: &'a [bool],
 }
 
+impl RequestInputs<'_> {
+    /// The sections `r` of every column.
+    pub(super) fn at(&self, r: std::ops::Range<usize>) -> RequestInputs<'_> {
+        RequestInputs {
+            def_l: &self.def_l[r.clone()],
+            def_m: &self.def_m[r.clone()],
+            speed: &self.speed[r.clone()],
+            alpha_eff: &self.alpha_eff[r.clone()],
+            last_alpha: &self.last_alpha[r.clone()],
+            slow_down: &self.slow_down[r.clone()],
+            active: &self.active[r.clone()],
+            reverse: &self.reverse[r],
+        }
+    }
+}
+
 /// What the first pass writes: the deficiency history (the previous step's in, this step's out),
 /// the mid-step deficiency, the rate of α_eff per semichord, the lift/moment pair's request
 /// (r, a, h) and whether the pair moves.
@@ -48,6 +64,23 @@ pub(super) struct RequestOutputs<'a> {
     pub(super) offset_m: &'a mut [f64],
 }
 
+impl RequestOutputs<'_> {
+    /// The sections `r` of every column.
+    pub(super) fn at(&mut self, r: std::ops::Range<usize>) -> RequestOutputs<'_> {
+        RequestOutputs {
+            prev: &mut self.prev[r.clone()],
+            mid: &mut self.mid[r.clone()],
+            rate: &mut self.rate[r.clone()],
+            r: &mut self.r[r.clone()],
+            a: &mut self.a[r.clone()],
+            h: &mut self.h[r.clone()],
+            moves: &mut self.moves[r.clone()],
+            offset_l: &mut self.offset_l[r.clone()],
+            offset_m: &mut self.offset_m[r],
+        }
+    }
+}
+
 /// The first pass of the stall advance (`Rotor::advance_stall`), branch-free over all sections:
 /// the mid-step deficiency Δ + ρ (Δ − Δ_prev) with ρ = ratio where the section's filters turn
 /// by ω·Δσ ≤ [`EXTRAPOLATION_FADE`].0 over the step, faded linearly to ρ = 0 (the deficiency held)
@@ -63,7 +96,7 @@ pub(super) struct RequestOutputs<'a> {
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn primary_requests(
     p: &StallParams,
-    b: f64,
+    b: &[f64],
     dt: f64,
     ratio: f64,
     i: &RequestInputs,
@@ -77,7 +110,7 @@ pub(super) fn primary_requests(
 #[inline(always)]
 fn primary_requests_lanes(
     p: &StallParams,
-    b: f64,
+    b: &[f64],
     dt: f64,
     ratio: f64,
     i: &RequestInputs,
@@ -93,6 +126,7 @@ fn primary_requests_lanes(
         &i.active[..n],
         &i.reverse[..n],
     );
+    let b = &b[..n];
     let (prev, mid, rate, r, a, h, moves) = (
         &mut o.prev[..n],
         &mut o.mid[..n],
@@ -109,7 +143,7 @@ fn primary_requests_lanes(
             moment: def_m[k],
         };
         let before = std::mem::replace(&mut prev[k], d);
-        let dsigma = speed[k] * dt / b;
+        let dsigma = speed[k] * dt / b[k];
         // The filter's turn over the step, ω Δσ, and the extrapolation's weight: exactly 1
         // (the same bits as without the fade) up to the fade's start.
         let turn = (p.r0 + p.r2 * d.lift * d.lift) / slow_down[k] * dsigma;
@@ -139,8 +173,12 @@ fn primary_requests_lanes(
 /// the semichord, the step, the segments' widths and, per section, whether it is in the stall
 /// layer, its speed, slow-down and radial velocity.
 pub(super) struct ConvectionInputs<'a> {
+    /// ω_s of the rotor's stall set, and per section that of its own where the blade has
+    /// several (empty: `pulse_omega` everywhere).
     pub(super) pulse_omega: f64,
-    pub(super) b: f64,
+    pub(super) pulse_omega_sections: &'a [f64],
+    /// Per section, the semichord (m).
+    pub(super) b: &'a [f64],
     pub(super) dt: f64,
     pub(super) dr: &'a [f64],
     pub(super) active: &'a [bool],
@@ -177,6 +215,8 @@ fn convection_rates_lanes(
     let nk = i.dr.len();
     for q in 0..nq {
         let at = q * nk..(q + 1) * nk;
+        let b = &i.b[at.clone()];
+        let po = i.pulse_omega_sections.get(at.clone());
         let (active, speed, slow_down, ur) = (
             &i.active[at.clone()],
             &i.speed[at.clone()],
@@ -189,7 +229,8 @@ fn convection_rates_lanes(
             &mut exp_arg[at],
         );
         for k in 0..nk {
-            let d = i.pulse_omega * speed[k] / (i.b * slow_down[k]);
+            let omega_s = po.map_or(i.pulse_omega, |p| p[k]);
+            let d = omega_s * speed[k] / (b[k] * slow_down[k]);
             let r = ur[k].abs() / i.dr[k];
             (decay[k], carry[k]) = if active[k] { (d, r) } else { (0.0, 0.0) };
             exp_arg[k] = -(decay[k] + carry[k]) * i.dt;
@@ -280,6 +321,7 @@ mod tests {
         };
         let p = StallParams::default();
         type Out = (Vec<Deficiency>, Vec<Deficiency>, [Vec<f64>; 6], Vec<bool>);
+        let semichord = vec![0.26; n];
         let run = |dispatched: bool| -> Out {
             let prev0: Vec<Deficiency> = (0..n)
                 .map(|k| Deficiency {
@@ -304,9 +346,9 @@ mod tests {
                 offset_m: &mut om,
             };
             if dispatched {
-                primary_requests(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
+                primary_requests(&p, &semichord, 1e-3, 0.5, &inputs, &mut o);
             } else {
-                primary_requests_lanes(&p, 0.26, 1e-3, 0.5, &inputs, &mut o);
+                primary_requests_lanes(&p, &semichord, 1e-3, 0.5, &inputs, &mut o);
             }
             (prev, mid, [rate, r, a, h, ol, om], moves)
         };
@@ -352,9 +394,11 @@ mod tests {
         );
         let dr: Vec<f64> = (0..nk).map(|k| 0.2 + 0.01 * k as f64).collect();
         let active: Vec<bool> = (0..n).map(|k| k % 6 != 0).collect();
+        let semichord = vec![0.26; n];
         let inputs = ConvectionInputs {
             pulse_omega: 0.3,
-            b: 0.26,
+            pulse_omega_sections: &[],
+            b: &semichord,
             dt: 2.6e-3,
             dr: &dr,
             active: &active,
