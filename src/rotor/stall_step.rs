@@ -51,8 +51,13 @@ impl Rotor {
                 state.stall[i * N_STALL]
             }
         };
-        let omega = |d: f64| (p.r0 + p.r2 * d * d).abs();
-        let b = 0.5 * g.chord;
+        // Each section's own stall set (a blade file may give several) and semichord.
+        let omega = |i: usize| {
+            let s = self.stall_at(i, p);
+            let d = deficiency(i);
+            (s.r0 + s.r2 * d * d).abs()
+        };
+        let b = |i: usize| self.semichord[i];
         let (vx, vz) = (inp.v_inplane(), inp.v_through().abs());
         let sweep = (inp.omega * h).abs();
         let psi0 = state.x[self.layout.azimuth];
@@ -63,10 +68,10 @@ impl Rotor {
                 let w = (0..nq)
                     .map(|q| q * nk + k)
                     .filter(|&i| !state.events[i].reverse)
-                    .map(|i| omega(deficiency(i)))
+                    .map(omega)
                     .fold(0.0, f64::max);
                 let u = inp.omega.abs() * self.segments.r[k] + vx.abs() + vz;
-                worst = worst.max(w * u / b);
+                worst = worst.max(w * u / b(k));
             }
         } else {
             for q in 0..nq {
@@ -81,7 +86,7 @@ impl Rotor {
                     }
                     let ut = inp.omega * self.segments.r[k];
                     let u = (ut + vx * s_hi).abs().max((ut + vx * s_lo).abs()) + vz;
-                    worst = worst.max(omega(deficiency(i)) * u / b);
+                    worst = worst.max(omega(i) * u / b(i));
                 }
             }
         }
