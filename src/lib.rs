@@ -7,6 +7,7 @@
 pub mod airfoil;
 pub mod cli;
 pub mod fmi2;
+pub mod fmi3;
 pub mod identify;
 pub mod integrate;
 pub mod rotor;

@@ -9,11 +9,14 @@
 // apply to a C ABI.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
+use super::boundary::{
+    self, free_state, lookup_state, null_array, resource_dir, serialize_into, slice, slice_mut,
+    store_state, string,
+};
 use super::ffi::*;
-use super::instance::{FmiState, Instance, Logger, Snapshot};
+use super::instance::{FmiState, Instance, Logger};
 use super::model_description::guid;
 use super::variables::Config;
-use std::ffi::CStr;
 use std::os::raw::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -30,90 +33,14 @@ const GET: &[FmiState] = &[InitializationMode, StepComplete, Terminated, Error];
 const SET: &[FmiState] = &[Instantiated, InitializationMode, StepComplete];
 const STATUS: &[FmiState] = &[StepComplete, Terminated, Error];
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
-
-/// Runs `f` on the instance behind `c` if the call is legal in its state; panics become a
-/// logged error and the Error state.
+/// Runs `f` on the instance behind `c` if the call is legal in its state ([`boundary::guard`]).
 fn guard(
     c: fmi2Component,
     func: &str,
     allowed: &[FmiState],
     f: impl FnOnce(&mut Instance) -> fmi2Status,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Error;
-    }
-    // SAFETY: a non-NULL fmi2Component is the pointer fmi2Instantiate returned from
-    // Box::into_raw(Box<Instance>) and that fmi2FreeInstance has not freed yet (the importer's
-    // obligation under FMI 2.0 §2.1.5); the standard forbids concurrent calls on one instance,
-    // so this is the only live reference.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    if !allowed.contains(&inst.state) {
-        let s = inst.state.name();
-        return inst.fail(func, &format!("illegal call in state {s}"));
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
-        Ok(s) => s,
-        Err(p) => {
-            let msg = panic_text(&*p);
-            inst.logger.log(fmi2Fatal, "logStatusFatal", &format!("{func}: internal error (panic: {msg}); the instance is in the Error state, use fmi2Reset or fmi2SetFMUstate"));
-            inst.state = Error;
-            fmi2Error
-        }
-    }
-}
-
-/// Converts a (pointer, count) pair from the importer into a slice; NULL with n > 0 is an error.
-///
-/// # Safety
-/// `p` must point to `n` valid elements for the duration of the call (the importer's obligation).
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: see the function contract.
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// # Safety
-/// As [`slice`], for a writable array.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: see the function contract.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-/// # Safety
-/// `s` is NULL or a NUL-terminated string valid for the duration of the call.
-unsafe fn string(s: fmi2String) -> Option<String> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: see the function contract.
-    unsafe { CStr::from_ptr(s) }
-        .to_str()
-        .ok()
-        .map(str::to_string)
-}
-
-fn null_array(inst: &mut Instance, func: &str) -> fmi2Status {
-    inst.fail(
-        func,
-        "NULL array pointer with a non-zero number of elements",
-    )
+    boundary::guard::<Instance>(c, func, allowed, f)
 }
 
 #[no_mangle]
@@ -124,19 +51,6 @@ pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
-}
-
-/// Parses `fmuResourceLocation` (a file URI) into a directory; the error is kept and reported
-/// only if a resource is actually needed.
-fn resource_dir(loc: Option<String>) -> Result<std::path::PathBuf, String> {
-    let loc = loc.ok_or("fmuResourceLocation is NULL")?;
-    let url = url::Url::parse(&loc)
-        .map_err(|e| format!("fmuResourceLocation '{loc}' is not a URI: {e}"))?;
-    if url.scheme() != "file" {
-        return Err(format!("fmuResourceLocation '{loc}' is not a file URI"));
-    }
-    url.to_file_path()
-        .map_err(|_| format!("fmuResourceLocation '{loc}' is not a local path"))
 }
 
 #[no_mangle]
@@ -340,46 +254,6 @@ pub extern "C" fn fmi2SetString(
     })
 }
 
-/// Writes a state into the importer's out-pointer `state`: overwrites the state `*state` in place
-/// if it is one of ours (FMI 2.0 §2.1.8 allows it), otherwise issues a new handle. Whatever else
-/// `*state` holds is never dereferenced.
-///
-/// # Safety
-/// `state` is a valid, writable `fmi2FMUstate*` (checked non-NULL by the caller).
-unsafe fn store_state(i: &mut Instance, func: &str, state: *mut fmi2FMUstate, snap: Snapshot) {
-    // SAFETY: see the function contract; we read and write only the pointer cell itself.
-    let old = unsafe { *state };
-    let Err(snap) = i.saved_states.replace(old, snap) else {
-        return;
-    };
-    if !old.is_null() {
-        i.logger.log(
-            fmi2Warning,
-            "logStatusWarning",
-            &format!("{func}: *FMUstate {old:p} is not a state of this instance; a new state was allocated and the old value left alone"),
-        );
-    }
-    let h = i.saved_states.issue(snap);
-    // SAFETY: as above.
-    unsafe { *state = h };
-}
-
-/// The state behind `handle`, or a logged error naming the handle.
-fn lookup_state(
-    i: &mut Instance,
-    func: &str,
-    handle: fmi2FMUstate,
-) -> Result<Snapshot, fmi2Status> {
-    match i.saved_states.get(handle) {
-        Some(s) => Ok(s.clone()),
-        None if handle.is_null() => Err(i.fail(func, "NULL FMUstate")),
-        None => Err(i.fail(
-            func,
-            &format!("FMUstate {handle:p} was not issued by this instance (or was already freed); nothing was read"),
-        )),
-    }
-}
-
 #[no_mangle]
 pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     guard(c, "fmi2GetFMUstate", ANY, |i| {
@@ -403,43 +277,13 @@ pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2
     })
 }
 
-/// Frees `*state`. Two importer mistakes are caught without touching foreign memory: a handle
-/// this instance did not issue (logged fmi2Error, nothing freed), and the handle itself passed
-/// instead of a pointer to it (fmusim 0.0.39's `FMIUtil.c`): the registry recognises the
-/// address, frees that state and logs a warning (fmi2Warning), since what was meant is certain.
+/// Frees `*state` ([`boundary::free_state`]: a foreign handle is refused, the handle itself
+/// passed instead of a pointer to it is recognised).
 #[no_mangle]
 pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
-    guard(c, F, ANY, |i| {
-        if state.is_null() {
-            return fmi2OK;
-        }
-        let as_handle = state as fmi2FMUstate;
-        if i.saved_states.free(as_handle) {
-            i.logger.log(
-                fmi2Warning,
-                "logStatusWarning",
-                &format!("{F}: called with the FMUstate {as_handle:p} itself instead of a pointer to it (FMI 2.0 expects fmi2FMUstate*); that state was freed"),
-            );
-            return fmi2Warning;
-        }
-        // SAFETY: `state` is not one of our handles, so it is the importer's fmi2FMUstate*
-        // (non-NULL): we read the cell and, on success, clear it.
-        let h = unsafe { *state };
-        if h.is_null() {
-            return fmi2OK;
-        }
-        if i.saved_states.free(h) {
-            // SAFETY: as above.
-            unsafe { *state = std::ptr::null_mut() };
-            fmi2OK
-        } else {
-            i.fail(
-                F,
-                &format!("FMUstate {h:p} was not issued by this instance (or was already freed); nothing was freed"),
-            )
-        }
-    })
+    // SAFETY: `state` is NULL or the importer's fmi2FMUstate* (checked in free_state).
+    guard(c, F, ANY, |i| unsafe { free_state(i, F, state) })
 }
 
 #[no_mangle]
@@ -474,27 +318,9 @@ pub extern "C" fn fmi2SerializeFMUstate(
 ) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     guard(c, F, ANY, |i| {
-        let s = match lookup_state(i, F, state) {
-            Ok(s) => s,
-            Err(e) => return e,
-        };
         // SAFETY: `bytes` is NULL or points to `size` writable bytes (the importer's obligation).
-        let Some(buf) = (unsafe { slice_mut(bytes as *mut u8, size) }) else {
-            return i.fail(F, "NULL byte buffer");
-        };
-        let data = i.serialize_snapshot(&s);
-        if buf.len() != data.len() {
-            return i.fail(
-                F,
-                &format!(
-                    "buffer of {} bytes; fmi2SerializedFMUstateSize gives {}",
-                    buf.len(),
-                    data.len()
-                ),
-            );
-        }
-        buf.copy_from_slice(&data);
-        fmi2OK
+        let buf = unsafe { slice_mut(bytes as *mut u8, size) };
+        serialize_into(i, F, state, buf)
     })
 }
 

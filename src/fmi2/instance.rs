@@ -12,14 +12,25 @@ use super::state_registry::StateRegistry;
 use super::variables::{RealRead, Slot, Variable, VariableTable};
 use crate::rotor::{RotorInputs, RotorState};
 use serde::{Deserialize, Serialize};
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 use std::path::PathBuf;
+
+/// Where log messages go: the FMI 2.0 logger (variadic, printf-like), or a receiver of the
+/// plain text that another C API's logger wraps (FMI 3.0's `fmi3LogMessageCallback`).
+pub enum LogSink {
+    Fmi2(fmi2CallbackLogger),
+    /// (status, category, text), the text already escaped.
+    Text(Box<dyn Fn(fmi2Status, &CStr, &CStr)>),
+}
 
 /// The importer's logger (fmi-conventions.md §6).
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    sink: LogSink,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
+    /// Rewrites the function and state names of a message into the calling API's terms (the
+    /// core names them as FMI 2.0 does); None keeps them.
+    rename: Option<fn(&str) -> String>,
     /// Info messages go out only when debug logging is on; warnings and errors always do.
     pub on: bool,
 }
@@ -32,11 +43,34 @@ impl Logger {
         on: bool,
     ) -> Logger {
         Logger {
-            callback,
+            sink: LogSink::Fmi2(callback),
             env,
             instance_name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
+            rename: None,
             on,
         }
+    }
+
+    /// A logger that hands each message's text to `sink`, after `rename`.
+    pub fn with_sink(
+        sink: LogSink,
+        name: &str,
+        on: bool,
+        rename: Option<fn(&str) -> String>,
+    ) -> Logger {
+        Logger {
+            sink,
+            env: std::ptr::null_mut(),
+            instance_name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
+            rename,
+            on,
+        }
+    }
+
+    /// Replaces the renaming of function and state names (an API that reuses a core function
+    /// for another of its own, e.g. FMI 3.0's UInt64 structural parameters).
+    pub fn set_rename(&mut self, rename: Option<fn(&str) -> String>) {
+        self.rename = rename;
     }
 
     /// Logs `msg`. `#` is doubled (the spec reserves `#r<vr>#`), the text is passed as a "%s"
@@ -45,9 +79,17 @@ impl Logger {
         if status == fmi2OK && !self.on {
             return;
         }
-        let Some(cb) = self.callback else { return };
+        let msg = match self.rename {
+            Some(f) => f(msg),
+            None => msg.to_string(),
+        };
         let text = CString::new(msg.replace('#', "##").replace('\0', " ")).unwrap_or_default();
         let cat = CString::new(category).unwrap_or_default();
+        let cb = match &self.sink {
+            LogSink::Text(f) => return f(status, &cat, &text),
+            LogSink::Fmi2(None) => return,
+            LogSink::Fmi2(Some(cb)) => cb,
+        };
         // SAFETY: `cb` is the importer's logger from fmi2CallbackFunctions, called as the
         // standard prescribes; every pointer passed is a NUL-terminated string that lives for the
         // duration of the call, and "%s" consumes exactly the one variadic argument we pass.

@@ -12,6 +12,7 @@
 //! * [`exports`]: the 34 C functions, each a call into one guard.
 
 pub mod attributes;
+pub mod boundary;
 pub mod exports;
 pub mod ffi;
 pub mod instance;

@@ -2,7 +2,9 @@
 //! writes modelDescription.xml and documentation/index.html from the variable table, copies
 //! resources/ and zips everything into an FMI 2.0 .fmu (fmi-conventions.md §8).
 //!
-//! `cargo run --release -p fmu-pack [-- --blades N --segments M --structural-inputs --out PATH]`
+//! `cargo run --release -p fmu-pack [-- --blades N --segments M --structural-inputs --out PATH
+//! --fmi-version 2|3]`: FMI 2.0 (the default) or FMI 3.0, from the one variable table and the
+//! one library (which exports both C APIs).
 //! Same inputs give a byte-identical FMU: entries are sorted, timestamps and permissions fixed,
 //! and generationDateAndTime comes from SOURCE_DATE_EPOCH or the version's fixed date.
 
@@ -10,6 +12,7 @@ use rotor_airloads::fmi2::model_description::{
     documentation_html, model_description_xml, GENERATION_DATE, MODEL_IDENTIFIER,
 };
 use rotor_airloads::fmi2::variables::Config;
+use rotor_airloads::fmi3::model_description as md3;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -22,21 +25,34 @@ const DEFAULT_GLIBC: &str = "2.17";
 
 const USAGE: &str =
     "usage: fmu-pack [--blades N] [--segments M] [--structural-inputs] [--out PATH] [--xml-only]
+                [--fmi-version 2|3]
   --blades N      number of blades (default 4)
   --segments M    segments per blade (default 10)
   --structural-inputs
                   add the per-segment inputs twist_elastic[q,j], twist_rate[q,j], v_normal[q,j]
                   and v_inplane[q,j] for coupling to a structural blade model
-  --out PATH      output .fmu (default target/fmu/RotorAirloads.fmu)
+  --out PATH      output .fmu (default target/fmu/RotorAirloads.fmu, with --fmi-version 3
+                  target/fmu/RotorAirloads-fmi3.fmu)
+  --fmi-version V 2 (default): FMI 2.0 Co-Simulation, scalar variables CL[q,j];
+                  3: FMI 3.0 Co-Simulation, array variables CL of shape n_blades x n_segments
   --xml-only      only (re)write modelDescription/modelDescription.xml of the default build
+                  (modelDescription/modelDescription-fmi3.xml with --fmi-version 3)
   --glibc X.Y     oldest glibc the Linux x86-64 binary must load on (default 2.17: RHEL 7/8/9,
                   Ubuntu 18.04+); built with cargo-zigbuild (tools/setup-venv.sh installs it)
   --native        build with this machine's linker instead (the binary then needs this
                   machine's glibc or newer)
   --extra DIR     also copy the files of DIR into the FMU's documentation/ (regression files)";
 
+/// The FMI version of the package (the library exports both C APIs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Version {
+    Fmi2,
+    Fmi3,
+}
+
 struct Args {
     config: Config,
+    version: Version,
     out: Option<PathBuf>,
     xml_only: bool,
     extra: Vec<PathBuf>,
@@ -54,6 +70,7 @@ enum Linker {
 fn parse_args() -> Result<Args, String> {
     let mut a = Args {
         config: Config::DEFAULT,
+        version: Version::Fmi2,
         out: None,
         xml_only: false,
         extra: Vec::new(),
@@ -79,6 +96,13 @@ fn parse_args() -> Result<Args, String> {
                 }
             }
             "--structural-inputs" => a.config.structural_inputs = true,
+            "--fmi-version" => {
+                a.version = match value("--fmi-version")?.as_str() {
+                    "2" | "2.0" => Version::Fmi2,
+                    "3" | "3.0" => Version::Fmi3,
+                    v => return Err(format!("--fmi-version {v}: expected 2 or 3")),
+                }
+            }
             "--out" => a.out = Some(PathBuf::from(value("--out")?)),
             "--extra" => a.extra.push(PathBuf::from(value("--extra")?)),
             "--xml-only" => a.xml_only = true,
@@ -251,6 +275,15 @@ fn platform_lib() -> (&'static str, &'static str) {
     }
 }
 
+/// FMI 3.0's platform tuple (`<arch>-<os>`, FMI 3.0 §2.5.1.1).
+fn platform_dir3() -> String {
+    let os = match std::env::consts::OS {
+        "macos" => "darwin",
+        os => os,
+    };
+    format!("{}-{os}", std::env::consts::ARCH)
+}
+
 fn platform_dir() -> &'static str {
     if cfg!(target_os = "windows") {
         "win64"
@@ -297,18 +330,33 @@ fn zip_path(p: &Path) -> String {
 fn pack(args: &Args) -> Result<PathBuf, String> {
     let root = workspace_root();
     let date = generation_date();
-    let xml = model_description_xml(args.config, &date);
+    let v3 = args.version == Version::Fmi3;
+    let xml = if v3 {
+        md3::model_description_xml(args.config, &date)
+    } else {
+        model_description_xml(args.config, &date)
+    };
     if args.xml_only {
-        let p = root.join("modelDescription/modelDescription.xml");
-        std::fs::write(&p, model_description_xml(Config::DEFAULT, GENERATION_DATE))
-            .map_err(|e| format!("{}: {e}", p.display()))?;
+        let (p, text) = if v3 {
+            (
+                root.join("modelDescription/modelDescription-fmi3.xml"),
+                md3::model_description_xml(Config::DEFAULT, GENERATION_DATE),
+            )
+        } else {
+            (
+                root.join("modelDescription/modelDescription.xml"),
+                model_description_xml(Config::DEFAULT, GENERATION_DATE),
+            )
+        };
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
         eprintln!("fmu-pack: wrote {}", p.display());
         return Ok(p);
     }
     let lib = build_library(&root, args.config, &args.linker)?;
     let out = args.out.clone().unwrap_or_else(|| {
+        let suffix = if v3 { "-fmi3" } else { "" };
         root.join("target/fmu")
-            .join(format!("{MODEL_IDENTIFIER}.fmu"))
+            .join(format!("{MODEL_IDENTIFIER}{suffix}.fmu"))
     });
     if let Some(parent) = out.parent() {
         std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
@@ -318,16 +366,22 @@ fn pack(args: &Args) -> Result<PathBuf, String> {
     entries.push(("modelDescription.xml".into(), xml.into_bytes(), 0o644));
     let (_, ext) = platform_lib();
     let bin = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let platform = if v3 {
+        platform_dir3()
+    } else {
+        platform_dir().to_string()
+    };
     entries.push((
-        format!("binaries/{}/{MODEL_IDENTIFIER}.{ext}", platform_dir()),
+        format!("binaries/{platform}/{MODEL_IDENTIFIER}.{ext}"),
         bin,
         0o755,
     ));
-    entries.push((
-        "documentation/index.html".into(),
-        documentation_html(args.config).into_bytes(),
-        0o644,
-    ));
+    let html = if v3 {
+        md3::documentation_html(args.config)
+    } else {
+        documentation_html(args.config)
+    };
+    entries.push(("documentation/index.html".into(), html.into_bytes(), 0o644));
     let res = root.join("resources");
     for f in files_under(&res)? {
         let data = std::fs::read(res.join(&f)).map_err(|e| format!("{}: {e}", f.display()))?;

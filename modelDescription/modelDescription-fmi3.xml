@@ -1,0 +1,207 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAirloads" instantiationToken="{84856e94-c5dc-c778-1068-f30fca02926b}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="rad in deg" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad/s in rpm" unit="rad/s" displayUnit="rpm"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="kg/m3" unit="kg/m3"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="W" unit="W"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.m/m" unit="N.m/m"/>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Information: initialisation, resource loading, configuration"/>
+    <Category name="logStatusWarning" description="Warnings: e.g. the momentum closure hit its floor"/>
+    <Category name="logStatusError" description="Errors: bad input, wrong calls, bad resources, divergence"/>
+    <Category name="logStatusFatal" description="Fatal errors: internal failures"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.5" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="452" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="collective" valueReference="0" description="Collective pitch theta_0 at 0.75 R" causality="input" variability="continuous" declaredType="rad in deg" min="-0.3490658503988659" max="0.6981317007977318" start="0.13962634015954636"/>
+    <Float64 name="cyclic_cos" valueReference="1" description="Cyclic pitch theta_1c (pitch = ... + theta_1c cos psi)" causality="input" variability="continuous" declaredType="rad in deg" min="-0.3490658503988659" max="0.3490658503988659" start="0"/>
+    <Float64 name="cyclic_sin" valueReference="2" description="Cyclic pitch theta_1s (pitch = ... + theta_1s sin psi)" causality="input" variability="continuous" declaredType="rad in deg" min="-0.3490658503988659" max="0.3490658503988659" start="0"/>
+    <Float64 name="Omega" valueReference="3" description="Rotor speed (counter-clockwise seen from above)" causality="input" variability="continuous" declaredType="rad/s in rpm" min="1" max="2000" start="221.27"/>
+    <Float64 name="V_inf" valueReference="4" description="Free-stream speed" causality="input" variability="continuous" declaredType="m/s" min="0" max="200" start="0"/>
+    <Float64 name="shaft_angle" valueReference="5" description="Shaft angle, positive nose-up (aft tilt)" causality="input" variability="continuous" declaredType="rad in deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    <Float64 name="radius" valueReference="6" description="Rotor radius R" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0.05" max="50" start="0.860552"/>
+    <Float64 name="chord" valueReference="7" description="Blade chord (constant)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0.001" max="5" start="0.06604"/>
+    <Float64 name="root_cutout" valueReference="8" description="Root cutout as a fraction of R (the aerodynamic blade starts there)" causality="parameter" variability="fixed" initial="exact" min="0" max="0.9" start="0.2"/>
+    <Float64 name="twist" valueReference="9" description="Linear twist per unit r/R (tip minus hub-centre pitch), zero at 0.75 R" causality="parameter" variability="fixed" initial="exact" declaredType="rad in deg" min="-1.0471975511965976" max="1.0471975511965976" start="-0.13962634015954636"/>
+    <Float64 name="rho" valueReference="10" description="Air density" causality="parameter" variability="tunable" initial="exact" declaredType="kg/m3" min="0.01" max="3" start="1.225"/>
+    <Float64 name="speed_of_sound" valueReference="11" description="Speed of sound" causality="parameter" variability="tunable" initial="exact" declaredType="m/s" min="100" max="500" start="340.3"/>
+    <Float64 name="max_azimuth_step" valueReference="12" description="Largest internal integration step in azimuth (Omega dt)" causality="parameter" variability="tunable" initial="exact" declaredType="rad in deg" min="0.0001" max="0.17453292519943295" start="0.06981317007977318"/>
+    <Float64 name="inflow_m11" valueReference="13" description="Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)" causality="parameter" variability="fixed" initial="exact" min="0.1" max="2" start="0.5432488724203361"/>
+    <Float64 name="flap_inertia" valueReference="14" description="Blade flap inertia about the hinge I_b (hinged_flap; the default gives Lock number 8 on the default rotor)" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" min="0.000001" max="100000" start="0.0318"/>
+    <Float64 name="flap_spring" valueReference="15" description="Flap hinge spring K_beta (hinged_flap; 0 = articulated)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" min="0" max="100000000" start="0"/>
+    <UInt64 name="n_blades" valueReference="16" description="Number of blades (fixed when the FMU is packaged: fmu-pack --blades)" causality="structuralParameter" variability="fixed" initial="exact" min="4" max="4" start="4"/>
+    <UInt64 name="n_segments" valueReference="17" description="Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)" causality="structuralParameter" variability="fixed" initial="exact" min="10" max="10" start="10"/>
+    <Int32 name="inflow_model" valueReference="18" description="Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="2"/>
+    <Int32 name="inflow_states" valueReference="19" description="Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)" causality="parameter" variability="fixed" initial="exact" min="3" max="28" start="15"/>
+    <Int32 name="radial_coupling" valueReference="20" description="Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="2"/>
+    <Boolean name="unsteady_sections" valueReference="21" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="dynamic_stall" valueReference="22" description="Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="lift_stall" valueReference="23" description="Primary lift stall filter (Ahaus-Peters / ONERA)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="moment_stall" valueReference="24" description="Moment stall filter" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="secondary_stall" valueReference="25" description="Pulse-driven secondary lift stall" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="static_hysteresis" valueReference="26" description="Static hysteresis shift of the reattachment angle" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="sweep_stall_hooks" valueReference="27" description="Sweep (yawed-flow) stall-delay hooks" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="inflow_blade_passage" valueReference="28" description="Peters-He: force the harmonics m &gt;= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Boolean name="hinged_flap" valueReference="29" description="Rigid flapping blades, hinge at the centre (flap_inertia, flap_spring); false = rigid blades" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <String name="airfoil_file" valueReference="30" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
+      <Start value="naca0012.csv"/>
+    </String>
+    <String name="stall_params_file" valueReference="31" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+      <Start value="naca0012_rotor_stall.json"/>
+    </String>
+    <Float64 name="r" valueReference="32" description="Centre radius of each segment" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m">
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="dr" valueReference="42" description="Width of each segment" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m">
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="thrust" valueReference="52" description="Rotor thrust along the shaft (sum of f_normal dr)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="CT" valueReference="53" description="Thrust coefficient T/(rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="torque" valueReference="54" description="Rotor (aerodynamic) torque" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="power" valueReference="55" description="Rotor power Omega * torque" causality="output" variability="continuous" initial="calculated" declaredType="W"/>
+    <Float64 name="inflow_mean" valueReference="56" description="Mean induced inflow ratio lambda_m, positive down" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="hub_roll_moment" valueReference="57" description="Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: spring moments), positive for more lift on the advancing side" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="hub_pitch_moment" valueReference="58" description="Hub pitch moment, positive nose-up" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="azimuth" valueReference="59" description="Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q" causality="output" variability="continuous" initial="calculated" declaredType="rad in deg"/>
+    <Float64 name="inflow_state" valueReference="60" description="Inflow states over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+      <Dimension start="28"/>
+    </Float64>
+    <Float64 name="flap_angle" valueReference="88" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades) (per blade)" causality="output" variability="continuous" initial="calculated" declaredType="rad in deg">
+      <Dimension valueReference="16"/>
+    </Float64>
+    <Float64 name="CL" valueReference="92" description="Section lift coefficient (local dynamic pressure) (blade, segment)" causality="output" variability="continuous" initial="calculated">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="CD" valueReference="132" description="Section drag coefficient (blade, segment)" causality="output" variability="continuous" initial="calculated">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="CM" valueReference="172" description="Section quarter-chord moment coefficient, nose-up positive (blade, segment)" causality="output" variability="continuous" initial="calculated">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="alpha" valueReference="212" description="Section angle of attack (blade, segment)" causality="output" variability="continuous" initial="calculated" declaredType="rad in deg">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="f_normal" valueReference="252" description="Section force per span normal to the disk, positive along thrust (blade, segment)" causality="output" variability="continuous" initial="calculated" declaredType="N/m">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="f_inplane" valueReference="292" description="Section force per span in the disk plane, positive opposing the blade motion (blade, segment)" causality="output" variability="continuous" initial="calculated" declaredType="N/m">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="m_pitch" valueReference="332" description="Section pitching moment per span about the quarter chord, nose-up positive (blade, segment)" causality="output" variability="continuous" initial="calculated" declaredType="N.m/m">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="sweep" valueReference="372" description="Section sweep (yaw) angle atan2(U_R, |U_T|) (blade, segment)" causality="output" variability="continuous" initial="calculated" declaredType="rad in deg">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+    <Float64 name="mach" valueReference="412" description="Section Mach number (blade, segment)" causality="output" variability="continuous" initial="calculated">
+      <Dimension valueReference="16"/>
+      <Dimension valueReference="17"/>
+    </Float64>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="52"/>
+    <Output valueReference="53"/>
+    <Output valueReference="54"/>
+    <Output valueReference="55"/>
+    <Output valueReference="56"/>
+    <Output valueReference="57"/>
+    <Output valueReference="58"/>
+    <Output valueReference="59"/>
+    <Output valueReference="60"/>
+    <Output valueReference="88"/>
+    <Output valueReference="92"/>
+    <Output valueReference="132"/>
+    <Output valueReference="172"/>
+    <Output valueReference="212"/>
+    <Output valueReference="252"/>
+    <Output valueReference="292"/>
+    <Output valueReference="332"/>
+    <Output valueReference="372"/>
+    <Output valueReference="412"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="88"/>
+    <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="172"/>
+    <InitialUnknown valueReference="212"/>
+    <InitialUnknown valueReference="252"/>
+    <InitialUnknown valueReference="292"/>
+    <InitialUnknown valueReference="332"/>
+    <InitialUnknown valueReference="372"/>
+    <InitialUnknown valueReference="412"/>
+  </ModelStructure>
+</fmiModelDescription>
