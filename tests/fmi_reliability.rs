@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::capi::{Fmu, FORWARD_FLIGHT};
+use common::capi::{Abi, Fmu, FORWARD_FLIGHT};
 use rotor_airloads::fmi2::exports::*;
 use rotor_airloads::fmi2::ffi::*;
 
@@ -105,9 +105,10 @@ fn bad_serialised_bytes_are_refused_with_a_message() {
     a.free_state(s);
 }
 
-/// Every bad input of issue 6 item 3: fmi2Error, exactly one error line naming the culprit,
-/// the values unchanged (read in the Error state), and after fmi2SetFMUstate the run continues
-/// bitwise as if the bad call never happened.
+/// Every bad input of issue 6 item 3, through both C APIs (FMI 2.0 and FMI 3.0) from this one
+/// list: an Error status, exactly one error line naming the culprit, the values unchanged
+/// (read in the Error state), and after restoring the FMU state the run continues bitwise as
+/// if the bad call never happened.
 #[test]
 fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
     type Case = (&'static str, fn(&Fmu) -> u32, &'static str);
@@ -130,21 +131,14 @@ fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
         ("input below min", |f| f.set("Omega", 0.0), "'Omega'"),
         (
             "unknown value reference",
-            |f| {
-                let v = 1.0;
-                fmi2SetReal(f.c, &99_999, 1, &v)
-            },
+            |f| f.set_reals(&[99_999], &[1.0]),
             "unknown value reference 99999",
         ),
         (
             "wrong type",
-            |f| {
-                // The VR of the Real 'radius' used in fmi2SetInteger (no Integer has that VR).
-                let r = f.table.by_name("radius").unwrap().vr;
-                let v = 1;
-                fmi2SetInteger(f.c, &r, 1, &v)
-            },
-            "is not of type Integer",
+            // The VR of the Real 'radius' in an Integer Set (no Integer has that VR).
+            |f| f.set_int_on_real("radius"),
+            "is not of type",
         ),
         ("output set", |f| f.set("thrust", 1.0), "'thrust'"),
         (
@@ -157,11 +151,7 @@ fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
             |f| f.set("r[1]", 1.0),
             "calculated parameter",
         ),
-        (
-            "NULL array",
-            |f| fmi2SetReal(f.c, std::ptr::null(), 1, std::ptr::null()),
-            "NULL array",
-        ),
+        ("NULL array", |f| f.set_null_array(), "NULL array"),
         ("h = 0", |f| f.step(f.time(), 0.0), "communicationStepSize"),
         (
             "h < 0",
@@ -180,47 +170,56 @@ fn bad_inputs_return_error_leave_values_unchanged_and_are_recoverable() {
         ),
         (
             "n_blades other than built in",
-            |f| {
-                let vr = f.table.by_name("n_blades").unwrap().vr;
-                let v = 3;
-                fmi2SetInteger(f.c, &vr, 1, &v)
-            },
+            |f| f.set_int("n_blades", 3),
             "n_blades",
         ),
         (
             "enter init twice",
             |f| f.enter(),
-            "illegal call in state StepComplete",
+            "illegal call in state Step",
         ),
         (
             "directional derivative",
-            |f| {
-                fmi2GetDirectionalDerivative(
-                    f.c,
-                    std::ptr::null(),
-                    0,
-                    std::ptr::null(),
-                    0,
-                    std::ptr::null(),
-                    std::ptr::null_mut(),
-                )
-            },
+            |f| f.directional_derivative(),
             "not supported",
         ),
     ];
-    // The reference continuation of the clean run.
+    // FMI 3.0 only: the number of values must be what the references name (arrays).
+    let fmi3_cases: Vec<Case> = vec![
+        (
+            "nValues short of an array",
+            |f| {
+                let cl = f.table3.by_name("CL").unwrap().vr;
+                f.set_reals(&[cl], &[0.0; 39])
+            },
+            "nValues = 39",
+        ),
+        (
+            "an element's reference inside an array",
+            |f| f.set_reals(&[f.vr("collective"), f.vr("CL[1,2]")], &[0.1, 0.0]),
+            "unknown value reference",
+        ),
+        (
+            "time set",
+            |f| f.set_reals(&[f.table3.time_vr], &[1.0]),
+            "independent variable",
+        ),
+    ];
+    // The reference continuation of the clean run (the same bits through either API).
     let clean = Fmu::new("clean");
     clean.init(FORWARD_FLIGHT);
     run(&clean, 0.0, 10);
     let want = run(&clean, 10.0 * H, 10);
-    for (what, call, needle) in cases {
-        let f = Fmu::new("t");
+    let both = cases.iter().flat_map(|c| Abi::ALL.map(|abi| (abi, c)));
+    for (abi, (what, call, needle)) in both.chain(fmi3_cases.iter().map(|c| (Abi::Fmi3, c))) {
+        let what = format!("{what} ({abi:?})");
+        let f = Fmu::new_abi("t", abi);
         f.init(FORWARD_FLIGHT);
         run(&f, 0.0, 10);
         let s = f.get_state();
         let before = f.all_reals();
         f.clear_log();
-        assert_eq!(call(&f), fmi2Error, "{what}");
+        assert_eq!(call(&f), fmi2Error, "{what}: {:?}", f.messages());
         let errors: Vec<_> = f
             .messages()
             .into_iter()

@@ -11,5 +11,6 @@ pub mod exports;
 pub mod ffi;
 pub mod instance;
 pub mod model_description;
+mod signature_check;
 pub mod unsupported;
 pub mod variables;
