@@ -28,6 +28,38 @@ pub fn fmu_path() -> PathBuf {
     })
     .clone()
 }
+
+/// The packaged default FMI 3.0 FMU: `ROTOR_AIRLOADS_FMU3` if set (the test script packages
+/// first), else `target/fmu/RotorAirloads-fmi3.fmu`, freshly packaged with
+/// `fmu-pack --fmi-version 3`.
+#[allow(dead_code)]
+pub fn fmu3_path() -> PathBuf {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| {
+        if let Ok(p) = std::env::var("ROTOR_AIRLOADS_FMU3") {
+            return PathBuf::from(p);
+        }
+        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let st = Command::new(cargo)
+            .current_dir(&root)
+            .args([
+                "run",
+                "--release",
+                "-p",
+                "fmu-pack",
+                "--",
+                "--fmi-version",
+                "3",
+            ])
+            .status()
+            .expect("run fmu-pack");
+        assert!(st.success(), "fmu-pack failed");
+        root.join("target/fmu/RotorAirloads-fmi3.fmu")
+    })
+    .clone()
+}
+
 pub mod capi;
 
 /// The shipped NACA 0012 table (the FMU's default airfoil).
