@@ -22,6 +22,19 @@ def fmu_path():
 
 
 @pytest.fixture(scope="session")
+def fmu3_path():
+    """The packaged FMI 3.0 FMU (tools/test.sh packages it and sets ROTOR_AIRLOADS_FMU3)."""
+    p = os.environ.get("ROTOR_AIRLOADS_FMU3")
+    if not p:
+        out = subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--",
+                              "--fmi-version", "3"], cwd=ROOT, check=True, capture_output=True,
+                             text=True).stdout.strip()
+        p = out.splitlines()[-1]
+    assert os.path.exists(p), p
+    return os.path.abspath(p)
+
+
+@pytest.fixture(scope="session")
 def md(fmu_path):
     from fmpy import read_model_description
     return read_model_description(fmu_path)
