@@ -7,6 +7,10 @@
 //! communication step (rev/90) is a co-simulation step as an importer makes it: fmi2DoStep, then
 //! fmi2GetReal of the thrust, the hub moments and CL of every section. `cargo bench --bench realtime`.
 //!
+//! Each row is followed by the same case through the FMI 3.0 FMU of the same build (the `fmi`
+//! crate's FMI 3.0 importer, fmi3DoStep and one fmi3GetFloat64 of the same values, CL as one
+//! array), runs alternating with the FMI 2.0 ones; `ROTOR_BENCH_FMI3=0` leaves it out.
+//!
 //! Baseline column: with `ROTOR_BENCH_BASELINE=DIR`, where DIR holds `RotorAirloads_4x10.fmu` and
 //! `RotorAirloads_4x20.fmu` packaged from another commit (e.g. a `git worktree` of the commit to
 //! compare with, `cargo run --release -q -p fmu-pack -- --blades 4 --segments 20 --out
@@ -16,6 +20,7 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi3::import::Fmi3Import;
 use fmi::traits::FmiImport;
 use std::path::PathBuf;
 use std::process::Command;
@@ -45,6 +50,108 @@ fn fmu(segments: usize) -> PathBuf {
         .expect("fmu-pack");
     assert!(st.success());
     out
+}
+
+/// The FMI 3.0 FMU of the same build (`fmu-pack --fmi-version 3`).
+fn fmu3(segments: usize) -> PathBuf {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let out = root.join(format!(
+        "target/fmu/bench/RotorAirloads-fmi3_4x{segments}.fmu"
+    ));
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let st = Command::new(cargo)
+        .current_dir(&root)
+        .args([
+            "run",
+            "--release",
+            "-q",
+            "-p",
+            "fmu-pack",
+            "--",
+            "--fmi-version",
+            "3",
+        ])
+        .args([
+            "--blades",
+            "4",
+            "--segments",
+            &segments.to_string(),
+            "--out",
+        ])
+        .arg(&out)
+        .status()
+        .expect("fmu-pack");
+    assert!(st.success());
+    out
+}
+
+/// As [`run`], through the FMI 3.0 FMU and the `fmi` crate's FMI 3.0 importer: fmi3DoStep, then
+/// one fmi3GetFloat64 of thrust, the hub moments and the CL array (the same 3 + 4·K values).
+fn run3(
+    path: &PathBuf,
+    case: &Case,
+    max_step: f64,
+    moving: bool,
+    sim_time: f64,
+    h: f64,
+) -> (f64, f64, usize) {
+    use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model, GetSet as _};
+    let imp: Fmi3Import = fmi::import::from_path(path).expect("import");
+    let md = imp.model_description();
+    let vr = |n: &str| {
+        md.model_variables
+            .iter_floating()
+            .find(|v| v.name() == n)
+            .unwrap_or_else(|| panic!("{n}"))
+            .value_reference()
+    };
+    let mut inst = imp
+        .instantiate_cs("bench", false, false, false, false, &[])
+        .expect("instantiate");
+    inst.enter_initialization_mode(None, 0.0, None).unwrap();
+    for (n, v) in &case.reals {
+        inst.set_float64(&[vr(n)], &[*v]).unwrap();
+    }
+    inst.set_float64(&[vr("max_azimuth_step")], &[max_step])
+        .unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let outs: Vec<u32> = ["thrust", "hub_roll_moment", "hub_pitch_moment", "CL"]
+        .iter()
+        .map(|n| vr(n))
+        .collect();
+    let n_cl = inst.get_variable_dimensions(md, &[vr("CL")]);
+    let mut values = vec![0.0; 3 + n_cl];
+    let n = (sim_time / h).round() as usize;
+    let collective = case
+        .reals
+        .iter()
+        .find(|x| x.0 == "collective")
+        .map(|x| x.1)
+        .unwrap_or(0.14);
+    let coll_vr = [vr("collective")];
+    let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+    let t0 = Instant::now();
+    for k in 0..n {
+        if moving {
+            let c = collective + 0.01 * (0.3 * k as f64).sin();
+            inst.set_float64(&coll_vr, &[c]).unwrap();
+        }
+        inst.do_step(
+            k as f64 * h,
+            h,
+            true,
+            &mut ev,
+            &mut term,
+            &mut early,
+            &mut last,
+        )
+        .unwrap();
+        inst.get_float64(&outs, &mut values).unwrap();
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    std::hint::black_box(&values);
+    let internal = ((case.omega * h / max_step).ceil() as usize).max(1) * n;
+    (wall, values[0], internal)
 }
 
 struct Case {
@@ -212,6 +319,8 @@ fn main() {
             continue;
         }
         let path = fmu(segs);
+        // The FMI 3.0 row of each case (off with ROTOR_BENCH_FMI3=0).
+        let path3 = (std::env::var("ROTOR_BENCH_FMI3").as_deref() != Ok("0")).then(|| fmu3(segs));
         let base_path = baseline
             .as_ref()
             .map(|d| d.join(format!("RotorAirloads_4x{segs}.fmu")));
@@ -228,7 +337,9 @@ fn main() {
                                                                        // Alternate baseline and current runs (RUNS each, minima).
                 let mut base = None;
                 let mut cur = Vec::new();
+                let mut cur3 = Vec::new();
                 let mut last = (0.0, 0);
+                let mut thrust3 = 0.0;
                 for _ in 0..runs {
                     if let Some(b) = &base_path {
                         let (w, _, _) = run(b, c, max_step, moving, sim, h);
@@ -237,6 +348,11 @@ fn main() {
                     let (w, thrust, steps) = run(&path, c, max_step, moving, sim, h);
                     cur.push(w);
                     last = (thrust, steps);
+                    if let Some(p3) = &path3 {
+                        let (w3, t3, _) = run3(p3, c, max_step, moving, sim, h);
+                        cur3.push(w3);
+                        thrust3 = t3;
+                    }
                 }
                 let (wall, (thrust, steps)) = (fastest(cur), last);
                 let base_cols = match base {
@@ -264,6 +380,27 @@ fn main() {
                     base_cols,
                     thrust
                 );
+                if !cur3.is_empty() {
+                    // The FMI 3.0 row: its base columns are the FMI 2.0 run just above (the
+                    // same library, alternating runs), the speed-up FMI 2.0 time / FMI 3.0 time.
+                    assert_eq!(thrust3.to_bits(), thrust.to_bits(), "FMI 3.0 thrust");
+                    let w3 = fastest(cur3);
+                    println!(
+                        "{:<48} {:>5} {:>7.0}°{} {:>10.3} {:>12.2} {:>14.1} {:>10.1} {:>12.2} {:>10.1} {:>8.2}x   (thrust {:.0} N)",
+                        "  the same through FMI 3.0 (base: FMI 2.0 above)",
+                        4 * segs,
+                        max_deg,
+                        if moving { "*" } else { " " },
+                        sim,
+                        w3 / steps as f64 * 1e6,
+                        w3 / 20.0 * 1e6,
+                        sim / w3,
+                        wall / steps as f64 * 1e6,
+                        sim / wall,
+                        wall / w3,
+                        thrust3
+                    );
+                }
             }
         }
     }
