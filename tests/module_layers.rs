@@ -176,12 +176,22 @@ fn module_import_graph_has_no_cycles() {
         }
     }
     for physics in ["airfoil", "section", "rotor"] {
-        assert!(
-            !top.get(physics).is_some_and(|s| s.contains("fmi2")),
-            "{physics} imports fmi2: {:?}",
-            top.get(physics)
-        );
+        for shell in ["fmi2", "fmi3"] {
+            assert!(
+                !top.get(physics).is_some_and(|s| s.contains(shell)),
+                "{physics} imports {shell}: {:?}",
+                top.get(physics)
+            );
+        }
     }
+    // The core (the FMI 2.0 shell's instance, table and boundary) knows nothing of FMI 3.0;
+    // the FMI 3.0 API is built on it.
+    assert!(
+        !top.get("fmi2").is_some_and(|s| s.contains("fmi3")),
+        "fmi2 imports fmi3: {:?}",
+        top.get("fmi2")
+    );
+    assert!(top["fmi3"].contains("fmi2"));
     assert!(
         !top.get("section").is_some_and(|s| s.contains("rotor")),
         "the section imports the rotor: {:?}",

@@ -15,12 +15,14 @@ use serde::{Deserialize, Serialize};
 use std::ffi::{CStr, CString};
 use std::path::PathBuf;
 
+/// A receiver of (status, category, text), the text already escaped.
+pub type TextSink = Box<dyn Fn(fmi2Status, &CStr, &CStr)>;
+
 /// Where log messages go: the FMI 2.0 logger (variadic, printf-like), or a receiver of the
 /// plain text that another C API's logger wraps (FMI 3.0's `fmi3LogMessageCallback`).
 pub enum LogSink {
     Fmi2(fmi2CallbackLogger),
-    /// (status, category, text), the text already escaped.
-    Text(Box<dyn Fn(fmi2Status, &CStr, &CStr)>),
+    Text(TextSink),
 }
 
 /// The importer's logger (fmi-conventions.md §6).

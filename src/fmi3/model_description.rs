@@ -526,6 +526,21 @@ mod tests {
         );
     }
 
+    /// The checked-in modelDescription/modelDescription-fmi3.xml is the generated FMI 3.0 XML
+    /// of the default build (`fmu-pack --fmi-version 3 --xml-only` regenerates it).
+    #[test]
+    fn checked_in_model_description_is_current() {
+        let want = model_description_xml(
+            Config::DEFAULT,
+            crate::fmi2::model_description::GENERATION_DATE,
+        );
+        let have = include_str!("../../modelDescription/modelDescription-fmi3.xml");
+        assert!(
+            have == want,
+            "modelDescription/modelDescription-fmi3.xml is stale: regenerate it with `cargo run -p fmu-pack -- --fmi-version 3 --xml-only`"
+        );
+    }
+
     /// The generated XML reads back with the `fmi` crate's own FMI 3.0 types (fmi-schema, which
     /// rejects unknown attributes and elements), with every variable of the view.
     #[test]

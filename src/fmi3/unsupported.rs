@@ -29,7 +29,7 @@ refuse!(fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _nvr: usize, _co
 refuse!(fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _nvr: usize, _shifts: *const fmi3Float64), "this FMU has no clocks");
 refuse!(fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _nvr: usize, _counters: *const fmi3UInt64, _res: *const fmi3UInt64), "this FMU has no clocks");
 refuse!(fmi3EvaluateDiscreteStates(), "hasEventMode=false");
-refuse!(fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64), "hasEventMode=false");
+refuse!(fmi3UpdateDiscreteStates(_need_update: *mut fmi3Boolean, _terminate: *mut fmi3Boolean, _nominals: *mut fmi3Boolean, _values: *mut fmi3Boolean, _next_defined: *mut fmi3Boolean, _next_time: *mut fmi3Float64), "hasEventMode=false");
 refuse!(fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize), "providesPerElementDependencies=false");
 refuse!(fmi3GetVariableDependencies(_dependent: fmi3ValueReference, _ei: *mut usize, _independents: *mut fmi3ValueReference, _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize), "providesPerElementDependencies=false");
 refuse!(fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize), "providesDirectionalDerivatives=false");

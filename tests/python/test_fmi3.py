@@ -158,3 +158,18 @@ def test_fmi3_bad_inputs_raise_with_a_message(fmu3_path, tmp_path):
     f.doStep(0.0, 1e-3)
     f.freeFMUState(s)
     f.freeInstance()
+
+
+def test_fmi3_packaging_is_byte_identical(fmu3_path, tmp_path):
+    """fmu-pack --fmi-version 3 with the same inputs gives the same bytes; the package holds
+    the FMI 3.0 platform folder and the same library as the FMI 2.0 FMU."""
+    import subprocess
+    import zipfile
+    from conftest import ROOT
+    out = tmp_path / "again.fmu"
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-pack", "--", "--fmi-version", "3",
+                    "--out", str(out)], cwd=ROOT, check=True, capture_output=True)
+    assert out.read_bytes() == open(fmu3_path, "rb").read()
+    names = zipfile.ZipFile(fmu3_path).namelist()
+    assert "binaries/x86_64-linux/RotorAirloads.so" in names
+    assert "documentation/index.html" in names and "resources/naca0012.csv" in names
