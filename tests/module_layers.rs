@@ -208,6 +208,25 @@ fn module_import_graph_has_no_cycles() {
     assert!(siblings["fmi2::instance"].contains("fmi2::variables"));
 }
 
+/// The FMU shell (both C APIs and their core) stays split by responsibility: no source file
+/// under src/fmi2/ or src/fmi3/ grows past 600 lines.
+#[test]
+fn no_shell_source_file_is_over_600_lines() {
+    for shell in ["src/fmi2", "src/fmi3"] {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(shell);
+        let mut files = Vec::new();
+        rust_files(&dir, &mut files);
+        assert!(files.len() >= 5, "{shell}: {} files", files.len());
+        let long: Vec<String> = files
+            .iter()
+            .map(|f| (f, std::fs::read_to_string(f).unwrap().lines().count()))
+            .filter(|(_, n)| *n > 600)
+            .map(|(f, n)| format!("{} ({n} lines)", f.display()))
+            .collect();
+        assert!(long.is_empty(), "over 600 lines: {long:?}");
+    }
+}
+
 /// The rotor stays split by responsibility (issue 13): no source file under src/rotor/ grows
 /// past 600 lines, so that a new term lands in the file of its part rather than in one file
 /// that holds everything again (src/rotor/mod.rs had reached 1 700 lines).

@@ -9,6 +9,7 @@ use super::model::{
     SectionQty, StrParamId,
 };
 use super::state_machine::FmiState;
+pub use super::units::{UnitDef, UNITS};
 
 /// Outputs `inflow_state[1..28]`: the largest Peters–He set offered (Q_p = 6).
 pub const MAX_INFLOW_STATES: usize = 28;
@@ -82,124 +83,6 @@ impl Variable {
         }
     }
 }
-
-/// Units used by the table, with their SI base-unit exponents (kg, m, s, rad) and display units
-/// (name, factor, offset).
-pub struct UnitDef {
-    pub name: &'static str,
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    pub rad: i32,
-    pub display: &'static [(&'static str, f64)],
-}
-
-pub const UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "s",
-        kg: 0,
-        m: 0,
-        s: 1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 1,
-        display: &[("deg", 57.29577951308232)],
-    },
-    UnitDef {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 1,
-        display: &[("rpm", 9.549296585513721), ("deg/s", 57.29577951308232)],
-    },
-    UnitDef {
-        name: "kg/m3",
-        kg: 1,
-        m: -3,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "W",
-        kg: 1,
-        m: 2,
-        s: -3,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N/m",
-        kg: 1,
-        m: 0,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m/m",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "kg.m2",
-        kg: 1,
-        m: 2,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m/rad",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: -1,
-        display: &[],
-    },
-];
 
 /// The variable table of one build configuration, with per-type value-reference indexes.
 #[derive(Debug, Clone)]
