@@ -6,7 +6,6 @@
 use super::ffi::*;
 use super::instance::{FmiState, Instance, Snapshot};
 use std::ffi::CStr;
-use std::os::raw::c_void;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// The object behind a C instance pointer: the core instance, or an API's wrapper around it.
@@ -35,23 +34,15 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// Runs `f` on the `T` behind `c` if the call is legal in its state; panics become a logged
-/// error and the Error state. The status codes of FMI 2.0 and 3.0 are the same numbers (OK 0,
-/// Warning 1, Discard 2, Error 3, Fatal 4).
-pub fn guard<T: HasCore>(
-    c: *mut c_void,
+/// Runs `f` on `obj` (the live instance the API's registry found for its handle) if the call is
+/// legal in its state; panics become a logged error and the Error state. The status codes of
+/// FMI 2.0 and 3.0 are the same numbers (OK 0, Warning 1, Discard 2, Error 3, Fatal 4).
+pub fn guarded<T: HasCore>(
+    obj: &mut T,
     func: &str,
     allowed: &[FmiState],
     f: impl FnOnce(&mut T) -> fmi2Status,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Error;
-    }
-    // SAFETY: a non-NULL instance pointer is the pointer the API's instantiate function returned
-    // from Box::into_raw(Box<T>) and that its free function has not freed yet (the importer's
-    // obligation under FMI 2.0 §2.1.5 and FMI 3.0 §2.3.1); the standards forbid concurrent
-    // calls on one instance, so this is the only live reference.
-    let obj = unsafe { &mut *(c as *mut T) };
     let refused = obj.refuses(func);
     let state = obj.core().state;
     if refused.is_some() || !allowed.contains(&state) {

@@ -1,6 +1,8 @@
 //! The 34 functions of the FMI 2.0 Co-Simulation C API (fmi-conventions.md §2). Each is one call
-//! into [`guard`], which does the NULL-instance check, the state check, `catch_unwind` and the
-//! move to the Error state; the pointer-to-slice conversions are the only other `unsafe` code.
+//! into [`guard`], which looks the component up among the live instances ([`INSTANCES`]: an
+//! unknown, freed or NULL component is refused without being dereferenced), then does the state
+//! check, `catch_unwind` and the move to the Error state; the pointer-to-slice conversions are
+//! the only other `unsafe` code.
 
 #![allow(non_upper_case_globals, non_snake_case)]
 // Every export receives the importer's raw pointers under the FMI 2.0 calling contract and must
@@ -9,14 +11,12 @@
 // apply to a C ABI.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
-use super::boundary::{
-    self, free_state, lookup_state, null_array, resource_dir, serialize_into, slice, slice_mut,
-    store_state, string,
-};
 use super::ffi::*;
-use super::instance::{FmiState, Instance, Logger};
+use super::instance::{FmiState, Instance, Logger, Snapshot};
+use super::live_instances::LiveRegistry;
 use super::model_description::guid;
 use super::variables::Config;
+use std::ffi::CStr;
 use std::os::raw::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -33,14 +33,103 @@ const GET: &[FmiState] = &[InitializationMode, StepComplete, Terminated, Error];
 const SET: &[FmiState] = &[Instantiated, InitializationMode, StepComplete];
 const STATUS: &[FmiState] = &[StepComplete, Terminated, Error];
 
-/// Runs `f` on the instance behind `c` if the call is legal in its state ([`boundary::guard`]).
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// An instance as the registry holds it.
+pub struct LiveInstance(Instance);
+
+// SAFETY: the only parts of an Instance that are not Send are the importer's logger callback and
+// its componentEnvironment pointer. FMI 2.0 lets a master call an instance from any thread as
+// long as the calls do not overlap (§2.1.5: "the environment is responsible for serialising
+// calls"), and the registry's per-instance mutex makes overlapping calls impossible; the
+// environment pointer is only ever handed back to the importer's own logger.
+unsafe impl Send for LiveInstance {}
+
+/// Every instance that fmi2Instantiate made and fmi2FreeInstance has not freed; the component
+/// handles are its keys.
+pub static INSTANCES: LiveRegistry<LiveInstance> = LiveRegistry::new();
+
+/// Runs `f` on the instance behind `c` if `c` is a live instance and the call is legal in its
+/// state; panics become a logged error and the Error state. An unknown component (NULL, freed,
+/// foreign) or one that another thread is using gives fmi2Error without touching any memory
+/// behind `c` (there is no logger to tell: the instance's is gone or in use).
 fn guard(
     c: fmi2Component,
     func: &str,
     allowed: &[FmiState],
     f: impl FnOnce(&mut Instance) -> fmi2Status,
 ) -> fmi2Status {
-    boundary::guard::<Instance>(c, func, allowed, f)
+    INSTANCES
+        .with(c, |live| {
+            let inst = &mut live.0;
+            if !allowed.contains(&inst.state) {
+                let s = inst.state.name();
+                return inst.fail(func, &format!("illegal call in state {s}"));
+            }
+            match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+                Ok(s) => s,
+                Err(p) => {
+                    let msg = panic_text(&*p);
+                    inst.logger.log(fmi2Fatal, "logStatusFatal", &format!("{func}: internal error (panic: {msg}); the instance is in the Error state, use fmi2Reset or fmi2SetFMUstate"));
+                    inst.state = Error;
+                    fmi2Error
+                }
+            }
+        })
+        .unwrap_or(fmi2Error)
+}
+
+/// Converts a (pointer, count) pair from the importer into a slice; NULL with n > 0 is an error.
+///
+/// # Safety
+/// `p` must point to `n` valid elements for the duration of the call (the importer's obligation).
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: see the function contract.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// # Safety
+/// As [`slice`], for a writable array.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: see the function contract.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// # Safety
+/// `s` is NULL or a NUL-terminated string valid for the duration of the call.
+unsafe fn string(s: fmi2String) -> Option<String> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: see the function contract.
+    unsafe { CStr::from_ptr(s) }
+        .to_str()
+        .ok()
+        .map(str::to_string)
+}
+
+fn null_array(inst: &mut Instance, func: &str) -> fmi2Status {
+    inst.fail(
+        func,
+        "NULL array pointer with a non-zero number of elements",
+    )
 }
 
 #[no_mangle]
@@ -51,6 +140,19 @@ pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
+}
+
+/// Parses `fmuResourceLocation` (a file URI) into a directory; the error is kept and reported
+/// only if a resource is actually needed.
+fn resource_dir(loc: Option<String>) -> Result<std::path::PathBuf, String> {
+    let loc = loc.ok_or("fmuResourceLocation is NULL")?;
+    let url = url::Url::parse(&loc)
+        .map_err(|e| format!("fmuResourceLocation '{loc}' is not a URI: {e}"))?;
+    if url.scheme() != "file" {
+        return Err(format!("fmuResourceLocation '{loc}' is not a file URI"));
+    }
+    url.to_file_path()
+        .map_err(|_| format!("fmuResourceLocation '{loc}' is not a local path"))
 }
 
 #[no_mangle]
@@ -108,20 +210,20 @@ pub extern "C" fn fmi2Instantiate(
         }
         let inst = Instance::new(&name_s, logger, resource_dir(loc));
         inst.info("fmi2Instantiate: instance created");
-        Box::into_raw(Box::new(inst)) as fmi2Component
+        INSTANCES.insert(LiveInstance(inst))
     });
     r.unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed exactly once here (the
-    // importer must not use it afterwards).
-    let b = unsafe { Box::from_raw(c as *mut Instance) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(b)));
+    // A component that is not live (NULL, a second free, a foreign pointer) or that another
+    // thread is still using is left alone: fmi2FreeInstance returns nothing to report it with.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Ok(live) = INSTANCES.remove(c) {
+            drop(live);
+        }
+    }));
 }
 
 #[no_mangle]
@@ -254,6 +356,46 @@ pub extern "C" fn fmi2SetString(
     })
 }
 
+/// Writes a state into the importer's out-pointer `state`: overwrites the state `*state` in place
+/// if it is one of ours (FMI 2.0 §2.1.8 allows it), otherwise issues a new handle. Whatever else
+/// `*state` holds is never dereferenced.
+///
+/// # Safety
+/// `state` is a valid, writable `fmi2FMUstate*` (checked non-NULL by the caller).
+unsafe fn store_state(i: &mut Instance, func: &str, state: *mut fmi2FMUstate, snap: Snapshot) {
+    // SAFETY: see the function contract; we read and write only the pointer cell itself.
+    let old = unsafe { *state };
+    let Err(snap) = i.saved_states.replace(old, snap) else {
+        return;
+    };
+    if !old.is_null() {
+        i.logger.log(
+            fmi2Warning,
+            "logStatusWarning",
+            &format!("{func}: *FMUstate {old:p} is not a state of this instance; a new state was allocated and the old value left alone"),
+        );
+    }
+    let h = i.saved_states.issue(snap);
+    // SAFETY: as above.
+    unsafe { *state = h };
+}
+
+/// The state behind `handle`, or a logged error naming the handle.
+fn lookup_state(
+    i: &mut Instance,
+    func: &str,
+    handle: fmi2FMUstate,
+) -> Result<Snapshot, fmi2Status> {
+    match i.saved_states.get(handle) {
+        Some(s) => Ok(s.clone()),
+        None if handle.is_null() => Err(i.fail(func, "NULL FMUstate")),
+        None => Err(i.fail(
+            func,
+            &format!("FMUstate {handle:p} was not issued by this instance (or was already freed); nothing was read"),
+        )),
+    }
+}
+
 #[no_mangle]
 pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     guard(c, "fmi2GetFMUstate", ANY, |i| {
@@ -277,13 +419,43 @@ pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2
     })
 }
 
-/// Frees `*state` ([`boundary::free_state`]: a foreign handle is refused, the handle itself
-/// passed instead of a pointer to it is recognised).
+/// Frees `*state`. Two importer mistakes are caught without touching foreign memory: a handle
+/// this instance did not issue (logged fmi2Error, nothing freed), and the handle itself passed
+/// instead of a pointer to it (fmusim 0.0.39's `FMIUtil.c`): the registry recognises the
+/// address, frees that state and logs a warning (fmi2Warning), since what was meant is certain.
 #[no_mangle]
 pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
-    // SAFETY: `state` is NULL or the importer's fmi2FMUstate* (checked in free_state).
-    guard(c, F, ANY, |i| unsafe { free_state(i, F, state) })
+    guard(c, F, ANY, |i| {
+        if state.is_null() {
+            return fmi2OK;
+        }
+        let as_handle = state as fmi2FMUstate;
+        if i.saved_states.free(as_handle) {
+            i.logger.log(
+                fmi2Warning,
+                "logStatusWarning",
+                &format!("{F}: called with the FMUstate {as_handle:p} itself instead of a pointer to it (FMI 2.0 expects fmi2FMUstate*); that state was freed"),
+            );
+            return fmi2Warning;
+        }
+        // SAFETY: `state` is not one of our handles, so it is the importer's fmi2FMUstate*
+        // (non-NULL): we read the cell and, on success, clear it.
+        let h = unsafe { *state };
+        if h.is_null() {
+            return fmi2OK;
+        }
+        if i.saved_states.free(h) {
+            // SAFETY: as above.
+            unsafe { *state = std::ptr::null_mut() };
+            fmi2OK
+        } else {
+            i.fail(
+                F,
+                &format!("FMUstate {h:p} was not issued by this instance (or was already freed); nothing was freed"),
+            )
+        }
+    })
 }
 
 #[no_mangle]
@@ -318,9 +490,27 @@ pub extern "C" fn fmi2SerializeFMUstate(
 ) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     guard(c, F, ANY, |i| {
+        let s = match lookup_state(i, F, state) {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
         // SAFETY: `bytes` is NULL or points to `size` writable bytes (the importer's obligation).
-        let buf = unsafe { slice_mut(bytes as *mut u8, size) };
-        serialize_into(i, F, state, buf)
+        let Some(buf) = (unsafe { slice_mut(bytes as *mut u8, size) }) else {
+            return i.fail(F, "NULL byte buffer");
+        };
+        let data = i.serialize_snapshot(&s);
+        if buf.len() != data.len() {
+            return i.fail(
+                F,
+                &format!(
+                    "buffer of {} bytes; fmi2SerializedFMUstateSize gives {}",
+                    buf.len(),
+                    data.len()
+                ),
+            );
+        }
+        buf.copy_from_slice(&data);
+        fmi2OK
     })
 }
 

@@ -1,21 +1,30 @@
-//! One FMU instance, the core behind both C APIs: the FMI state machine, the logger, held inputs
-//! and parameters, sub-stepping through the model; reading and writing values
-//! ([`values`](self::values)) and the FMU state (save, restore, serialise: `fmu_state`) are in
-//! the child files. Safe Rust; the C exports only convert pointers into slices and call in here.
+//! One FMU instance: the FMI state machine, the logger, held inputs and parameters, sub-stepping
+//! through the model, and the FMU state (save, restore, serialise). Safe Rust; the C exports in
+//! `exports.rs` only convert pointers into slices and call in here.
 
-mod fmu_state;
-mod values;
-
-use super::attributes::Config;
+use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
-pub use super::logger::{LogSink, Logger, TextSink};
-use super::model::Model;
+use super::log_format::Num;
+use super::model::{
+    load_airfoil, load_stall_params, resolve_resource, Model, SectionQty, StrParamId,
+};
+use super::output_check::OutputCheck;
+pub use super::state_format::{Snapshot, MAX_TIME, STATE_VERSION};
 pub use super::state_machine::FmiState;
 use super::state_registry::StateRegistry;
-use super::variables::{Slot, VariableTable};
-pub use fmu_state::{Snapshot, STATE_VERSION};
+use super::variables::{RealRead, Slot, Variable, VariableTable};
 use std::ffi::CString;
 use std::path::PathBuf;
+
+pub use super::logger::{LogSink, Logger, TextSink};
+
+/// The most internal steps one fmi2DoStep may take: 10⁵, about 0.8 s of computing on the
+/// benchmark's 4 × 20-section rotor (7.8 µs an internal step, docs/model.md §7) — a master can
+/// rely on every fmi2DoStep returning within seconds. At the default 4° azimuth step that is
+/// 1 100 revolutions in one communication step, far more than a co-simulation takes; a longer
+/// step is refused up front with the estimate instead of blocking for hours (fmi2DoStep is
+/// synchronous and cannot be cancelled).
+pub const MAX_INTERNAL_STEPS: usize = 100_000;
 
 /// An FMU instance.
 pub struct Instance {
@@ -36,6 +45,13 @@ pub struct Instance {
     pub saved_states: StateRegistry<Snapshot>,
     /// The Set functions' buffer of the slots they set (reused: no allocation per call).
     set_slots: Vec<Slot>,
+    /// The check of every output after a step, generated from `table`.
+    output_check: OutputCheck,
+}
+
+/// |t| ≤ MAX_TIME (false for NaN).
+fn within_max_time(t: f64) -> bool {
+    t.abs() <= MAX_TIME
 }
 
 /// Tolerance when comparing a communication point with the FMU time (relative, with a floor).
@@ -50,11 +66,13 @@ impl Instance {
             Ok(p) => (Some(p), None),
             Err(e) => (None, Some(e)),
         };
+        let table = VariableTable::new(config);
         Instance {
             name: name.to_string(),
             logger,
             state: FmiState::Instantiated,
-            table: VariableTable::new(config),
+            output_check: OutputCheck::new(&table),
+            table,
             resources,
             resource_error,
             model: Model::new(config),
@@ -81,14 +99,26 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
         const F: &str = "fmi2SetupExperiment";
-        if !start.is_finite() {
-            return self.fail(F, &format!("startTime {start} is not finite"));
+        if !within_max_time(start) {
+            return self.fail(
+                F,
+                &format!(
+                    "startTime {} is not finite or beyond +-{} s, where communication steps cannot advance the time in floating point",
+                    Num(start),
+                    Num(MAX_TIME)
+                ),
+            );
         }
         if let Some(s) = stop {
-            if !s.is_finite() || s < start {
+            if !within_max_time(s) || s < start {
                 return self.fail(
                     F,
-                    &format!("stopTime {s} is not finite or before startTime {start}"),
+                    &format!(
+                        "stopTime {} is not finite, beyond {} s or before startTime {}",
+                        Num(s),
+                        Num(MAX_TIME),
+                        Num(start)
+                    ),
                 );
             }
         }
@@ -123,7 +153,7 @@ impl Instance {
         self.needs_init = false;
         self.info(&format!(
             "{func}: initial state computed at t = {} s (airfoil table '{}'; section kernel: {})",
-            self.start_time,
+            Num(self.start_time),
             self.model.params.airfoil_file,
             crate::rotor::kernel_instruction_set()
         ));
@@ -154,32 +184,453 @@ impl Instance {
         fmi2OK
     }
 
+    fn lookup(&self, func: &str, ty: VarType, vr: u32) -> Result<&Variable, String> {
+        self.table.lookup(ty, vr).ok_or_else(|| {
+            let others: Vec<String> = self
+                .table
+                .any_with_vr(vr)
+                .iter()
+                .map(|v| format!("{} '{}'", v.ty.name(), v.name))
+                .collect();
+            if others.is_empty() {
+                format!("{func}: unknown value reference {vr}")
+            } else {
+                format!(
+                    "{func}: value reference {vr} is not of type {} (it is {})",
+                    ty.name(),
+                    others.join(", ")
+                )
+            }
+        })
+    }
+
+    /// Makes the outputs current before a Get (initial state in InitializationMode).
+    fn prepare_get(&mut self, func: &str, vrs: &[u32], ty: VarType) -> Result<(), fmi2Status> {
+        // One pass over the compact slot table: every reference valid, and whether any is an
+        // output (the message of an invalid one from the full lookup).
+        let mut needs_model = false;
+        for &vr in vrs {
+            match self.table.slot(ty, vr) {
+                Some(slot) => {
+                    needs_model |=
+                        matches!(slot, Slot::Out(_) | Slot::Section(..) | Slot::Blade(..))
+                }
+                None => {
+                    let e = self.lookup(func, ty, vr).err().unwrap_or_default();
+                    return Err(self.fail(func, e.split_once(": ").map(|x| x.1).unwrap_or(&e)));
+                }
+            }
+        }
+        if needs_model && self.state == FmiState::InitializationMode {
+            self.ensure_initialized(func)?;
+        }
+        if needs_model {
+            self.model.refresh_outputs();
+        }
+        Ok(())
+    }
+
+    /// The values of Real variables, through the precomputed reads of the variable table
+    /// ([`RealRead`]: a per-section output is its column at its index; the read of every
+    /// section's loads at every step went from some 75 instructions a value to 27).
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetReal";
+        // The outputs current (after a step, as a master reads them): one pass, reading as it
+        // validates; at a reference that is not a Real, the checked path below reports it.
+        let m = &self.model;
+        if m.outputs_valid && self.state != FmiState::InitializationMode {
+            let columns = SectionQty::columns(&m.outputs);
+            let all_real = out
+                .iter_mut()
+                .zip(vrs)
+                .all(|(o, &vr)| self.read_real(&columns, vr, true).map(|x| *o = x).is_some());
+            if all_real {
+                return fmi2OK;
+            }
+        }
+        // Otherwise (outputs to evaluate, initialisation mode, a bad reference) checked first.
+        if let Err(s) = self.prepare_get(F, vrs, VarType::Real) {
+            return s;
+        }
+        let m = &self.model;
+        let have_out = m.outputs_valid || !m.outputs.sections.is_empty();
+        let columns = SectionQty::columns(&m.outputs);
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.read_real(&columns, vr, have_out).expect("checked");
+        }
+        fmi2OK
+    }
+
+    /// The value of Real `vr` (None if it is not a Real): a section output from `columns`
+    /// ([`SectionQty::columns`] of the outputs), anything else through its slot.
+    #[inline(always)]
+    fn read_real(&self, columns: &[&[f64]; 8], vr: u32, have_out: bool) -> Option<f64> {
+        match self.table.real_read(vr) {
+            RealRead::Column(c, i) if have_out => Some(columns[c as usize][i as usize]),
+            RealRead::NotReal => None,
+            _ => self
+                .table
+                .slot(VarType::Real, vr)
+                .map(|slot| self.real_value(slot, have_out)),
+        }
+    }
+
+    /// `have_out`: the model has outputs to read (evaluated, or kept from before).
+    fn real_value(&self, slot: Slot, have_out: bool) -> f64 {
+        let m = &self.model;
+        match slot {
+            Slot::Input(id) => id.get(&m.inputs),
+            Slot::RealParam(id) => m.params.real(id),
+            Slot::SegmentRadius(j) => {
+                let w = (1.0 - m.params.root_cutout) / m.params.n_segments as f64;
+                m.params.radius * (m.params.root_cutout + (j as f64 + 0.5) * w)
+            }
+            Slot::SegmentWidth(_) => {
+                m.params.radius * (1.0 - m.params.root_cutout) / m.params.n_segments as f64
+            }
+            Slot::Out(id) if have_out => id.get(&m.outputs),
+            Slot::Section(q, i) if have_out => q.get(&m.outputs, i),
+            Slot::InflowState(i) => m.outputs.inflow_states.get(i).copied().unwrap_or(0.0),
+            Slot::Blade(q, b) if have_out => q.get(&m.outputs, b),
+            Slot::SectionInput(q, i) => q.get(&m.elastic, i),
+            // Only reachable in Error/Terminated before any evaluation (debug reads).
+            _ => 0.0,
+        }
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetInteger", vrs, VarType::Integer) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            out[k] = match self
+                .table
+                .lookup(VarType::Integer, vr)
+                .expect("checked")
+                .slot
+            {
+                Slot::IntParam(id) => self.model.params.int(id),
+                _ => 0,
+            };
+        }
+        fmi2OK
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetBoolean", vrs, VarType::Boolean) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            out[k] = match self
+                .table
+                .lookup(VarType::Boolean, vr)
+                .expect("checked")
+                .slot
+            {
+                Slot::BoolParam(id) => self.model.params.boolean(id) as i32,
+                _ => 0,
+            };
+        }
+        fmi2OK
+    }
+
+    /// Returns pointers into strings owned by the instance, valid until the next call.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const i8]) -> fmi2Status {
+        if let Err(s) = self.prepare_get("fmi2GetString", vrs, VarType::String) {
+            return s;
+        }
+        self.strings.clear();
+        for &vr in vrs {
+            let s = match self
+                .table
+                .lookup(VarType::String, vr)
+                .expect("checked")
+                .slot
+            {
+                Slot::StrParam(id) => self.model.params.string(id).to_string(),
+                _ => String::new(),
+            };
+            self.strings
+                .push(CString::new(s.replace('\0', " ")).unwrap_or_default());
+        }
+        for (k, s) in self.strings.iter().enumerate() {
+            out[k] = s.as_ptr();
+        }
+        fmi2OK
+    }
+
+    /// Checks that `v` may be set now; the message names the variable.
+    fn check_settable(&self, func: &str, v: &Variable) -> Result<(), String> {
+        if v.settable_in(self.state) {
+            return Ok(());
+        }
+        let what = match v.causality {
+            Causality::Output => "an output".to_string(),
+            Causality::Independent => "the independent variable".to_string(),
+            Causality::CalculatedParameter => "a calculated parameter".to_string(),
+            Causality::Parameter => format!("a {} parameter", v.variability.xml()),
+            Causality::Input => "an input".to_string(),
+        };
+        Err(format!(
+            "{func}: variable '{}' (vr {}) is {what} and cannot be set in state {}",
+            v.name,
+            v.vr,
+            self.state.name()
+        ))
+    }
+
+    fn check_bounds(func: &str, v: &Variable, x: f64) -> Result<(), String> {
+        if !x.is_finite() {
+            return Err(format!(
+                "{func}: value {x} for '{}' (vr {}) is not finite",
+                v.name, v.vr
+            ));
+        }
+        let lo = v.min.unwrap_or(f64::NEG_INFINITY);
+        let hi = v.max.unwrap_or(f64::INFINITY);
+        if x < lo || x > hi {
+            let unit = v.unit.map(|u| format!(" {u}")).unwrap_or_default();
+            return Err(format!(
+                "{func}: value {}{unit} for '{}' (vr {}) is outside its declared range [{}, {}]",
+                Num(x),
+                v.name,
+                v.vr,
+                Num(lo),
+                Num(hi)
+            ));
+        }
+        Ok(())
+    }
+
+    /// Validates a whole Set batch before applying any of it; the slots to set, in the
+    /// instance's buffer (taken out here and handed back by [`Self::after_set`]: a Set at every
+    /// communication point allocates nothing).
+    fn validate_set<T: Copy>(
+        &mut self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        vals: &[T],
+        check: impl Fn(&Variable, T) -> Result<(), String>,
+    ) -> Result<Vec<Slot>, String> {
+        let mut slots = std::mem::take(&mut self.set_slots);
+        slots.clear();
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let checked = self.lookup(func, ty, vr).and_then(|v| {
+                self.check_settable(func, v)?;
+                check(v, x)?;
+                Ok(v.slot)
+            });
+            match checked {
+                Ok(slot) => slots.push(slot),
+                Err(e) => {
+                    self.set_slots = slots;
+                    return Err(e);
+                }
+            }
+        }
+        Ok(slots)
+    }
+
+    /// After a Set: tunables applied, outputs due again; the slot buffer handed back.
+    fn after_set(&mut self, slots: Vec<Slot>) {
+        let changes_state = slots.iter().any(|s| {
+            matches!(
+                s,
+                Slot::RealParam(_) | Slot::IntParam(_) | Slot::BoolParam(_) | Slot::StrParam(_)
+            )
+        });
+        match self.state {
+            FmiState::StepComplete => {
+                if changes_state {
+                    self.model.apply_tunables();
+                }
+            }
+            _ => self.needs_init = true,
+        }
+        self.model.outputs_valid = false;
+        self.set_slots = slots;
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        const F: &str = "fmi2SetReal";
+        let slots = match self.validate_set(F, VarType::Real, vrs, vals, |v, x| {
+            Self::check_bounds(F, v, x)
+        }) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetReal: ")),
+        };
+        for (slot, &x) in slots.iter().zip(vals) {
+            match *slot {
+                Slot::Input(id) => id.set(&mut self.model.inputs, x),
+                Slot::SectionInput(q, i) => q.set(&mut self.model.elastic, i, x),
+                Slot::RealParam(id) => self.model.params.set_real(id, x),
+                _ => unreachable!("validated settable"),
+            }
+        }
+        self.after_set(slots);
+        fmi2OK
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        const F: &str = "fmi2SetInteger";
+        let config = self.table.config;
+        let check = |v: &Variable, x: i32| {
+            Self::check_bounds(F, v, x as f64).map_err(|e| match v.slot {
+                Slot::IntParam(super::model::IntParamId::NBlades) => format!(
+                    "{e}: this FMU was packaged for {} blades (fmu-pack --blades N chooses another)",
+                    config.n_blades
+                ),
+                Slot::IntParam(super::model::IntParamId::NSegments) => format!(
+                    "{e}: this FMU was packaged for {} segments per blade (fmu-pack --segments M chooses another)",
+                    config.n_segments
+                ),
+                _ => e,
+            })
+            .and_then(|()| match v.slot {
+                Slot::IntParam(super::model::IntParamId::InflowStates) if ![3, 6, 10, 15, 21, 28].contains(&x) => Err(format!(
+                    "{F}: inflow_states = {x} is not a Peters-He state set (3, 6, 10, 15, 21 or 28)"
+                )),
+                _ => Ok(()),
+            })
+        };
+        let slots = match self.validate_set(F, VarType::Integer, vrs, vals, check) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetInteger: ")),
+        };
+        for (slot, &x) in slots.iter().zip(vals) {
+            if let Slot::IntParam(id) = *slot {
+                self.model.params.set_int(id, x);
+            }
+        }
+        self.after_set(slots);
+        fmi2OK
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        const F: &str = "fmi2SetBoolean";
+        let slots = match self.validate_set(F, VarType::Boolean, vrs, vals, |_, _| Ok(())) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetBoolean: ")),
+        };
+        for (slot, &x) in slots.iter().zip(vals) {
+            if let Slot::BoolParam(id) = *slot {
+                self.model.params.set_boolean(id, x != fmi2False);
+            }
+        }
+        self.after_set(slots);
+        fmi2OK
+    }
+
+    /// `vals` are the already-converted strings (None = NULL or not UTF-8).
+    pub fn set_string(&mut self, vrs: &[u32], vals: &[Option<String>]) -> fmi2Status {
+        const F: &str = "fmi2SetString";
+        let idx: Vec<usize> = (0..vals.len()).collect();
+        let resources = self.resources.clone();
+        let resources = resources.as_deref();
+        let check = |v: &Variable, k: usize| match &vals[k] {
+            None => Err(format!(
+                "{F}: the value for '{}' (vr {}) is NULL or not UTF-8",
+                v.name, v.vr
+            )),
+            // The file is checked here, where it is set (inside resources/, readable, parses),
+            // so the call that names a bad file fails with the reason; a master that only learns
+            // of it at ExitInitializationMode may abort the whole process (libcosim does).
+            // Without a usable resource location only the path is checked now and the load
+            // error comes at initialisation.
+            Some(s) => match (v.slot, resources) {
+                (Slot::StrParam(StrParamId::AirfoilFile), Some(dir)) => load_airfoil(Some(dir), s)
+                    .map(|_| ())
+                    .map_err(|e| format!("{F}: '{}': {e}", v.name)),
+                (Slot::StrParam(StrParamId::StallParamsFile), Some(dir)) => {
+                    load_stall_params(Some(dir), s)
+                        .map(|_| ())
+                        .map_err(|e| format!("{F}: '{}': {e}", v.name))
+                }
+                (Slot::StrParam(id), _) => {
+                    resolve_resource(Some(std::path::Path::new(".")), id.name(), s)
+                        .map(|_| ())
+                        .map_err(|e| format!("{F}: {e}"))
+                }
+                _ => Ok(()),
+            },
+        };
+        let slots = match self.validate_set(F, VarType::String, vrs, &idx, check) {
+            Ok(s) => s,
+            Err(e) => return self.fail(F, e.trim_start_matches("fmi2SetString: ")),
+        };
+        for (slot, v) in slots.iter().zip(vals) {
+            if let (Slot::StrParam(id), Some(s)) = (*slot, v) {
+                self.model.params.set_string(id, s.clone());
+            }
+        }
+        self.after_set(slots);
+        fmi2OK
+    }
+
     pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
         let now = self.model.state.time;
         if !h.is_finite() || h <= 0.0 {
             return self.fail(
                 F,
-                &format!("communicationStepSize {h} must be finite and > 0"),
+                &format!("communicationStepSize {} must be finite and > 0", Num(h)),
             );
         }
         if !t.is_finite() || (t - now).abs() > time_tolerance(now, h) {
             return self.fail(
                 F,
-                &format!("currentCommunicationPoint {t} does not match the FMU time {now}"),
+                &format!(
+                    "currentCommunicationPoint {} does not match the FMU time {}",
+                    Num(t),
+                    Num(now)
+                ),
+            );
+        }
+        // The step must move the time by itself (to 10⁻⁴ of it, which every step of 1 ms or
+        // more does up to MAX_TIME) and stay within MAX_TIME.
+        let next = now + h;
+        if !within_max_time(next) || ((next - now) - h).abs() > 1e-4 * h {
+            return self.fail(
+                F,
+                &format!(
+                    "a step of {} s from t = {} s cannot advance the time in floating point (it would move it by {} s; times are limited to +-{} s)",
+                    Num(h),
+                    Num(now),
+                    Num(next - now),
+                    Num(MAX_TIME)
+                ),
             );
         }
         if let Some(stop) = self.stop_time {
             if now + h > stop + time_tolerance(stop, h) {
                 return self.fail(
                     F,
-                    &format!("a step to t = {} goes past the stop time {stop}", now + h),
+                    &format!(
+                        "a step to t = {} goes past the stop time {}",
+                        Num(now + h),
+                        Num(stop)
+                    ),
                 );
             }
         }
         let (Some(rotor), Some(ws)) = (&self.model.rotor, &mut self.model.ws) else {
             return self.fail(F, "the model is not initialised");
         };
+        let n_steps = rotor.substeps(&self.model.inputs, &self.model.state, h);
+        if n_steps > MAX_INTERNAL_STEPS {
+            let max_h = h * MAX_INTERNAL_STEPS as f64 / n_steps as f64;
+            return self.fail(
+                F,
+                &format!(
+                    "a communication step of {} s from t = {} s needs about {} internal steps (azimuth step max_azimuth_step and the inflow dynamics); one fmi2DoStep takes at most {MAX_INTERNAL_STEPS}: take steps of at most {} s",
+                    Num(h),
+                    Num(now),
+                    Num(n_steps as f64),
+                    Num(max_h)
+                ),
+            );
+        }
         // The step from the state of record into a scratch state (buffers reused: no
         // allocation per step, and no copy), accepted below only when its outputs are finite.
         let mut state = std::mem::take(&mut self.model.spare_state);
@@ -197,27 +648,24 @@ impl Instance {
         let clamps = ws.clamp_events - clamps_before;
         match res {
             Ok(()) => {
-                // Never a NaN or infinite output: check them before accepting the step.
+                // Never a NaN or infinite output: every output of the table is checked before
+                // the step is accepted (columns scanned at a time, the scan vectorises).
                 let mut out = std::mem::take(&mut self.model.spare_outputs);
                 rotor.outputs(&self.model.inputs, &state, ws, &mut out);
-                // A column at a time, without a branch per value (the scan vectorises).
-                let finite = crate::rotor::all_finite;
-                let s = &out.sections;
-                let bad = !(finite(&s.cl)
-                    && finite(&s.cm)
-                    && finite(&s.f_normal)
-                    && finite(&s.f_inplane))
-                    || !(out.totals.thrust.is_finite()
-                        && out.ct.is_finite()
-                        && out.totals.torque.is_finite());
-                if bad {
+                if let Some(vr) = self.output_check.first_non_finite(&self.table, &out) {
                     self.model.spare_state = state;
                     self.model.spare_outputs = out;
+                    let name = self
+                        .table
+                        .lookup(VarType::Real, vr)
+                        .map_or("an output", |v| v.name.as_str())
+                        .to_string();
                     return self.fail(
                         F,
                         &format!(
-                            "the outputs became non-finite at t = {}; the state stays at t = {now}",
-                            now + h
+                            "the output '{name}' became non-finite at t = {}; the state stays at t = {}",
+                            Num(now + h),
+                            Num(now)
                         ),
                     );
                 }
@@ -231,8 +679,9 @@ impl Instance {
                         fmi2Warning,
                         "logStatusWarning",
                         &format!(
-                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {now} and {} (vortex-ring state or near-zero mass flow); results there are not physical",
-                            now + h
+                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {} and {} (vortex-ring state or near-zero mass flow); results there are not physical",
+                            Num(now),
+                            Num(now + h)
                         ),
                     );
                     return fmi2Warning;
@@ -241,9 +690,148 @@ impl Instance {
             }
             Err(e) => {
                 self.model.spare_state = state;
-                self.fail(F, &format!("{e}; the state stays at t = {now}"))
+                self.fail(F, &format!("{e}; the state stays at t = {}", Num(now)))
             }
         }
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            fmi_state: self.state,
+            params: self.model.params.clone(),
+            inputs: self.model.inputs,
+            elastic: self.model.elastic.clone(),
+            state: self.model.state.clone(),
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            needs_init: self.needs_init,
+            clamp_events: self.model.ws.as_ref().map(|w| w.clamp_events).unwrap_or(0),
+        }
+    }
+
+    /// Checks a snapshot's content (it may come from deserialised bytes): every parameter and
+    /// input within its declared range, finite times and states, a valid airfoil path.
+    fn validate_snapshot(&self, s: &Snapshot) -> Result<(), String> {
+        let c = self.table.config;
+        if s.params.n_blades as usize != c.n_blades || s.params.n_segments as usize != c.n_segments
+        {
+            return Err("the FMU state belongs to an FMU with other blade/segment counts".into());
+        }
+        for v in &self.table.vars {
+            let x = match v.slot {
+                Slot::Input(id) => id.get(&s.inputs),
+                Slot::SectionInput(q, i) => q.get(&s.elastic, i),
+                Slot::RealParam(id) => s.params.real(id),
+                Slot::IntParam(id) => s.params.int(id) as f64,
+                _ => continue,
+            };
+            Self::check_bounds("fmi2SetFMUstate", v, x)
+                .map_err(|e| format!("invalid FMU state: {e}"))?;
+        }
+        resolve_resource(
+            Some(std::path::Path::new(".")),
+            "airfoil_file",
+            &s.params.airfoil_file,
+        )
+        .map_err(|e| format!("invalid FMU state: {e}"))?;
+        super::state_format::check_physical(s).map_err(|e| format!("invalid FMU state: {e}"))?;
+        let e = &s.elastic;
+        let n_el = if c.structural_inputs {
+            c.n_blades * c.n_segments
+        } else {
+            0
+        };
+        if [&e.twist, &e.twist_rate, &e.v_normal, &e.v_inplane]
+            .iter()
+            .any(|v| v.len() != n_el)
+        {
+            return Err("invalid FMU state: structural inputs do not match the FMU".into());
+        }
+        Ok(())
+    }
+
+    /// Restores a snapshot; all or nothing (on error the instance is unchanged apart from the
+    /// move to the Error state).
+    pub fn restore(&mut self, s: &Snapshot) -> fmi2Status {
+        const F: &str = "fmi2SetFMUstate";
+        if let Err(e) = self.validate_snapshot(s) {
+            return self.fail(F, &e);
+        }
+        let mut m = self.model.clone();
+        m.params = s.params.clone();
+        m.inputs = s.inputs;
+        m.elastic = s.elastic.clone();
+        let has_state = !s.state.x.is_empty();
+        if has_state || matches!(s.fmi_state, FmiState::StepComplete | FmiState::Terminated) {
+            if let Err(e) = m.build(self.resources.as_deref()) {
+                return self.fail(F, &e);
+            }
+            let want = m.rotor.as_ref().map(|r| r.layout.len).unwrap_or(0);
+            let n_sec = self.table.config.n_blades * self.table.config.n_segments;
+            let want_stall = match m.rotor.as_ref().and_then(|r| r.params.stall.as_ref()) {
+                Some(_) if has_state => n_sec * crate::section::stall::N_STALL,
+                _ => 0,
+            };
+            let want_vortex = match m.rotor.as_ref() {
+                Some(r)
+                    if want_stall > 0
+                        && r.params.radial_coupling == crate::rotor::RadialCoupling::Convect
+                        && r.params.stall.as_ref().is_some_and(|p| p.secondary_stall) =>
+                {
+                    n_sec
+                }
+                _ => 0,
+            };
+            let want_lev = match m.rotor.as_ref().and_then(|r| r.params.stall.as_ref()) {
+                Some(p) if want_stall > 0 && p.lev => n_sec * crate::section::stall::N_LEV,
+                _ => 0,
+            };
+            let want_history = if s.state.history.rate.is_empty() {
+                0
+            } else {
+                want
+            };
+            if s.state.stall.len() != want_stall
+                || (want_stall > 0 && s.state.events.len() != n_sec)
+                || s.state.vortex.len() != want_vortex
+                || s.state.lev.len() != want_lev
+                || s.state.history.rate.len() != want_history
+                || !(s.state.history.deficiency.is_empty()
+                    || s.state.history.deficiency.len() == n_sec)
+            {
+                return self.fail(F, "invalid FMU state: stall states do not match the model");
+            }
+            if s.state.x.len() != want {
+                return self.fail(
+                    F,
+                    &format!(
+                        "invalid FMU state: {} states where the model has {want}",
+                        s.state.x.len()
+                    ),
+                );
+            }
+        }
+        m.state = s.state.clone();
+        if let Some(ws) = &mut m.ws {
+            ws.clamp_events = s.clamp_events;
+        }
+        m.record_in_cache = false;
+        m.outputs_valid = false;
+        self.model = m;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.needs_init = s.needs_init;
+        self.state = s.fmi_state;
+        fmi2OK
+    }
+
+    /// Versioned, checksummed bytes ([`super::state_format`]).
+    pub fn serialize_snapshot(&self, s: &Snapshot) -> Vec<u8> {
+        super::state_format::encode(self.table.config, s)
+    }
+
+    pub fn deserialize_snapshot(&self, b: &[u8]) -> Result<Snapshot, String> {
+        super::state_format::decode(self.table.config, b)
     }
 
     pub fn last_successful_time(&self) -> f64 {

@@ -2,6 +2,7 @@
 //! FMI 3.0's `fmi3LogMessageCallback` wraps, with the escaping both standards ask for.
 
 use super::ffi::*;
+use super::log_format::cut;
 use std::ffi::{CStr, CString};
 
 /// A receiver of (status, category, text), the text already escaped.
@@ -74,7 +75,8 @@ impl Logger {
             Some(f) => f(msg),
             None => msg.to_string(),
         };
-        let text = CString::new(msg.replace('#', "##").replace('\0', " ")).unwrap_or_default();
+        let text =
+            CString::new(cut(&msg).replace('#', "##").replace('\0', " ")).unwrap_or_default();
         let cat = CString::new(category).unwrap_or_default();
         let cb = match &self.sink {
             LogSink::Text(f) => return f(status, &cat, &text),

@@ -2,31 +2,33 @@
 //! (`crate::fmi3`) shares — the only `unsafe` code of the crate (in the two APIs' exports, the
 //! boundary's conversions and the logger calls).
 //!
-//! Layers, each importing only those above it: [`ffi`] (C types), [`attributes`] (variable
-//! attributes, build configuration), [`units`] and [`state_machine`], then [`model`],
-//! [`variables`], [`model_description`], [`logger`], [`instance`], [`boundary`] and [`exports`].
-//!
 //! Core (used by both C APIs):
-//! * [`variables`]: the one variable table (names, VRs, causality, bounds, slots);
+//! * [`variables`]: the one variable table (names, VRs, causality, bounds, slots), [`units`];
 //! * [`model`]: the FMU parameters and the model adapter (safe, FMI-free logic), with the
 //!   identifiers the table points at in `model::ids`;
-//! * [`instance`]: the state machine, sub-stepping; values (`instance::values`) and the FMU
-//!   state (`instance::fmu_state`); [`logger`] and [`state_registry`] beside it;
-//! * [`boundary`]: the guard every exported function of either API goes through, the pointer
-//!   checks and the FMU-state handles.
+//! * [`instance`]: the state machine, logging ([`logger`]), sub-stepping, values and FMU state;
+//!   [`state_format`] (the state's bytes and physical bounds), [`output_check`],
+//!   [`state_registry`], [`log_format`];
+//! * [`boundary`]: the guard and pointer checks of the FMI 3.0 exports, the FMU-state handles;
+//! * [`live_instances`]: the registry of live instances that every FMI 2.0 export looks its
+//!   component up in first (a freed or foreign component is refused, never dereferenced).
 //!
 //! FMI 2.0 only:
 //! * [`model_description`]: modelDescription.xml, GUID and documentation, generated from the table;
-//! * [`exports`]: the 34 C functions, each a call into the guard.
+//! * [`exports`]: the 34 C functions, each a call into one guard.
 
 pub mod attributes;
 pub mod boundary;
 pub mod exports;
 pub mod ffi;
 pub mod instance;
+pub mod live_instances;
+pub mod log_format;
 pub mod logger;
 pub mod model;
 pub mod model_description;
+pub mod output_check;
+pub mod state_format;
 pub mod state_machine;
 pub mod state_registry;
 pub mod units;

@@ -15,6 +15,7 @@ use crate::fmi2::boundary::{
     self, free_state, lookup_state, serialize_into, slice, slice_mut, store_state, string,
 };
 use crate::fmi2::instance::{FmiState, Instance, LogSink, Logger};
+use crate::fmi2::live_instances::LiveRegistry;
 use crate::fmi2::variables::Config;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -27,8 +28,20 @@ pub(crate) const ANY: &[FmiState] = &[
     Terminated,
     Error,
 ];
-const GET: &[FmiState] = &[InitializationMode, StepComplete, Terminated, Error];
-const SET: &[FmiState] = &[Instantiated, InitializationMode, StepComplete];
+pub(crate) const GET: &[FmiState] = &[InitializationMode, StepComplete, Terminated, Error];
+pub(crate) const SET: &[FmiState] = &[Instantiated, InitializationMode, StepComplete];
+
+/// An FMI 3.0 instance as the registry holds it.
+pub struct Live3(Fmi3Instance);
+
+// SAFETY: the instance holds the importer's raw callback pointers; the registry hands it to one
+// call at a time (its mutex), as FMI 3.0 requires of the importer anyway.
+unsafe impl Send for Live3 {}
+
+/// The live FMI 3.0 instances: every export looks its instance up here first (a freed or
+/// foreign pointer, or one of an FMI 2.0 instance, is refused, never dereferenced). Its
+/// handles start far above the FMI 2.0 registry's.
+pub static INSTANCES3: LiveRegistry<Live3> = LiveRegistry::starting_at(1 << 40);
 
 pub(crate) fn guard(
     c: fmi3Instance,
@@ -36,10 +49,12 @@ pub(crate) fn guard(
     allowed: &[FmiState],
     f: impl FnOnce(&mut Fmi3Instance) -> fmi3Status,
 ) -> fmi3Status {
-    boundary::guard::<Fmi3Instance>(c, func, allowed, f)
+    INSTANCES3
+        .with(c, |live| boundary::guarded(&mut live.0, func, allowed, f))
+        .unwrap_or(fmi3Error)
 }
 
-fn null_array(i: &mut Fmi3Instance, func: &str) -> fmi3Status {
+pub(crate) fn null_array(i: &mut Fmi3Instance, func: &str) -> fmi3Status {
     boundary::null_array(&mut i.core, func)
 }
 
@@ -132,7 +147,7 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
         }
         let core = Instance::new(&name, log, resource_path(res));
         core.info("fmi3InstantiateCoSimulation: instance created");
-        Box::into_raw(Box::new(Fmi3Instance::new(core))) as fmi3Instance
+        INSTANCES3.insert(Live3(Fmi3Instance::new(core)))
     }));
     r.unwrap_or(std::ptr::null_mut())
 }
@@ -197,13 +212,12 @@ pub extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[no_mangle]
 pub extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: `c` came from Box::into_raw in fmi3InstantiateCoSimulation and is freed exactly
-    // once here (the importer must not use it afterwards).
-    let b = unsafe { Box::from_raw(c as *mut Fmi3Instance) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(b)));
+    // A pointer that is not live (NULL, a second free, a foreign one) is left alone.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Ok(live) = INSTANCES3.remove(c) {
+            drop(live);
+        }
+    }));
 }
 
 #[no_mangle]
@@ -431,42 +445,6 @@ absent_type!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16");
 absent_type!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
 absent_type!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32");
 absent_type!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
-
-#[no_mangle]
-pub extern "C" fn fmi3GetBinary(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    _sizes: *mut usize,
-    _values: *mut fmi3Binary,
-    _n_values: usize,
-) -> fmi3Status {
-    guard(c, "fmi3GetBinary", GET, |i| {
-        // SAFETY: `nvr` references.
-        match unsafe { slice(vr, nvr) } {
-            Some(v) => i.no_such_type("fmi3GetBinary", "Binary", v),
-            None => null_array(i, "fmi3GetBinary"),
-        }
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn fmi3SetBinary(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    _sizes: *const usize,
-    _values: *const fmi3Binary,
-    _n_values: usize,
-) -> fmi3Status {
-    guard(c, "fmi3SetBinary", SET, |i| {
-        // SAFETY: `nvr` references.
-        match unsafe { slice(vr, nvr) } {
-            Some(v) => i.no_such_type("fmi3SetBinary", "Binary", v),
-            None => null_array(i, "fmi3SetBinary"),
-        }
-    })
-}
 
 #[no_mangle]
 pub extern "C" fn fmi3GetFMUState(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {

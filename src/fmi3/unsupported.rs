@@ -5,8 +5,9 @@
 #![allow(non_snake_case)]
 #![allow(clippy::not_unsafe_ptr_arg_deref, clippy::too_many_arguments)]
 
-use super::exports::{guard, unsupported, ANY};
+use super::exports::{guard, null_array, unsupported, ANY, GET, SET};
 use super::ffi::*;
+use crate::fmi2::boundary::slice;
 
 macro_rules! refuse {
     ($fname:ident ( $($arg:ident : $ty:ty),* ), $why:literal) => {
@@ -48,3 +49,40 @@ refuse!(fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize), "Co-
 refuse!(fmi3GetNumberOfEventIndicators(_n: *mut usize), "Co-Simulation only");
 refuse!(fmi3GetNumberOfContinuousStates(_n: *mut usize), "Co-Simulation only");
 refuse!(fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64), "Co-Simulation only");
+
+// Binary: no variables of the type (a Get or Set of none is fine).
+#[no_mangle]
+pub extern "C" fn fmi3GetBinary(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _sizes: *mut usize,
+    _values: *mut fmi3Binary,
+    _n_values: usize,
+) -> fmi3Status {
+    guard(c, "fmi3GetBinary", GET, |i| {
+        // SAFETY: `nvr` references.
+        match unsafe { slice(vr, nvr) } {
+            Some(v) => i.no_such_type("fmi3GetBinary", "Binary", v),
+            None => null_array(i, "fmi3GetBinary"),
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi3SetBinary(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _sizes: *const usize,
+    _values: *const fmi3Binary,
+    _n_values: usize,
+) -> fmi3Status {
+    guard(c, "fmi3SetBinary", SET, |i| {
+        // SAFETY: `nvr` references.
+        match unsafe { slice(vr, nvr) } {
+            Some(v) => i.no_such_type("fmi3SetBinary", "Binary", v),
+            None => null_array(i, "fmi3SetBinary"),
+        }
+    })
+}
