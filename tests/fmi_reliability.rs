@@ -548,3 +548,29 @@ fn get_real_of_a_list_reads_each_value_and_refuses_a_bad_reference() {
         }
     }
 }
+
+/// The live-instance registry guards the FMI 3.0 exports too: a call after fmi3FreeInstance, a
+/// second free and an FMI 2.0 instance's handle passed to an FMI 3.0 function are refused with
+/// an Error status instead of touching memory.
+#[test]
+fn fmi3_exports_refuse_freed_and_foreign_instances() {
+    use rotor_airloads::fmi3::exports as e3;
+    let f2 = Fmu::new("fmi2");
+    let f3 = Fmu::new_abi("fmi3", Abi::Fmi3);
+    assert_eq!(e3::fmi3Reset(f3.c), fmi2OK);
+    assert_eq!(
+        e3::fmi3Reset(f2.c),
+        fmi2Error,
+        "an FMI 2.0 handle is not an FMI 3.0 instance"
+    );
+    assert_eq!(
+        fmi2Reset(f3.c),
+        fmi2Error,
+        "an FMI 3.0 handle is not an FMI 2.0 instance"
+    );
+    let c = f3.c;
+    e3::fmi3FreeInstance(c);
+    assert_eq!(e3::fmi3Reset(c), fmi2Error, "a call after the free");
+    e3::fmi3FreeInstance(c); // a second free: ignored
+    std::mem::forget(f3); // already freed above
+}
