@@ -176,12 +176,22 @@ fn module_import_graph_has_no_cycles() {
         }
     }
     for physics in ["airfoil", "section", "rotor"] {
-        assert!(
-            !top.get(physics).is_some_and(|s| s.contains("fmi2")),
-            "{physics} imports fmi2: {:?}",
-            top.get(physics)
-        );
+        for shell in ["fmi2", "fmi3"] {
+            assert!(
+                !top.get(physics).is_some_and(|s| s.contains(shell)),
+                "{physics} imports {shell}: {:?}",
+                top.get(physics)
+            );
+        }
     }
+    // The core (the FMI 2.0 shell's instance, table and boundary) knows nothing of FMI 3.0;
+    // the FMI 3.0 API is built on it.
+    assert!(
+        !top.get("fmi2").is_some_and(|s| s.contains("fmi3")),
+        "fmi2 imports fmi3: {:?}",
+        top.get("fmi2")
+    );
+    assert!(top["fmi3"].contains("fmi2"));
     assert!(
         !top.get("section").is_some_and(|s| s.contains("rotor")),
         "the section imports the rotor: {:?}",
@@ -196,6 +206,25 @@ fn module_import_graph_has_no_cycles() {
     // The test sees the fmi2 layering (so it would see a cycle there).
     assert!(siblings["fmi2::variables"].contains("fmi2::model"));
     assert!(siblings["fmi2::instance"].contains("fmi2::variables"));
+}
+
+/// The FMI 3.0 shell stays split by responsibility: no source file under src/fmi3/ grows past
+/// 600 lines. (src/fmi2/instance.rs and exports.rs are over it and not yet split.)
+#[test]
+fn no_shell_source_file_is_over_600_lines() {
+    for shell in ["src/fmi3"] {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(shell);
+        let mut files = Vec::new();
+        rust_files(&dir, &mut files);
+        assert!(files.len() >= 5, "{shell}: {} files", files.len());
+        let long: Vec<String> = files
+            .iter()
+            .map(|f| (f, std::fs::read_to_string(f).unwrap().lines().count()))
+            .filter(|(_, n)| *n > 600)
+            .map(|(f, n)| format!("{} ({n} lines)", f.display()))
+            .collect();
+        assert!(long.is_empty(), "over 600 lines: {long:?}");
+    }
 }
 
 /// The rotor stays split by responsibility (issue 13): no source file under src/rotor/ grows
