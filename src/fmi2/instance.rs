@@ -4,7 +4,7 @@
 
 use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
-use super::log_format::{cut, Num};
+use super::log_format::Num;
 use super::model::{
     load_airfoil, load_blade, load_stall_params, resolve_resource, Model, SectionQty, StrParamId,
 };
@@ -16,54 +16,7 @@ use super::variables::{RealRead, Slot, Variable, VariableTable};
 use std::ffi::CString;
 use std::path::PathBuf;
 
-/// The importer's logger (fmi-conventions.md §6).
-pub struct Logger {
-    callback: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    instance_name: CString,
-    /// Info messages go out only when debug logging is on; warnings and errors always do.
-    pub on: bool,
-}
-
-impl Logger {
-    pub fn new(
-        callback: fmi2CallbackLogger,
-        env: fmi2ComponentEnvironment,
-        name: &str,
-        on: bool,
-    ) -> Logger {
-        Logger {
-            callback,
-            env,
-            instance_name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
-            on,
-        }
-    }
-
-    /// Logs `msg`. `#` is doubled (the spec reserves `#r<vr>#`), the text is passed as a "%s"
-    /// argument so a `%` in it is never read as a format.
-    pub fn log(&self, status: fmi2Status, category: &str, msg: &str) {
-        if status == fmi2OK && !self.on {
-            return;
-        }
-        let Some(cb) = self.callback else { return };
-        let text = CString::new(cut(msg).replace('#', "##").replace('\0', " ")).unwrap_or_default();
-        let cat = CString::new(category).unwrap_or_default();
-        // SAFETY: `cb` is the importer's logger from fmi2CallbackFunctions, called as the
-        // standard prescribes; every pointer passed is a NUL-terminated string that lives for the
-        // duration of the call, and "%s" consumes exactly the one variadic argument we pass.
-        unsafe {
-            cb(
-                self.env,
-                self.instance_name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
-        }
-    }
-}
+pub use super::logger::{LogSink, Logger, TextSink};
 
 /// The most internal steps one fmi2DoStep may take: 10⁵, about 0.8 s of computing on the
 /// benchmark's 4 × 20-section rotor (7.8 µs an internal step, docs/model.md §7) — a master can

@@ -59,9 +59,15 @@ impl<T> Default for LiveRegistry<T> {
 
 impl<T> LiveRegistry<T> {
     pub const fn new() -> Self {
+        Self::starting_at(1)
+    }
+
+    /// A registry whose first handle is number `first`: another C API's registry (FMI 3.0)
+    /// starts far above this one's, so that a handle of one is never live in the other.
+    pub const fn starting_at(first: usize) -> Self {
         LiveRegistry {
             live: RwLock::new(BTreeMap::new()),
-            next: AtomicUsize::new(1),
+            next: AtomicUsize::new(first),
         }
     }
 
