@@ -140,6 +140,9 @@ fn multi_case_identification_recovers_known_parameters() {
         names: names.clone(),
         cycles: 5,
         steps_per_cycle: 360,
+        prior: None,
+        threads: 0,
+        tolerance: rotor_airloads::identify::TOLERANCE,
     };
     let fit = problem.fit(200, 1).unwrap();
     println!(

@@ -7,8 +7,8 @@
 use clap::Parser;
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::identify::{
-    alpha_span, at_bounds, attached_decay_rate, combined, get_param, read_loops, section_for, Case,
-    Problem, FITTABLE,
+    alpha_span, at_bounds, attached_decay_rate, combined, cross, cross_validate, get_param,
+    read_loops, section_for, Case, Fit, Problem, FITTABLE, TOLERANCE,
 };
 use rotor_airloads::section::oscillating::Motion;
 use rotor_airloads::section::StallParams;
@@ -77,6 +77,49 @@ struct Cli {
     /// Only evaluate the --start parameters on the loops (a prediction); write nothing.
     #[arg(long)]
     evaluate_only: bool,
+    /// Leave-one-out cross-validation: after the fit, the same fit on every loop but one,
+    /// predicting the one left out, for every loop; prints the per-loop table (in-sample and
+    /// left-out errors). Needs at least two loops.
+    #[arg(long)]
+    cross_validate: bool,
+    /// With --cross-validate: also write the table (Markdown; CSV if the name ends in .csv).
+    #[arg(long)]
+    cv_out: Option<PathBuf>,
+    /// Threads evaluating the loops in parallel (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Nelder–Mead stopping tolerance (standard deviation of the simplex's costs); a coarser
+    /// one (e.g. 1e-4) for quick exploration.
+    #[arg(long, default_value_t = TOLERANCE)]
+    tolerance: f64,
+    /// Regularise toward this parameter set: the cost gains --prior-weight times the mean
+    /// squared distance of the fitted constants from it, in units of their bounds. Default for
+    /// a single loop without --start and --fit: the shipped NACA 0012 set
+    /// (resources/naca0012_stall.json), which is then also the start.
+    #[arg(long)]
+    prior: Option<PathBuf>,
+    /// Weight of the prior (see --prior).
+    #[arg(long, default_value_t = PRIOR_WEIGHT)]
+    prior_weight: f64,
+    /// No prior for a single loop: the unregularised staged fit of the whole model.
+    #[arg(long)]
+    no_prior: bool,
+}
+
+/// Default weight of the prior for a single-loop fit. The prior term at weight w costs as much
+/// as a per-stroke error of √w spread over the loop when every fitted constant moves by its
+/// whole range (0.1 of the range: √w/10); chosen on the NACA 23012A pair (docs/model.md §4).
+const PRIOR_WEIGHT: f64 = 0.1;
+
+fn resources_dir() -> PathBuf {
+    std::env::var_os("ROTOR_AIRLOADS_RESOURCES")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/resources")))
+}
+
+fn read_params(p: &Path) -> Result<StallParams, String> {
+    let t = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    serde_json::from_str::<StallParams>(&t).map_err(|e| format!("{}: {e}", p.display()))
 }
 
 /// One entry of a case file.
@@ -296,13 +339,56 @@ fn run(c: &Cli) -> Result<(), String> {
     if cases.is_empty() {
         return Err("no loop: give --airfoil, --loop, --column and the motion, or --cases".into());
     }
-    let start = match &c.start {
-        Some(p) => {
-            let t = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            serde_json::from_str::<StallParams>(&t).map_err(|e| format!("{}: {e}", p.display()))?
-        }
-        None => StallParams::default(),
+    if !(c.tolerance > 0.0 && c.tolerance < 1.0) {
+        return Err(format!(
+            "--tolerance must be in (0, 1), got {}",
+            c.tolerance
+        ));
+    }
+    if !(c.prior_weight.is_finite() && c.prior_weight >= 0.0) {
+        return Err(format!(
+            "--prior-weight must be finite and >= 0, got {}",
+            c.prior_weight
+        ));
+    }
+    if c.cross_validate && cases.len() < 2 {
+        return Err("--cross-validate needs at least two loops (--cases)".into());
+    }
+    if c.cross_validate && c.evaluate_only {
+        return Err("--cross-validate fits: it cannot go with --evaluate-only".into());
+    }
+    if c.prior.is_some() && c.no_prior {
+        return Err("--prior and --no-prior exclude each other".into());
+    }
+    // A single loop of a new airfoil: by default the fit is pulled toward the shipped NACA 0012
+    // set, which is also its start (the constants one loop does not determine stay there).
+    let default_prior = cases.len() == 1
+        && c.fit.is_none()
+        && c.start.is_none()
+        && c.prior.is_none()
+        && !c.no_prior
+        && !c.evaluate_only;
+    let prior_path = match &c.prior {
+        Some(p) => Some(p.clone()),
+        None if default_prior => Some(resources_dir().join("naca0012_stall.json")),
+        None => None,
     };
+    let prior = match &prior_path {
+        Some(p) => Some((read_params(p)?, c.prior_weight)),
+        None => None,
+    };
+    let start = match (&c.start, &prior) {
+        (Some(p), _) => read_params(p)?,
+        (None, Some((p, _))) if default_prior => p.clone(),
+        _ => StallParams::default(),
+    };
+    if let (true, Some(p)) = (default_prior, &prior_path) {
+        eprintln!(
+            "identify: one loop: fitting toward {} (weight {}; --no-prior for the unregularised fit of the whole model)",
+            p.display(),
+            c.prior_weight
+        );
+    }
     let names: Option<Vec<String>> = c
         .fit
         .as_ref()
@@ -321,6 +407,9 @@ fn run(c: &Cli) -> Result<(), String> {
         names: names.clone().unwrap_or_default(),
         cycles: c.cycles,
         steps_per_cycle: c.steps_per_cycle,
+        prior,
+        threads: c.threads,
+        tolerance: c.tolerance,
     };
     let (cost0, _) = problem.evaluate(&start);
     if c.evaluate_only {
@@ -330,18 +419,33 @@ fn run(c: &Cli) -> Result<(), String> {
     }
     let mut progress = |m: &str| eprintln!("identify: {m}");
     let timer = std::time::Instant::now();
-    let fit = match &names {
-        Some(_) => problem.fit_from(&start, c.iters, c.restarts, &mut progress),
-        None => problem.fit_staged(c.effort, &mut progress),
-    }
-    .map_err(|e| format!("optimiser: {e}"))?;
-    let fitted = names.unwrap_or_else(|| problem.staged_names(&fit.params));
+    let mut do_fit = |p: &Problem, progress: &mut dyn FnMut(&str)| -> Result<Fit, _> {
+        match &names {
+            Some(_) => p.fit_from(&start, c.iters, c.restarts, progress),
+            None if p.prior.is_some() => p.fit_toward_prior(c.effort, progress),
+            None => p.fit_staged(c.effort, progress),
+        }
+    };
+    let fit = do_fit(&problem, &mut progress).map_err(|e| format!("optimiser: {e}"))?;
+    let fit_seconds = timer.elapsed().as_secs_f64();
+    let fitted = names
+        .clone()
+        .unwrap_or_else(|| problem.staged_names(&fit.params));
     println!(
         "identify: start cost {cost0:.4}, fitted cost {:.4} ({} evaluations, {:.1} s)",
-        fit.cost,
-        fit.evaluations,
-        timer.elapsed().as_secs_f64()
+        fit.cost, fit.evaluations, fit_seconds
     );
+    if problem.prior.is_some() {
+        let named = Problem {
+            names: fitted.clone(),
+            ..problem.clone()
+        };
+        println!(
+            "  prior term {:.5} (weight {})",
+            named.penalty(&fit.params),
+            c.prior_weight
+        );
+    }
     print_errors(&problem, &fit.params);
     for n in &fitted {
         println!("  {n} = {:.6}", get_param(&fit.params, n));
@@ -354,6 +458,30 @@ fn run(c: &Cli) -> Result<(), String> {
         "  attached-flow decay rate of the filters {:.4} per semichord",
         attached_decay_rate(&fit.params)
     );
+    let folds = if c.cross_validate {
+        let t = std::time::Instant::now();
+        let folds = cross_validate(&problem, &fit.params, &mut do_fit, &mut progress)
+            .map_err(|e| format!("optimiser: {e}"))?;
+        let table = cross::table(&folds);
+        println!(
+            "identify: leave-one-out cross-validation ({} folds, {:.1} s; per-stroke normalised RMS, combined):\n{table}",
+            folds.len(),
+            t.elapsed().as_secs_f64()
+        );
+        if let Some(path) = &c.cv_out {
+            let text = if path.extension().is_some_and(|e| e == "csv") {
+                cross::csv(&folds)
+            } else {
+                table
+            };
+            std::fs::write(path, text)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            println!("identify: wrote {}", path.display());
+        }
+        folds
+    } else {
+        Vec::new()
+    };
     let mut out = fit.params.clone();
     let per_case = problem.evaluate_cases(&fit.params);
     out.provenance = Some(serde_json::json!({
@@ -371,6 +499,14 @@ fn run(c: &Cli) -> Result<(), String> {
         "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke; cost = mean over columns, weighted mean over cases",
         "start_cost": cost0,
         "cost": fit.cost,
+        "fit_seconds": fit_seconds,
+        "prior": prior_path.as_ref().map(|p| serde_json::json!({"file": p.display().to_string(), "weight": c.prior_weight})),
+        "cross_validation": folds.iter().map(|f| serde_json::json!({
+            "left_out": f.label,
+            "in_sample": f.in_sample.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
+            "predicted": f.left_out.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
+            "seconds": f.seconds,
+        })).collect::<Vec<_>>(),
     }));
     let text = serde_json::to_string_pretty(&out).expect("params serialise");
     let out_path = c.out.as_ref().expect("required unless --evaluate-only");

@@ -10,6 +10,9 @@ use argmin::core::{CostFunction, Error, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use std::path::Path;
 
+pub mod cross;
+pub use cross::{cross_validate, Fold};
+
 /// Measured loops: per column, α (rad) and the coefficient, in loop order.
 #[derive(Debug, Clone)]
 pub struct MeasuredLoop {
@@ -358,7 +361,19 @@ pub struct Problem {
     pub names: Vec<String>,
     pub cycles: usize,
     pub steps_per_cycle: usize,
+    /// Regularisation toward a prior set: (prior, weight). The fitted cost is the data cost plus
+    /// weight · the mean over the fitted names of ((v − v_prior)/(hi − lo))², the distance from
+    /// the prior in units of each parameter's physical range (see [`Problem::penalty`]).
+    pub prior: Option<(StallParams, f64)>,
+    /// Threads that evaluate the loops of one parameter set in parallel (0: one per available
+    /// core, at most one per loop).
+    pub threads: usize,
+    /// Nelder–Mead's stopping tolerance on the standard deviation of the simplex's costs.
+    pub tolerance: f64,
 }
+
+/// Nelder–Mead's default stopping tolerance (simplex cost standard deviation).
+pub const TOLERANCE: f64 = 1e-7;
 
 /// Errors of one case: label, cost, per-column (column, up, down).
 pub type CaseErrors = (String, f64, Vec<(String, f64, f64)>);
@@ -421,7 +436,41 @@ impl Problem {
             names,
             cycles,
             steps_per_cycle,
+            prior: None,
+            threads: 0,
+            tolerance: TOLERANCE,
         }
+    }
+
+    /// The regularisation term of the fitted cost for `p`: weight · the mean over the fitted
+    /// names of ((v − v_prior)/(hi − lo))² (0 without a prior).
+    pub fn penalty(&self, p: &StallParams) -> f64 {
+        let Some((prior, w)) = &self.prior else {
+            return 0.0;
+        };
+        if self.names.is_empty() || *w == 0.0 {
+            return 0.0;
+        }
+        let s: f64 = self
+            .names
+            .iter()
+            .map(|n| {
+                let (lo, hi) = bounds_in(p, n);
+                let d = (get_param(p, n) - get_param(prior, n)) / (hi - lo).max(1e-300);
+                d * d
+            })
+            .sum();
+        w * s / self.names.len() as f64
+    }
+
+    /// The threads to evaluate `n` loops with.
+    fn thread_count(&self, n: usize) -> usize {
+        let t = if self.threads == 0 {
+            std::thread::available_parallelism().map_or(1, |v| v.get())
+        } else {
+            self.threads
+        };
+        t.clamp(1, n.max(1))
     }
 
     /// Unconstrained y → bounded parameter (sine map). a0's bounds follow r0, so a0 is
@@ -474,23 +523,60 @@ impl Problem {
         }
     }
 
-    /// Per-case errors of a parameter set.
-    pub fn evaluate_cases(&self, p: &StallParams) -> Vec<CaseErrors> {
-        self.cases
-            .iter()
-            .map(|c| match self.case_rows(c, p) {
-                None => (c.label.clone(), 1e3, vec![]),
-                Some(rows) => {
-                    let mut errs = Vec::new();
-                    let mut cost = 0.0;
-                    for (col, _, _) in &c.meas.columns {
-                        let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &c.meas, col);
-                        cost += combined(u, d);
-                        errs.push((col.clone(), u, d));
-                    }
-                    (c.label.clone(), cost / c.meas.columns.len() as f64, errs)
+    /// Errors of one case with parameters `p`.
+    fn case_errors(&self, c: &Case, p: &StallParams) -> CaseErrors {
+        match self.case_rows(c, p) {
+            None => (c.label.clone(), 1e3, vec![]),
+            Some(rows) => {
+                let mut errs = Vec::new();
+                let mut cost = 0.0;
+                for (col, _, _) in &c.meas.columns {
+                    let (u, d) = stroke_errors(&rows, self.steps_per_cycle, &c.meas, col);
+                    cost += combined(u, d);
+                    errs.push((col.clone(), u, d));
                 }
-            })
+                (c.label.clone(), cost / c.meas.columns.len() as f64, errs)
+            }
+        }
+    }
+
+    /// Per-case errors of a parameter set, in the order of the cases. The loops are
+    /// independent simulations: with several, they run on [`Problem::threads`] scoped threads
+    /// (the standard library's; each thread takes the next loop not yet taken), so a fit over
+    /// many loops uses every core. The result does not depend on the thread count.
+    pub fn evaluate_cases(&self, p: &StallParams) -> Vec<CaseErrors> {
+        let n = self.cases.len();
+        let t = self.thread_count(n);
+        if t <= 1 {
+            return self.cases.iter().map(|c| self.case_errors(c, p)).collect();
+        }
+        let next = std::sync::atomic::AtomicUsize::new(0);
+        let mut out: Vec<Option<CaseErrors>> = vec![None; n];
+        let done: Vec<Vec<(usize, CaseErrors)>> = std::thread::scope(|s| {
+            let workers: Vec<_> = (0..t)
+                .map(|_| {
+                    s.spawn(|| {
+                        let mut mine = Vec::new();
+                        loop {
+                            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                            if i >= n {
+                                break mine;
+                            }
+                            mine.push((i, self.case_errors(&self.cases[i], p)));
+                        }
+                    })
+                })
+                .collect();
+            workers
+                .into_iter()
+                .map(|w| w.join().expect("a loop evaluation panicked"))
+                .collect()
+        });
+        for (i, e) in done.into_iter().flatten() {
+            out[i] = Some(e);
+        }
+        out.into_iter()
+            .map(|e| e.expect("every loop evaluated"))
             .collect()
     }
 
@@ -568,7 +654,7 @@ impl Problem {
                 v[i] += 0.35;
                 simplex.push(v);
             }
-            let solver = NelderMead::new(simplex).with_sd_tolerance(1e-7)?;
+            let solver = NelderMead::new(simplex).with_sd_tolerance(me.tolerance)?;
             let objective = Objective {
                 problem: &me,
                 evals: std::cell::Cell::new(0),
@@ -738,6 +824,28 @@ impl Problem {
         Ok(best)
     }
 
+    /// The default fit toward the prior set ([`Problem::prior`], for a loop of a new airfoil):
+    /// every constant the prior's model uses ([`Self::staged_names`] of the prior: its vortex
+    /// and pulse if it has them), started from the prior and pulled toward it by the penalty,
+    /// so that the constants one loop does not determine stay at the prior's values instead of
+    /// wandering along the directions the loop does not see. `effort` scales the iterations
+    /// (1 = 700 per restart, one restart).
+    pub fn fit_toward_prior(
+        &self,
+        effort: f64,
+        progress: &mut dyn FnMut(&str),
+    ) -> Result<Fit, Error> {
+        let Some((prior, _)) = &self.prior else {
+            return self.fit_staged(effort, progress);
+        };
+        let me = Problem {
+            names: self.staged_names(prior),
+            ..self.clone()
+        };
+        let iters = ((700.0 * effort).round() as u64).max(10);
+        me.fit_from(prior, iters, 1, progress)
+    }
+
     /// The names a staged fit ended up fitting (for the provenance record).
     pub fn staged_names(&self, p: &StallParams) -> Vec<String> {
         let moment = self.fits_moment();
@@ -768,7 +876,8 @@ impl CostFunction for Objective<'_, '_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, y: &Vec<f64>) -> Result<f64, Error> {
-        let c = self.problem.evaluate(&self.problem.to_params(y)).0;
+        let p = self.problem.to_params(y);
+        let c = self.problem.evaluate(&p).0 + self.problem.penalty(&p);
         let n = self.evals.get() + 1;
         self.evals.set(n);
         if c < self.best.get() {
