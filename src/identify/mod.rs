@@ -228,6 +228,11 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     ("lev_length", 3.0, 15.0),
     ("lev_omega", 0.3, 2.0),
     ("lev_cp", 0.1, 0.75),
+    // Mach hooks (docs/model.md §3): at most a 1.8× stall angle and a 2× slower filter at
+    // 0.2 below the reference Mach number (the measured NACA 0012 lift peak at k 0.1 moves from
+    // 20° at M 0.29 to 24° at M 0.11; the table's stall angle is 13° at M 0.2 and 0.3).
+    ("k_mach_stall", 0.0, 4.0),
+    ("k_mach_delay", 0.0, 5.0),
 ];
 
 /// Damping-ratio bounds of the attached-flow filter, ζ_0 = a_0/(2 r_0) (see [`FITTABLE`]).
@@ -265,6 +270,12 @@ pub fn at_bounds(p: &StallParams, names: &[String]) -> Vec<(String, f64, f64)> {
 /// is not covered by the well-posedness guarantee (tests/stall_well_posed.rs).
 pub fn outside_bounds(p: &StallParams) -> Vec<String> {
     let mut out = Vec::new();
+    if !(p.mach_hook_low >= 0.0 && p.mach_hook_low <= p.mach_hook_ref && p.mach_hook_ref < 1.0) {
+        out.push(format!(
+            "the Mach schedule's range [mach_hook_low, mach_hook_ref] = [{}, {}] must satisfy 0 <= mach_hook_low <= mach_hook_ref < 1",
+            p.mach_hook_low, p.mach_hook_ref
+        ));
+    }
     for (n, _, _) in FITTABLE {
         let (lo, hi) = bounds_in(p, n);
         let v = get_param(p, n);
@@ -312,6 +323,8 @@ pub fn get_param(p: &StallParams, name: &str) -> f64 {
         "lev_length" => p.lev_length,
         "lev_omega" => p.lev_omega,
         "lev_cp" => p.lev_cp,
+        "k_mach_stall" => p.k_mach_stall,
+        "k_mach_delay" => p.k_mach_delay,
         _ => f64::NAN,
     }
 }
@@ -337,6 +350,8 @@ pub fn set_param(p: &mut StallParams, name: &str, v: f64) {
         "lev_length" => p.lev_length = v,
         "lev_omega" => p.lev_omega = v,
         "lev_cp" => p.lev_cp = v,
+        "k_mach_stall" => p.k_mach_stall = v,
+        "k_mach_delay" => p.k_mach_delay = v,
         _ => {}
     }
 }

@@ -465,6 +465,7 @@ impl Rotor {
                 l.hysteresis[j],
                 l.alpha0[j],
                 l.alpha_stall[j],
+                l.mach[j],
             );
             l.table_angle[j] = if l.stall[j] { a.table } else { l.alpha[j] };
             l.a_eff[j] = a.a_eff;

@@ -380,7 +380,8 @@ pub(super) struct StallAngles {
 
 /// [`StallAngles`] of one section (a lane of the kernel: no branches but selects). `inv_speed` =
 /// 1/max(U, U_min), `wb` = low-speed blend × semichord, `hysteresis` the latch's look-up shift, `sweep` whether radial coupling
-/// (and so the sweep stretch, §2.3) is on, (α_0, α_ss) the table's at this Mach number.
+/// (and so the sweep stretch, §2.3) is on, (α_0, α_ss) the table's at this Mach number, `mach`
+/// the local Mach number (for the Mach hooks).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn stall_angles(
@@ -395,6 +396,7 @@ pub(super) fn stall_angles(
     hysteresis: f64,
     alpha0: f64,
     alpha_stall: f64,
+    mach: f64,
 ) -> StallAngles {
     let a_eff = alpha + wb * theta_dot * inv_speed;
     let look = a_eff + hysteresis;
@@ -405,6 +407,9 @@ pub(super) fn stall_angles(
     } else {
         (1.0, 1.0)
     };
+    // The Mach hooks at the section's local Mach number (exactly 1 when they are off).
+    let (ms, md) = p.mach_factors(mach);
+    let (stretch, delay) = (stretch * ms, delay * md);
     StallAngles {
         a_eff,
         look,

@@ -115,7 +115,7 @@ impl Section {
                 let w = attached::low_speed_weight(i.u);
                 let a_eff = w * l.alpha_eff + (1.0 - w) * i.alpha;
                 let look = a_eff + p.hysteresis_shift(ev, i.alpha_rate);
-                let (stretch, _) = p.sweep_factors(i.sweep);
+                let (stretch, _) = p.hook_factors(i.sweep, self.mach_ref * i.u);
                 let a0 = self.attached.alpha0;
                 let st = self
                     .table
@@ -189,7 +189,7 @@ impl Section {
         }
         if let Some(p) = &self.stall {
             let (_, d, _) = self.attached_and_deficiency(x, i, ev);
-            let (_, f_d) = p.sweep_factors(i.sweep);
+            let (_, f_d) = p.hook_factors(i.sweep, self.mach_ref * i.u);
             p.rhs(
                 &x[n..],
                 d,
@@ -231,7 +231,7 @@ impl Section {
             return;
         }
         let (l, _, _) = self.attached_and_deficiency(x, i, ev);
-        let (stretch, _) = p.sweep_factors(i.sweep);
+        let (stretch, _) = p.hook_factors(i.sweep, self.mach_ref * i.u);
         let d = self.table.derived(self.mach_ref * i.u);
         let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
         let armed = ev.armed;

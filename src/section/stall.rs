@@ -70,6 +70,19 @@ pub struct StallParams {
     // Sweep hooks (§6).
     pub k_sweep_stall: f64,
     pub k_sweep_delay: f64,
+    // Mach hooks (docs/model.md §3, a reconstruction): the stall angle and the stall delay
+    // scheduled on the local Mach number below `mach_hook_ref`, linearly down to
+    // `mach_hook_low` and held outside [mach_hook_low, mach_hook_ref] (like a table at its
+    // ends): α_ss(M) = α_ss,table(M) [1 + k_mach_stall s], filter rates / [1 + k_mach_delay s],
+    // s = mach_hook_ref − M clamped to that range. Neutral (0) by default.
+    /// Stretch of the static stall angle per unit Mach below `mach_hook_ref`.
+    pub k_mach_stall: f64,
+    /// Slow-down of the stall filters per unit Mach below `mach_hook_ref`.
+    pub k_mach_delay: f64,
+    /// Upper end of the Mach schedule (the Mach number the constants are referred to).
+    pub mach_hook_ref: f64,
+    /// Lower end of the Mach schedule (the lowest Mach number it was identified at).
+    pub mach_hook_low: f64,
     // Leading-edge vortex at primary stall onset (a reconstruction, docs/model.md; off by
     // default so that older parameter files keep their meaning).
     /// Switch of the leading-edge-vortex lift and moment pulse.
@@ -122,6 +135,10 @@ impl Default for StallParams {
             q_up: 0.01,
             k_sweep_stall: 0.0,
             k_sweep_delay: 0.0,
+            k_mach_stall: 0.0,
+            k_mach_delay: 0.0,
+            mach_hook_ref: 0.3,
+            mach_hook_low: 0.1,
             lev: false,
             lev_gain: 0.0,
             lev_delay: 0.0,
@@ -220,6 +237,24 @@ impl StallParams {
         }
         let s = sec_sweep.min(1e3) - 1.0;
         (1.0 + self.k_sweep_stall * s, 1.0 + self.k_sweep_delay * s)
+    }
+
+    /// Mach-hook factors (stall-angle stretch, filter slow-down) at the local Mach number:
+    /// 1 + k s with s = mach_hook_ref − M, M held inside [mach_hook_low, mach_hook_ref] (no
+    /// branch; exactly (1, 1) with the hooks at 0, so older parameter files give the same bits).
+    #[inline(always)]
+    pub fn mach_factors(&self, mach: f64) -> (f64, f64) {
+        let s = self.mach_hook_ref - mach.abs().max(self.mach_hook_low).min(self.mach_hook_ref);
+        (1.0 + self.k_mach_stall * s, 1.0 + self.k_mach_delay * s)
+    }
+
+    /// The sweep factors of [`Self::sweep_factors`] times the Mach factors of
+    /// [`Self::mach_factors`] at the local Mach number.
+    #[inline]
+    pub fn hook_factors(&self, sweep: f64, mach: f64) -> (f64, f64) {
+        let (st, d) = self.sweep_factors(sweep);
+        let (ms, md) = self.mach_factors(mach);
+        (st * ms, d * md)
     }
 
     /// The coefficients (r, a) of the lift and moment filters for a lift deficiency Δ_L and
