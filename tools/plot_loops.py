@@ -2,6 +2,7 @@
 """Loop plots of the model against the shared measured loops (docs/figures/*.png), with the
 section CLI and the identified parameter files. Usage (from the repository root, after
 `cargo build --release`): .venv/bin/python tools/plot_loops.py"""
+import json
 import os
 import subprocess
 import tempfile
@@ -70,10 +71,16 @@ def main():
     os.makedirs(OUT, exist_ok=True)
     res = os.path.join(ROOT, "resources")
     fits = os.path.join(ROOT, "docs", "fits")
-    mc = os.path.join(D, "mcalister-10022")
-    loop_figure("mcalister_10022.png", "NACA 0012, McAlister 10022: 12 + 9.9 sin, k 0.098, M 0.3", 12, 9.9, 0.098, 0.301,
-                os.path.join(res, "naca0012.csv"), os.path.join(res, "naca0012_stall.json"),
-                {"cl": os.path.join(mc, "frame10022_cl.csv"), "cm": os.path.join(mc, "frame10022_cm.csv")})
+    # The ten NACA 0012 frames of the shipped set's calibration (the identify case file), each
+    # with the shipped set: McAlister 10022 and the k and Mach sweeps at 15 +- 10 deg.
+    frames = os.path.join(D, "mcalister-1982-frames")
+    for c in json.load(open(os.path.join(frames, "naca0012_frames.json"))):
+        rel = lambda q: os.path.normpath(os.path.join(frames, q))
+        loop_figure(f"mcalister_{c['label']}.png",
+                    f"NACA 0012, McAlister {c['label']}: {c['alpha_mean_deg']} + {c['alpha_amp_deg']} sin, k {c['k']}, M {c['mach']}",
+                    c["alpha_mean_deg"], c["alpha_amp_deg"], c["k"], c["mach"], rel(c["airfoil"]),
+                    os.path.join(res, "naca0012_stall.json"),
+                    {"cl": rel(c["loops"][0]), "cm": rel(c["loops"][1])}, what="shipped set")
     g = os.path.join(D, "glasgow-0501")
     loop_figure("glasgow_05014061.png", "Glasgow 05014061: 20 + 9.7 sin, k 0.077", 20.035, 9.665, 0.077, 0.119,
                 os.path.join(g, "static_polar.csv"), os.path.join(fits, "glasgow_05014061.json"),

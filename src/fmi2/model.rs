@@ -554,9 +554,9 @@ pub struct FmuParams {
 
 /// The default airfoil table shipped in `resources/`.
 pub const DEFAULT_AIRFOIL: &str = "naca0012.csv";
-/// The default stall parameters shipped in `resources/` (McAlister 10022 primary constants with the
-/// Glasgow 05014061 secondary pulse, see resources/README.md).
-pub const DEFAULT_STALL: &str = "naca0012_rotor_stall.json";
+/// The default stall parameters shipped in `resources/`: the NACA 0012 set identified on ten
+/// McAlister frames, the same file the `section` CLI flies by default (resources/README.md).
+pub const DEFAULT_STALL: &str = "naca0012_stall.json";
 
 impl FmuParams {
     /// Defaults: the NASA Langley rotor (rotor-inflow.md §6.2).

@@ -10,7 +10,9 @@ use argmin::core::{CostFunction, Error, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use std::path::Path;
 
+pub mod cases;
 pub mod cross;
+pub use cases::{make_case, read_case_file, CaseSpec};
 pub use cross::{cross_validate, Fold};
 
 /// Measured loops: per column, α (rad) and the coefficient, in loop order.

@@ -109,9 +109,8 @@ fn low_speed_blend_is_smooth_and_bounded() {
 
 fn stall_rotor() -> Rotor {
     let mut r = default_rotor();
-    r.params.stall = Some(
-        serde_json::from_str(include_str!("../../resources/naca0012_rotor_stall.json")).unwrap(),
-    );
+    r.params.stall =
+        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
     r
 }
 
