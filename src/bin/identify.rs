@@ -329,6 +329,22 @@ fn run(c: &Cli) -> Result<(), String> {
         "  attached-flow decay rate of the filters {:.4} per semichord",
         attached_decay_rate(&fit.params)
     );
+    if c.cross_validate {
+        // The fit is written before the (long) cross-validation, so that an interrupted
+        // cross-validation keeps it; the file is written again with the folds at the end.
+        if let Some(path) = &c.out {
+            let mut early = fit.params.clone();
+            early.provenance = Some(serde_json::json!({
+                "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
+                "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
+                "note": "written before the cross-validation; the complete provenance follows when it ends",
+                "cost": fit.cost,
+            }));
+            let text = serde_json::to_string_pretty(&early).expect("params serialise");
+            std::fs::write(path, text + "\n")
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        }
+    }
     let folds = if c.cross_validate {
         let t = std::time::Instant::now();
         let folds = cross_validate(&problem, &fit.params, &mut do_fit, &mut progress)
