@@ -1,37 +1,60 @@
 #!/usr/bin/env bash
-# Re-runs every stall-parameter identification of docs/model.md §4 with the contract command
-# (default fit: the whole model, staged inside the bounds, no start file), the prediction
-# checks, the rotor candidate, and the loop figures. Writes resources/naca0012_stall.json (the
-# shipped NACA 0012 defaults), docs/fits/*.json, docs/fits/predictions.txt, docs/figures/*.png.
-# Also the multi-loop fits and the primary + vortex cross-predictions. About 6–10 minutes on 2 cores. Usage: tools/fit_all.sh (from anywhere).
+# Re-runs every stall-parameter identification of docs/model.md §4: the shipped NACA 0012 set
+# (one set for the ten McAlister frames of data/mcalister-1982-frames/naca0012_frames.json)
+# with its leave-one-out cross-validation, the single-loop fits of the other airfoils (the
+# unregularised whole-model fits, --no-prior, and the contract command's default fit toward the
+# shipped set), the prediction checks, the multi-loop fits and the loop figures. Writes
+# resources/naca0012_stall.json (the defaults of the section CLI and the FMU),
+# docs/fits/naca0012_cross_validation.md, docs/fits/*.json, docs/fits/predictions.txt,
+# docs/figures/*.png. The ten-frame fit and its cross-validation take the most time (11 fits of
+# ten loops; 3 cycles of 240 steps per evaluation, loops in parallel); the wall time and the
+# machine's load of each fit are logged in docs/fits/fit_all.log. Usage: tools/fit_all.sh
+# (from anywhere).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 D=data
 cargo build --release --bin identify --bin section
-ID="nice -n 5 target/release/identify"
+ID="nice -n 19 target/release/identify"
 LOG=docs/fits/fit_all.log
 : > $LOG
-fit() { echo "== $*" >> $LOG; $ID "$@" 2>>$LOG | tee -a $LOG; }
+fit() {
+  echo "== $*" >> $LOG
+  echo "load before: $(cat /proc/loadavg)" >> $LOG
+  local t0=$SECONDS
+  $ID "$@" 2>>$LOG | tee -a $LOG
+  echo "wall $((SECONDS - t0)) s; load after: $(cat /proc/loadavg)" >> $LOG
+}
 
-# NACA 0012, McAlister frame 10022 (CL and CM), the shipped table at M 0.301.
+# The shipped NACA 0012 set, fitted on the ten frames at once with leave-one-out
+# cross-validation (every frame predicted by the set fitted on the other nine). Nine free
+# constants (docs/model.md §4): the attached-flow filter rate and damping (r0, a0), the lift and
+# moment forcing (e2, e_m2), the vortex strength, delay and centre-of-pressure travel and the
+# two Mach hooks; the rest (r2, a2, lev_length, lev_omega, the pulse) keep the values of the
+# start file (the earlier McAlister 10022 set), where ten loops at one amplitude cannot tell
+# them from the fitted ones.
+FRAMES=$D/mcalister-1982-frames/naca0012_frames.json
+NAMES=r0,a0,e2,e_m2,lev_gain,lev_delay,lev_cp,k_mach_stall,k_mach_delay
+fit --cases $FRAMES --start tools/data/start_naca0012_frames.json --fit $NAMES \
+    --iters 100 --restarts 0 --tolerance 1e-5 --cycles 3 --steps-per-cycle 240 \
+    --cross-validate --cv-out docs/fits/naca0012_cross_validation.md --out resources/naca0012_stall.json
+# NACA 0012, McAlister frame 10022 alone (contract flags), for the predictions below.
 MC="--airfoil resources/naca0012.csv --loop $D/mcalister-10022/frame10022_cl.csv --loop $D/mcalister-10022/frame10022_cm.csv --column CL --column CM --alpha-mean-deg 12 --alpha-amp-deg 9.9 --k 0.098 --mach 0.301"
-fit $MC --out resources/naca0012_stall.json
 # Glasgow 05014061 ('Unit NACA' symmetric section) with its static polar.
 GL="--airfoil $D/glasgow-0501/static_polar.csv --loop $D/glasgow-0501/05014061_measured.csv --column CL --column CM --alpha-mean-deg 20.035 --alpha-amp-deg 9.665 --k 0.077 --mach 0.119"
-fit $GL --out docs/fits/glasgow_05014061.json
+fit $GL --no-prior --out docs/fits/glasgow_05014061.json
 # OSU S809 C10l100AM20 and LS(1)-0417 C10m100AM14 (Re 1.0e6 polars).
 S809="--airfoil $D/osu-s809/S809_AD15_static.csv --loop $D/osu-s809/C10l100AM20_s809_measured.csv --column CL --column CM --alpha-mean-deg 18.812 --alpha-amp-deg 10.686 --k 0.0254 --mach 0.101"
-fit $S809 --out docs/fits/osu_s809_C10l100AM20.json
+fit $S809 --no-prior --out docs/fits/osu_s809_C10l100AM20.json
 LS="--airfoil $D/osu-ls417/L417_C100_AD15_static.csv --loop $D/osu-ls417/C10m100AM14_l417_measured.csv --column CL --column CM --alpha-mean-deg 14.1777 --alpha-amp-deg 10.8836 --k 0.0527 --mach 0.0958"
-fit $LS --out docs/fits/osu_ls417_C10m100AM14.json
+fit $LS --no-prior --out docs/fits/osu_ls417_C10m100AM14.json
 # Glasgow NACA 23012A: fit CN and CM on 02010351 (deep stall, k 0.174), predict 02010151
 # (light stall, k 0.125) and the other way round.
 python3 tools/data/make_naca23012_table.py $D/glasgow-naca23012/02000101_cn.csv > tools/data/naca23012_glasgow_ramp.csv
 T=tools/data/naca23012_glasgow_ramp.csv
 G351="--airfoil $T --loop $D/glasgow-naca23012/02010351_cn.csv --loop $D/glasgow-naca23012/02010351_cm.csv --column CN --column CM --alpha-mean-deg 10.26 --alpha-amp-deg 10.17 --k 0.174 --mach 0.117"
 G151="--airfoil $T --loop $D/glasgow-naca23012/02010151_cn.csv --loop $D/glasgow-naca23012/02010151_cm.csv --column CN --column CM --alpha-mean-deg 10.37 --alpha-amp-deg 5.96 --k 0.125 --mach 0.116"
-fit $G351 --out docs/fits/glasgow_23012_02010351.json
-fit $G151 --out docs/fits/glasgow_23012_02010151.json
+fit $G351 --no-prior --out docs/fits/glasgow_23012_02010351.json
+fit $G151 --no-prior --out docs/fits/glasgow_23012_02010151.json
 {
   echo "# Predictions (identify --evaluate-only with parameters fitted on another loop); tools/fit_all.sh"
   echo "## NACA 23012A 02010151 with the 02010351 fit"
@@ -47,7 +70,7 @@ cat docs/fits/predictions.txt
 # Multi-loop fits (identify --cases: cost = mean of the per-loop costs, every loop's errors
 # printed): both NACA 23012A loops at once, and McAlister 10022 + Glasgow 05014061 (two
 # symmetric NACA sections, each on its own table).
-fit $G351 --cases docs/fits/cases/naca23012_02010151.json --out docs/fits/multi_naca23012.json
+fit $G351 --cases docs/fits/cases/naca23012_02010151.json --no-prior --out docs/fits/multi_naca23012.json
 fit $MC --cases docs/fits/cases/glasgow_05014061.json --out docs/fits/multi_mcalister_glasgow.json
 # Fewer free parameters: primary + vortex only (11 constants, no secondary pulse), fitted on one
 # 23012A loop, predicting the other.
@@ -60,12 +83,19 @@ fit $G151 $PV --out docs/fits/glasgow_23012_02010151_primary_vortex.json
   echo "## NACA 23012A 02010351 with the 02010151 primary + vortex fit (no pulse)"
   $ID $G351 --start docs/fits/glasgow_23012_02010151_primary_vortex.json --evaluate-only
 } >> docs/fits/predictions.txt
-# Rotor candidate: the rotor's stall path drives the primary filters and the secondary pulse,
-# not (yet) the leading-edge vortex, so its candidate is the McAlister fit without the vortex,
-# started from the present rotor default. Not installed: see docs/model.md §4.
-fit $MC --start resources/naca0012_rotor_stall.json \
-    --fit r0,r2,a0,a2,e2,e_m2,pulse_height,pulse_delay,pulse_length,pulse_omega,kappa_ms,q_crit \
-    --iters 400 --restarts 1 --out docs/fits/naca0012_rotor_stall_candidate.json
+# Single-loop fits as the contract command makes them (default: toward the shipped NACA 0012
+# set, which is also the start), and their predictions of the sibling loops.
+fit $G351 --out docs/fits/glasgow_23012_02010351_toward_default.json
+fit $G151 --out docs/fits/glasgow_23012_02010151_toward_default.json
+fit $GL --out docs/fits/glasgow_05014061_toward_default.json
+fit $S809 --out docs/fits/osu_s809_C10l100AM20_toward_default.json
+fit $LS --out docs/fits/osu_ls417_C10m100AM14_toward_default.json
+{
+  echo "## NACA 23012A 02010151 with the 02010351 fit toward the default set"
+  $ID $G151 --start docs/fits/glasgow_23012_02010351_toward_default.json --evaluate-only
+  echo "## NACA 23012A 02010351 with the 02010151 fit toward the default set"
+  $ID $G351 --start docs/fits/glasgow_23012_02010151_toward_default.json --evaluate-only
+} >> docs/fits/predictions.txt
 # Figures (measured vs model, every loop).
 tools/setup-venv.sh
 .venv/bin/python tools/plot_loops.py

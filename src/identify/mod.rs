@@ -230,10 +230,10 @@ pub const FITTABLE: &[(&str, f64, f64)] = &[
     ("lev_length", 3.0, 15.0),
     ("lev_omega", 0.3, 2.0),
     ("lev_cp", 0.1, 0.75),
-    // Mach hooks (docs/model.md §3): at most a 1.8× stall angle and a 2× slower filter at
-    // 0.2 below the reference Mach number (the measured NACA 0012 lift peak at k 0.1 moves from
-    // 20° at M 0.29 to 24° at M 0.11; the table's stall angle is 13° at M 0.2 and 0.3).
-    ("k_mach_stall", 0.0, 4.0),
+    // Mach hooks (docs/model.md §3): at most a 2.2× stall-onset angle and a 2× slower filter
+    // at 0.2 below the reference Mach number (the measured NACA 0012 lift peak at k 0.1 moves
+    // from 20° at M 0.29 to 24° at M 0.11; the table's stall angle is 13° at M 0.2 and 0.3).
+    ("k_mach_stall", 0.0, 6.0),
     ("k_mach_delay", 0.0, 5.0),
 ];
 

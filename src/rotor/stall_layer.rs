@@ -371,8 +371,6 @@ impl Rotor {
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct StallAngles {
     pub(super) a_eff: f64,
-    /// The angle of the deficiency's linear lift: the look-up angle, stretched like the table
-    /// by the Mach hook (α_0 + (look − α_0)/s_M; the look-up angle itself without it).
     pub(super) look: f64,
     /// The angle at which the table is read: α_0 + (look − α_0)/stretch.
     pub(super) table: f64,
@@ -409,18 +407,16 @@ pub(super) fn stall_angles(
     } else {
         (1.0, 1.0)
     };
-    // The Mach hooks at the section's local Mach number (exactly 1 when they are off). The
-    // Mach stretch moves the whole deficiency curve: its linear lift is taken at the stretched
-    // angle too (`look` below), so the attached range stays on the linear lift.
+    // The Mach hooks at the section's local Mach number (exactly 1 when they are off): the
+    // stretch moves only the stall onset of the events (α_ss), not the table, so the
+    // quasi-static loads stay the static table at every Mach number.
     let (ms, md) = p.mach_factors(mach);
-    let (stretch, delay) = (stretch * ms, delay * md);
-    let look_lin = alpha0 + (look - alpha0) / ms;
     StallAngles {
         a_eff,
-        look: if ms == 1.0 { look } else { look_lin },
+        look,
         table: alpha0 + (look - alpha0) / stretch,
-        alpha_ss: alpha0 + (alpha_stall - alpha0) * stretch,
-        slow_down: delay,
+        alpha_ss: alpha0 + (alpha_stall - alpha0) * (stretch * ms),
+        slow_down: delay * md,
     }
 }
 

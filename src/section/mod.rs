@@ -115,17 +115,15 @@ impl Section {
                 let w = attached::low_speed_weight(i.u);
                 let a_eff = w * l.alpha_eff + (1.0 - w) * i.alpha;
                 let look = a_eff + p.hysteresis_shift(ev, i.alpha_rate);
-                // The sweep hook stretches the table in α; the Mach hook stretches the whole
-                // deficiency curve (the linear lift is taken at the stretched angle too), so
-                // that the attached range stays on the linear lift at any Mach number.
-                let (sweep_stretch, _) = p.sweep_factors(i.sweep);
-                let (mach_stretch, _) = p.mach_factors(self.mach_ref * i.u);
+                // The sweep hook stretches the table in α; the Mach hook moves only the stall
+                // onset of the events (`update_events`), so the quasi-static loads stay the
+                // static table at every Mach number.
+                let (stretch, _) = p.sweep_factors(i.sweep);
                 let a0 = self.attached.alpha0;
-                let st = self.table.coeffs(
-                    a0 + (look - a0) / (sweep_stretch * mach_stretch),
-                    self.mach_ref * i.u,
-                );
-                let cl_lin = 2.0 * PI * self.attached.f_l * (look - a0) / mach_stretch;
+                let st = self
+                    .table
+                    .coeffs(a0 + (look - a0) / stretch, self.mach_ref * i.u);
+                let cl_lin = 2.0 * PI * self.attached.f_l * (look - a0);
                 stall::Deficiency {
                     lift: cl_lin - st.cl,
                     moment: self.attached.cm0 - st.cm,
@@ -236,6 +234,7 @@ impl Section {
             return;
         }
         let (l, _, _) = self.attached_and_deficiency(x, i, ev);
+        // The stall onset of the events: the sweep and the Mach hooks' stretch.
         let (stretch, _) = p.hook_factors(i.sweep, self.mach_ref * i.u);
         let d = self.table.derived(self.mach_ref * i.u);
         let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
