@@ -24,8 +24,7 @@ fn fmu_defaults(geometry: GeometryParams) -> RotorParams {
     let mut p = RotorParams::nasa_langley(geometry.n_blades, geometry.n_segments);
     p.geometry = geometry;
     p.inflow = InflowModel::PetersHe(PetersHe::new(4));
-    p.stall =
-        Some(serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap());
+    p.stall = Some(serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap());
     p
 }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{c74dde61-aca2-d6ab-4b99-7889f41ce0ae}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{deba1783-de9f-9e6b-3be6-899c076eef1e}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.1.0" license="MIT" generationTool="rotor-airloads fmu-pack 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -147,7 +147,7 @@
       <String start="naca0012.csv"/>
     </ScalarVariable>
     <ScalarVariable name="stall_params_file" valueReference="31" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="naca0012_rotor_stall.json"/>
+      <String start="naca0012_stall.json"/>
     </ScalarVariable>
     <ScalarVariable name="r[1]" valueReference="32" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>

@@ -177,3 +177,106 @@ fn cross_validation_recovers_a_mach_schedule() {
     assert!(rotor_airloads::identify::combined(low.1, low.2) > 0.02);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The shipped NACA 0012 set against its ten McAlister calibration frames (the case file):
+/// every frame's errors are those its provenance records (the same deterministic evaluation,
+/// to 1e-9), and the mean over the nine frames of the k and Mach sweeps meets the calibration
+/// targets, CL ≤ 0.10 and CM ≤ 0.13 — below the best OpenFAST UnsteadyAero variant per frame
+/// (0.127 / 0.169, constants from the same C81 polar at each frame's Mach number) and the
+/// earlier FMU default (0.143 / 0.162).
+/// The calibration targets of the shipped set on the nine frames (mean per-stroke normalised
+/// RMS): the shipped fit gives 0.093 / 0.126 at its 3 cycles of 240 steps.
+const CAL_CL: f64 = 0.10;
+const CAL_CM: f64 = 0.13;
+
+#[test]
+fn shipped_set_meets_the_calibration_targets() {
+    let set = shipped();
+    let prov = set.provenance.clone().expect("provenance");
+    let cases =
+        read_case_file(&root().join("data/mcalister-1982-frames/naca0012_frames.json")).unwrap();
+    let cmd = prov["command"].as_str().unwrap().to_string();
+    let arg = |flag: &str, default: usize| -> usize {
+        let a: Vec<&str> = cmd.split_whitespace().collect();
+        a.windows(2)
+            .find(|w| w[0] == flag)
+            .map_or(default, |w| w[1].parse().unwrap())
+    };
+    let mut p = problem(cases, set.clone(), &[]);
+    p.cycles = arg("--cycles", 4);
+    p.steps_per_cycle = arg("--steps-per-cycle", 360);
+    let per = p.evaluate_cases(&set);
+    let stored = prov["cases"].as_array().unwrap();
+    assert_eq!(per.len(), 10);
+    let (mut cl, mut cm) = (0.0, 0.0);
+    for ((label, _, errs), s) in per.iter().zip(stored) {
+        assert_eq!(s["label"].as_str().unwrap(), label);
+        for ((col, u, d), e) in errs.iter().zip(s["errors"].as_array().unwrap()) {
+            let c = rotor_airloads::identify::combined(*u, *d);
+            println!("{label} {col}: {c:.4}");
+            assert!(
+                (c - e["combined"].as_f64().unwrap()).abs() < 1e-9,
+                "{label} {col}"
+            );
+            if label != "10022" {
+                if col == "cl" {
+                    cl += c / 9.0;
+                } else {
+                    cm += c / 9.0;
+                }
+            }
+        }
+    }
+    println!("mean over the nine frames: CL {cl:.4}, CM {cm:.4}");
+    assert!(cl <= CAL_CL && cm <= CAL_CM, "CL {cl}, CM {cm}");
+}
+
+/// Bad input to the new flags is a clear error (exit 2, one line naming the flag), not a panic:
+/// cross-validation of a single loop, a negative prior weight, a tolerance outside (0, 1).
+#[test]
+fn new_flags_reject_bad_input() {
+    let r = root();
+    let one = [
+        "--airfoil",
+        "resources/naca0012.csv",
+        "--loop",
+        "data/mcalister-10022/frame10022_cl.csv",
+        "--column",
+        "CL",
+        "--alpha-mean-deg",
+        "12",
+        "--alpha-amp-deg",
+        "9.9",
+        "--k",
+        "0.098",
+        "--mach",
+        "0.301",
+        "--out",
+        "/nonexistent/never_written.json",
+    ];
+    for (extra, want) in [
+        (
+            vec!["--cross-validate"],
+            "--cross-validate needs at least two loops",
+        ),
+        (
+            vec!["--prior-weight", "-1"],
+            "--prior-weight must be finite and >= 0",
+        ),
+        (vec!["--tolerance", "0"], "--tolerance must be in (0, 1)"),
+        (
+            vec!["--prior", "resources/naca0012_stall.json", "--no-prior"],
+            "exclude each other",
+        ),
+    ] {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
+            .current_dir(&r)
+            .args(one)
+            .args(&extra)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(want), "{extra:?}: {err}");
+    }
+}

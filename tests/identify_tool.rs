@@ -278,15 +278,15 @@ fn problem_from_provenance(file: &str) -> (Problem, StallParams, serde_json::Val
     (problem, p, prov)
 }
 
-/// Every stored fit reproduces the errors its provenance records (the same deterministic
-/// evaluation: to 1e-9), and the contract fits reach the levels reported in docs/model.md §4
+/// Every stored single-loop fit reproduces the errors its provenance records (the same
+/// deterministic evaluation: to 1e-9; the shipped ten-frame set is checked in
+/// tests/identify_generalise.rs), and the unregularised fits reach the levels reported in docs/model.md §4
 /// (the targets: every one is met since the static stall angle is the first lift
 /// break and the vortex builds up smoothly; the 23012A loops, which have no target, at their
 /// measured level so that a regression shows).
 #[test]
 fn stored_fits_reproduce_their_errors() {
     let files = [
-        ("resources/naca0012_stall.json", [0.06, 0.08]),
         ("docs/fits/glasgow_05014061.json", [0.07, 0.08]),
         ("docs/fits/osu_s809_C10l100AM20.json", [0.10, 0.07]),
         ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
@@ -310,12 +310,6 @@ fn stored_fits_reproduce_their_errors() {
             assert!(e <= limit, "{file} {col}: {e} > {limit}");
         }
     }
-    // McAlister 10022: the moment stall as deep as measured (CM min within 0.05 of -0.30).
-    let (problem, p, _) = problem_from_provenance("resources/naca0012_stall.json");
-    let ext = problem.extremes(&p);
-    let cm = ext.iter().find(|e| e.1 == "cm").unwrap();
-    println!("McAlister 10022: CM min {:.3} (measured {:.3})", cm.2, cm.4);
-    assert!((cm.2 - cm.4).abs() < 0.05 && (cm.2 + 0.30).abs() < 0.05);
 }
 
 /// Predictions on loops not used in the fit: NACA 23012A 02010151 (light stall, k 0.125) with

@@ -20,7 +20,7 @@ fn table() -> AirfoilTable {
 }
 
 fn stall_params() -> rotor_airloads::section::StallParams {
-    serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap()
+    serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap()
 }
 
 const INERTIA: f64 = 0.0318; // Lock number ≈ 8 on the default rotor

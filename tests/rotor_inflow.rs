@@ -472,8 +472,7 @@ fn retreating_blade_stall() {
     let t =
         AirfoilTable::from_str("naca0012.csv", include_str!("../resources/naca0012.csv")).unwrap();
     let mut p = RotorParams::nasa_langley(4, 10);
-    p.stall =
-        Some(serde_json::from_str(include_str!("../resources/naca0012_rotor_stall.json")).unwrap());
+    p.stall = Some(serde_json::from_str(include_str!("../resources/naca0012_stall.json")).unwrap());
     let r = Rotor::new(p, t);
     let inp = RotorInputs {
         collective: 18f64.to_radians(),

@@ -41,15 +41,14 @@ pub fn naca0012() -> rotor_airloads::airfoil::AirfoilTable {
 }
 
 /// The FMU defaults on the NASA model rotor with K segments per blade: Peters–He 15 states, the
-/// rotor's stall parameters (`naca0012_rotor_stall.json`: full stall model with the secondary
-/// pulse), radial coupling `Convect`.
+/// FMU's stall parameters (`naca0012_stall.json`, the section defaults: the whole stall model),
+/// radial coupling `Convect`.
 #[allow(dead_code)]
 pub fn fmu_default_params(segments: usize) -> rotor_airloads::rotor::RotorParams {
     use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
     let mut p = rotor_airloads::rotor::RotorParams::nasa_langley(4, segments);
     p.inflow = InflowModel::PetersHe(PetersHe::new(4));
-    p.stall = Some(
-        serde_json::from_str(include_str!("../../resources/naca0012_rotor_stall.json")).unwrap(),
-    );
+    p.stall =
+        Some(serde_json::from_str(include_str!("../../resources/naca0012_stall.json")).unwrap());
     p
 }
