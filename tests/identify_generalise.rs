@@ -264,10 +264,6 @@ fn new_flags_reject_bad_input() {
             "--prior-weight must be finite and >= 0",
         ),
         (vec!["--tolerance", "0"], "--tolerance must be in (0, 1)"),
-        (
-            vec!["--prior", "resources/naca0012_stall.json", "--no-prior"],
-            "exclude each other",
-        ),
     ] {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
             .current_dir(&r)

@@ -2,8 +2,8 @@
 # Re-runs every stall-parameter identification of docs/model.md §4: the shipped NACA 0012 set
 # (one set for the ten McAlister frames of data/mcalister-1982-frames/naca0012_frames.json)
 # with its leave-one-out cross-validation, the single-loop fits of the other airfoils (the
-# unregularised whole-model fits, --no-prior, and the contract command's default fit toward the
-# shipped set), the prediction checks, the multi-loop fits and the loop figures. Writes
+# unregularised whole-model fits, and the NACA 23012A pair regularised toward the
+# the shipped set), the prediction checks, the multi-loop fits and the loop figures. Writes
 # resources/naca0012_stall.json (the defaults of the section CLI and the FMU),
 # docs/fits/naca0012_cross_validation.md, docs/fits/*.json, docs/fits/predictions.txt,
 # docs/figures/*.png. The ten-frame fit and its cross-validation take the most time (11 fits of
@@ -41,20 +41,20 @@ fit --cases $FRAMES --start tools/data/start_naca0012_frames.json --fit $NAMES \
 MC="--airfoil resources/naca0012.csv --loop $D/mcalister-10022/frame10022_cl.csv --loop $D/mcalister-10022/frame10022_cm.csv --column CL --column CM --alpha-mean-deg 12 --alpha-amp-deg 9.9 --k 0.098 --mach 0.301"
 # Glasgow 05014061 ('Unit NACA' symmetric section) with its static polar.
 GL="--airfoil $D/glasgow-0501/static_polar.csv --loop $D/glasgow-0501/05014061_measured.csv --column CL --column CM --alpha-mean-deg 20.035 --alpha-amp-deg 9.665 --k 0.077 --mach 0.119"
-fit $GL --no-prior --out docs/fits/glasgow_05014061.json
+fit $GL --out docs/fits/glasgow_05014061.json
 # OSU S809 C10l100AM20 and LS(1)-0417 C10m100AM14 (Re 1.0e6 polars).
 S809="--airfoil $D/osu-s809/S809_AD15_static.csv --loop $D/osu-s809/C10l100AM20_s809_measured.csv --column CL --column CM --alpha-mean-deg 18.812 --alpha-amp-deg 10.686 --k 0.0254 --mach 0.101"
-fit $S809 --no-prior --out docs/fits/osu_s809_C10l100AM20.json
+fit $S809 --out docs/fits/osu_s809_C10l100AM20.json
 LS="--airfoil $D/osu-ls417/L417_C100_AD15_static.csv --loop $D/osu-ls417/C10m100AM14_l417_measured.csv --column CL --column CM --alpha-mean-deg 14.1777 --alpha-amp-deg 10.8836 --k 0.0527 --mach 0.0958"
-fit $LS --no-prior --out docs/fits/osu_ls417_C10m100AM14.json
+fit $LS --out docs/fits/osu_ls417_C10m100AM14.json
 # Glasgow NACA 23012A: fit CN and CM on 02010351 (deep stall, k 0.174), predict 02010151
 # (light stall, k 0.125) and the other way round.
 python3 tools/data/make_naca23012_table.py $D/glasgow-naca23012/02000101_cn.csv > tools/data/naca23012_glasgow_ramp.csv
 T=tools/data/naca23012_glasgow_ramp.csv
 G351="--airfoil $T --loop $D/glasgow-naca23012/02010351_cn.csv --loop $D/glasgow-naca23012/02010351_cm.csv --column CN --column CM --alpha-mean-deg 10.26 --alpha-amp-deg 10.17 --k 0.174 --mach 0.117"
 G151="--airfoil $T --loop $D/glasgow-naca23012/02010151_cn.csv --loop $D/glasgow-naca23012/02010151_cm.csv --column CN --column CM --alpha-mean-deg 10.37 --alpha-amp-deg 5.96 --k 0.125 --mach 0.116"
-fit $G351 --no-prior --out docs/fits/glasgow_23012_02010351.json
-fit $G151 --no-prior --out docs/fits/glasgow_23012_02010151.json
+fit $G351 --out docs/fits/glasgow_23012_02010351.json
+fit $G151 --out docs/fits/glasgow_23012_02010151.json
 {
   echo "# Predictions (identify --evaluate-only with parameters fitted on another loop); tools/fit_all.sh"
   echo "## NACA 23012A 02010151 with the 02010351 fit"
@@ -70,7 +70,7 @@ cat docs/fits/predictions.txt
 # Multi-loop fits (identify --cases: cost = mean of the per-loop costs, every loop's errors
 # printed): both NACA 23012A loops at once, and McAlister 10022 + Glasgow 05014061 (two
 # symmetric NACA sections, each on its own table).
-fit $G351 --cases docs/fits/cases/naca23012_02010151.json --no-prior --out docs/fits/multi_naca23012.json
+fit $G351 --cases docs/fits/cases/naca23012_02010151.json --out docs/fits/multi_naca23012.json
 fit $MC --cases docs/fits/cases/glasgow_05014061.json --out docs/fits/multi_mcalister_glasgow.json
 # Fewer free parameters: primary + vortex only (11 constants, no secondary pulse), fitted on one
 # 23012A loop, predicting the other.
@@ -83,13 +83,12 @@ fit $G151 $PV --out docs/fits/glasgow_23012_02010151_primary_vortex.json
   echo "## NACA 23012A 02010351 with the 02010151 primary + vortex fit (no pulse)"
   $ID $G351 --start docs/fits/glasgow_23012_02010151_primary_vortex.json --evaluate-only
 } >> docs/fits/predictions.txt
-# Single-loop fits as the contract command makes them (default: toward the shipped NACA 0012
-# set, which is also the start), and their predictions of the sibling loops.
-fit $G351 --out docs/fits/glasgow_23012_02010351_toward_default.json
-fit $G151 --out docs/fits/glasgow_23012_02010151_toward_default.json
-fit $GL --out docs/fits/glasgow_05014061_toward_default.json
-fit $S809 --out docs/fits/osu_s809_C10l100AM20_toward_default.json
-fit $LS --out docs/fits/osu_ls417_C10m100AM14_toward_default.json
+# Single-loop fits regularised toward the shipped NACA 0012 set (--prior, weight 0.1), and
+# their predictions of the sibling loops (docs/model.md §4: on the NACA 23012A pair they predict
+# worse than the unregularised fits, so the prior is not the default).
+P0012="--prior resources/naca0012_stall.json"
+fit $G351 $P0012 --out docs/fits/glasgow_23012_02010351_toward_default.json
+fit $G151 $P0012 --out docs/fits/glasgow_23012_02010151_toward_default.json
 {
   echo "## NACA 23012A 02010151 with the 02010351 fit toward the default set"
   $ID $G151 --start docs/fits/glasgow_23012_02010351_toward_default.json --evaluate-only

@@ -87,32 +87,23 @@ struct Cli {
     threads: usize,
     /// Nelder–Mead stopping tolerance (standard deviation of the simplex's costs); a coarser
     /// one (e.g. 1e-4) for quick exploration.
-    #[arg(long, default_value_t = TOLERANCE)]
+    #[arg(long, default_value_t = TOLERANCE, allow_negative_numbers = true)]
     tolerance: f64,
-    /// Regularise toward this parameter set: the cost gains --prior-weight times the mean
-    /// squared distance of the fitted constants from it, in units of their bounds. Default for
-    /// a single loop without --start and --fit: the shipped NACA 0012 set
-    /// (resources/naca0012_stall.json), which is then also the start.
+    /// Regularise toward this parameter set (e.g. resources/naca0012_stall.json for a loop of a
+    /// new airfoil): the cost gains --prior-weight times the mean squared distance of the fitted
+    /// constants from it, in units of their bounds; without --fit, every constant the prior's
+    /// model uses is fitted from the prior (or from --start).
     #[arg(long)]
     prior: Option<PathBuf>,
     /// Weight of the prior (see --prior).
-    #[arg(long, default_value_t = PRIOR_WEIGHT)]
+    #[arg(long, default_value_t = PRIOR_WEIGHT, allow_negative_numbers = true)]
     prior_weight: f64,
-    /// No prior for a single loop: the unregularised staged fit of the whole model.
-    #[arg(long)]
-    no_prior: bool,
 }
 
-/// Default weight of the prior for a single-loop fit. The prior term at weight w costs as much
-/// as a per-stroke error of √w spread over the loop when every fitted constant moves by its
-/// whole range (0.1 of the range: √w/10); chosen on the NACA 23012A pair (docs/model.md §4).
+/// Default weight of the prior. The prior term at weight w costs as much as a per-stroke error
+/// of √w spread over the loop when every fitted constant moves by its whole range (0.1 of the
+/// range: √w/10).
 const PRIOR_WEIGHT: f64 = 0.1;
-
-fn resources_dir() -> PathBuf {
-    std::env::var_os("ROTOR_AIRLOADS_RESOURCES")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/resources")))
-}
 
 fn read_params(p: &Path) -> Result<StallParams, String> {
     let t = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
@@ -228,38 +219,16 @@ fn run(c: &Cli) -> Result<(), String> {
     if c.cross_validate && c.evaluate_only {
         return Err("--cross-validate fits: it cannot go with --evaluate-only".into());
     }
-    if c.prior.is_some() && c.no_prior {
-        return Err("--prior and --no-prior exclude each other".into());
-    }
-    // A single loop of a new airfoil: by default the fit is pulled toward the shipped NACA 0012
-    // set, which is also its start (the constants one loop does not determine stay there).
-    let default_prior = cases.len() == 1
-        && c.fit.is_none()
-        && c.start.is_none()
-        && c.prior.is_none()
-        && !c.no_prior
-        && !c.evaluate_only;
-    let prior_path = match &c.prior {
-        Some(p) => Some(p.clone()),
-        None if default_prior => Some(resources_dir().join("naca0012_stall.json")),
-        None => None,
-    };
+    let prior_path = c.prior.clone();
     let prior = match &prior_path {
         Some(p) => Some((read_params(p)?, c.prior_weight)),
         None => None,
     };
     let start = match (&c.start, &prior) {
         (Some(p), _) => read_params(p)?,
-        (None, Some((p, _))) if default_prior => p.clone(),
+        (None, Some((p, _))) => p.clone(),
         _ => StallParams::default(),
     };
-    if let (true, Some(p)) = (default_prior, &prior_path) {
-        eprintln!(
-            "identify: one loop: fitting toward {} (weight {}; --no-prior for the unregularised fit of the whole model)",
-            p.display(),
-            c.prior_weight
-        );
-    }
     let names: Option<Vec<String>> = c
         .fit
         .as_ref()
@@ -329,21 +298,45 @@ fn run(c: &Cli) -> Result<(), String> {
         "  attached-flow decay rate of the filters {:.4} per semichord",
         attached_decay_rate(&fit.params)
     );
+    let per_case = problem.evaluate_cases(&fit.params);
+    let provenance = |folds: &[rotor_airloads::identify::Fold]| {
+        serde_json::json!({
+            "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
+            "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
+            "cases": problem.cases.iter().zip(&per_case).map(|(k, (label, cost, errs))| serde_json::json!({
+                "label": label,
+                "motion": {"alpha_mean_deg": k.motion.alpha_mean.to_degrees(), "alpha_amp_deg": k.motion.alpha_amp.to_degrees(), "k": k.motion.k, "mach": k.section.mach_ref, "pivot_a": k.section.attached.pivot_a},
+                "weight": k.weight,
+                "cost": cost,
+                "errors": errs.iter().map(|(c, u, d)| serde_json::json!({"column": c, "up": u, "down": d, "combined": combined(*u, *d)})).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+            "fitted": fitted,
+            "at_bounds": bounded.iter().map(|(n, v, b)| serde_json::json!({"parameter": n, "value": v, "bound": b})).collect::<Vec<_>>(),
+            "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke; cost = mean over columns, weighted mean over cases",
+            "start_cost": cost0,
+            "cost": fit.cost,
+            "fit_seconds": fit_seconds,
+            "prior": prior_path.as_ref().map(|p| serde_json::json!({"file": p.display().to_string(), "weight": c.prior_weight})),
+            "cross_validation": folds.iter().map(|f| serde_json::json!({
+                "left_out": f.label,
+                "in_sample": f.in_sample.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
+                "predicted": f.left_out.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
+                "seconds": f.seconds,
+            })).collect::<Vec<_>>(),
+        })
+    };
+    let write = |prov: serde_json::Value| -> Result<(), String> {
+        let mut out = fit.params.clone();
+        out.provenance = Some(prov);
+        let text = serde_json::to_string_pretty(&out).expect("params serialise");
+        let out_path = c.out.as_ref().expect("required unless --evaluate-only");
+        std::fs::write(out_path, text + "\n")
+            .map_err(|e| format!("cannot write {}: {e}", out_path.display()))
+    };
+    // Written before the (long) cross-validation too, so that an interrupted one keeps the fit;
+    // written again with the folds when it ends.
     if c.cross_validate {
-        // The fit is written before the (long) cross-validation, so that an interrupted
-        // cross-validation keeps it; the file is written again with the folds at the end.
-        if let Some(path) = &c.out {
-            let mut early = fit.params.clone();
-            early.provenance = Some(serde_json::json!({
-                "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
-                "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
-                "note": "written before the cross-validation; the complete provenance follows when it ends",
-                "cost": fit.cost,
-            }));
-            let text = serde_json::to_string_pretty(&early).expect("params serialise");
-            std::fs::write(path, text + "\n")
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        }
+        write(provenance(&[]))?;
     }
     let folds = if c.cross_validate {
         let t = std::time::Instant::now();
@@ -369,36 +362,10 @@ fn run(c: &Cli) -> Result<(), String> {
     } else {
         Vec::new()
     };
-    let mut out = fit.params.clone();
-    let per_case = problem.evaluate_cases(&fit.params);
-    out.provenance = Some(serde_json::json!({
-        "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
-        "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
-        "cases": problem.cases.iter().zip(&per_case).map(|(k, (label, cost, errs))| serde_json::json!({
-            "label": label,
-            "motion": {"alpha_mean_deg": k.motion.alpha_mean.to_degrees(), "alpha_amp_deg": k.motion.alpha_amp.to_degrees(), "k": k.motion.k, "mach": k.section.mach_ref, "pivot_a": k.section.attached.pivot_a},
-            "weight": k.weight,
-            "cost": cost,
-            "errors": errs.iter().map(|(c, u, d)| serde_json::json!({"column": c, "up": u, "down": d, "combined": combined(*u, *d)})).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
-        "fitted": fitted,
-        "at_bounds": bounded.iter().map(|(n, v, b)| serde_json::json!({"parameter": n, "value": v, "bound": b})).collect::<Vec<_>>(),
-        "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke; cost = mean over columns, weighted mean over cases",
-        "start_cost": cost0,
-        "cost": fit.cost,
-        "fit_seconds": fit_seconds,
-        "prior": prior_path.as_ref().map(|p| serde_json::json!({"file": p.display().to_string(), "weight": c.prior_weight})),
-        "cross_validation": folds.iter().map(|f| serde_json::json!({
-            "left_out": f.label,
-            "in_sample": f.in_sample.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
-            "predicted": f.left_out.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
-            "seconds": f.seconds,
-        })).collect::<Vec<_>>(),
-    }));
-    let text = serde_json::to_string_pretty(&out).expect("params serialise");
-    let out_path = c.out.as_ref().expect("required unless --evaluate-only");
-    std::fs::write(out_path, text + "\n")
-        .map_err(|e| format!("cannot write {}: {e}", out_path.display()))?;
-    println!("identify: wrote {}", out_path.display());
+    write(provenance(&folds))?;
+    println!(
+        "identify: wrote {}",
+        c.out.as_ref().expect("required").display()
+    );
     Ok(())
 }
