@@ -135,8 +135,8 @@ fn prior_pulls_toward_the_prior_set() {
 /// start without the schedule, recovers it and predicts the loop left out — at a Mach number it
 /// never saw, the lowest extrapolated — to within 1 % of the loop's range (the truth is in the
 /// model's family, so only the optimiser's tolerance is left). Without the hook (k 0) the loop
-/// at M 0.12 is missed by 15 % of its range: the schedule is what carries the constants in Mach
-/// (measured: 0.0003 left out against 0.148 without the hook; CM 0.0002 against 0.180).
+/// at M 0.12 is missed by 11 % of its range: the schedule is what carries the constants in Mach
+/// (measured: CL 0.0003 left out against 0.107 without the hook; CM 0.0003 against 0.135).
 #[test]
 fn cross_validation_recovers_a_mach_schedule() {
     let dir = std::env::temp_dir().join(format!("cv_{}", std::process::id()));

@@ -68,7 +68,8 @@ fn shipped_defaults_reproduce_mcalister_10022() {
     let (u2, d2) = stroke_errors(&rows, 720, &meas, "cm");
     let e_cm = combined(u2, d2);
     println!("McAlister 10022, shipped defaults: CL {e_cl:.4} (up {u:.4}, down {d:.4}), CM {e_cm:.4} (up {u2:.4}, down {d2:.4})");
-    // The issue-10 targets (contract fit: CL 0.028, CM 0.030 on 4 cycles x 360 steps).
+    // The single-loop targets of 10022 (its own fit reached CL 0.031, CM 0.033); the shipped
+    // ten-frame set, fitted on 10022 and nine more frames, gives CL 0.038, CM 0.045 here.
     assert!(e_cl <= 0.06, "CL {e_cl}");
     assert!(e_cm <= 0.08, "CM {e_cm}");
     std::fs::remove_file(&out).ok();

@@ -2,7 +2,7 @@
 # Re-runs every stall-parameter identification of docs/model.md §4: the shipped NACA 0012 set
 # (one set for the ten McAlister frames of data/mcalister-1982-frames/naca0012_frames.json)
 # with its leave-one-out cross-validation, the single-loop fits of the other airfoils (the
-# unregularised whole-model fits, and the NACA 23012A pair regularised toward the
+# unregularised whole-model fits, and the NACA 23012A pair regularised toward
 # the shipped set), the prediction checks, the multi-loop fits and the loop figures. Writes
 # resources/naca0012_stall.json (the defaults of the section CLI and the FMU),
 # docs/fits/naca0012_cross_validation.md, docs/fits/*.json, docs/fits/predictions.txt,
