@@ -18,19 +18,22 @@ pub struct Fold {
     pub seconds: f64,
 }
 
+/// An identification to cross-validate: fits a problem, reporting progress.
+pub type FitFn<'a> = dyn FnMut(&Problem, &mut dyn FnMut(&str)) -> Result<Fit, Error> + 'a;
+
 /// The folds of `problem` (at least two loops): `fit` is the identification to cross-validate
 /// (called on each fold's problem, the loop left out removed), `full` the set fitted on every
 /// loop (for the in-sample column).
 pub fn cross_validate(
     problem: &Problem,
     full: &StallParams,
-    fit: &mut dyn FnMut(&Problem, &mut dyn FnMut(&str)) -> Result<Fit, Error>,
+    fit: &mut FitFn<'_>,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Vec<Fold>, Error> {
     let n = problem.cases.len();
     let all = problem.evaluate_cases(full);
     let mut folds = Vec::with_capacity(n);
-    for i in 0..n {
+    for (i, in_sample) in all.iter().enumerate() {
         let label = problem.cases[i].label.clone();
         let mut rest = problem.clone();
         let left = rest.cases.remove(i);
@@ -59,7 +62,7 @@ pub fn cross_validate(
         ));
         folds.push(Fold {
             label,
-            in_sample: per_col(&all[i].2),
+            in_sample: per_col(&in_sample.2),
             left_out: per_col(&errs),
             params: f.params,
             seconds,
