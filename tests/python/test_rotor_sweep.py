@@ -198,9 +198,21 @@ def test_trim_converges_just_below_the_thrust_limit(fmu_path):
                    "tools/rotor_sweep/diagnostics/README.md section 3")
 def test_trim_converges_across_a_secondary_stall_threshold(fmu_path):
     """mu 0.2, shaft -3 deg, C_T/sigma 0.1 is far below the thrust limit (0.126) and trims with
-    secondary_stall off (4 iterations), but with the default model the iterates cycle between
-    theta_75 8.963 and 8.969 deg with C_T residuals -4.0e-6 / +8.6e-6 (a jump of the response).
-    Strict xfail: it starts passing (and must lose the mark) once the pulse switches on smoothly."""
+    secondary_stall off (4 iterations), but with the fixed-height pulse of the earlier default
+    (naca0012_rotor_stall.json) the iterates cycle between theta_75 8.963 and 8.969 deg with C_T
+    residuals -4.0e-6 / +8.6e-6 (a jump of the response). Strict xfail: it starts passing (and
+    must lose the mark) once the pulse switches on smoothly."""
+    a = math.radians(-3.0)
+    with RotorFMU(fmu_path, {"V_inf": 0.2 * 190.41434104 / math.cos(a), "shaft_angle": a,
+                             "stall_params_file": "naca0012_rotor_stall.json"}) as r:
+        res = trim(r, 0.1 * r.reference()["sigma"], raise_on_failure=False)
+    assert res.converged
+
+
+def test_trim_converges_with_the_default_rate_proportional_pulse(fmu_path):
+    """The same trim with the default set (naca0012_stall.json): its pulse is rate-proportional
+    (F_s = K q*, q_crit 0), so it starts from zero at the stall crossing and the response has no
+    jump: the 1e-6 trim converges."""
     a = math.radians(-3.0)
     with RotorFMU(fmu_path, {"V_inf": 0.2 * 190.41434104 / math.cos(a), "shaft_angle": a}) as r:
         res = trim(r, 0.1 * r.reference()["sigma"], raise_on_failure=False)
