@@ -4,9 +4,9 @@
 
 use super::attributes::{Causality, Config, VarType};
 use super::ffi::*;
-use super::log_format::{cut, Num};
+use super::log_format::Num;
 use super::model::{
-    load_airfoil, load_stall_params, resolve_resource, Model, SectionQty, StrParamId,
+    load_airfoil, load_blade, load_stall_params, resolve_resource, Model, SectionQty, StrParamId,
 };
 use super::output_check::OutputCheck;
 pub use super::state_format::{Snapshot, MAX_TIME, STATE_VERSION};
@@ -16,54 +16,7 @@ use super::variables::{RealRead, Slot, Variable, VariableTable};
 use std::ffi::CString;
 use std::path::PathBuf;
 
-/// The importer's logger (fmi-conventions.md §6).
-pub struct Logger {
-    callback: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    instance_name: CString,
-    /// Info messages go out only when debug logging is on; warnings and errors always do.
-    pub on: bool,
-}
-
-impl Logger {
-    pub fn new(
-        callback: fmi2CallbackLogger,
-        env: fmi2ComponentEnvironment,
-        name: &str,
-        on: bool,
-    ) -> Logger {
-        Logger {
-            callback,
-            env,
-            instance_name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
-            on,
-        }
-    }
-
-    /// Logs `msg`. `#` is doubled (the spec reserves `#r<vr>#`), the text is passed as a "%s"
-    /// argument so a `%` in it is never read as a format.
-    pub fn log(&self, status: fmi2Status, category: &str, msg: &str) {
-        if status == fmi2OK && !self.on {
-            return;
-        }
-        let Some(cb) = self.callback else { return };
-        let text = CString::new(cut(msg).replace('#', "##").replace('\0', " ")).unwrap_or_default();
-        let cat = CString::new(category).unwrap_or_default();
-        // SAFETY: `cb` is the importer's logger from fmi2CallbackFunctions, called as the
-        // standard prescribes; every pointer passed is a NUL-terminated string that lives for the
-        // duration of the call, and "%s" consumes exactly the one variadic argument we pass.
-        unsafe {
-            cb(
-                self.env,
-                self.instance_name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
-        }
-    }
-}
+pub use super::logger::{LogSink, Logger, TextSink};
 
 /// The most internal steps one fmi2DoStep may take: 10⁵, about 0.8 s of computing on the
 /// benchmark's 4 × 20-section rotor (7.8 µs an internal step, docs/model.md §7) — a master can
@@ -196,6 +149,9 @@ impl Instance {
                 .unwrap_or_default();
             return Err(self.fail(func, &format!("{e}{extra}")));
         }
+        for note in std::mem::take(&mut self.model.build_notes) {
+            self.info(&format!("{func}: {note}"));
+        }
         self.model.initialize(self.start_time);
         self.needs_init = false;
         self.info(&format!(
@@ -322,19 +278,35 @@ impl Instance {
         }
     }
 
+    /// The segments the parameters describe: the built rotor's where it is built from the
+    /// current parameters, else those of the parameters now (a blade file that does not load
+    /// gives the rectangular blade's here; its error comes where it is set or at initialisation).
+    fn segments(&self) -> std::borrow::Cow<'_, crate::rotor::Segments> {
+        use std::borrow::Cow;
+        let m = &self.model;
+        if let (Some(r), false) = (&m.rotor, self.needs_init) {
+            return Cow::Borrowed(&r.segments);
+        }
+        let g = m.params.rotor_params().geometry;
+        if !m.params.blade_file.is_empty() {
+            if let Ok(lb) = load_blade(self.resources.as_deref(), &m.params.blade_file, None) {
+                if let Ok(s) = crate::rotor::Segments::from_blade(&g, &lb.blade) {
+                    return Cow::Owned(s);
+                }
+            }
+        }
+        Cow::Owned(crate::rotor::Segments::new(&g))
+    }
+
     /// `have_out`: the model has outputs to read (evaluated, or kept from before).
     fn real_value(&self, slot: Slot, have_out: bool) -> f64 {
         let m = &self.model;
         match slot {
             Slot::Input(id) => id.get(&m.inputs),
             Slot::RealParam(id) => m.params.real(id),
-            Slot::SegmentRadius(j) => {
-                let w = (1.0 - m.params.root_cutout) / m.params.n_segments as f64;
-                m.params.radius * (m.params.root_cutout + (j as f64 + 0.5) * w)
-            }
-            Slot::SegmentWidth(_) => {
-                m.params.radius * (1.0 - m.params.root_cutout) / m.params.n_segments as f64
-            }
+            Slot::SegmentRadius(j) => self.segments().r.get(j).copied().unwrap_or(0.0),
+            Slot::SegmentWidth(j) => self.segments().dr.get(j).copied().unwrap_or(0.0),
+            Slot::Segment(q, j) => q.get(&self.segments(), j),
             Slot::Out(id) if have_out => id.get(&m.outputs),
             Slot::Section(q, i) if have_out => q.get(&m.outputs, i),
             Slot::InflowState(i) => m.outputs.inflow_states.get(i).copied().unwrap_or(0.0),
@@ -589,6 +561,13 @@ impl Instance {
                 (Slot::StrParam(StrParamId::AirfoilFile), Some(dir)) => load_airfoil(Some(dir), s)
                     .map(|_| ())
                     .map_err(|e| format!("{F}: '{}': {e}", v.name)),
+                // Empty: the rectangular blade of the scalar parameters.
+                (Slot::StrParam(StrParamId::BladeFile), _) if s.is_empty() => Ok(()),
+                (Slot::StrParam(StrParamId::BladeFile), Some(dir)) => {
+                    load_blade(Some(dir), s, None)
+                        .map(|_| ())
+                        .map_err(|e| format!("{F}: '{}': {e}", v.name))
+                }
                 (Slot::StrParam(StrParamId::StallParamsFile), Some(dir)) => {
                     load_stall_params(Some(dir), s)
                         .map(|_| ())
@@ -781,6 +760,14 @@ impl Instance {
             &s.params.airfoil_file,
         )
         .map_err(|e| format!("invalid FMU state: {e}"))?;
+        if !s.params.blade_file.is_empty() {
+            resolve_resource(
+                Some(std::path::Path::new(".")),
+                "blade_file",
+                &s.params.blade_file,
+            )
+            .map_err(|e| format!("invalid FMU state: {e}"))?;
+        }
         super::state_format::check_physical(s).map_err(|e| format!("invalid FMU state: {e}"))?;
         let e = &s.elastic;
         let n_el = if c.structural_inputs {

@@ -29,7 +29,8 @@ pub struct Snapshot {
 
 /// Magic, version and layout of serialised FMU states.
 pub const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
-pub const STATE_VERSION: u32 = 3;
+/// Version 4: the parameters gained `segment_spacing` and `blade_file`.
+pub const STATE_VERSION: u32 = 4;
 /// Bytes before the payload: magic, version, blades, segments, payload length.
 pub const STATE_HEAD: usize = 8 + 4 + 4 + 4 + 8;
 

@@ -22,24 +22,14 @@ use super::lanes::{Lanes, LANES};
 use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
-use super::stall_layer;
 use super::state::{SectionOutputs, StallView};
+use super::unsteady_terms::{low_speed_blend, unsteady_increments};
 use crate::airfoil::{wrap_angle, Coeffs};
 use crate::rotor::inflow::InflowModel;
 use crate::section;
 use crate::section::stall::{N_LEV, N_STALL};
 use multiversion::multiversion;
 use std::f64::consts::PI;
-
-/// Low-speed blend of the unsteady section terms: the attached-flow theory needs a moderate
-/// section reduced frequency k = Ω b / U. Near the reverse-flow boundary U → 0 and the pitch-rate
-/// term b θ̇ / U would grow without bound, so the terms fade out (C¹ smoothstep) between
-/// k = 0.5 and k = 0.25, i.e. U from 2Ωb to 4Ωb; below it the section is quasi-steady.
-#[inline]
-pub fn low_speed_blend(speed: f64, omega_b: f64) -> f64 {
-    let x = ((speed - 2.0 * omega_b) / (2.0 * omega_b)).clamp(0.0, 1.0);
-    x * x * (3.0 - 2.0 * x)
-}
 
 /// The instruction set the kernel runs with on this CPU, for benchmarks and logs: asked of the
 /// same `multiversion` dispatch, with the same targets, as the kernel's (not detected again).
@@ -223,16 +213,25 @@ impl Rotor {
         let q = frame.q;
         let run = j0..j0 + m;
         self.induced_lanes(w, run.clone(), lanes);
-        if has_elastic {
-            self.kinematics_lanes::<true>(inp, frame, elastic, run.clone(), lanes);
-        } else {
-            self.kinematics_lanes::<false>(inp, frame, elastic, run.clone(), lanes);
+        match (has_elastic, self.swept) {
+            (true, false) => {
+                self.kinematics_lanes::<true, false>(inp, frame, elastic, run.clone(), lanes)
+            }
+            (false, false) => {
+                self.kinematics_lanes::<false, false>(inp, frame, elastic, run.clone(), lanes)
+            }
+            (true, true) => {
+                self.kinematics_lanes::<true, true>(inp, frame, elastic, run.clone(), lanes)
+            }
+            (false, true) => {
+                self.kinematics_lanes::<false, true>(inp, frame, elastic, run.clone(), lanes)
+            }
         }
-        self.blend_lanes(inp, st, m, lanes);
-        self.table_slot_lanes(st, q * nk + j0, m, lanes);
-        self.angle_lanes(frame, m, lanes);
-        self.lookup_lanes(q * nk + j0, m, lanes);
-        self.coefficient_lanes(st, m, lanes);
+        self.blend_lanes(inp, st, j0, m, lanes);
+        self.table_slot_lanes(st, j0, q * nk + j0, m, lanes);
+        self.angle_lanes(frame, q * nk + j0, j0, m, lanes);
+        self.lookup_lanes(j0, q * nk + j0, m, lanes);
+        self.coefficient_lanes(st, q * nk + j0, j0, m, lanes);
         // The totals in segment order (the sum's rounding as before).
         for j in 0..m {
             let k = j0 + j;
@@ -241,7 +240,18 @@ impl Rotor {
                 f_inplane: lanes.f_inplane[j],
                 m_pitch: lanes.m_pitch[j],
             };
-            totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
+            if self.swept {
+                totals.add_offset(
+                    &load,
+                    lanes.f_radial[j],
+                    self.segments.sweep_offset[k],
+                    self.segments.r[k],
+                    self.segments.dr[k],
+                    frame.trig1,
+                );
+            } else {
+                totals.add(&load, self.segments.r[k], self.segments.dr[k], frame.trig1);
+            }
         }
         // The columns the rest of the step reads, then (for the outputs) the results.
         let i0 = q * nk + j0;
@@ -282,7 +292,7 @@ impl Rotor {
     /// every lane (U_P + r β̇ + V_x β cos ψ with flap, + the structural velocities), then φ (the
     /// lane form of atan2) and α.
     #[inline(always)]
-    fn kinematics_lanes<const ELASTIC: bool>(
+    fn kinematics_lanes<const ELASTIC: bool, const SWEPT: bool>(
         &self,
         inp: &RotorInputs,
         f: &BladeFrame,
@@ -337,6 +347,9 @@ impl Rotor {
             l.inv_speed[j] = 1.0 / speed.max(section::MIN_SPEED);
             l.mach[j] = k.mach;
         }
+        if SWEPT {
+            self.swept_flow_lanes(run, l);
+        }
         // The rare lanes: φ where the lane form does not hold, and α wrapped into [−π, π].
         for j in 0..m {
             if !l.phi_exact[j] {
@@ -352,13 +365,15 @@ impl Rotor {
     /// leaves the low-speed zone (the angle there swings through ±90° over a few semichords,
     /// where no filter memory is physical).
     #[inline(always)]
-    fn blend_lanes(&self, inp: &RotorInputs, st: StallView, m: usize, l: &mut Lanes) {
-        let omega_b = inp.omega * (0.5 * self.params.geometry.chord);
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
+    fn blend_lanes(&self, inp: &RotorInputs, st: StallView, j0: usize, m: usize, l: &mut Lanes) {
+        let chord = &self.segments.chord[j0..j0 + m];
         let stall_layer = self.params.stall.is_some() && !st.stall.is_empty();
         for j in 0..m {
             let forward = l.ut[j] > 0.0 && l.alpha[j].abs() <= 0.5 * PI;
             let w = if forward {
-                low_speed_blend(l.speed[j], omega_b)
+                low_speed_blend(l.speed[j], inp.omega * (0.5 * chord[j]))
             } else {
                 0.0
             };
@@ -372,11 +387,20 @@ impl Rotor {
     #[inline(always)]
     // The lanes' columns and the hints indexed in lockstep (as every pass here).
     #[allow(clippy::needless_range_loop)]
-    fn table_slot_lanes(&self, st: StallView, first: usize, m: usize, l: &mut Lanes) {
+    fn table_slot_lanes(&self, st: StallView, j0: usize, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.mach_hint[first..first + m];
+        let table = &self.segments.airfoil[j0..j0 + m];
+        let (single, g0) = (self.grids.len() == 1, &self.grids[0]);
         for j in 0..m {
-            let slot = self.grid.slot_hinted(l.mach[j], &mut hints[j]);
-            let d = self.grid.derived_at(slot);
+            // Each segment's own table (one index per lane, no search; the one table of a
+            // blade without a blade file read directly).
+            let grid = if single {
+                g0
+            } else {
+                &self.grids[table[j] as usize]
+            };
+            let slot = grid.slot_hinted(l.mach[j], &mut hints[j]);
+            let d = grid.derived_at(slot);
             l.slot[j] = slot;
             l.alpha0[j] = d.alpha0;
             l.lift_slope[j] = d.lift_slope;
@@ -400,10 +424,12 @@ impl Rotor {
             .unwrap_or(&[]);
         let vortex = st.vortex.get(first..first + m);
         let lev = st.lev.get(first * N_LEV..(first + m) * N_LEV);
+        let sets = self.section_stall.get(first..first + m);
         for j in 0..m {
             if !l.stall[j] {
                 continue;
             }
+            let p = sets.map_or(p, |k| &self.params.stall_sets[k[j] as usize]);
             let ev = &events[j];
             let x = &stall[j * N_STALL..(j + 1) * N_STALL];
             l.reverse[j] = ev.reverse;
@@ -422,13 +448,15 @@ impl Rotor {
     /// The attached-flow unsteady increments and the stall layer's angles (the look-up angle of
     /// the table per lane).
     #[inline(always)]
-    fn angle_lanes(&self, f: &BladeFrame, m: usize, l: &mut Lanes) {
-        let b = 0.5 * self.params.geometry.chord;
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
+    fn angle_lanes(&self, f: &BladeFrame, first: usize, j0: usize, m: usize, l: &mut Lanes) {
+        let chord = &self.segments.chord[j0..j0 + m];
         if self.params.unsteady_sections {
             for j in 0..m {
                 let w = l.blend[j];
                 let (a, mm) = unsteady_increments(
-                    b,
+                    0.5 * chord[j],
                     l.speed[j],
                     l.inv_speed[j],
                     l.ut[j],
@@ -452,26 +480,17 @@ impl Rotor {
             return;
         };
         let sweep = self.params.radial_coupling != RadialCoupling::Off;
-        for j in 0..m {
-            let a = stall_layer::stall_angles(
-                p,
-                sweep,
-                l.alpha[j],
-                l.theta_dot[j],
-                l.inv_speed[j],
-                l.ut[j],
-                l.ur[j],
-                l.blend[j] * b,
-                l.hysteresis[j],
-                l.alpha0[j],
-                l.alpha_stall[j],
-                l.mach[j],
-            );
-            l.table_angle[j] = if l.stall[j] { a.table } else { l.alpha[j] };
-            l.a_eff[j] = a.a_eff;
-            l.look[j] = a.look;
-            l.alpha_ss[j] = a.alpha_ss;
-            l.slow_down[j] = a.slow_down;
+        if self.section_stall.is_empty() {
+            for j in 0..m {
+                self.stall_angle_lane(p, sweep, 0.5 * chord[j], j, l);
+            }
+        } else {
+            // Per-station stall sets: each lane's own (one index per lane).
+            let sets = &self.section_stall[first..first + m];
+            for j in 0..m {
+                let p = &self.params.stall_sets[sets[j] as usize];
+                self.stall_angle_lane(p, sweep, 0.5 * chord[j], j, l);
+            }
         }
     }
 
@@ -479,14 +498,20 @@ impl Rotor {
     /// section's last look-up found); none below the minimum speed outside the stall layer.
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // the lanes' columns and the hints in lockstep
-    fn lookup_lanes(&self, first: usize, m: usize, l: &mut Lanes) {
+    fn lookup_lanes(&self, j0: usize, first: usize, m: usize, l: &mut Lanes) {
         let hints = &mut l.alpha_hint[first..first + m];
+        let table = &self.segments.airfoil[j0..j0 + m];
+        let (single, g0) = (self.grids.len() == 1, &self.grids[0]);
         for j in 0..m {
             let t = if !l.stall[j] && l.speed[j] < section::MIN_SPEED {
                 Coeffs::default()
             } else {
-                self.grid
-                    .coeffs_at_hinted(l.table_angle[j], l.slot[j], &mut hints[j])
+                let grid = if single {
+                    g0
+                } else {
+                    &self.grids[table[j] as usize]
+                };
+                grid.coeffs_at_hinted(l.table_angle[j], l.slot[j], &mut hints[j])
             };
             (l.table_cl[j], l.table_cd[j], l.table_cm[j]) = (t.cl, t.cd, t.cm);
         }
@@ -495,7 +520,9 @@ impl Rotor {
     /// The coefficients (quasi-static table + unsteady terms, or the stall layer's) and the
     /// section loads.
     #[inline(always)]
-    fn coefficient_lanes(&self, st: StallView, m: usize, l: &mut Lanes) {
+    // The lanes' columns and the segments' columns indexed in lockstep.
+    #[allow(clippy::needless_range_loop)]
+    fn coefficient_lanes(&self, st: StallView, first: usize, j0: usize, m: usize, l: &mut Lanes) {
         for j in 0..m {
             l.cl[j] = l.table_cl[j] + l.d_cl[j];
             l.cd[j] = l.table_cd[j];
@@ -503,33 +530,20 @@ impl Rotor {
         }
         if let Some(p) = &self.params.stall {
             let with_vortex = !st.vortex.is_empty();
-            for j in 0..m {
-                let (c, def) = stall_layer::stall_coefficients(
-                    p,
-                    l.f_l[j],
-                    l.alpha[j],
-                    l.alpha0[j],
-                    l.cm0[j],
-                    l.look[j],
-                    Coeffs {
-                        cl: l.table_cl[j],
-                        cd: l.table_cd[j],
-                        cm: l.table_cm[j],
-                    },
-                    (l.d_cl[j], l.d_cm[j]),
-                    [l.held_l[j], l.held_m[j], l.held_s[j]],
-                    l.reverse[j],
-                    with_vortex.then_some(l.vortex[j]),
-                    (l.lev_l[j], l.lev_m[j]),
-                );
-                let on = l.stall[j];
-                l.def_l[j] = def.lift;
-                l.def_m[j] = def.moment;
-                l.cl[j] = if on { c.cl } else { l.cl[j] };
-                l.cm[j] = if on { c.cm } else { l.cm[j] };
+            if self.section_stall.is_empty() {
+                for j in 0..m {
+                    Self::stall_coefficient_lane(p, with_vortex, j, l);
+                }
+            } else {
+                let sets = &self.section_stall[first..first + m];
+                for j in 0..m {
+                    let p = &self.params.stall_sets[sets[j] as usize];
+                    Self::stall_coefficient_lane(p, with_vortex, j, l);
+                }
             }
         }
-        let (rho, chord) = (self.params.rho, self.params.geometry.chord);
+        let rho = self.params.rho;
+        let chord = &self.segments.chord[j0..j0 + m];
         for j in 0..m {
             let kin = SectionKinematics {
                 ut: l.ut[j],
@@ -542,43 +556,13 @@ impl Rotor {
                 cd: l.cd[j],
                 cm: l.cm[j],
             };
-            let load = loads::section_load(&kin, &c, rho, chord);
+            let load = loads::section_load(&kin, &c, rho, chord[j]);
             l.f_normal[j] = load.f_normal;
             l.f_inplane[j] = load.f_inplane;
             l.m_pitch[j] = load.m_pitch;
         }
+        if self.swept {
+            self.swept_load_lanes(j0, m, l);
+        }
     }
-}
-
-/// Attached-flow unsteady increments (ΔC_L, ΔC_M) of the section model at one segment
-/// (section::rotor_unsteady_increments): pitch rate and apparent mass, with the rates of the held
-/// inputs — U̇_T = Ω V_x cos ψ, θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ). The segment has no shed-wake
-/// states of its own: the rotor inflow model carries the wake (rotor-inflow.md §4.1,
-/// `shed_wake = rotor`). Reverse flow (U_T ≤ 0) stays quasi-steady (the caller's blend is 0).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn unsteady_increments(
-    semichord: f64,
-    speed: f64,
-    inv_speed: f64,
-    ut: f64,
-    up: f64,
-    alpha: f64,
-    theta_dot: f64,
-    ut_dot: f64,
-    theta_ddot: f64,
-    f_l: f64,
-) -> (f64, f64) {
-    // U̇ = U_T U̇_T / U and φ̇ = −U_P U̇_T / U² (U̇_P = 0 with the inputs held), by 1/U.
-    let speed_rate = ut * ut_dot * inv_speed;
-    let phi_dot = -up * ut_dot * (inv_speed * inv_speed);
-    let p = section::AttachedParams {
-        pivot_a: -0.5,
-        f_l,
-        alpha0: 0.0,
-        cm0: 0.0,
-    };
-    section::rotor_unsteady_increments(
-        &p, semichord, speed, inv_speed, speed_rate, alpha, theta_dot, theta_ddot, phi_dot,
-    )
 }
