@@ -68,7 +68,8 @@ fn shipped_defaults_reproduce_mcalister_10022() {
     let (u2, d2) = stroke_errors(&rows, 720, &meas, "cm");
     let e_cm = combined(u2, d2);
     println!("McAlister 10022, shipped defaults: CL {e_cl:.4} (up {u:.4}, down {d:.4}), CM {e_cm:.4} (up {u2:.4}, down {d2:.4})");
-    // The targets of the shipped set (contract fit: CL 0.028, CM 0.030 on 4 cycles x 360 steps).
+    // The single-loop targets of 10022 (its own fit reached CL 0.031, CM 0.033); the shipped
+    // ten-frame set, fitted on 10022 and nine more frames, gives CL 0.038, CM 0.045 here.
     assert!(e_cl <= 0.06, "CL {e_cl}");
     assert!(e_cm <= 0.08, "CM {e_cm}");
     std::fs::remove_file(&out).ok();
@@ -140,6 +141,9 @@ fn multi_case_identification_recovers_known_parameters() {
         names: names.clone(),
         cycles: 5,
         steps_per_cycle: 360,
+        prior: None,
+        threads: 0,
+        tolerance: rotor_airloads::identify::TOLERANCE,
     };
     let fit = problem.fit(200, 1).unwrap();
     println!(
@@ -275,15 +279,15 @@ fn problem_from_provenance(file: &str) -> (Problem, StallParams, serde_json::Val
     (problem, p, prov)
 }
 
-/// Every stored fit reproduces the errors its provenance records (the same deterministic
-/// evaluation: to 1e-9), and the contract fits reach the levels reported in docs/model.md §4
+/// Every stored single-loop fit reproduces the errors its provenance records (the same
+/// deterministic evaluation: to 1e-9; the shipped ten-frame set is checked in
+/// tests/identify_generalise.rs), and the unregularised fits reach the levels reported in docs/model.md §4
 /// (the targets: every one is met since the static stall angle is the first lift
 /// break and the vortex builds up smoothly; the 23012A loops, which have no target, at their
 /// measured level so that a regression shows).
 #[test]
 fn stored_fits_reproduce_their_errors() {
     let files = [
-        ("resources/naca0012_stall.json", [0.06, 0.08]),
         ("docs/fits/glasgow_05014061.json", [0.07, 0.08]),
         ("docs/fits/osu_s809_C10l100AM20.json", [0.10, 0.07]),
         ("docs/fits/osu_ls417_C10m100AM14.json", [0.065, 0.07]),
@@ -307,12 +311,6 @@ fn stored_fits_reproduce_their_errors() {
             assert!(e <= limit, "{file} {col}: {e} > {limit}");
         }
     }
-    // McAlister 10022: the moment stall as deep as measured (CM min within 0.05 of -0.30).
-    let (problem, p, _) = problem_from_provenance("resources/naca0012_stall.json");
-    let ext = problem.extremes(&p);
-    let cm = ext.iter().find(|e| e.1 == "cm").unwrap();
-    println!("McAlister 10022: CM min {:.3} (measured {:.3})", cm.2, cm.4);
-    assert!((cm.2 - cm.4).abs() < 0.05 && (cm.2 + 0.30).abs() < 0.05);
 }
 
 /// Predictions on loops not used in the fit: NACA 23012A 02010151 (light stall, k 0.125) with

@@ -5,14 +5,11 @@
 //! (README).
 
 use clap::Parser;
-use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::identify::{
-    alpha_span, at_bounds, attached_decay_rate, combined, get_param, read_loops, section_for, Case,
-    Problem, FITTABLE,
+    at_bounds, attached_decay_rate, combined, cross, cross_validate, get_param, make_case,
+    read_case_file, Fit, Problem, FITTABLE, TOLERANCE,
 };
-use rotor_airloads::section::oscillating::Motion;
 use rotor_airloads::section::StallParams;
-use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -77,34 +74,40 @@ struct Cli {
     /// Only evaluate the --start parameters on the loops (a prediction); write nothing.
     #[arg(long)]
     evaluate_only: bool,
+    /// Leave-one-out cross-validation: after the fit, the same fit on every loop but one,
+    /// predicting the one left out, for every loop; prints the per-loop table (in-sample and
+    /// left-out errors). Needs at least two loops.
+    #[arg(long)]
+    cross_validate: bool,
+    /// With --cross-validate: also write the table (Markdown; CSV if the name ends in .csv).
+    #[arg(long)]
+    cv_out: Option<PathBuf>,
+    /// Threads evaluating the loops in parallel (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Nelder–Mead stopping tolerance (standard deviation of the simplex's costs); a coarser
+    /// one (e.g. 1e-4) for quick exploration.
+    #[arg(long, default_value_t = TOLERANCE, allow_negative_numbers = true)]
+    tolerance: f64,
+    /// Regularise toward this parameter set (e.g. resources/naca0012_stall.json for a loop of a
+    /// new airfoil): the cost gains --prior-weight times the mean squared distance of the fitted
+    /// constants from it, in units of their bounds; without --fit, every constant the prior's
+    /// model uses is fitted from the prior (or from --start).
+    #[arg(long)]
+    prior: Option<PathBuf>,
+    /// Weight of the prior (see --prior).
+    #[arg(long, default_value_t = PRIOR_WEIGHT, allow_negative_numbers = true)]
+    prior_weight: f64,
 }
 
-/// One entry of a case file.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct CaseSpec {
-    #[serde(default)]
-    label: Option<String>,
-    airfoil: String,
-    loops: Vec<String>,
-    columns: Vec<String>,
-    alpha_mean_deg: f64,
-    alpha_amp_deg: f64,
-    k: f64,
-    #[serde(default)]
-    mach: f64,
-    #[serde(default = "quarter")]
-    pivot: f64,
-    #[serde(default = "one")]
-    weight: f64,
-}
+/// Default weight of the prior. The prior term at weight w costs as much as a per-stroke error
+/// of √w spread over the loop when every fitted constant moves by its whole range (0.1 of the
+/// range: √w/10).
+const PRIOR_WEIGHT: f64 = 0.1;
 
-fn quarter() -> f64 {
-    0.25
-}
-
-fn one() -> f64 {
-    1.0
+fn read_params(p: &Path) -> Result<StallParams, String> {
+    let t = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    serde_json::from_str::<StallParams>(&t).map_err(|e| format!("{}: {e}", p.display()))
 }
 
 fn main() -> ExitCode {
@@ -119,104 +122,6 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
-}
-
-/// Builds one case, checking the motion and the columns (`what` names the case in messages).
-#[allow(clippy::too_many_arguments)]
-fn make_case(
-    what: &str,
-    label: String,
-    airfoil: &[PathBuf],
-    loops: &[PathBuf],
-    columns: &[String],
-    (a0, a1, k, mach, pivot, weight): (f64, f64, f64, f64, f64, f64),
-) -> Result<Case, String> {
-    for (n, v) in [
-        ("alpha-mean-deg", a0),
-        ("alpha-amp-deg", a1),
-        ("k", k),
-        ("mach", mach),
-        ("pivot", pivot),
-        ("weight", weight),
-    ] {
-        if !v.is_finite() {
-            return Err(format!("{what}: {n} must be finite"));
-        }
-    }
-    if k <= 0.0 || k > 10.0 {
-        return Err(format!("{what}: k must be in (0, 10], got {k}"));
-    }
-    if !(0.0..0.95).contains(&mach) {
-        return Err(format!("{what}: mach must be in [0, 0.95), got {mach}"));
-    }
-    if weight <= 0.0 {
-        return Err(format!("{what}: weight must be > 0, got {weight}"));
-    }
-    if loops.is_empty() || columns.is_empty() {
-        return Err(format!(
-            "{what}: needs at least one loop file and one column"
-        ));
-    }
-    let cols: Vec<String> = columns.iter().map(|s| s.to_ascii_lowercase()).collect();
-    for col in &cols {
-        if !["cl", "cm", "cn", "cd"].contains(&col.as_str()) {
-            return Err(format!("{what}: column {col}: expected CL, CM, CN or CD"));
-        }
-    }
-    let refs: Vec<&Path> = airfoil.iter().map(|p| p.as_path()).collect();
-    let table = AirfoilTable::from_mach_files(&refs).map_err(|e| e.to_string())?;
-    let lrefs: Vec<&Path> = loops.iter().map(|p| p.as_path()).collect();
-    let meas = read_loops(&lrefs, &cols)?;
-    let (mean, amp) = alpha_span(&meas);
-    if (mean - a0).abs() > 0.25 * a1.abs().max(1.0) + 1.0 {
-        eprintln!("identify: warning: {what}: the measured alpha spans {mean:.2} +- {amp:.2} deg, the motion says {a0} +- {a1}");
-    }
-    Ok(Case {
-        label,
-        section: section_for(table, mach, pivot),
-        motion: Motion::pitch(a0.to_radians(), a1.to_radians(), k),
-        meas,
-        weight,
-    })
-}
-
-fn read_case_file(path: &Path) -> Result<Vec<Case>, String> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
-    let specs: Vec<CaseSpec> = serde_json::from_str(&text).map_err(|e| format!("{file}: {e}"))?;
-    let dir = path.parent().unwrap_or(Path::new("."));
-    let rel = |p: &str| -> PathBuf {
-        let q = PathBuf::from(p);
-        if q.is_absolute() {
-            q
-        } else {
-            dir.join(q)
-        }
-    };
-    specs
-        .into_iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let label = c.label.clone().unwrap_or_else(|| format!("case{}", i + 1));
-            let airfoil: Vec<PathBuf> = c.airfoil.split(',').map(rel).collect();
-            let loops: Vec<PathBuf> = c.loops.iter().map(|l| rel(l)).collect();
-            make_case(
-                &format!("{file}: {label}"),
-                label,
-                &airfoil,
-                &loops,
-                &c.columns,
-                (
-                    c.alpha_mean_deg,
-                    c.alpha_amp_deg,
-                    c.k,
-                    c.mach,
-                    c.pivot,
-                    c.weight,
-                ),
-            )
-        })
-        .collect()
 }
 
 fn print_errors(problem: &Problem, p: &StallParams) {
@@ -296,12 +201,33 @@ fn run(c: &Cli) -> Result<(), String> {
     if cases.is_empty() {
         return Err("no loop: give --airfoil, --loop, --column and the motion, or --cases".into());
     }
-    let start = match &c.start {
-        Some(p) => {
-            let t = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            serde_json::from_str::<StallParams>(&t).map_err(|e| format!("{}: {e}", p.display()))?
-        }
-        None => StallParams::default(),
+    if !(c.tolerance > 0.0 && c.tolerance < 1.0) {
+        return Err(format!(
+            "--tolerance must be in (0, 1), got {}",
+            c.tolerance
+        ));
+    }
+    if !(c.prior_weight.is_finite() && c.prior_weight >= 0.0) {
+        return Err(format!(
+            "--prior-weight must be finite and >= 0, got {}",
+            c.prior_weight
+        ));
+    }
+    if c.cross_validate && cases.len() < 2 {
+        return Err("--cross-validate needs at least two loops (--cases)".into());
+    }
+    if c.cross_validate && c.evaluate_only {
+        return Err("--cross-validate fits: it cannot go with --evaluate-only".into());
+    }
+    let prior_path = c.prior.clone();
+    let prior = match &prior_path {
+        Some(p) => Some((read_params(p)?, c.prior_weight)),
+        None => None,
+    };
+    let start = match (&c.start, &prior) {
+        (Some(p), _) => read_params(p)?,
+        (None, Some((p, _))) => p.clone(),
+        _ => StallParams::default(),
     };
     let names: Option<Vec<String>> = c
         .fit
@@ -321,6 +247,9 @@ fn run(c: &Cli) -> Result<(), String> {
         names: names.clone().unwrap_or_default(),
         cycles: c.cycles,
         steps_per_cycle: c.steps_per_cycle,
+        prior,
+        threads: c.threads,
+        tolerance: c.tolerance,
     };
     let (cost0, _) = problem.evaluate(&start);
     if c.evaluate_only {
@@ -330,18 +259,33 @@ fn run(c: &Cli) -> Result<(), String> {
     }
     let mut progress = |m: &str| eprintln!("identify: {m}");
     let timer = std::time::Instant::now();
-    let fit = match &names {
-        Some(_) => problem.fit_from(&start, c.iters, c.restarts, &mut progress),
-        None => problem.fit_staged(c.effort, &mut progress),
-    }
-    .map_err(|e| format!("optimiser: {e}"))?;
-    let fitted = names.unwrap_or_else(|| problem.staged_names(&fit.params));
+    let mut do_fit = |p: &Problem, progress: &mut dyn FnMut(&str)| -> Result<Fit, _> {
+        match &names {
+            Some(_) => p.fit_from(&start, c.iters, c.restarts, progress),
+            None if p.prior.is_some() => p.fit_toward_prior(c.effort, progress),
+            None => p.fit_staged(c.effort, progress),
+        }
+    };
+    let fit = do_fit(&problem, &mut progress).map_err(|e| format!("optimiser: {e}"))?;
+    let fit_seconds = timer.elapsed().as_secs_f64();
+    let fitted = names
+        .clone()
+        .unwrap_or_else(|| problem.staged_names(&fit.params));
     println!(
         "identify: start cost {cost0:.4}, fitted cost {:.4} ({} evaluations, {:.1} s)",
-        fit.cost,
-        fit.evaluations,
-        timer.elapsed().as_secs_f64()
+        fit.cost, fit.evaluations, fit_seconds
     );
+    if problem.prior.is_some() {
+        let named = Problem {
+            names: fitted.clone(),
+            ..problem.clone()
+        };
+        println!(
+            "  prior term {:.5} (weight {})",
+            named.penalty(&fit.params),
+            c.prior_weight
+        );
+    }
     print_errors(&problem, &fit.params);
     for n in &fitted {
         println!("  {n} = {:.6}", get_param(&fit.params, n));
@@ -354,28 +298,74 @@ fn run(c: &Cli) -> Result<(), String> {
         "  attached-flow decay rate of the filters {:.4} per semichord",
         attached_decay_rate(&fit.params)
     );
-    let mut out = fit.params.clone();
     let per_case = problem.evaluate_cases(&fit.params);
-    out.provenance = Some(serde_json::json!({
-        "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
-        "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
-        "cases": problem.cases.iter().zip(&per_case).map(|(k, (label, cost, errs))| serde_json::json!({
-            "label": label,
-            "motion": {"alpha_mean_deg": k.motion.alpha_mean.to_degrees(), "alpha_amp_deg": k.motion.alpha_amp.to_degrees(), "k": k.motion.k, "mach": k.section.mach_ref, "pivot_a": k.section.attached.pivot_a},
-            "weight": k.weight,
-            "cost": cost,
-            "errors": errs.iter().map(|(c, u, d)| serde_json::json!({"column": c, "up": u, "down": d, "combined": combined(*u, *d)})).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
-        "fitted": fitted,
-        "at_bounds": bounded.iter().map(|(n, v, b)| serde_json::json!({"parameter": n, "value": v, "bound": b})).collect::<Vec<_>>(),
-        "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke; cost = mean over columns, weighted mean over cases",
-        "start_cost": cost0,
-        "cost": fit.cost,
-    }));
-    let text = serde_json::to_string_pretty(&out).expect("params serialise");
-    let out_path = c.out.as_ref().expect("required unless --evaluate-only");
-    std::fs::write(out_path, text + "\n")
-        .map_err(|e| format!("cannot write {}: {e}", out_path.display()))?;
-    println!("identify: wrote {}", out_path.display());
+    let provenance = |folds: &[rotor_airloads::identify::Fold]| {
+        serde_json::json!({
+            "tool": format!("identify {}", env!("CARGO_PKG_VERSION")),
+            "command": std::env::args().skip(1).collect::<Vec<_>>().join(" "),
+            "cases": problem.cases.iter().zip(&per_case).map(|(k, (label, cost, errs))| serde_json::json!({
+                "label": label,
+                "motion": {"alpha_mean_deg": k.motion.alpha_mean.to_degrees(), "alpha_amp_deg": k.motion.alpha_amp.to_degrees(), "k": k.motion.k, "mach": k.section.mach_ref, "pivot_a": k.section.attached.pivot_a},
+                "weight": k.weight,
+                "cost": cost,
+                "errors": errs.iter().map(|(c, u, d)| serde_json::json!({"column": c, "up": u, "down": d, "combined": combined(*u, *d)})).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+            "fitted": fitted,
+            "at_bounds": bounded.iter().map(|(n, v, b)| serde_json::json!({"parameter": n, "value": v, "bound": b})).collect::<Vec<_>>(),
+            "error": "per-stroke RMS / measured range, quadratic mean of up- and downstroke; cost = mean over columns, weighted mean over cases",
+            "start_cost": cost0,
+            "cost": fit.cost,
+            "fit_seconds": fit_seconds,
+            "prior": prior_path.as_ref().map(|p| serde_json::json!({"file": p.display().to_string(), "weight": c.prior_weight})),
+            "cross_validation": folds.iter().map(|f| serde_json::json!({
+                "left_out": f.label,
+                "in_sample": f.in_sample.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
+                "predicted": f.left_out.iter().map(|(c, v)| serde_json::json!({"column": c, "combined": v})).collect::<Vec<_>>(),
+                "seconds": f.seconds,
+            })).collect::<Vec<_>>(),
+        })
+    };
+    let write = |prov: serde_json::Value| -> Result<(), String> {
+        let mut out = fit.params.clone();
+        out.provenance = Some(prov);
+        let text = serde_json::to_string_pretty(&out).expect("params serialise");
+        let out_path = c.out.as_ref().expect("required unless --evaluate-only");
+        std::fs::write(out_path, text + "\n")
+            .map_err(|e| format!("cannot write {}: {e}", out_path.display()))
+    };
+    // Written before the (long) cross-validation too, so that an interrupted one keeps the fit;
+    // written again with the folds when it ends.
+    if c.cross_validate {
+        write(provenance(&[]))?;
+    }
+    let folds = if c.cross_validate {
+        let t = std::time::Instant::now();
+        let folds = cross_validate(&problem, &fit.params, &mut do_fit, &mut progress)
+            .map_err(|e| format!("optimiser: {e}"))?;
+        let table = cross::table(&folds);
+        println!(
+            "identify: leave-one-out cross-validation ({} folds, {:.1} s; per-stroke normalised RMS, combined):\n{table}",
+            folds.len(),
+            t.elapsed().as_secs_f64()
+        );
+        if let Some(path) = &c.cv_out {
+            let text = if path.extension().is_some_and(|e| e == "csv") {
+                cross::csv(&folds)
+            } else {
+                table
+            };
+            std::fs::write(path, text)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            println!("identify: wrote {}", path.display());
+        }
+        folds
+    } else {
+        Vec::new()
+    };
+    write(provenance(&folds))?;
+    println!(
+        "identify: wrote {}",
+        c.out.as_ref().expect("required").display()
+    );
     Ok(())
 }
