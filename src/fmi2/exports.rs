@@ -426,35 +426,10 @@ pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2
 #[no_mangle]
 pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
-    guard(c, F, ANY, |i| {
-        if state.is_null() {
-            return fmi2OK;
-        }
-        let as_handle = state as fmi2FMUstate;
-        if i.saved_states.free(as_handle) {
-            i.logger.log(
-                fmi2Warning,
-                "logStatusWarning",
-                &format!("{F}: called with the FMUstate {as_handle:p} itself instead of a pointer to it (FMI 2.0 expects fmi2FMUstate*); that state was freed"),
-            );
-            return fmi2Warning;
-        }
-        // SAFETY: `state` is not one of our handles, so it is the importer's fmi2FMUstate*
-        // (non-NULL): we read the cell and, on success, clear it.
-        let h = unsafe { *state };
-        if h.is_null() {
-            return fmi2OK;
-        }
-        if i.saved_states.free(h) {
-            // SAFETY: as above.
-            unsafe { *state = std::ptr::null_mut() };
-            fmi2OK
-        } else {
-            i.fail(
-                F,
-                &format!("FMUstate {h:p} was not issued by this instance (or was already freed); nothing was freed"),
-            )
-        }
+    // SAFETY: `state` is NULL or the importer's fmi2FMUstate* (the FMI 2.0 contract);
+    // `free_state` reads it only once it is known not to be one of our handles.
+    guard(c, F, ANY, |i| unsafe {
+        super::boundary::free_state(i, F, state)
     })
 }
 
