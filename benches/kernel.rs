@@ -36,7 +36,7 @@ fn uh60a() -> (RotorParams, RotorInputs) {
         chord: 0.527,
         root_cutout: 0.2,
         twist: (-16f64).to_radians(),
-        spacing: Default::default(),
+        ..GeometryParams::nasa_langley(4, 20)
     };
     let inp = RotorInputs {
         omega: 27.0,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{7c677269-7e2c-e95c-a3d7-6cf5353e05f0}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.4.0-dev" license="MIT" generationTool="rotor-airloads fmu-pack 0.4.0-dev" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAirloads" guid="{d127ab53-a72f-5620-65ce-492d171e5ead}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.4.0-dev" license="MIT" generationTool="rotor-airloads fmu-pack 0.4.0-dev" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -98,1478 +98,1482 @@
     <ScalarVariable name="flap_inertia" valueReference="14" description="Blade flap inertia about the hinge I_b (hinged_flap; the default gives Lock number 8 on the default rotor)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.000001" max="100000" start="0.0318"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_spring" valueReference="15" description="Flap hinge spring K_beta (hinged_flap; 0 = articulated)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flap_spring" valueReference="15" description="Flap hinge spring K_beta about the precone (hinged_flap; 0 = articulated)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="100000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_blades" valueReference="16" description="Number of blades (fixed when the FMU is packaged: fmu-pack --blades)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hinge_offset" valueReference="16" description="Flap hinge offset e as a fraction of R (hinged_flap; inboard of the root cutout): the blade flaps about the hinge, which passes a hub moment; 0 = hinge on the shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.9" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="precone" valueReference="17" description="Precone, up: the rigid blades' cone angle, the angle at which a hinged blade's flap spring is relaxed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-0.3490658503988659" max="0.3490658503988659" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_blades" valueReference="18" description="Number of blades (fixed when the FMU is packaged: fmu-pack --blades)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="4" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="n_segments" valueReference="17" description="Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_segments" valueReference="19" description="Segments per blade (fixed when the FMU is packaged: fmu-pack --segments)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="10" max="10" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_model" valueReference="18" description="Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_model" valueReference="20" description="Inflow model: 0 = dynamic uniform (Pitt-Peters mean-inflow row), 1 = Pitt-Peters (3 states), 2 = Peters-He" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_states" valueReference="19" description="Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_states" valueReference="21" description="Peters-He states: 3, 6, 10, 15, 21 or 28 (highest radial power 1..6)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="3" max="28" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="radial_coupling" valueReference="20" description="Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="radial_coupling" valueReference="22" description="Radial coupling of the stall layer (a reconstruction): 0 = off (independent strips), 1 = sweep only (yawed-flow stall delay), 2 = sweep and spanwise convection of the shed stall vortex" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="segment_spacing" valueReference="21" description="Segment spacing from the root cutout to the tip: 0 = equal widths, 1 = equal annulus areas, 2 = cosine toward the tip" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="segment_spacing" valueReference="23" description="Segment spacing from the root cutout to the tip: 0 = equal widths, 1 = equal annulus areas, 2 = cosine toward the tip" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="unsteady_sections" valueReference="22" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="unsteady_sections" valueReference="24" description="Add the attached-flow unsteady section terms (pitch rate, apparent mass) to the quasi-steady table loads" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamic_stall" valueReference="23" description="Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamic_stall" valueReference="25" description="Dynamic stall layer in every segment (parameters from stall_params_file); false = quasi-static stall on the table" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="lift_stall" valueReference="24" description="Primary lift stall filter (Ahaus-Peters / ONERA)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lift_stall" valueReference="26" description="Primary lift stall filter (Ahaus-Peters / ONERA)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="moment_stall" valueReference="25" description="Moment stall filter" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="moment_stall" valueReference="27" description="Moment stall filter" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="secondary_stall" valueReference="26" description="Pulse-driven secondary lift stall" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="secondary_stall" valueReference="28" description="Pulse-driven secondary lift stall" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="static_hysteresis" valueReference="27" description="Static hysteresis shift of the reattachment angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="static_hysteresis" valueReference="29" description="Static hysteresis shift of the reattachment angle" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_stall_hooks" valueReference="28" description="Sweep (yawed-flow) stall-delay hooks" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sweep_stall_hooks" valueReference="30" description="Sweep (yawed-flow) stall-delay hooks" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_blade_passage" valueReference="29" description="Peters-He: force the harmonics m &gt;= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inflow_blade_passage" valueReference="31" description="Peters-He: force the harmonics m &gt;= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="hinged_flap" valueReference="30" description="Rigid flapping blades, hinge at the centre (flap_inertia, flap_spring); false = rigid blades" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hinged_flap" valueReference="32" description="Rigid flapping blades about a hinge at hinge_offset (flap_inertia, flap_spring, precone); false = rigid blades" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="airfoil_file" valueReference="31" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="airfoil_file" valueReference="33" description="Static airfoil table (CSV or C81), a path relative to the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="naca0012.csv"/>
     </ScalarVariable>
-    <ScalarVariable name="stall_params_file" valueReference="32" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stall_params_file" valueReference="34" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="naca0012_rotor_stall.json"/>
     </ScalarVariable>
-    <ScalarVariable name="blade_file" valueReference="33" description="Blade definition (CSV: r_R, chord, twist_deg, airfoil, stall_params[, sweep_offset, droop_offset] per station), relative to the resources folder; it wins over chord, twist, root_cutout, airfoil_file and stall_params_file. Empty = the rectangular blade of those parameters" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="blade_file" valueReference="35" description="Blade definition (CSV: r_R, chord, twist_deg, airfoil, stall_params[, sweep_offset, droop_offset] per station), relative to the resources folder; it wins over chord, twist, root_cutout, airfoil_file and stall_params_file. Empty = the rectangular blade of those parameters" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="r[1]" valueReference="34" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[1]" valueReference="36" description="Centre radius of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[2]" valueReference="35" description="Centre radius of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[2]" valueReference="37" description="Centre radius of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[3]" valueReference="36" description="Centre radius of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[3]" valueReference="38" description="Centre radius of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[4]" valueReference="37" description="Centre radius of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[4]" valueReference="39" description="Centre radius of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[5]" valueReference="38" description="Centre radius of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[5]" valueReference="40" description="Centre radius of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[6]" valueReference="39" description="Centre radius of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[6]" valueReference="41" description="Centre radius of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[7]" valueReference="40" description="Centre radius of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[7]" valueReference="42" description="Centre radius of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[8]" valueReference="41" description="Centre radius of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[8]" valueReference="43" description="Centre radius of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[9]" valueReference="42" description="Centre radius of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[9]" valueReference="44" description="Centre radius of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r[10]" valueReference="43" description="Centre radius of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r[10]" valueReference="45" description="Centre radius of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[1]" valueReference="44" description="Width of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[1]" valueReference="46" description="Width of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[2]" valueReference="45" description="Width of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[2]" valueReference="47" description="Width of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[3]" valueReference="46" description="Width of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[3]" valueReference="48" description="Width of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[4]" valueReference="47" description="Width of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[4]" valueReference="49" description="Width of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[5]" valueReference="48" description="Width of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[5]" valueReference="50" description="Width of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[6]" valueReference="49" description="Width of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[6]" valueReference="51" description="Width of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[7]" valueReference="50" description="Width of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[7]" valueReference="52" description="Width of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[8]" valueReference="51" description="Width of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[8]" valueReference="53" description="Width of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[9]" valueReference="52" description="Width of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[9]" valueReference="54" description="Width of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dr[10]" valueReference="53" description="Width of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dr[10]" valueReference="55" description="Width of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[1]" valueReference="54" description="Chord at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[1]" valueReference="56" description="Chord at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[2]" valueReference="55" description="Chord at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[2]" valueReference="57" description="Chord at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[3]" valueReference="56" description="Chord at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[3]" valueReference="58" description="Chord at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[4]" valueReference="57" description="Chord at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[4]" valueReference="59" description="Chord at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[5]" valueReference="58" description="Chord at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[5]" valueReference="60" description="Chord at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[6]" valueReference="59" description="Chord at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[6]" valueReference="61" description="Chord at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[7]" valueReference="60" description="Chord at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[7]" valueReference="62" description="Chord at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[8]" valueReference="61" description="Chord at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[8]" valueReference="63" description="Chord at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[9]" valueReference="62" description="Chord at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[9]" valueReference="64" description="Chord at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="chord[10]" valueReference="63" description="Chord at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="chord[10]" valueReference="65" description="Chord at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[1]" valueReference="64" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[1]" valueReference="66" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[2]" valueReference="65" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[2]" valueReference="67" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[3]" valueReference="66" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[3]" valueReference="68" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[4]" valueReference="67" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[4]" valueReference="69" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[5]" valueReference="68" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[5]" valueReference="70" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[6]" valueReference="69" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[6]" valueReference="71" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[7]" valueReference="70" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[7]" valueReference="72" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[8]" valueReference="71" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[8]" valueReference="73" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[9]" valueReference="72" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[9]" valueReference="74" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="twist[10]" valueReference="73" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="twist[10]" valueReference="75" description="Built-in pitch relative to the collective (pitch = collective + twist + cyclic) at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[1]" valueReference="74" description="Quarter chord aft of the pitch axis at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[1]" valueReference="76" description="Quarter chord aft of the pitch axis at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[2]" valueReference="75" description="Quarter chord aft of the pitch axis at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[2]" valueReference="77" description="Quarter chord aft of the pitch axis at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[3]" valueReference="76" description="Quarter chord aft of the pitch axis at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[3]" valueReference="78" description="Quarter chord aft of the pitch axis at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[4]" valueReference="77" description="Quarter chord aft of the pitch axis at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[4]" valueReference="79" description="Quarter chord aft of the pitch axis at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[5]" valueReference="78" description="Quarter chord aft of the pitch axis at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[5]" valueReference="80" description="Quarter chord aft of the pitch axis at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[6]" valueReference="79" description="Quarter chord aft of the pitch axis at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[6]" valueReference="81" description="Quarter chord aft of the pitch axis at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[7]" valueReference="80" description="Quarter chord aft of the pitch axis at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[7]" valueReference="82" description="Quarter chord aft of the pitch axis at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[8]" valueReference="81" description="Quarter chord aft of the pitch axis at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[8]" valueReference="83" description="Quarter chord aft of the pitch axis at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[9]" valueReference="82" description="Quarter chord aft of the pitch axis at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[9]" valueReference="84" description="Quarter chord aft of the pitch axis at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_offset[10]" valueReference="83" description="Quarter chord aft of the pitch axis at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_offset[10]" valueReference="85" description="Quarter chord aft of the pitch axis at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[1]" valueReference="84" description="Quarter chord below the pitch axis at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[1]" valueReference="86" description="Quarter chord below the pitch axis at the centre of segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[2]" valueReference="85" description="Quarter chord below the pitch axis at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[2]" valueReference="87" description="Quarter chord below the pitch axis at the centre of segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[3]" valueReference="86" description="Quarter chord below the pitch axis at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[3]" valueReference="88" description="Quarter chord below the pitch axis at the centre of segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[4]" valueReference="87" description="Quarter chord below the pitch axis at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[4]" valueReference="89" description="Quarter chord below the pitch axis at the centre of segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[5]" valueReference="88" description="Quarter chord below the pitch axis at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[5]" valueReference="90" description="Quarter chord below the pitch axis at the centre of segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[6]" valueReference="89" description="Quarter chord below the pitch axis at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[6]" valueReference="91" description="Quarter chord below the pitch axis at the centre of segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[7]" valueReference="90" description="Quarter chord below the pitch axis at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[7]" valueReference="92" description="Quarter chord below the pitch axis at the centre of segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[8]" valueReference="91" description="Quarter chord below the pitch axis at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[8]" valueReference="93" description="Quarter chord below the pitch axis at the centre of segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[9]" valueReference="92" description="Quarter chord below the pitch axis at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[9]" valueReference="94" description="Quarter chord below the pitch axis at the centre of segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="droop_offset[10]" valueReference="93" description="Quarter chord below the pitch axis at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="droop_offset[10]" valueReference="95" description="Quarter chord below the pitch axis at the centre of segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[1]" valueReference="94" description="Local sweep angle of the quarter-chord line (positive aft) at segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[1]" valueReference="96" description="Local sweep angle of the quarter-chord line (positive aft) at segment 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[2]" valueReference="95" description="Local sweep angle of the quarter-chord line (positive aft) at segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[2]" valueReference="97" description="Local sweep angle of the quarter-chord line (positive aft) at segment 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[3]" valueReference="96" description="Local sweep angle of the quarter-chord line (positive aft) at segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[3]" valueReference="98" description="Local sweep angle of the quarter-chord line (positive aft) at segment 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[4]" valueReference="97" description="Local sweep angle of the quarter-chord line (positive aft) at segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[4]" valueReference="99" description="Local sweep angle of the quarter-chord line (positive aft) at segment 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[5]" valueReference="98" description="Local sweep angle of the quarter-chord line (positive aft) at segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[5]" valueReference="100" description="Local sweep angle of the quarter-chord line (positive aft) at segment 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[6]" valueReference="99" description="Local sweep angle of the quarter-chord line (positive aft) at segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[6]" valueReference="101" description="Local sweep angle of the quarter-chord line (positive aft) at segment 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[7]" valueReference="100" description="Local sweep angle of the quarter-chord line (positive aft) at segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[7]" valueReference="102" description="Local sweep angle of the quarter-chord line (positive aft) at segment 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[8]" valueReference="101" description="Local sweep angle of the quarter-chord line (positive aft) at segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[8]" valueReference="103" description="Local sweep angle of the quarter-chord line (positive aft) at segment 8" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[9]" valueReference="102" description="Local sweep angle of the quarter-chord line (positive aft) at segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[9]" valueReference="104" description="Local sweep angle of the quarter-chord line (positive aft) at segment 9" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep_angle[10]" valueReference="103" description="Local sweep angle of the quarter-chord line (positive aft) at segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="sweep_angle[10]" valueReference="105" description="Local sweep angle of the quarter-chord line (positive aft) at segment 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust" valueReference="104" description="Rotor thrust along the shaft (sum of f_normal dr)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust" valueReference="106" description="Rotor thrust along the shaft (sum of f_normal dr)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="CT" valueReference="105" description="Thrust coefficient T/(rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CT" valueReference="107" description="Thrust coefficient T/(rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="torque" valueReference="106" description="Rotor (aerodynamic) torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque" valueReference="108" description="Rotor (aerodynamic) torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="power" valueReference="107" description="Rotor power Omega * torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power" valueReference="109" description="Rotor power Omega * torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_mean" valueReference="108" description="Mean induced inflow ratio lambda_m, positive down" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_mean" valueReference="110" description="Mean induced inflow ratio lambda_m, positive down" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="hub_roll_moment" valueReference="109" description="Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: spring moments), positive for more lift on the advancing side" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub_roll_moment" valueReference="111" description="Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: the hinges' spring moments and offset-hinge shear times the offset), positive for more lift on the advancing side" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_pitch_moment" valueReference="110" description="Hub pitch moment, positive nose-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub_pitch_moment" valueReference="112" description="Hub pitch moment, positive nose-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="azimuth" valueReference="111" description="Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="azimuth" valueReference="113" description="Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[1]" valueReference="112" description="Inflow state 1 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[1]" valueReference="114" description="Inflow state 1 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[2]" valueReference="113" description="Inflow state 2 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[2]" valueReference="115" description="Inflow state 2 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[3]" valueReference="114" description="Inflow state 3 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[3]" valueReference="116" description="Inflow state 3 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[4]" valueReference="115" description="Inflow state 4 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[4]" valueReference="117" description="Inflow state 4 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[5]" valueReference="116" description="Inflow state 5 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[5]" valueReference="118" description="Inflow state 5 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[6]" valueReference="117" description="Inflow state 6 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[6]" valueReference="119" description="Inflow state 6 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[7]" valueReference="118" description="Inflow state 7 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[7]" valueReference="120" description="Inflow state 7 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[8]" valueReference="119" description="Inflow state 8 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[8]" valueReference="121" description="Inflow state 8 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[9]" valueReference="120" description="Inflow state 9 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[9]" valueReference="122" description="Inflow state 9 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[10]" valueReference="121" description="Inflow state 10 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[10]" valueReference="123" description="Inflow state 10 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[11]" valueReference="122" description="Inflow state 11 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[11]" valueReference="124" description="Inflow state 11 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[12]" valueReference="123" description="Inflow state 12 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[12]" valueReference="125" description="Inflow state 12 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[13]" valueReference="124" description="Inflow state 13 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[13]" valueReference="126" description="Inflow state 13 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[14]" valueReference="125" description="Inflow state 14 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[14]" valueReference="127" description="Inflow state 14 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[15]" valueReference="126" description="Inflow state 15 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[15]" valueReference="128" description="Inflow state 15 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[16]" valueReference="127" description="Inflow state 16 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[16]" valueReference="129" description="Inflow state 16 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[17]" valueReference="128" description="Inflow state 17 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[17]" valueReference="130" description="Inflow state 17 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[18]" valueReference="129" description="Inflow state 18 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[18]" valueReference="131" description="Inflow state 18 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[19]" valueReference="130" description="Inflow state 19 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[19]" valueReference="132" description="Inflow state 19 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[20]" valueReference="131" description="Inflow state 20 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[20]" valueReference="133" description="Inflow state 20 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[21]" valueReference="132" description="Inflow state 21 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[21]" valueReference="134" description="Inflow state 21 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[22]" valueReference="133" description="Inflow state 22 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[22]" valueReference="135" description="Inflow state 22 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[23]" valueReference="134" description="Inflow state 23 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[23]" valueReference="136" description="Inflow state 23 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[24]" valueReference="135" description="Inflow state 24 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[24]" valueReference="137" description="Inflow state 24 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[25]" valueReference="136" description="Inflow state 25 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[25]" valueReference="138" description="Inflow state 25 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[26]" valueReference="137" description="Inflow state 26 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[26]" valueReference="139" description="Inflow state 26 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[27]" valueReference="138" description="Inflow state 27 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[27]" valueReference="140" description="Inflow state 27 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow_state[28]" valueReference="139" description="Inflow state 28 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inflow_state[28]" valueReference="141" description="Inflow state 28 over Omega R (Peters-He order: cosine block by harmonic and radial index, then sine; Pitt-Peters: lambda_0, lambda_s, lambda_c; 0 when inactive)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[1]" valueReference="140" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[1]" valueReference="142" description="Flap angle beta from the disk plane, positive up (hinged_flap; rigid blades: the precone), blade 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[2]" valueReference="141" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[2]" valueReference="143" description="Flap angle beta from the disk plane, positive up (hinged_flap; rigid blades: the precone), blade 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[3]" valueReference="142" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[3]" valueReference="144" description="Flap angle beta from the disk plane, positive up (hinged_flap; rigid blades: the precone), blade 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="flap_angle[4]" valueReference="143" description="Flap angle beta, positive up (hinged_flap; 0 for rigid blades), blade 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="flap_angle[4]" valueReference="145" description="Flap angle beta from the disk plane, positive up (hinged_flap; rigid blades: the precone), blade 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,1]" valueReference="144" description="Section lift coefficient (local dynamic pressure), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,1]" valueReference="146" description="Section lift coefficient (local dynamic pressure), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,2]" valueReference="145" description="Section lift coefficient (local dynamic pressure), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,2]" valueReference="147" description="Section lift coefficient (local dynamic pressure), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,3]" valueReference="146" description="Section lift coefficient (local dynamic pressure), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,3]" valueReference="148" description="Section lift coefficient (local dynamic pressure), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,4]" valueReference="147" description="Section lift coefficient (local dynamic pressure), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,4]" valueReference="149" description="Section lift coefficient (local dynamic pressure), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,5]" valueReference="148" description="Section lift coefficient (local dynamic pressure), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,5]" valueReference="150" description="Section lift coefficient (local dynamic pressure), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,6]" valueReference="149" description="Section lift coefficient (local dynamic pressure), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,6]" valueReference="151" description="Section lift coefficient (local dynamic pressure), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,7]" valueReference="150" description="Section lift coefficient (local dynamic pressure), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,7]" valueReference="152" description="Section lift coefficient (local dynamic pressure), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,8]" valueReference="151" description="Section lift coefficient (local dynamic pressure), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,8]" valueReference="153" description="Section lift coefficient (local dynamic pressure), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,9]" valueReference="152" description="Section lift coefficient (local dynamic pressure), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,9]" valueReference="154" description="Section lift coefficient (local dynamic pressure), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[1,10]" valueReference="153" description="Section lift coefficient (local dynamic pressure), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[1,10]" valueReference="155" description="Section lift coefficient (local dynamic pressure), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,1]" valueReference="154" description="Section lift coefficient (local dynamic pressure), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,1]" valueReference="156" description="Section lift coefficient (local dynamic pressure), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,2]" valueReference="155" description="Section lift coefficient (local dynamic pressure), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,2]" valueReference="157" description="Section lift coefficient (local dynamic pressure), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,3]" valueReference="156" description="Section lift coefficient (local dynamic pressure), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,3]" valueReference="158" description="Section lift coefficient (local dynamic pressure), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,4]" valueReference="157" description="Section lift coefficient (local dynamic pressure), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,4]" valueReference="159" description="Section lift coefficient (local dynamic pressure), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,5]" valueReference="158" description="Section lift coefficient (local dynamic pressure), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,5]" valueReference="160" description="Section lift coefficient (local dynamic pressure), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,6]" valueReference="159" description="Section lift coefficient (local dynamic pressure), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,6]" valueReference="161" description="Section lift coefficient (local dynamic pressure), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,7]" valueReference="160" description="Section lift coefficient (local dynamic pressure), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,7]" valueReference="162" description="Section lift coefficient (local dynamic pressure), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,8]" valueReference="161" description="Section lift coefficient (local dynamic pressure), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,8]" valueReference="163" description="Section lift coefficient (local dynamic pressure), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,9]" valueReference="162" description="Section lift coefficient (local dynamic pressure), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,9]" valueReference="164" description="Section lift coefficient (local dynamic pressure), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[2,10]" valueReference="163" description="Section lift coefficient (local dynamic pressure), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[2,10]" valueReference="165" description="Section lift coefficient (local dynamic pressure), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,1]" valueReference="164" description="Section lift coefficient (local dynamic pressure), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,1]" valueReference="166" description="Section lift coefficient (local dynamic pressure), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,2]" valueReference="165" description="Section lift coefficient (local dynamic pressure), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,2]" valueReference="167" description="Section lift coefficient (local dynamic pressure), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,3]" valueReference="166" description="Section lift coefficient (local dynamic pressure), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,3]" valueReference="168" description="Section lift coefficient (local dynamic pressure), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,4]" valueReference="167" description="Section lift coefficient (local dynamic pressure), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,4]" valueReference="169" description="Section lift coefficient (local dynamic pressure), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,5]" valueReference="168" description="Section lift coefficient (local dynamic pressure), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,5]" valueReference="170" description="Section lift coefficient (local dynamic pressure), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,6]" valueReference="169" description="Section lift coefficient (local dynamic pressure), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,6]" valueReference="171" description="Section lift coefficient (local dynamic pressure), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,7]" valueReference="170" description="Section lift coefficient (local dynamic pressure), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,7]" valueReference="172" description="Section lift coefficient (local dynamic pressure), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,8]" valueReference="171" description="Section lift coefficient (local dynamic pressure), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,8]" valueReference="173" description="Section lift coefficient (local dynamic pressure), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,9]" valueReference="172" description="Section lift coefficient (local dynamic pressure), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,9]" valueReference="174" description="Section lift coefficient (local dynamic pressure), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[3,10]" valueReference="173" description="Section lift coefficient (local dynamic pressure), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[3,10]" valueReference="175" description="Section lift coefficient (local dynamic pressure), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,1]" valueReference="174" description="Section lift coefficient (local dynamic pressure), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,1]" valueReference="176" description="Section lift coefficient (local dynamic pressure), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,2]" valueReference="175" description="Section lift coefficient (local dynamic pressure), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,2]" valueReference="177" description="Section lift coefficient (local dynamic pressure), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,3]" valueReference="176" description="Section lift coefficient (local dynamic pressure), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,3]" valueReference="178" description="Section lift coefficient (local dynamic pressure), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,4]" valueReference="177" description="Section lift coefficient (local dynamic pressure), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,4]" valueReference="179" description="Section lift coefficient (local dynamic pressure), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,5]" valueReference="178" description="Section lift coefficient (local dynamic pressure), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,5]" valueReference="180" description="Section lift coefficient (local dynamic pressure), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,6]" valueReference="179" description="Section lift coefficient (local dynamic pressure), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,6]" valueReference="181" description="Section lift coefficient (local dynamic pressure), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,7]" valueReference="180" description="Section lift coefficient (local dynamic pressure), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,7]" valueReference="182" description="Section lift coefficient (local dynamic pressure), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,8]" valueReference="181" description="Section lift coefficient (local dynamic pressure), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,8]" valueReference="183" description="Section lift coefficient (local dynamic pressure), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,9]" valueReference="182" description="Section lift coefficient (local dynamic pressure), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,9]" valueReference="184" description="Section lift coefficient (local dynamic pressure), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CL[4,10]" valueReference="183" description="Section lift coefficient (local dynamic pressure), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CL[4,10]" valueReference="185" description="Section lift coefficient (local dynamic pressure), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,1]" valueReference="184" description="Section drag coefficient, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,1]" valueReference="186" description="Section drag coefficient, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,2]" valueReference="185" description="Section drag coefficient, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,2]" valueReference="187" description="Section drag coefficient, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,3]" valueReference="186" description="Section drag coefficient, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,3]" valueReference="188" description="Section drag coefficient, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,4]" valueReference="187" description="Section drag coefficient, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,4]" valueReference="189" description="Section drag coefficient, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,5]" valueReference="188" description="Section drag coefficient, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,5]" valueReference="190" description="Section drag coefficient, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,6]" valueReference="189" description="Section drag coefficient, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,6]" valueReference="191" description="Section drag coefficient, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,7]" valueReference="190" description="Section drag coefficient, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,7]" valueReference="192" description="Section drag coefficient, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,8]" valueReference="191" description="Section drag coefficient, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,8]" valueReference="193" description="Section drag coefficient, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,9]" valueReference="192" description="Section drag coefficient, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,9]" valueReference="194" description="Section drag coefficient, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[1,10]" valueReference="193" description="Section drag coefficient, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[1,10]" valueReference="195" description="Section drag coefficient, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,1]" valueReference="194" description="Section drag coefficient, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,1]" valueReference="196" description="Section drag coefficient, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,2]" valueReference="195" description="Section drag coefficient, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,2]" valueReference="197" description="Section drag coefficient, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,3]" valueReference="196" description="Section drag coefficient, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,3]" valueReference="198" description="Section drag coefficient, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,4]" valueReference="197" description="Section drag coefficient, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,4]" valueReference="199" description="Section drag coefficient, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,5]" valueReference="198" description="Section drag coefficient, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,5]" valueReference="200" description="Section drag coefficient, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,6]" valueReference="199" description="Section drag coefficient, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,6]" valueReference="201" description="Section drag coefficient, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,7]" valueReference="200" description="Section drag coefficient, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,7]" valueReference="202" description="Section drag coefficient, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,8]" valueReference="201" description="Section drag coefficient, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,8]" valueReference="203" description="Section drag coefficient, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,9]" valueReference="202" description="Section drag coefficient, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,9]" valueReference="204" description="Section drag coefficient, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[2,10]" valueReference="203" description="Section drag coefficient, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[2,10]" valueReference="205" description="Section drag coefficient, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,1]" valueReference="204" description="Section drag coefficient, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,1]" valueReference="206" description="Section drag coefficient, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,2]" valueReference="205" description="Section drag coefficient, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,2]" valueReference="207" description="Section drag coefficient, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,3]" valueReference="206" description="Section drag coefficient, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,3]" valueReference="208" description="Section drag coefficient, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,4]" valueReference="207" description="Section drag coefficient, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,4]" valueReference="209" description="Section drag coefficient, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,5]" valueReference="208" description="Section drag coefficient, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,5]" valueReference="210" description="Section drag coefficient, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,6]" valueReference="209" description="Section drag coefficient, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,6]" valueReference="211" description="Section drag coefficient, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,7]" valueReference="210" description="Section drag coefficient, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,7]" valueReference="212" description="Section drag coefficient, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,8]" valueReference="211" description="Section drag coefficient, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,8]" valueReference="213" description="Section drag coefficient, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,9]" valueReference="212" description="Section drag coefficient, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,9]" valueReference="214" description="Section drag coefficient, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[3,10]" valueReference="213" description="Section drag coefficient, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[3,10]" valueReference="215" description="Section drag coefficient, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,1]" valueReference="214" description="Section drag coefficient, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,1]" valueReference="216" description="Section drag coefficient, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,2]" valueReference="215" description="Section drag coefficient, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,2]" valueReference="217" description="Section drag coefficient, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,3]" valueReference="216" description="Section drag coefficient, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,3]" valueReference="218" description="Section drag coefficient, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,4]" valueReference="217" description="Section drag coefficient, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,4]" valueReference="219" description="Section drag coefficient, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,5]" valueReference="218" description="Section drag coefficient, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,5]" valueReference="220" description="Section drag coefficient, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,6]" valueReference="219" description="Section drag coefficient, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,6]" valueReference="221" description="Section drag coefficient, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,7]" valueReference="220" description="Section drag coefficient, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,7]" valueReference="222" description="Section drag coefficient, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,8]" valueReference="221" description="Section drag coefficient, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,8]" valueReference="223" description="Section drag coefficient, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,9]" valueReference="222" description="Section drag coefficient, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,9]" valueReference="224" description="Section drag coefficient, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CD[4,10]" valueReference="223" description="Section drag coefficient, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CD[4,10]" valueReference="225" description="Section drag coefficient, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,1]" valueReference="224" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,1]" valueReference="226" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,2]" valueReference="225" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,2]" valueReference="227" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,3]" valueReference="226" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,3]" valueReference="228" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,4]" valueReference="227" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,4]" valueReference="229" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,5]" valueReference="228" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,5]" valueReference="230" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,6]" valueReference="229" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,6]" valueReference="231" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,7]" valueReference="230" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,7]" valueReference="232" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,8]" valueReference="231" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,8]" valueReference="233" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,9]" valueReference="232" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,9]" valueReference="234" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[1,10]" valueReference="233" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[1,10]" valueReference="235" description="Section quarter-chord moment coefficient, nose-up positive, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,1]" valueReference="234" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,1]" valueReference="236" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,2]" valueReference="235" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,2]" valueReference="237" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,3]" valueReference="236" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,3]" valueReference="238" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,4]" valueReference="237" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,4]" valueReference="239" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,5]" valueReference="238" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,5]" valueReference="240" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,6]" valueReference="239" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,6]" valueReference="241" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,7]" valueReference="240" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,7]" valueReference="242" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,8]" valueReference="241" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,8]" valueReference="243" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,9]" valueReference="242" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,9]" valueReference="244" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[2,10]" valueReference="243" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[2,10]" valueReference="245" description="Section quarter-chord moment coefficient, nose-up positive, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,1]" valueReference="244" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,1]" valueReference="246" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,2]" valueReference="245" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,2]" valueReference="247" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,3]" valueReference="246" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,3]" valueReference="248" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,4]" valueReference="247" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,4]" valueReference="249" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,5]" valueReference="248" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,5]" valueReference="250" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,6]" valueReference="249" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,6]" valueReference="251" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,7]" valueReference="250" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,7]" valueReference="252" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,8]" valueReference="251" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,8]" valueReference="253" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,9]" valueReference="252" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,9]" valueReference="254" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[3,10]" valueReference="253" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[3,10]" valueReference="255" description="Section quarter-chord moment coefficient, nose-up positive, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,1]" valueReference="254" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,1]" valueReference="256" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,2]" valueReference="255" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,2]" valueReference="257" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,3]" valueReference="256" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,3]" valueReference="258" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,4]" valueReference="257" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,4]" valueReference="259" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,5]" valueReference="258" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,5]" valueReference="260" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,6]" valueReference="259" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,6]" valueReference="261" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,7]" valueReference="260" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,7]" valueReference="262" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,8]" valueReference="261" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,8]" valueReference="263" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,9]" valueReference="262" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,9]" valueReference="264" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="CM[4,10]" valueReference="263" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="CM[4,10]" valueReference="265" description="Section quarter-chord moment coefficient, nose-up positive, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,1]" valueReference="264" description="Section angle of attack, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,1]" valueReference="266" description="Section angle of attack, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,2]" valueReference="265" description="Section angle of attack, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,2]" valueReference="267" description="Section angle of attack, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,3]" valueReference="266" description="Section angle of attack, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,3]" valueReference="268" description="Section angle of attack, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,4]" valueReference="267" description="Section angle of attack, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,4]" valueReference="269" description="Section angle of attack, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,5]" valueReference="268" description="Section angle of attack, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,5]" valueReference="270" description="Section angle of attack, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,6]" valueReference="269" description="Section angle of attack, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,6]" valueReference="271" description="Section angle of attack, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,7]" valueReference="270" description="Section angle of attack, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,7]" valueReference="272" description="Section angle of attack, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,8]" valueReference="271" description="Section angle of attack, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,8]" valueReference="273" description="Section angle of attack, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,9]" valueReference="272" description="Section angle of attack, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,9]" valueReference="274" description="Section angle of attack, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[1,10]" valueReference="273" description="Section angle of attack, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[1,10]" valueReference="275" description="Section angle of attack, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,1]" valueReference="274" description="Section angle of attack, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,1]" valueReference="276" description="Section angle of attack, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,2]" valueReference="275" description="Section angle of attack, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,2]" valueReference="277" description="Section angle of attack, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,3]" valueReference="276" description="Section angle of attack, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,3]" valueReference="278" description="Section angle of attack, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,4]" valueReference="277" description="Section angle of attack, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,4]" valueReference="279" description="Section angle of attack, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,5]" valueReference="278" description="Section angle of attack, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,5]" valueReference="280" description="Section angle of attack, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,6]" valueReference="279" description="Section angle of attack, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,6]" valueReference="281" description="Section angle of attack, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,7]" valueReference="280" description="Section angle of attack, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,7]" valueReference="282" description="Section angle of attack, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,8]" valueReference="281" description="Section angle of attack, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,8]" valueReference="283" description="Section angle of attack, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,9]" valueReference="282" description="Section angle of attack, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,9]" valueReference="284" description="Section angle of attack, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[2,10]" valueReference="283" description="Section angle of attack, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[2,10]" valueReference="285" description="Section angle of attack, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,1]" valueReference="284" description="Section angle of attack, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,1]" valueReference="286" description="Section angle of attack, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,2]" valueReference="285" description="Section angle of attack, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,2]" valueReference="287" description="Section angle of attack, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,3]" valueReference="286" description="Section angle of attack, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,3]" valueReference="288" description="Section angle of attack, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,4]" valueReference="287" description="Section angle of attack, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,4]" valueReference="289" description="Section angle of attack, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,5]" valueReference="288" description="Section angle of attack, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,5]" valueReference="290" description="Section angle of attack, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,6]" valueReference="289" description="Section angle of attack, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,6]" valueReference="291" description="Section angle of attack, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,7]" valueReference="290" description="Section angle of attack, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,7]" valueReference="292" description="Section angle of attack, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,8]" valueReference="291" description="Section angle of attack, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,8]" valueReference="293" description="Section angle of attack, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,9]" valueReference="292" description="Section angle of attack, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,9]" valueReference="294" description="Section angle of attack, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[3,10]" valueReference="293" description="Section angle of attack, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[3,10]" valueReference="295" description="Section angle of attack, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,1]" valueReference="294" description="Section angle of attack, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,1]" valueReference="296" description="Section angle of attack, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,2]" valueReference="295" description="Section angle of attack, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,2]" valueReference="297" description="Section angle of attack, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,3]" valueReference="296" description="Section angle of attack, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,3]" valueReference="298" description="Section angle of attack, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,4]" valueReference="297" description="Section angle of attack, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,4]" valueReference="299" description="Section angle of attack, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,5]" valueReference="298" description="Section angle of attack, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,5]" valueReference="300" description="Section angle of attack, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,6]" valueReference="299" description="Section angle of attack, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,6]" valueReference="301" description="Section angle of attack, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,7]" valueReference="300" description="Section angle of attack, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,7]" valueReference="302" description="Section angle of attack, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,8]" valueReference="301" description="Section angle of attack, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,8]" valueReference="303" description="Section angle of attack, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,9]" valueReference="302" description="Section angle of attack, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,9]" valueReference="304" description="Section angle of attack, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha[4,10]" valueReference="303" description="Section angle of attack, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha[4,10]" valueReference="305" description="Section angle of attack, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,1]" valueReference="304" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,1]" valueReference="306" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,2]" valueReference="305" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,2]" valueReference="307" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,3]" valueReference="306" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,3]" valueReference="308" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,4]" valueReference="307" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,4]" valueReference="309" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,5]" valueReference="308" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,5]" valueReference="310" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,6]" valueReference="309" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,6]" valueReference="311" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,7]" valueReference="310" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,7]" valueReference="312" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,8]" valueReference="311" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,8]" valueReference="313" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,9]" valueReference="312" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,9]" valueReference="314" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[1,10]" valueReference="313" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[1,10]" valueReference="315" description="Section force per span normal to the disk, positive along thrust, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,1]" valueReference="314" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,1]" valueReference="316" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,2]" valueReference="315" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,2]" valueReference="317" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,3]" valueReference="316" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,3]" valueReference="318" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,4]" valueReference="317" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,4]" valueReference="319" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,5]" valueReference="318" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,5]" valueReference="320" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,6]" valueReference="319" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,6]" valueReference="321" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,7]" valueReference="320" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,7]" valueReference="322" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,8]" valueReference="321" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,8]" valueReference="323" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,9]" valueReference="322" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,9]" valueReference="324" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[2,10]" valueReference="323" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[2,10]" valueReference="325" description="Section force per span normal to the disk, positive along thrust, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,1]" valueReference="324" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,1]" valueReference="326" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,2]" valueReference="325" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,2]" valueReference="327" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,3]" valueReference="326" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,3]" valueReference="328" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,4]" valueReference="327" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,4]" valueReference="329" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,5]" valueReference="328" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,5]" valueReference="330" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,6]" valueReference="329" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,6]" valueReference="331" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,7]" valueReference="330" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,7]" valueReference="332" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,8]" valueReference="331" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,8]" valueReference="333" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,9]" valueReference="332" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,9]" valueReference="334" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[3,10]" valueReference="333" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[3,10]" valueReference="335" description="Section force per span normal to the disk, positive along thrust, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,1]" valueReference="334" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,1]" valueReference="336" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,2]" valueReference="335" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,2]" valueReference="337" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,3]" valueReference="336" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,3]" valueReference="338" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,4]" valueReference="337" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,4]" valueReference="339" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,5]" valueReference="338" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,5]" valueReference="340" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,6]" valueReference="339" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,6]" valueReference="341" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,7]" valueReference="340" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,7]" valueReference="342" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,8]" valueReference="341" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,8]" valueReference="343" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,9]" valueReference="342" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,9]" valueReference="344" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_normal[4,10]" valueReference="343" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_normal[4,10]" valueReference="345" description="Section force per span normal to the disk, positive along thrust, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,1]" valueReference="344" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,1]" valueReference="346" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,2]" valueReference="345" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,2]" valueReference="347" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,3]" valueReference="346" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,3]" valueReference="348" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,4]" valueReference="347" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,4]" valueReference="349" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,5]" valueReference="348" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,5]" valueReference="350" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,6]" valueReference="349" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,6]" valueReference="351" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,7]" valueReference="350" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,7]" valueReference="352" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,8]" valueReference="351" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,8]" valueReference="353" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,9]" valueReference="352" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,9]" valueReference="354" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[1,10]" valueReference="353" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[1,10]" valueReference="355" description="Section force per span in the disk plane, positive opposing the blade motion, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,1]" valueReference="354" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,1]" valueReference="356" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,2]" valueReference="355" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,2]" valueReference="357" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,3]" valueReference="356" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,3]" valueReference="358" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,4]" valueReference="357" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,4]" valueReference="359" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,5]" valueReference="358" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,5]" valueReference="360" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,6]" valueReference="359" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,6]" valueReference="361" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,7]" valueReference="360" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,7]" valueReference="362" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,8]" valueReference="361" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,8]" valueReference="363" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,9]" valueReference="362" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,9]" valueReference="364" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[2,10]" valueReference="363" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[2,10]" valueReference="365" description="Section force per span in the disk plane, positive opposing the blade motion, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,1]" valueReference="364" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,1]" valueReference="366" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,2]" valueReference="365" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,2]" valueReference="367" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,3]" valueReference="366" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,3]" valueReference="368" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,4]" valueReference="367" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,4]" valueReference="369" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,5]" valueReference="368" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,5]" valueReference="370" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,6]" valueReference="369" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,6]" valueReference="371" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,7]" valueReference="370" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,7]" valueReference="372" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,8]" valueReference="371" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,8]" valueReference="373" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,9]" valueReference="372" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,9]" valueReference="374" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[3,10]" valueReference="373" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[3,10]" valueReference="375" description="Section force per span in the disk plane, positive opposing the blade motion, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,1]" valueReference="374" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,1]" valueReference="376" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,2]" valueReference="375" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,2]" valueReference="377" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,3]" valueReference="376" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,3]" valueReference="378" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,4]" valueReference="377" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,4]" valueReference="379" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,5]" valueReference="378" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,5]" valueReference="380" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,6]" valueReference="379" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,6]" valueReference="381" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,7]" valueReference="380" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,7]" valueReference="382" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,8]" valueReference="381" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,8]" valueReference="383" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,9]" valueReference="382" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,9]" valueReference="384" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_inplane[4,10]" valueReference="383" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_inplane[4,10]" valueReference="385" description="Section force per span in the disk plane, positive opposing the blade motion, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,1]" valueReference="384" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,1]" valueReference="386" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,2]" valueReference="385" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,2]" valueReference="387" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,3]" valueReference="386" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,3]" valueReference="388" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,4]" valueReference="387" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,4]" valueReference="389" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,5]" valueReference="388" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,5]" valueReference="390" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,6]" valueReference="389" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,6]" valueReference="391" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,7]" valueReference="390" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,7]" valueReference="392" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,8]" valueReference="391" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,8]" valueReference="393" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,9]" valueReference="392" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,9]" valueReference="394" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[1,10]" valueReference="393" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[1,10]" valueReference="395" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,1]" valueReference="394" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,1]" valueReference="396" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,2]" valueReference="395" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,2]" valueReference="397" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,3]" valueReference="396" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,3]" valueReference="398" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,4]" valueReference="397" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,4]" valueReference="399" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,5]" valueReference="398" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,5]" valueReference="400" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,6]" valueReference="399" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,6]" valueReference="401" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,7]" valueReference="400" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,7]" valueReference="402" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,8]" valueReference="401" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,8]" valueReference="403" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,9]" valueReference="402" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,9]" valueReference="404" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[2,10]" valueReference="403" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[2,10]" valueReference="405" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,1]" valueReference="404" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,1]" valueReference="406" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,2]" valueReference="405" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,2]" valueReference="407" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,3]" valueReference="406" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,3]" valueReference="408" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,4]" valueReference="407" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,4]" valueReference="409" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,5]" valueReference="408" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,5]" valueReference="410" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,6]" valueReference="409" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,6]" valueReference="411" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,7]" valueReference="410" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,7]" valueReference="412" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,8]" valueReference="411" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,8]" valueReference="413" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,9]" valueReference="412" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,9]" valueReference="414" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[3,10]" valueReference="413" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[3,10]" valueReference="415" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,1]" valueReference="414" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,1]" valueReference="416" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,2]" valueReference="415" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,2]" valueReference="417" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,3]" valueReference="416" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,3]" valueReference="418" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,4]" valueReference="417" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,4]" valueReference="419" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,5]" valueReference="418" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,5]" valueReference="420" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,6]" valueReference="419" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,6]" valueReference="421" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,7]" valueReference="420" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,7]" valueReference="422" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,8]" valueReference="421" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,8]" valueReference="423" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,9]" valueReference="422" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,9]" valueReference="424" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_pitch[4,10]" valueReference="423" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m_pitch[4,10]" valueReference="425" description="Section pitching moment per span about the pitch axis, nose-up positive (the quarter chord's moment minus sweep_offset times f_normal; the quarter chord itself for a straight blade), blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,1]" valueReference="424" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,1]" valueReference="426" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,2]" valueReference="425" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,2]" valueReference="427" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,3]" valueReference="426" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,3]" valueReference="428" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,4]" valueReference="427" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,4]" valueReference="429" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,5]" valueReference="428" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,5]" valueReference="430" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,6]" valueReference="429" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,6]" valueReference="431" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,7]" valueReference="430" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,7]" valueReference="432" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,8]" valueReference="431" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,8]" valueReference="433" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,9]" valueReference="432" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,9]" valueReference="434" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[1,10]" valueReference="433" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[1,10]" valueReference="435" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,1]" valueReference="434" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,1]" valueReference="436" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,2]" valueReference="435" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,2]" valueReference="437" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,3]" valueReference="436" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,3]" valueReference="438" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,4]" valueReference="437" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,4]" valueReference="439" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,5]" valueReference="438" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,5]" valueReference="440" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,6]" valueReference="439" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,6]" valueReference="441" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,7]" valueReference="440" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,7]" valueReference="442" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,8]" valueReference="441" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,8]" valueReference="443" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,9]" valueReference="442" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,9]" valueReference="444" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[2,10]" valueReference="443" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[2,10]" valueReference="445" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,1]" valueReference="444" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,1]" valueReference="446" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,2]" valueReference="445" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,2]" valueReference="447" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,3]" valueReference="446" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,3]" valueReference="448" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,4]" valueReference="447" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,4]" valueReference="449" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,5]" valueReference="448" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,5]" valueReference="450" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,6]" valueReference="449" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,6]" valueReference="451" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,7]" valueReference="450" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,7]" valueReference="452" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,8]" valueReference="451" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,8]" valueReference="453" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,9]" valueReference="452" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,9]" valueReference="454" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[3,10]" valueReference="453" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[3,10]" valueReference="455" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,1]" valueReference="454" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,1]" valueReference="456" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,2]" valueReference="455" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,2]" valueReference="457" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,3]" valueReference="456" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,3]" valueReference="458" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,4]" valueReference="457" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,4]" valueReference="459" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,5]" valueReference="458" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,5]" valueReference="460" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,6]" valueReference="459" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,6]" valueReference="461" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,7]" valueReference="460" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,7]" valueReference="462" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,8]" valueReference="461" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,8]" valueReference="463" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,9]" valueReference="462" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,9]" valueReference="464" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sweep[4,10]" valueReference="463" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sweep[4,10]" valueReference="465" description="Section sweep (yaw) angle: the flow's atan2(U_R, |U_T|) plus the blade's geometric sweep sweep_angle[j], blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,1]" valueReference="464" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,1]" valueReference="466" description="Section Mach number, blade 1, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,2]" valueReference="465" description="Section Mach number, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,2]" valueReference="467" description="Section Mach number, blade 1, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,3]" valueReference="466" description="Section Mach number, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,3]" valueReference="468" description="Section Mach number, blade 1, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,4]" valueReference="467" description="Section Mach number, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,4]" valueReference="469" description="Section Mach number, blade 1, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,5]" valueReference="468" description="Section Mach number, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,5]" valueReference="470" description="Section Mach number, blade 1, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,6]" valueReference="469" description="Section Mach number, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,6]" valueReference="471" description="Section Mach number, blade 1, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,7]" valueReference="470" description="Section Mach number, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,7]" valueReference="472" description="Section Mach number, blade 1, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,8]" valueReference="471" description="Section Mach number, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,8]" valueReference="473" description="Section Mach number, blade 1, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,9]" valueReference="472" description="Section Mach number, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,9]" valueReference="474" description="Section Mach number, blade 1, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[1,10]" valueReference="473" description="Section Mach number, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[1,10]" valueReference="475" description="Section Mach number, blade 1, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,1]" valueReference="474" description="Section Mach number, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,1]" valueReference="476" description="Section Mach number, blade 2, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,2]" valueReference="475" description="Section Mach number, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,2]" valueReference="477" description="Section Mach number, blade 2, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,3]" valueReference="476" description="Section Mach number, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,3]" valueReference="478" description="Section Mach number, blade 2, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,4]" valueReference="477" description="Section Mach number, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,4]" valueReference="479" description="Section Mach number, blade 2, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,5]" valueReference="478" description="Section Mach number, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,5]" valueReference="480" description="Section Mach number, blade 2, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,6]" valueReference="479" description="Section Mach number, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,6]" valueReference="481" description="Section Mach number, blade 2, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,7]" valueReference="480" description="Section Mach number, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,7]" valueReference="482" description="Section Mach number, blade 2, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,8]" valueReference="481" description="Section Mach number, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,8]" valueReference="483" description="Section Mach number, blade 2, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,9]" valueReference="482" description="Section Mach number, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,9]" valueReference="484" description="Section Mach number, blade 2, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[2,10]" valueReference="483" description="Section Mach number, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[2,10]" valueReference="485" description="Section Mach number, blade 2, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,1]" valueReference="484" description="Section Mach number, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,1]" valueReference="486" description="Section Mach number, blade 3, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,2]" valueReference="485" description="Section Mach number, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,2]" valueReference="487" description="Section Mach number, blade 3, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,3]" valueReference="486" description="Section Mach number, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,3]" valueReference="488" description="Section Mach number, blade 3, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,4]" valueReference="487" description="Section Mach number, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,4]" valueReference="489" description="Section Mach number, blade 3, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,5]" valueReference="488" description="Section Mach number, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,5]" valueReference="490" description="Section Mach number, blade 3, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,6]" valueReference="489" description="Section Mach number, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,6]" valueReference="491" description="Section Mach number, blade 3, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,7]" valueReference="490" description="Section Mach number, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,7]" valueReference="492" description="Section Mach number, blade 3, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,8]" valueReference="491" description="Section Mach number, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,8]" valueReference="493" description="Section Mach number, blade 3, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,9]" valueReference="492" description="Section Mach number, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,9]" valueReference="494" description="Section Mach number, blade 3, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[3,10]" valueReference="493" description="Section Mach number, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[3,10]" valueReference="495" description="Section Mach number, blade 3, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,1]" valueReference="494" description="Section Mach number, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,1]" valueReference="496" description="Section Mach number, blade 4, segment 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,2]" valueReference="495" description="Section Mach number, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,2]" valueReference="497" description="Section Mach number, blade 4, segment 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,3]" valueReference="496" description="Section Mach number, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,3]" valueReference="498" description="Section Mach number, blade 4, segment 3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,4]" valueReference="497" description="Section Mach number, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,4]" valueReference="499" description="Section Mach number, blade 4, segment 4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,5]" valueReference="498" description="Section Mach number, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,5]" valueReference="500" description="Section Mach number, blade 4, segment 5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,6]" valueReference="499" description="Section Mach number, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,6]" valueReference="501" description="Section Mach number, blade 4, segment 6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,7]" valueReference="500" description="Section Mach number, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,7]" valueReference="502" description="Section Mach number, blade 4, segment 7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,8]" valueReference="501" description="Section Mach number, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,8]" valueReference="503" description="Section Mach number, blade 4, segment 8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,9]" valueReference="502" description="Section Mach number, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,9]" valueReference="504" description="Section Mach number, blade 4, segment 9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mach[4,10]" valueReference="503" description="Section Mach number, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach[4,10]" valueReference="505" description="Section Mach number, blade 4, segment 10" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
@@ -1968,10 +1972,10 @@
       <Unknown index="502"/>
       <Unknown index="503"/>
       <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
@@ -2440,6 +2444,8 @@
       <Unknown index="502"/>
       <Unknown index="503"/>
       <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -192,11 +192,11 @@ fn calculated_parameters_report_the_blade() {
     let f = Fmu::new("geom");
     assert_eq!(f.setup(None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
+    assert_eq!(f.set("radius", 8.18), fmi2OK);
     assert_eq!(
         set_string(&f, "blade_file", "blades/uh60a_like.csv"),
         fmi2OK
     );
-    assert_eq!(f.set("radius", 8.18), fmi2OK);
     assert_eq!(f.set("Omega", 27.0), fmi2OK);
     assert_eq!(f.exit(), fmi2OK, "{:?}", f.messages());
     // (r/R, chord, twist) of the file's stations.
@@ -242,7 +242,8 @@ fn calculated_parameters_report_the_blade() {
 
 /// Every bad blade file of the contract gives fmi2Error at fmi2SetString with a message naming
 /// the file, the line and the column, and the instance keeps its blade_file and every value (an
-/// offset too steep for the final radius fails at fmi2ExitInitializationMode instead).
+/// offset too steep only at the radius set so far warns there, naming its line and column, and
+/// fails at fmi2ExitInitializationMode).
 #[test]
 fn bad_blade_files_fail_at_set_string_and_change_nothing() {
     let dir = TempDir::new();
@@ -357,6 +358,23 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
             "line 5, column 'sweep_offset'",
         ),
         (
+            // 6 m over 0.1 R: steeper than 45° at every radius up to the largest, 50 m.
+            "absurd offset",
+            format!(
+                "{head}{}{}{}",
+                ok("0.2"),
+                ok("0.9"),
+                row(
+                    "1.0",
+                    "0.066",
+                    "naca0012.csv",
+                    "naca0012_rotor_stall.json",
+                    "6.0"
+                )
+            ),
+            "line 5, column 'sweep_offset'",
+        ),
+        (
             "number",
             format!(
                 "{head}{}{}",
@@ -393,11 +411,18 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
             f.messages()
         );
         let before = f.all_reals();
-        // The offset's slope needs the final radius: that check comes at initialisation.
+        // An offset too steep at the radius set now but not at every radius gets a warning
+        // naming its line and column where it is set, and the error at initialisation (the
+        // radius may still be raised); one too steep at every radius fails at once.
         let at_init = what == "offset";
         let st = set_string(&f, "blade_file", &name);
         if at_init {
-            assert_eq!(st, fmi2OK, "{what}");
+            assert_eq!(st, fmi2Warning, "{what}");
+            let w = f.messages().last().cloned().unwrap_or_default();
+            assert!(
+                w.0 == fmi2Warning && w.1.contains(&name) && w.1.contains(needle),
+                "{what}: {w:?}"
+            );
             assert_eq!(f.exit(), fmi2Error, "{what}");
         } else {
             assert_eq!(st, fmi2Error, "{what}");

@@ -2,7 +2,7 @@
 //! section's sweep is the geometric sweep plus the flow's yaw angle; with the stall layer's sweep
 //! hook on, the static stall angle of a swept segment is raised as airloads-2d.md §6 prescribes;
 //! a quarter chord x aft of the pitch axis moves m_pitch by −x f_normal and the hub moments by
-//! the lift's offset moment arm.
+//! the lift's offset moment arm; one d below it (droop) moves m_pitch by −d f_inplane.
 
 use rotor_airloads::airfoil::AirfoilTable;
 use rotor_airloads::rotor::inflow::{InflowModel, PetersHe};
@@ -167,6 +167,55 @@ fn an_aft_quarter_chord_moves_m_pitch_by_minus_x_times_the_lift() {
     assert!((offset.totals.hub_roll - straight.totals.hub_roll - dmx).abs() < tol);
     assert!((offset.totals.hub_pitch - straight.totals.hub_pitch - dmy).abs() < tol);
     assert!(dmx.abs() > 1e-3, "the check needs an offset moment: {dmx}");
+}
+
+/// A quarter chord d = 0.01 m below the pitch axis along the whole blade (droop, no sweep):
+/// the flow and the forces are those of the straight blade bit for bit (the velocities the droop
+/// adds are second order, docs/blades.md "Droop"), the pitching moment about the pitch axis gains
+/// the in-plane force's arm, m_pitch − d f_inplane (a drag-wise force below the axis pitches the
+/// nose down), and the hub moments and torque are unchanged: the pitching moment goes to the
+/// pitch links, not through the flap hinge or the shaft's lift moments.
+#[test]
+fn a_drooped_quarter_chord_moves_m_pitch_by_minus_d_times_the_inplane_force() {
+    let d = 0.01;
+    let drooped = |d: f64| {
+        let mut text =
+            String::from("r_R,chord,twist_deg,airfoil,stall_params,sweep_offset,droop_offset\n");
+        for r in [0.2, 1.0] {
+            let tw = -8.0 * (r - 0.75);
+            text += &format!("{r},0.06604,{tw},naca0012.csv,s.json,0,{d}\n");
+        }
+        BladeDefinition::parse("test.csv", &text).unwrap()
+    };
+    let inp = RotorInputs::nasa_langley_test(rotor_airloads::rotor::NasaLangleyTest::Mu023);
+    let straight = outputs(&rotor(Some(drooped(0.0)), 0.0), &inp);
+    let offset = outputs(&rotor(Some(drooped(d)), 0.0), &inp);
+    let mut moved = 0.0f64;
+    for i in 0..straight.sections.len() {
+        let (a, b) = (straight.sections.get(i), offset.sections.get(i));
+        assert_eq!(a.load.f_normal.to_bits(), b.load.f_normal.to_bits());
+        assert_eq!(a.load.f_inplane.to_bits(), b.load.f_inplane.to_bits());
+        let want = a.load.m_pitch - d * a.load.f_inplane;
+        // One rounding of the subtraction, relative to the larger of the two terms.
+        let scale = a.load.m_pitch.abs().max((d * a.load.f_inplane).abs());
+        assert!((b.load.m_pitch - want).abs() <= 1e-15 * scale.max(1e-300), "{i}");
+        moved = moved.max((b.load.m_pitch - a.load.m_pitch).abs());
+    }
+    assert!(moved > 1e-4, "the check needs an in-plane force: {moved}");
+    assert_eq!(
+        straight.totals.thrust.to_bits(),
+        offset.totals.thrust.to_bits()
+    );
+    // The offset blade's hub moments sum f (r sin ψ − 0 cos ψ) dr, the straight one's
+    // f r sin ψ dr: the same terms in another association, so round-off of the sum's size.
+    let tol = 1e-12 * straight.totals.thrust * 0.86;
+    for (a, b) in [
+        (straight.totals.torque, offset.totals.torque),
+        (straight.hub_roll, offset.hub_roll),
+        (straight.hub_pitch, offset.hub_pitch),
+    ] {
+        assert!((a - b).abs() < tol, "{a} vs {b}");
+    }
 }
 
 /// Per-station stall sets: a straight blade whose inboard stations name set A (sweep hook

@@ -590,8 +590,43 @@ impl Instance {
                 self.model.params.set_string(id, s.clone());
             }
         }
+        let blade_set = slots
+            .iter()
+            .any(|s| matches!(s, Slot::StrParam(StrParamId::BladeFile)));
         self.after_set(slots);
+        if blade_set {
+            return self.warn_steep_blade(F);
+        }
         fmi2OK
+    }
+
+    /// A blade file whose offsets are too steep at the radius set now (not at every radius:
+    /// that is an error of `load_blade`) gets a warning naming its line and column where it is
+    /// set; the error comes at initialisation unless `radius` is raised first.
+    fn warn_steep_blade(&mut self, func: &str) -> fmi2Status {
+        let (file, radius) = (&self.model.params.blade_file, self.model.params.radius);
+        if file.is_empty() {
+            return fmi2OK;
+        }
+        let Ok(lb) = load_blade(self.resources.as_deref(), file, None) else {
+            return fmi2OK;
+        };
+        match lb.blade.least_radius() {
+            Some((least, i, col, d)) if least > radius => {
+                self.logger.log(
+                    fmi2Warning,
+                    "logStatusWarning",
+                    &format!(
+                        "{func}: blade_file '{file}': line {}, column '{col}': the offset changes by {d} m over r/R {} to {}, steeper than 45° at radius {radius} m; set radius ≥ {least:.4} m before initialisation, where it is an error",
+                        lb.blade.lines.get(i).copied().unwrap_or(0),
+                        lb.blade.stations[i - 1].r_r,
+                        lb.blade.stations[i].r_r,
+                    ),
+                );
+                fmi2Warning
+            }
+            _ => fmi2OK,
+        }
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {

@@ -7,6 +7,7 @@ mod ids;
 use super::attributes::Config;
 use crate::airfoil::AirfoilTable;
 use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
+use crate::rotor::blade::MAX_OFFSET_SLOPE;
 use crate::rotor::{
     BladeDefinition, BladeStation, ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs,
     RotorParams, RotorState, SegmentSpacing, Segments, Workspace,
@@ -45,6 +46,8 @@ pub struct FmuParams {
     pub hinged_flap: bool,
     pub flap_inertia: f64,
     pub flap_spring: f64,
+    pub hinge_offset: f64,
+    pub precone: f64,
     pub radial_coupling: i32,
     pub segment_spacing: i32,
     pub airfoil_file: String,
@@ -93,6 +96,8 @@ impl FmuParams {
             // (ρ a c R⁴ = 0.2542 kg m²); a literal, so that every build writes the same XML.
             flap_inertia: 0.0318,
             flap_spring: 0.0,
+            hinge_offset: p.geometry.hinge_offset,
+            precone: p.geometry.precone,
             radial_coupling: 2,
             segment_spacing: 0,
             airfoil_file: DEFAULT_AIRFOIL.to_string(),
@@ -113,6 +118,8 @@ impl FmuParams {
             RealParamId::InflowM11 => self.inflow_m11,
             RealParamId::FlapInertia => self.flap_inertia,
             RealParamId::FlapSpring => self.flap_spring,
+            RealParamId::HingeOffset => self.hinge_offset,
+            RealParamId::Precone => self.precone,
         }
     }
 
@@ -128,6 +135,8 @@ impl FmuParams {
             RealParamId::InflowM11 => self.inflow_m11 = v,
             RealParamId::FlapInertia => self.flap_inertia = v,
             RealParamId::FlapSpring => self.flap_spring = v,
+            RealParamId::HingeOffset => self.hinge_offset = v,
+            RealParamId::Precone => self.precone = v,
         }
     }
 
@@ -208,6 +217,8 @@ impl FmuParams {
                 root_cutout: self.root_cutout,
                 twist: self.twist,
                 spacing: SegmentSpacing::from_index(self.segment_spacing).unwrap_or_default(),
+                hinge_offset: self.hinge_offset,
+                precone: self.precone,
             },
             rho: self.rho,
             speed_of_sound: self.speed_of_sound,
@@ -306,6 +317,19 @@ pub fn load_blade(
     let text = std::fs::read_to_string(&path)
         .map_err(|e| format!("blade file {}: {e}", path.display()))?;
     let blade = BladeDefinition::parse(file, &text)?;
+    // An offset too steep at every radius the FMU accepts is an error where the file is read;
+    // one too steep only at the radius set now waits for the final radius (initialisation).
+    let (_, radius_max) = RealParamId::Radius.bounds();
+    if let Some((least, i, col, d)) = blade.least_radius() {
+        if least > radius_max {
+            return Err(format!(
+                "{file}: line {}, column '{col}': the offset changes by {d} m over r/R {} to {}: steeper than {MAX_OFFSET_SLOPE} (45°) at any radius up to {radius_max} m (it needs R ≥ {least:.4} m)",
+                blade.lines.get(i).copied().unwrap_or(0),
+                blade.stations[i - 1].r_r,
+                blade.stations[i].r_r
+            ));
+        }
+    }
     // The first station that names table k (its line and column, for the message).
     let named_at = |col: &str, k: usize, pick: fn(&BladeStation) -> usize| {
         let i = blade

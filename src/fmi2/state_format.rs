@@ -29,8 +29,9 @@ pub struct Snapshot {
 
 /// Magic, version and layout of serialised FMU states.
 pub const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
-/// Version 4: the parameters gained `segment_spacing` and `blade_file`.
-pub const STATE_VERSION: u32 = 4;
+/// Version 5: the parameters gained `hinge_offset` and `precone` (version 4: `segment_spacing`
+/// and `blade_file`).
+pub const STATE_VERSION: u32 = 5;
 /// Bytes before the payload: magic, version, blades, segments, payload length.
 pub const STATE_HEAD: usize = 8 + 4 + 4 + 4 + 8;
 
@@ -188,10 +189,13 @@ pub fn check_physical(s: &Snapshot) -> Result<(), String> {
         hi: 2.0 * PI,
     };
     // Flap: a blade flapped past ±90° is not a rotor. The flap rate of a free oscillation of
-    // amplitude π/2 at the flap frequency ω_β = √(Ω² + K_β/I_b) is π/2 ω_β; ten times that at the
-    // largest Ω covers the aerodynamic forcing.
+    // amplitude π/2 at the flap frequency ω_β = √(Ω² (1 + (3/2) e/(1 − e)) + K_β/I_b) is
+    // π/2 ω_β; ten times that at the largest Ω covers the aerodynamic forcing.
     let flap = Bound::sym("a flap angle", PI / 2.0);
-    let omega_flap = (omega_max * omega_max + p.flap_spring / p.flap_inertia).sqrt();
+    let e = p.hinge_offset.clamp(0.0, 0.9);
+    let omega_flap =
+        (omega_max * omega_max * (1.0 + 1.5 * e / (1.0 - e)) + p.flap_spring / p.flap_inertia)
+            .sqrt();
     let flap_rate = Bound::sym("a flap rate", 10.0 * PI / 2.0 * omega_flap);
     if let Some((&psi, rest)) = t.x.split_first() {
         azimuth.check(psi, None)?;

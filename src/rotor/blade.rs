@@ -213,4 +213,27 @@ impl BladeDefinition {
         b.lines = rows.iter().map(|(n, _)| *n).collect();
         Ok(b)
     }
+
+    /// The steepest offset of the blade, as the least rotor radius (m) at which its slope
+    /// |Δx| / (R Δ(r/R)) stays within [`MAX_OFFSET_SLOPE`] (the offsets are in metres, the
+    /// stations in r/R): `Some((radius, i, column, Δx))` for the interval from station i − 1 to
+    /// station i, None for a blade without offsets. The message of a blade that is too steep at
+    /// radius R names `lines[i]` and the column.
+    pub fn least_radius(&self) -> Option<(f64, usize, &'static str, f64)> {
+        let st = &self.stations;
+        let mut worst: Option<(f64, usize, &'static str, f64)> = None;
+        for i in 1..st.len() {
+            let span = st[i].r_r - st[i - 1].r_r;
+            for (col, d) in [
+                ("sweep_offset", st[i].sweep_offset - st[i - 1].sweep_offset),
+                ("droop_offset", st[i].droop_offset - st[i - 1].droop_offset),
+            ] {
+                let radius = d.abs() / span / MAX_OFFSET_SLOPE;
+                if d != 0.0 && worst.is_none_or(|w| radius > w.0) {
+                    worst = Some((radius, i, col, d));
+                }
+            }
+        }
+        worst
+    }
 }

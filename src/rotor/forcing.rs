@@ -7,6 +7,7 @@ use super::inflow::{self, mass_flow, InflowModel};
 use super::kinematics::RotorInputs;
 use super::loads::RotorTotals;
 use super::model::Rotor;
+use super::params::FlapParams;
 use super::workspace::InflowScratch;
 use std::f64::consts::PI;
 
@@ -182,14 +183,52 @@ impl Rotor {
         }
     }
 
-    /// The aerodynamic flap moment of blade q, ∫ r L dr (rotor-inflow.md §2.2), from the
-    /// sections' disk-normal loads per span (index q·K + k).
+    /// The aerodynamic flap moment of blade q about its hinge, ∫ (r − e R) L dr
+    /// (rotor-inflow.md §2.2; Johnson, *Helicopter Theory*, flap motion with hinge offset; docs/blades.md "Hub geometry"), from
+    /// the sections' disk-normal loads per span (index q·K + k).
     #[inline(always)]
     pub(super) fn blade_flap_moment(&self, f_normal: &[f64], q: usize) -> f64 {
         let nk = self.params.geometry.n_segments;
         (0..nk)
-            .map(|k| f_normal[q * nk + k] * self.segments.r[k] * self.segments.dr[k])
+            .map(|k| f_normal[q * nk + k] * self.flap_arm[k] * self.segments.dr[k])
             .sum()
+    }
+
+    /// The hinged blade's flap acceleration β̈ from its aerodynamic hinge moment `m` (N m), flap
+    /// angle `beta` (from the disk plane) and the rotor speed: the rigid blade about an offset
+    /// hinge with a spring relaxed at the precone (docs/blades.md, "Hub geometry"),
+    /// I_β β̈ + I_β Ω² (1 + e S_β/I_β) β + K_β (β − β_p) = M.
+    #[inline(always)]
+    pub(super) fn flap_acceleration(&self, f: &FlapParams, m: f64, beta: f64, omega: f64) -> f64 {
+        let stiffness = f.inertia * omega * omega * self.flap_stiffening() + f.spring;
+        let precone = self.params.geometry.precone;
+        let m = if precone != 0.0 {
+            m + f.spring * precone
+        } else {
+            m
+        };
+        (m - stiffness * beta) / f.inertia
+    }
+
+    /// The vertical force F = ∫ L dr − S_β β̈ (N, up) that the offset hinge of blade q passes to
+    /// the hub: the blade's lift less the inertia of its flap acceleration, the mass uniform
+    /// outboard of the hinge (docs/blades.md, "Hub geometry"). The centrifugal force runs
+    /// through the hinge, in the hub's plane, and has no moment about the shaft's centre.
+    pub(super) fn hinge_shear(
+        &self,
+        f: &FlapParams,
+        f_normal: &[f64],
+        q: usize,
+        beta: f64,
+        omega: f64,
+    ) -> f64 {
+        let nk = self.params.geometry.n_segments;
+        let lift: f64 = (0..nk)
+            .map(|k| f_normal[q * nk + k] * self.segments.dr[k])
+            .sum();
+        let m = self.blade_flap_moment(f_normal, q);
+        let beta_ddot = self.flap_acceleration(f, m, beta, omega);
+        lift - self.flap_first_moment(f.inertia) * beta_ddot
     }
 
     /// The inflow part of the right-hand side, from the evaluated sections and totals.
@@ -209,14 +248,14 @@ impl Rotor {
         let l = self.layout;
         dx[l.azimuth] = inp.omega;
         if let Some(f) = &self.params.flap {
-            // §2.2: I_b β̈ = ∫ r L dr − (I_b Ω² + K_β) β, L the blade's disk-normal load.
+            // §2.2: I_b β̈ = ∫ (r − e R) L dr − (I_b Ω² (1 + e S_β/I_b) + K_β) β + K_β β_p,
+            // L the blade's disk-normal load.
             let g = &self.params.geometry;
             for q in 0..g.n_blades {
                 let m = self.blade_flap_moment(f_normal, q);
                 let (b, bd) = (x[l.flap + 2 * q], x[l.flap + 2 * q + 1]);
                 dx[l.flap + 2 * q] = bd;
-                dx[l.flap + 2 * q + 1] =
-                    (m - (f.inertia * inp.omega * inp.omega + f.spring) * b) / f.inertia;
+                dx[l.flap + 2 * q + 1] = self.flap_acceleration(f, m, b, inp.omega);
             }
         }
         let p = &self.params;

@@ -24,6 +24,15 @@ pub struct GeometryParams {
     /// How the segments divide the blade (default: equal widths).
     #[serde(default)]
     pub spacing: SegmentSpacing,
+    /// Flap hinge offset e = e_h/R (–) of hinged blades: the blade outboard of the hinge flaps
+    /// about it (docs/blades.md, "Hub geometry"); 0 = the hinge on the shaft. Must lie inboard of
+    /// the aerodynamic blade (e < root cutout).
+    #[serde(default)]
+    pub hinge_offset: f64,
+    /// Precone β_p (rad, up): the rigid blade's cone angle, the free angle of a hinged blade's
+    /// flap spring; 0 = blades in the disk plane.
+    #[serde(default)]
+    pub precone: f64,
 }
 
 impl GeometryParams {
@@ -37,6 +46,8 @@ impl GeometryParams {
             root_cutout: 0.2,
             twist: (-8.0f64).to_radians(),
             spacing: SegmentSpacing::Uniform,
+            hinge_offset: 0.0,
+            precone: 0.0,
         }
     }
 

@@ -179,8 +179,9 @@ impl Rotor {
         }
         if let Some(f) = &self.params.flap {
             // Flap: start at the coning angle of the azimuth-averaged flap moment,
-            // β_0 = M̄/(I_b Ω² + K_β), no rate; the 1/rev flapping settles in a few
-            // revolutions (aerodynamic damping γ/8 per radian).
+            // β_0 = (M̄ + K_β β_p)/(I_b Ω² (1 + e S_β/I_b) + K_β) (β̈ = 0 in
+            // `flap_acceleration`), no rate; the 1/rev flapping settles in a few revolutions
+            // (aerodynamic damping γ/8 per radian).
             let mut m = 0.0;
             const N_PSI: usize = 24;
             let mut xx = x.clone();
@@ -189,7 +190,16 @@ impl Rotor {
                 self.quasi_static(inp, &xx, ws);
                 m += self.blade_flap_moment(&ws.lanes.record.f_normal, 0) / N_PSI as f64;
             }
-            let beta0 = m / (f.inertia * inp.omega * inp.omega + f.spring);
+            // β_0 solves flap_acceleration(M̄, β_0) = 0: M̄' − k β_0 = 0 (the same bits as
+            // M̄/k where the hub has no precone).
+            let k = f.inertia * inp.omega * inp.omega * self.flap_stiffening() + f.spring;
+            let precone = self.params.geometry.precone;
+            let m = if precone != 0.0 {
+                m + f.spring * precone
+            } else {
+                m
+            };
+            let beta0 = m / k;
             for q in 0..self.params.geometry.n_blades {
                 x[self.layout.flap + 2 * q] = beta0;
             }

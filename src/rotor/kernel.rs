@@ -142,10 +142,12 @@ impl Rotor {
             let trig = lanes.blade_trig[q];
             let mut w = [0.0; 64];
             self.blade_weights(si, &trig, &mut w);
+            // A rigid blade stands at its precone (0 on a flat hub), a hinged one at its flap
+            // state (β measured from the disk plane, precone included).
             let (beta, beta_dot) = if self.layout.n_flap > 0 {
                 (x[self.layout.flap + 2 * q], x[self.layout.flap + 2 * q + 1])
             } else {
-                (0.0, 0.0)
+                (g.precone, 0.0)
             };
             let (c, s) = trig[1];
             let frame = BladeFrame {
@@ -289,7 +291,8 @@ impl Rotor {
     }
 
     /// Blade-element kinematics of the run (rotor-inflow.md §2): [`kinematics::element_flow`] at
-    /// every lane (U_P + r β̇ + V_x β cos ψ with flap, + the structural velocities), then φ (the
+    /// every lane (U_P + (r − e R) β̇ + V_x β cos ψ with flap or precone, + the structural
+    /// velocities), then φ (the
     /// lane form of atan2) and α.
     #[inline(always)]
     fn kinematics_lanes<const ELASTIC: bool, const SWEPT: bool>(
@@ -305,6 +308,8 @@ impl Rotor {
         let (vx, vz) = (inp.v_inplane(), inp.v_through());
         let inv_a_inf = 1.0 / self.params.speed_of_sound;
         let r = &self.segments.r[run.clone()];
+        // U_P of the flapping blade: (r − e R) β̇ about the offset hinge.
+        let arm = &self.flap_arm[run.clone()];
         let twist = &self.segments.twist[run.clone()];
         let at = f.q * nk + run.start..f.q * nk + run.end;
         // Rigid blades read zeros (the motion a rigid blade adds is +0.0, as before).
@@ -320,7 +325,7 @@ impl Rotor {
             (&zeros[..m], &zeros[..m], &zeros[..m], &zeros[..m])
         };
         for j in 0..m {
-            let mut dup = r[j] * f.beta_dot + f.flap_up;
+            let mut dup = arm[j] * f.beta_dot + f.flap_up;
             if ELASTIC {
                 dup += e_vn[j];
             }

@@ -53,7 +53,7 @@ pub use geometry::{GeometryParams, Segments};
 pub use kernel::kernel_instruction_set;
 pub use kinematics::{Motion, NasaLangleyTest, RotorInputs, SectionKinematics};
 pub use loads::{RotorTotals, SectionLoad};
-pub use model::Rotor;
+pub use model::{Rotor, MAX_PRECONE};
 pub use params::{ElasticInputs, FlapParams, RadialCoupling, RotorParams, StateLayout};
 pub use state::{
     all_finite, History, RotorOutputs, RotorState, SectionOutputs, SectionResult, StepError,

@@ -7,6 +7,9 @@ use super::kinematics::RotorInputs;
 use super::params::{RotorParams, StateLayout};
 use crate::airfoil::{AirfoilTable, GridTable};
 
+/// The largest |precone| a rotor accepts (rad): 20°, four times the precone of any rotor built.
+pub const MAX_PRECONE: f64 = 20.0 * std::f64::consts::PI / 180.0;
+
 /// The rotor model: parameters, precomputed segments and the airfoil tables.
 #[derive(Debug, Clone)]
 pub struct Rotor {
@@ -30,6 +33,8 @@ pub struct Rotor {
     /// segment (cos Λ, sin Λ) of the geometric sweep.
     pub(super) swept: bool,
     pub(super) sweep_cs: Vec<(f64, f64)>,
+    /// Per segment, the flap moment arm r_j − e R about the hinge (m; r_j itself for e = 0).
+    pub(super) flap_arm: Vec<f64>,
     pub layout: StateLayout,
     /// Peters–He: φ_i(r̄_k) per segment k and state i (row-major K × n), and each state's
     /// harmonic m and whether it is a sine state.
@@ -139,10 +144,29 @@ impl Rotor {
             .iter()
             .map(|&k| params.stall_sets[k as usize].pulse_omega)
             .collect();
+        let g = &params.geometry;
+        let root = segments.r[0] - 0.5 * segments.dr[0];
+        let hinge = g.hinge_offset * g.radius;
+        // e = 0 (the hinge on the shaft) is the blade of every root cutout, 0 included.
+        if !(g.hinge_offset == 0.0 || (g.hinge_offset > 0.0 && hinge < root)) {
+            return Err(format!(
+                "hinge_offset {} (a hinge {hinge} m from the shaft) must be ≥ 0 and inboard of the aerodynamic blade's root at {root} m (r/R {}): the hinge cannot lie on the lifting blade",
+                g.hinge_offset,
+                root / g.radius
+            ));
+        }
+        if !(g.precone.abs() <= MAX_PRECONE) {
+            return Err(format!(
+                "precone {} rad must lie within ±{MAX_PRECONE:.4} rad (20°): beyond, the small-angle kinematics of the coned blade do not hold",
+                g.precone
+            ));
+        }
+        let flap_arm = segments.r.iter().map(|r| r - hinge).collect();
         let swept = segments
             .sweep
             .iter()
             .chain(&segments.sweep_offset)
+            .chain(&segments.droop_offset)
             .any(|&x| x != 0.0);
         let sweep_cs = segments.sweep.iter().map(|l| (l.cos(), l.sin())).collect();
         Ok(Rotor {
@@ -150,6 +174,7 @@ impl Rotor {
             pulse_omega,
             swept,
             sweep_cs,
+            flap_arm,
             grids: tables.iter().map(GridTable::new).collect(),
             airfoil: first,
             airfoils: tables,
@@ -167,5 +192,26 @@ impl Rotor {
 
     pub(super) fn tip_speed(&self, inp: &RotorInputs) -> f64 {
         inp.omega * self.params.geometry.radius
+    }
+
+    /// The hinged blade's centrifugal stiffening factor 1 + e S_β/I_β = 1 + (3/2) e/(1 − e)
+    /// (docs/blades.md, "Hub geometry"): the blade's mass taken uniform outboard of the hinge,
+    /// S_β = ∫ m (r − e) dr = m (R − e)²/2 and I_β = m (R − e)³/3 about the hinge; exactly 1
+    /// for e = 0.
+    #[inline]
+    pub(super) fn flap_stiffening(&self) -> f64 {
+        let e = self.params.geometry.hinge_offset;
+        if e == 0.0 {
+            1.0
+        } else {
+            1.0 + 1.5 * e / (1.0 - e)
+        }
+    }
+
+    /// The first moment of the hinged blade's mass about the hinge S_β = 3 I_β / (2 (R − e R))
+    /// (kg m; the uniform blade of [`Self::flap_stiffening`]).
+    pub(super) fn flap_first_moment(&self, inertia: f64) -> f64 {
+        let g = &self.params.geometry;
+        1.5 * inertia / (g.radius * (1.0 - g.hinge_offset))
     }
 }

@@ -493,23 +493,33 @@ impl Rotor {
         std::mem::swap(&mut out.sections, &mut ws.sections);
         ws.results_stale = true;
         out.flap.clear();
-        // Hub moments: rigid blades pass the lift moments to the hub; hinged blades only the
-        // hinge-spring moments K_β β_q (same signs: a blade held up on the advancing side rolls
-        // the hub like lift there).
+        // Hub moments: rigid blades pass the lift moments to the hub; hinged blades the moment
+        // their hinge transmits, per blade N_q = K_β (β_q − β_p) + e R F_q (same signs: a blade
+        // held up on the advancing side rolls the hub like lift there).
         match &self.params.flap {
             None => {
                 out.hub_roll = totals.hub_roll;
                 out.hub_pitch = totals.hub_pitch;
+                // The rigid blade's out-of-plane angle is its precone.
+                if g.precone != 0.0 {
+                    out.flap.resize(g.n_blades, g.precone);
+                }
             }
             Some(f) => {
                 let (mut roll, mut pitch) = (0.0, 0.0);
+                let hinge = g.hinge_offset * g.radius;
+                let f_normal = &ws.lanes.record.f_normal;
                 for q in 0..g.n_blades {
                     let beta = state.x[l.flap + 2 * q];
                     out.flap.push(beta);
                     let psi = state.x[l.azimuth] + 2.0 * PI * q as f64 / g.n_blades as f64;
                     let (sn, cs) = psi.sin_cos();
-                    roll += f.spring * beta * sn;
-                    pitch -= f.spring * beta * cs;
+                    let mut moment = f.spring * (beta - g.precone);
+                    if hinge != 0.0 {
+                        moment += hinge * self.hinge_shear(f, f_normal, q, beta, inp.omega);
+                    }
+                    roll += moment * sn;
+                    pitch -= moment * cs;
                 }
                 out.hub_roll = roll;
                 out.hub_pitch = pitch;

@@ -1,7 +1,7 @@
 //! Swept sections in the kernel (independence principle, airloads-2d.md §6,
 //! `src/section/sweep.rs`; docs/blades.md): the flow rotated into the normal plane of a swept
 //! segment before φ and α, and the section forces rotated back after the loads. Only a blade with
-//! a swept or offset segment runs these passes.
+//! a swept, offset or drooped segment runs these passes.
 
 use super::fast_math;
 use super::lanes::Lanes;
@@ -35,21 +35,23 @@ impl Rotor {
 
     /// A swept section's in-plane force lies in its normal plane: its tangential component
     /// f cos Λ opposes the blade's motion and f sin Λ points inboard; the pitching moment is
-    /// taken about the pitch axis, the lift acting x aft of it (m_pitch − x f_normal). The chord
-    /// is the streamwise one and the loads are per unit radius, so the normal-plane chord
-    /// c cos Λ and the swept length dr/cos Λ cancel.
+    /// taken about the pitch axis, the forces acting at the quarter chord x aft of it and d
+    /// below it: m_pitch − x f_normal − d f_inplane (docs/blades.md, "Offsets"). The chord is
+    /// the streamwise one and the loads are per unit radius, so the normal-plane chord c cos Λ
+    /// and the swept length dr/cos Λ cancel.
     #[inline(always)]
     // The lanes' columns and the segments' columns indexed in lockstep.
     #[allow(clippy::needless_range_loop)]
     pub(super) fn swept_load_lanes(&self, j0: usize, m: usize, l: &mut Lanes) {
         let cs = &self.sweep_cs[j0..j0 + m];
         let x = &self.segments.sweep_offset[j0..j0 + m];
+        let d = &self.segments.droop_offset[j0..j0 + m];
         for j in 0..m {
             let (c, s) = cs[j];
             let f = l.f_inplane[j];
             l.f_inplane[j] = f * c;
             l.f_radial[j] = -f * s;
-            l.m_pitch[j] -= x[j] * l.f_normal[j];
+            l.m_pitch[j] -= x[j] * l.f_normal[j] + d[j] * l.f_inplane[j];
         }
     }
 }

@@ -99,7 +99,9 @@ id_enum!(RealParamId {
     MaxAzimuthStep,
     InflowM11,
     FlapInertia,
-    FlapSpring
+    FlapSpring,
+    HingeOffset,
+    Precone
 });
 
 impl RealParamId {
@@ -115,13 +117,15 @@ impl RealParamId {
             RealParamId::InflowM11 => "inflow_m11",
             RealParamId::FlapInertia => "flap_inertia",
             RealParamId::FlapSpring => "flap_spring",
+            RealParamId::HingeOffset => "hinge_offset",
+            RealParamId::Precone => "precone",
         }
     }
     pub fn unit(self) -> &'static str {
         match self {
             RealParamId::Radius | RealParamId::Chord => "m",
-            RealParamId::RootCutout | RealParamId::InflowM11 => "",
-            RealParamId::Twist | RealParamId::MaxAzimuthStep => "rad",
+            RealParamId::RootCutout | RealParamId::InflowM11 | RealParamId::HingeOffset => "",
+            RealParamId::Twist | RealParamId::MaxAzimuthStep | RealParamId::Precone => "rad",
             RealParamId::Rho => "kg/m3",
             RealParamId::SpeedOfSound => "m/s",
             RealParamId::FlapInertia => "kg.m2",
@@ -140,6 +144,12 @@ impl RealParamId {
             RealParamId::InflowM11 => (0.1, 2.0),
             RealParamId::FlapInertia => (1e-6, 1e5),
             RealParamId::FlapSpring => (0.0, 1e8),
+            // Below the root cutout's bound (the hinge must lie inboard of the lifting blade:
+            // checked against the root cutout at initialisation).
+            RealParamId::HingeOffset => (0.0, 0.9),
+            // ±20° (rotor::MAX_PRECONE), four times the precone of any rotor built; a literal,
+            // so that every build writes the same XML.
+            RealParamId::Precone => (-0.3490658503988659, 0.3490658503988659),
         }
     }
     pub fn variability(self) -> Variability {
@@ -161,7 +171,9 @@ impl RealParamId {
             RealParamId::MaxAzimuthStep => "Largest internal integration step in azimuth (Omega dt)",
             RealParamId::InflowM11 => "Apparent mass of the mean-inflow equation (Pitt-Peters 128/(75 pi); 8/(3 pi) for Peters-He)",
             RealParamId::FlapInertia => "Blade flap inertia about the hinge I_b (hinged_flap; the default gives Lock number 8 on the default rotor)",
-            RealParamId::FlapSpring => "Flap hinge spring K_beta (hinged_flap; 0 = articulated)",
+            RealParamId::FlapSpring => "Flap hinge spring K_beta about the precone (hinged_flap; 0 = articulated)",
+            RealParamId::HingeOffset => "Flap hinge offset e as a fraction of R (hinged_flap; inboard of the root cutout): the blade flaps about the hinge, which passes a hub moment; 0 = hinge on the shaft",
+            RealParamId::Precone => "Precone, up: the rigid blades' cone angle, the angle at which a hinged blade's flap spring is relaxed",
         }
     }
 }
@@ -249,7 +261,7 @@ impl BoolParamId {
             BoolParamId::Hysteresis => "Static hysteresis shift of the reattachment angle",
             BoolParamId::SweepHooks => "Sweep (yawed-flow) stall-delay hooks",
             BoolParamId::InflowBladePassage => "Peters-He: force the harmonics m >= n_blades with the raw blade sum (off: they alias each blade's own bound-vortex field onto a blade-locked inflow)",
-            BoolParamId::HingedFlap => "Rigid flapping blades, hinge at the centre (flap_inertia, flap_spring); false = rigid blades",
+            BoolParamId::HingedFlap => "Rigid flapping blades about a hinge at hinge_offset (flap_inertia, flap_spring, precone); false = rigid blades",
         }
     }
 }
@@ -366,7 +378,7 @@ impl OutScalar {
             OutScalar::Torque => "Rotor (aerodynamic) torque",
             OutScalar::Power => "Rotor power Omega * torque",
             OutScalar::InflowMean => "Mean induced inflow ratio lambda_m, positive down",
-            OutScalar::HubRoll => "Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: spring moments), positive for more lift on the advancing side",
+            OutScalar::HubRoll => "Hub roll moment transmitted to the hub (rigid blades: lift moment; hinged: the hinges' spring moments and offset-hinge shear times the offset), positive for more lift on the advancing side",
             OutScalar::HubPitch => "Hub pitch moment, positive nose-up",
             OutScalar::Azimuth => "Azimuth of blade 1 in [0, 2 pi), 0 = downstream (tail); blade q leads by 2 pi (q-1)/Q",
         }
@@ -493,7 +505,7 @@ impl BladeQty {
     }
     pub fn description(self) -> &'static str {
         match self {
-            BladeQty::FlapAngle => "Flap angle beta, positive up (hinged_flap; 0 for rigid blades)",
+            BladeQty::FlapAngle => "Flap angle beta from the disk plane, positive up (hinged_flap; rigid blades: the precone)",
         }
     }
     pub fn get(self, o: &RotorOutputs, q: usize) -> f64 {
