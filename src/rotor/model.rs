@@ -145,14 +145,20 @@ impl Rotor {
             .map(|&k| params.stall_sets[k as usize].pulse_omega)
             .collect();
         let g = &params.geometry;
-        let root = segments.r[0] - 0.5 * segments.dr[0];
+        // The aerodynamic blade's root as a fraction of R: the blade file's first station wins
+        // over root_cutout (as in `Segments::from_blade`).
+        let root = params
+            .blade
+            .as_ref()
+            .and_then(|b| b.stations.first())
+            .map_or(g.root_cutout, |s| s.r_r);
         let hinge = g.hinge_offset * g.radius;
         // e = 0 (the hinge on the shaft) is the blade of every root cutout, 0 included.
-        if !(g.hinge_offset == 0.0 || (g.hinge_offset > 0.0 && hinge < root)) {
+        if !(g.hinge_offset == 0.0 || (g.hinge_offset > 0.0 && g.hinge_offset < root)) {
             return Err(format!(
-                "hinge_offset {} (a hinge {hinge} m from the shaft) must be ≥ 0 and inboard of the aerodynamic blade's root at {root} m (r/R {}): the hinge cannot lie on the lifting blade",
+                "hinge_offset {} (a hinge {hinge} m from the shaft) must be ≥ 0 and inboard of the aerodynamic blade's root at r/R {root} ({} m): the hinge cannot lie on the lifting blade",
                 g.hinge_offset,
-                root / g.radius
+                root * g.radius
             ));
         }
         if !(g.precone.abs() <= MAX_PRECONE) {
