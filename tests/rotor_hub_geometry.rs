@@ -1,7 +1,7 @@
 //! Hub geometry through the Rust API: the hinged blade about an offset hinge (its rotating flap
 //! frequency in vacuum against ν_β² = 1 + (3/2) e/(1 − e) + K_β/(I_β Ω²) for a uniform blade,
-//! Johnson, *Helicopter Theory*, flap motion with hinge offset; the moment the hinge passes to the hub against the blade's
-//! moment balance about the shaft), and precone (the hinged blade's coning shifted by
+//! Johnson, *Helicopter Theory*, flap motion with hinge offset; the moment the hinge passes to
+//! the hub against the blade's moment balance about the shaft), and precone (the hinged blade's coning shifted by
 //! K_β β_p/(I_β ν_β² Ω²); the rigid preconed blade flies as a hinged blade held at β_p).
 //! Run with `--nocapture` for the measured numbers.
 

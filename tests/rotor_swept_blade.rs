@@ -198,7 +198,10 @@ fn a_drooped_quarter_chord_moves_m_pitch_by_minus_d_times_the_inplane_force() {
         let want = a.load.m_pitch - d * a.load.f_inplane;
         // One rounding of the subtraction, relative to the larger of the two terms.
         let scale = a.load.m_pitch.abs().max((d * a.load.f_inplane).abs());
-        assert!((b.load.m_pitch - want).abs() <= 1e-15 * scale.max(1e-300), "{i}");
+        assert!(
+            (b.load.m_pitch - want).abs() <= 1e-15 * scale.max(1e-300),
+            "{i}"
+        );
         moved = moved.max((b.load.m_pitch - a.load.m_pitch).abs());
     }
     assert!(moved > 1e-4, "the check needs an in-plane force: {moved}");

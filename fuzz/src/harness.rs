@@ -211,6 +211,8 @@ pub fn reals(s: &mut Snapshot) -> Vec<&mut f64> {
         &mut p.inflow_m11,
         &mut p.flap_inertia,
         &mut p.flap_spring,
+        &mut p.hinge_offset,
+        &mut p.precone,
     ]);
     v.extend([
         &mut i.collective,

@@ -6,8 +6,8 @@ mod ids;
 
 use super::attributes::Config;
 use crate::airfoil::AirfoilTable;
-use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::blade::MAX_OFFSET_SLOPE;
+use crate::rotor::inflow::{InflowModel, PetersHe, PittPeters, UniformInflow};
 use crate::rotor::{
     BladeDefinition, BladeStation, ElasticInputs, GeometryParams, Rotor, RotorInputs, RotorOutputs,
     RotorParams, RotorState, SegmentSpacing, Segments, Workspace,

@@ -193,9 +193,9 @@ pub fn check_physical(s: &Snapshot) -> Result<(), String> {
     // π/2 ω_β; ten times that at the largest Ω covers the aerodynamic forcing.
     let flap = Bound::sym("a flap angle", PI / 2.0);
     let e = p.hinge_offset.clamp(0.0, 0.9);
-    let omega_flap =
-        (omega_max * omega_max * (1.0 + 1.5 * e / (1.0 - e)) + p.flap_spring / p.flap_inertia)
-            .sqrt();
+    let omega_flap = (omega_max * omega_max * (1.0 + 1.5 * e / (1.0 - e))
+        + p.flap_spring / p.flap_inertia)
+        .sqrt();
     let flap_rate = Bound::sym("a flap rate", 10.0 * PI / 2.0 * omega_flap);
     if let Some((&psi, rest)) = t.x.split_first() {
         azimuth.check(psi, None)?;

@@ -184,8 +184,9 @@ impl Rotor {
     }
 
     /// The aerodynamic flap moment of blade q about its hinge, ∫ (r − e R) L dr
-    /// (rotor-inflow.md §2.2; Johnson, *Helicopter Theory*, flap motion with hinge offset; docs/blades.md "Hub geometry"), from
-    /// the sections' disk-normal loads per span (index q·K + k).
+    /// (rotor-inflow.md §2.2; Johnson, *Helicopter Theory*, flap motion with hinge offset;
+    /// docs/blades.md "Hub geometry"), from the sections' disk-normal loads per span (index
+    /// q·K + k).
     #[inline(always)]
     pub(super) fn blade_flap_moment(&self, f_normal: &[f64], q: usize) -> f64 {
         let nk = self.params.geometry.n_segments;
