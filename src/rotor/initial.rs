@@ -190,8 +190,8 @@ impl Rotor {
                 self.quasi_static(inp, &xx, ws);
                 m += self.blade_flap_moment(&ws.lanes.record.f_normal, 0) / N_PSI as f64;
             }
-            // β_0 solves flap_acceleration(M̄, β_0) = 0: M̄' − k β_0 = 0 (the same bits as
-            // M̄/k where the hub has no precone).
+            // β_0 makes `flap_acceleration` zero, β_0 = (M̄ + K_β β_p)/k (M̄/k to the bit
+            // where the hub has no precone).
             let k = f.inertia * inp.omega * inp.omega * self.flap_stiffening() + f.spring;
             let precone = self.params.geometry.precone;
             let m = if precone != 0.0 {

@@ -292,8 +292,7 @@ impl Rotor {
 
     /// Blade-element kinematics of the run (rotor-inflow.md §2): [`kinematics::element_flow`] at
     /// every lane (U_P + (r − e R) β̇ + V_x β cos ψ with flap or precone, + the structural
-    /// velocities), then φ (the
-    /// lane form of atan2) and α.
+    /// velocities), then φ (the lane form of atan2) and α.
     #[inline(always)]
     fn kinematics_lanes<const ELASTIC: bool, const SWEPT: bool>(
         &self,
