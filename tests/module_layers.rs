@@ -208,11 +208,11 @@ fn module_import_graph_has_no_cycles() {
     assert!(siblings["fmi2::instance"].contains("fmi2::variables"));
 }
 
-/// The FMI 3.0 shell stays split by responsibility: no source file under src/fmi3/ grows past
-/// 600 lines. (src/fmi2/instance.rs and exports.rs are over it and not yet split.)
+/// Both shells stay split by responsibility: no source file under src/fmi2/ (the core and the
+/// FMI 2.0 API) or src/fmi3/ grows past 600 lines.
 #[test]
 fn no_shell_source_file_is_over_600_lines() {
-    for shell in ["src/fmi3"] {
+    for shell in ["src/fmi2", "src/fmi3"] {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(shell);
         let mut files = Vec::new();
         rust_files(&dir, &mut files);

@@ -201,6 +201,85 @@ pub unsafe fn free_state(i: &mut Instance, func: &str, state: *mut fmi2FMUstate)
     }
 }
 
+/// fmi2GetFMUstate / fmi3GetFMUState: the instance's snapshot into the importer's
+/// out-pointer `state` ([`store_state`]).
+///
+/// # Safety
+/// `state` is NULL or the importer's writable state-handle pointer.
+pub unsafe fn get_state(i: &mut Instance, func: &str, state: *mut fmi2FMUstate) -> fmi2Status {
+    if state.is_null() {
+        return i.fail(func, "NULL FMUstate pointer");
+    }
+    let snap = i.snapshot();
+    // SAFETY: `state` is the importer's non-NULL out-pointer (the function contract).
+    unsafe { store_state(i, func, state, snap) };
+    fmi2OK
+}
+
+/// fmi2SetFMUstate / fmi3SetFMUState: restores the state behind `handle`.
+pub fn set_state(i: &mut Instance, func: &str, handle: fmi2FMUstate) -> fmi2Status {
+    match lookup_state(i, func, handle) {
+        Ok(s) => i.restore(&s),
+        Err(e) => e,
+    }
+}
+
+/// The number of serialised bytes of the state `handle` into `size` (NULL: an error).
+pub fn serialized_size(
+    i: &mut Instance,
+    func: &str,
+    handle: fmi2FMUstate,
+    size: Option<&mut usize>,
+) -> fmi2Status {
+    let s = match lookup_state(i, func, handle) {
+        Ok(s) => s,
+        Err(e) => return e,
+    };
+    match size {
+        Some(out) => {
+            *out = i.serialize_snapshot(&s).len();
+            fmi2OK
+        }
+        None => i.fail(func, "NULL size pointer"),
+    }
+}
+
+/// A state from serialised `bytes` into the importer's out-pointer `state`
+/// ([`store_state`]); bad bytes change nothing and give an error naming what is wrong.
+///
+/// # Safety
+/// `state` is NULL or the importer's writable state-handle pointer.
+pub unsafe fn deserialize_into(
+    i: &mut Instance,
+    func: &str,
+    bytes: Option<&[u8]>,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let Some(buf) = bytes else {
+        return i.fail(func, "NULL byte buffer");
+    };
+    if state.is_null() {
+        return i.fail(func, "NULL FMUstate pointer");
+    }
+    match i.deserialize_snapshot(buf) {
+        Ok(s) => {
+            // SAFETY: `state` is the importer's non-NULL out-pointer (the function contract).
+            unsafe { store_state(i, func, state, s) };
+            fmi2OK
+        }
+        Err(e) => i.fail(func, &e),
+    }
+}
+
+/// The importer's array of C strings as owned strings (None where NULL or not UTF-8).
+///
+/// # Safety
+/// Each pointer is NULL or a NUL-terminated string valid for the duration of the call.
+pub unsafe fn strings(ptrs: &[*const std::os::raw::c_char]) -> Vec<Option<String>> {
+    // SAFETY: see the function contract.
+    ptrs.iter().map(|&p| unsafe { string(p) }).collect()
+}
+
 /// The serialised bytes of the state `handle` into `buf` (its length must be the size).
 pub fn serialize_into(
     i: &mut Instance,

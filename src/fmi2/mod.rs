@@ -9,9 +9,11 @@
 //! * [`instance`]: the state machine, logging ([`logger`]), sub-stepping, values and FMU state;
 //!   [`state_format`] (the state's bytes and physical bounds), [`output_check`],
 //!   [`state_registry`], [`log_format`];
-//! * [`boundary`]: the guard and pointer checks of the FMI 3.0 exports, the FMU-state handles;
+//! * [`boundary`]: the guard and pointer checks of both APIs' exports, the FMU-state handles;
 //! * [`live_instances`]: the registry of live instances that every FMI 2.0 export looks its
-//!   component up in first (a freed or foreign component is refused, never dereferenced).
+//!   component up in first (a freed or foreign component is refused, never dereferenced);
+//! * [`description_parts`]: what the FMI 2.0 and 3.0 model descriptions share (root element,
+//!   units, log categories, default experiment, serialisation, identifier hash);
 //!
 //! FMI 2.0 only:
 //! * [`model_description`]: modelDescription.xml, GUID and documentation, generated from the table;
@@ -19,6 +21,7 @@
 
 pub mod attributes;
 pub mod boundary;
+pub mod description_parts;
 pub mod exports;
 pub mod ffi;
 pub mod instance;

@@ -1,76 +1,17 @@
 //! modelDescription.xml, the GUID and the documentation page, all generated from the variable
-//! table (fmi-conventions.md §4, §7). XML is written with serde + quick-xml.
+//! table (fmi-conventions.md §4, §7). XML is written with serde + quick-xml; the parts both
+//! versions share are in `description_parts`.
 
-use super::variables::{
-    Causality, Config, Initial, Start, VarType, Variable, VariableTable, UNITS,
-};
+use super::description_parts::{braced_hash, html_escape, ModelDescription};
+use super::variables::{Causality, Config, Initial, Start, VarType, Variable, VariableTable};
 use serde::Serialize;
-use sha2::{Digest, Sha256};
 
-/// The `modelIdentifier` and file stem of the binary.
-pub const MODEL_IDENTIFIER: &str = "RotorAirloads";
-/// Logger categories we use (declared in `<LogCategories>`).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logEvents",
-        "Information: initialisation, resource loading, configuration",
-    ),
-    (
-        "logStatusWarning",
-        "Warnings: e.g. the momentum closure hit its floor",
-    ),
-    (
-        "logStatusError",
-        "Errors: bad input, wrong calls, bad resources, divergence",
-    ),
-    ("logStatusFatal", "Fatal errors: internal failures"),
-];
-/// Default experiment: 0.5 s (about 18 revolutions of the default rotor) at a 1 ms step.
-pub const DEFAULT_STOP_TIME: f64 = 0.5;
-pub const DEFAULT_STEP: f64 = 1e-3;
+pub use super::description_parts::{
+    DEFAULT_STEP, DEFAULT_STOP_TIME, LOG_CATEGORIES, MODEL_IDENTIFIER,
+};
 /// generationDateAndTime of this version's files, unless SOURCE_DATE_EPOCH says otherwise at
 /// packaging time (the date must be fixed so that the same inputs give a byte-identical FMU).
 pub const GENERATION_DATE: &str = "2026-12-13T00:00:00Z";
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Md {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: &'static str,
-    #[serde(rename = "@guid")]
-    guid: String,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@version")]
-    version: &'static str,
-    #[serde(rename = "@license")]
-    license: &'static str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(
-        rename = "@generationDateAndTime",
-        skip_serializing_if = "Option::is_none"
-    )]
-    date: Option<String>,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    n_events: u32,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSim,
-    #[serde(rename = "UnitDefinitions")]
-    units: UnitDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperiment,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
 
 #[derive(Serialize)]
 struct CoSim {
@@ -84,70 +25,6 @@ struct CoSim {
     get_set_state: bool,
     #[serde(rename = "@canSerializeFMUstate")]
     serialize_state: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<Unit>,
-}
-
-#[derive(Serialize)]
-struct Unit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-    #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty")]
-    display: Vec<DisplayUnit>,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct DisplayUnit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: f64,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<Category>,
-}
-
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperiment {
-    #[serde(rename = "@startTime")]
-    start: f64,
-    #[serde(rename = "@stopTime")]
-    stop: f64,
-    #[serde(rename = "@stepSize")]
-    step: f64,
 }
 
 #[derive(Serialize)]
@@ -285,131 +162,63 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
 }
 
 fn render(table: &VariableTable, guid: String, date: Option<String>) -> String {
-    let c = table.config;
-    let md = Md {
-        fmi_version: "2.0",
-        model_name: MODEL_IDENTIFIER,
-        guid,
-        description: format!(
-            "Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): {} blades x {} segments{}",
-            c.n_blades,
-            c.n_segments,
-            if c.structural_inputs {
-                ", structural inputs"
-            } else {
-                ""
-            }
-        ),
-        version: env!("CARGO_PKG_VERSION"),
-        license: "MIT",
-        generation_tool: format!("rotor-airloads fmu-pack {}", env!("CARGO_PKG_VERSION")),
-        date,
-        naming: "structured",
-        n_events: 0,
-        co_simulation: CoSim {
-            model_identifier: MODEL_IDENTIFIER,
-            variable_step: true,
-            no_memory_management: true,
-            get_set_state: true,
-            serialize_state: true,
-        },
-        units: UnitDefinitions {
-            units: UNITS
+    let co_simulation = CoSim {
+        model_identifier: MODEL_IDENTIFIER,
+        variable_step: true,
+        no_memory_management: true,
+        get_set_state: true,
+        serialize_state: true,
+    };
+    let model_variables = ModelVariables {
+        vars: table.vars.iter().map(scalar_variable).collect(),
+    };
+    let model_structure = ModelStructure {
+        outputs: Unknowns {
+            unknowns: table
+                .vars
                 .iter()
-                .map(|u| Unit {
-                    name: u.name,
-                    base: BaseUnit {
-                        kg: u.kg,
-                        m: u.m,
-                        s: u.s,
-                        rad: u.rad,
-                    },
-                    display: u
-                        .display
-                        .iter()
-                        .map(|(n, f)| DisplayUnit { name: n, factor: *f })
-                        .collect(),
-                })
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Output)
+                .map(|(i, _)| Unknown { index: i + 1 })
                 .collect(),
         },
-        log_categories: LogCategories {
-            categories: LOG_CATEGORIES
+        // Outputs with initial="calculated" and all calculated parameters, sorted by index.
+        initial_unknowns: Unknowns {
+            unknowns: table
+                .vars
                 .iter()
-                .map(|(n, d)| Category {
-                    name: n,
-                    description: d,
+                .enumerate()
+                .filter(|(_, v)| {
+                    (v.causality == Causality::Output && v.initial == Initial::Calculated)
+                        || v.causality == Causality::CalculatedParameter
                 })
+                .map(|(i, _)| Unknown { index: i + 1 })
                 .collect(),
-        },
-        default_experiment: DefaultExperiment {
-            start: 0.0,
-            stop: DEFAULT_STOP_TIME,
-            step: DEFAULT_STEP,
-        },
-        model_variables: ModelVariables {
-            vars: table.vars.iter().map(scalar_variable).collect(),
-        },
-        model_structure: ModelStructure {
-            outputs: Unknowns {
-                unknowns: table
-                    .vars
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, v)| v.causality == Causality::Output)
-                    .map(|(i, _)| Unknown { index: i + 1 })
-                    .collect(),
-            },
-            // Outputs with initial="calculated" and all calculated parameters, sorted by index.
-            initial_unknowns: Unknowns {
-                unknowns: table
-                    .vars
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, v)| {
-                        (v.causality == Causality::Output && v.initial == Initial::Calculated)
-                            || v.causality == Causality::CalculatedParameter
-                    })
-                    .map(|(i, _)| Unknown { index: i + 1 })
-                    .collect(),
-            },
         },
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    md.serialize(ser)
-        .expect("modelDescription serialisation cannot fail");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    let mut md: ModelDescription<_, (), _, _> = ModelDescription::new(
+        "2.0",
+        table.config,
+        date,
+        co_simulation,
+        model_variables,
+        model_structure,
+    );
+    md.guid = Some(guid);
+    md.n_events = Some(0);
+    md.to_xml()
 }
 
 /// The GUID of a configuration: a SHA-256 of its modelDescription without GUID and date,
 /// written as a braced UUID. Any interface change changes it.
 pub fn guid(config: Config) -> String {
-    let table = VariableTable::new(config);
-    let xml = render(&table, String::new(), None);
-    let h = Sha256::digest(xml.as_bytes());
-    let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &x[0..8],
-        &x[8..12],
-        &x[12..16],
-        &x[16..20],
-        &x[20..32]
-    )
+    braced_hash(&render(&VariableTable::new(config), String::new(), None))
 }
 
 /// The modelDescription.xml of a configuration; `date` is the generationDateAndTime.
 pub fn model_description_xml(config: Config, date: &str) -> String {
     let table = VariableTable::new(config);
     render(&table, guid(config), Some(date.to_string()))
-}
-
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// documentation/index.html: the model in a paragraph and a table of the variables.

@@ -12,9 +12,10 @@ use super::ffi::*;
 use super::instance::{rename, Fmi3Instance};
 use super::model_description::instantiation_token;
 use crate::fmi2::boundary::{
-    self, free_state, lookup_state, serialize_into, slice, slice_mut, store_state, string,
+    self, deserialize_into, free_state, get_state, serialize_into, serialized_size, set_state,
+    slice, slice_mut, string, strings,
 };
-use crate::fmi2::instance::{FmiState, Instance, LogSink, Logger};
+use crate::fmi2::instance::{FmiState, Instance, LogSink, Logger, StepEnd};
 use crate::fmi2::live_instances::LiveRegistry;
 use crate::fmi2::variables::Config;
 use std::os::raw::c_char;
@@ -101,12 +102,12 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
-    _early_return_allowed: fmi3Boolean,
+    early_return_allowed: fmi3Boolean,
     _required_intermediate_variables: *const fmi3ValueReference,
-    _n_required_intermediate_variables: usize,
+    n_required_intermediate_variables: usize,
     instance_environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
-    _intermediate_update: fmi3IntermediateUpdateCallback,
+    intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the string arguments are NULL or NUL-terminated, valid during the call.
@@ -135,6 +136,11 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
                 "eventModeUsed = true, but this FMU has no event mode (hasEventMode=false)",
             );
         }
+        if n_required_intermediate_variables > 0 {
+            return refuse(&format!(
+                "{n_required_intermediate_variables} requiredIntermediateVariables, but no variable of this FMU has intermediateUpdate=\"true\""
+            ));
+        }
         let want = instantiation_token(Config::built_in());
         match token {
             Some(t) if t == want => {}
@@ -147,7 +153,11 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
         }
         let core = Instance::new(&name, log, resource_path(res));
         core.info("fmi3InstantiateCoSimulation: instance created");
-        INSTANCES3.insert(Live3(Fmi3Instance::new(core)))
+        let mut inst = Fmi3Instance::new(core);
+        inst.intermediate_update = intermediate_update;
+        inst.environment = instance_environment;
+        inst.early_return_allowed = early_return_allowed;
+        INSTANCES3.insert(Live3(inst))
     }));
     r.unwrap_or(std::ptr::null_mut())
 }
@@ -314,21 +324,22 @@ pub extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
     })
 }
 
-macro_rules! getter {
-    ($fname:ident, $ty:ty, $method:ident, $allowed:expr) => {
+/// One Get or Set: `$values` is `*mut T` with `slice_mut` (Get) or `*const T` with `slice` (Set).
+macro_rules! access {
+    ($fname:ident, $values:ty, $as_slice:ident, $method:ident, $allowed:expr) => {
         #[no_mangle]
         pub extern "C" fn $fname(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
             nvr: usize,
-            values: *mut $ty,
+            values: $values,
             n_values: usize,
         ) -> fmi3Status {
             guard(c, stringify!($fname), $allowed, |i| {
-                // SAFETY: the importer passes `nvr` references and room for `n_values` values
-                // (FMI 3.0 §2.2.6.2); the counts are checked against each other in `expand`.
-                match unsafe { (slice(vr, nvr), slice_mut(values, n_values)) } {
-                    (Some(v), Some(out)) => i.$method(v, out),
+                // SAFETY: the importer passes `nvr` references and `n_values` values (FMI 3.0
+                // §2.2.6.2); the counts are checked against each other in `expand`.
+                match unsafe { (slice(vr, nvr), $as_slice(values, n_values)) } {
+                    (Some(v), Some(x)) => i.$method(v, x),
                     _ => null_array(i, stringify!($fname)),
                 }
             })
@@ -345,37 +356,15 @@ const GET_UINT64: &[FmiState] = &[
     Error,
 ];
 
-getter!(fmi3GetFloat64, fmi3Float64, get_float64, GET);
-getter!(fmi3GetInt32, fmi3Int32, get_int32, GET);
-getter!(fmi3GetUInt64, fmi3UInt64, get_uint64, GET_UINT64);
-getter!(fmi3GetBoolean, fmi3Boolean, get_boolean, GET);
-getter!(fmi3GetString, fmi3String, get_string, GET);
-
-macro_rules! setter {
-    ($fname:ident, $ty:ty, $method:ident) => {
-        #[no_mangle]
-        pub extern "C" fn $fname(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: usize,
-            values: *const $ty,
-            n_values: usize,
-        ) -> fmi3Status {
-            guard(c, stringify!($fname), SET, |i| {
-                // SAFETY: as for the getters, read-only.
-                match unsafe { (slice(vr, nvr), slice(values, n_values)) } {
-                    (Some(v), Some(x)) => i.$method(v, x),
-                    _ => null_array(i, stringify!($fname)),
-                }
-            })
-        }
-    };
-}
-
-setter!(fmi3SetFloat64, fmi3Float64, set_float64);
-setter!(fmi3SetInt32, fmi3Int32, set_int32);
-setter!(fmi3SetUInt64, fmi3UInt64, set_uint64);
-setter!(fmi3SetBoolean, fmi3Boolean, set_boolean);
+access!(fmi3GetFloat64, *mut fmi3Float64, slice_mut, get_float64, GET);
+access!(fmi3GetInt32, *mut fmi3Int32, slice_mut, get_int32, GET);
+access!(fmi3GetUInt64, *mut fmi3UInt64, slice_mut, get_uint64, GET_UINT64);
+access!(fmi3GetBoolean, *mut fmi3Boolean, slice_mut, get_boolean, GET);
+access!(fmi3GetString, *mut fmi3String, slice_mut, get_string, GET);
+access!(fmi3SetFloat64, *const fmi3Float64, slice, set_float64, SET);
+access!(fmi3SetInt32, *const fmi3Int32, slice, set_int32, SET);
+access!(fmi3SetUInt64, *const fmi3UInt64, slice, set_uint64, SET);
+access!(fmi3SetBoolean, *const fmi3Boolean, slice, set_boolean, SET);
 
 #[no_mangle]
 pub extern "C" fn fmi3SetString(
@@ -389,12 +378,26 @@ pub extern "C" fn fmi3SetString(
         // SAFETY: `n_values` pointers, each NULL or a NUL-terminated string valid during the
         // call; we copy them.
         match unsafe { (slice(vr, nvr), slice(values, n_values)) } {
-            (Some(v), Some(x)) => {
-                let strings: Vec<Option<String>> =
-                    x.iter().map(|&p| unsafe { string(p) }).collect();
-                i.set_string(v, &strings)
-            }
+            (Some(v), Some(x)) => i.set_string(v, &unsafe { strings(x) }),
             _ => null_array(i, "fmi3SetString"),
+        }
+    })
+}
+
+/// A Get or Set of a type this FMU has no variables of (the values are never touched).
+fn absent(
+    c: fmi3Instance,
+    func: &str,
+    allowed: &[FmiState],
+    ty: &str,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+) -> fmi3Status {
+    guard(c, func, allowed, |i| {
+        // SAFETY: `nvr` references (FMI 3.0 §2.2.6.2).
+        match unsafe { slice(vr, nvr) } {
+            Some(v) => i.no_such_type(func, ty, v),
+            None => null_array(i, func),
         }
     })
 }
@@ -410,13 +413,7 @@ macro_rules! absent_type {
             _values: *mut $ty,
             _n_values: usize,
         ) -> fmi3Status {
-            guard(c, stringify!($get), GET, |i| {
-                // SAFETY: `nvr` references (FMI 3.0 §2.2.6.2).
-                match unsafe { slice(vr, nvr) } {
-                    Some(v) => i.no_such_type(stringify!($get), $name, v),
-                    None => null_array(i, stringify!($get)),
-                }
-            })
+            absent(c, stringify!($get), GET, $name, vr, nvr)
         }
 
         #[no_mangle]
@@ -427,13 +424,7 @@ macro_rules! absent_type {
             _values: *const $ty,
             _n_values: usize,
         ) -> fmi3Status {
-            guard(c, stringify!($set), SET, |i| {
-                // SAFETY: `nvr` references (FMI 3.0 §2.2.6.2).
-                match unsafe { slice(vr, nvr) } {
-                    Some(v) => i.no_such_type(stringify!($set), $name, v),
-                    None => null_array(i, stringify!($set)),
-                }
-            })
+            absent(c, stringify!($set), SET, $name, vr, nvr)
         }
     };
 }
@@ -449,24 +440,14 @@ absent_type!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
 #[no_mangle]
 pub extern "C" fn fmi3GetFMUState(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     const F: &str = "fmi3GetFMUState";
-    guard(c, F, ANY, |i| {
-        if state.is_null() {
-            return i.core.fail(F, "NULL FMUState pointer");
-        }
-        let snap = i.core.snapshot();
-        // SAFETY: `state` is the importer's non-NULL out-pointer.
-        unsafe { store_state(&mut i.core, F, state, snap) };
-        fmi3OK
-    })
+    // SAFETY: `state` is NULL or the importer's writable fmi3FMUState* (checked in get_state).
+    guard(c, F, ANY, |i| unsafe { get_state(&mut i.core, F, state) })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi3SetFMUState(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     const F: &str = "fmi3SetFMUState";
-    guard(c, F, ANY, |i| match lookup_state(&mut i.core, F, state) {
-        Ok(s) => i.core.restore(&s),
-        Err(e) => e,
-    })
+    guard(c, F, ANY, |i| set_state(&mut i.core, F, state))
 }
 
 #[no_mangle]
@@ -483,19 +464,9 @@ pub extern "C" fn fmi3SerializedFMUStateSize(
     size: *mut usize,
 ) -> fmi3Status {
     const F: &str = "fmi3SerializedFMUStateSize";
+    // SAFETY: `size` is NULL or the importer's writable out-pointer.
     guard(c, F, ANY, |i| {
-        let s = match lookup_state(&mut i.core, F, state) {
-            Ok(s) => s,
-            Err(e) => return e,
-        };
-        // SAFETY: `size` is NULL or the importer's writable out-pointer.
-        match unsafe { size.as_mut() } {
-            Some(out) => {
-                *out = i.core.serialize_snapshot(&s).len();
-                fmi3OK
-            }
-            None => i.core.fail(F, "NULL size pointer"),
-        }
+        serialized_size(&mut i.core, F, state, unsafe { size.as_mut() })
     })
 }
 
@@ -523,21 +494,9 @@ pub extern "C" fn fmi3DeserializeFMUState(
 ) -> fmi3Status {
     const F: &str = "fmi3DeserializeFMUState";
     guard(c, F, ANY, |i| {
-        // SAFETY: `bytes` points to `size` readable bytes; `state` is checked non-NULL.
-        let Some(buf) = (unsafe { slice(bytes, size) }) else {
-            return i.core.fail(F, "NULL byte buffer");
-        };
-        if state.is_null() {
-            return i.core.fail(F, "NULL FMUState pointer");
-        }
-        match i.core.deserialize_snapshot(buf) {
-            Ok(s) => {
-                // SAFETY: `state` is the importer's non-NULL out-pointer.
-                unsafe { store_state(&mut i.core, F, state, s) };
-                fmi3OK
-            }
-            Err(e) => i.core.fail(F, &e),
-        }
+        // SAFETY: `bytes` points to `size` readable bytes; `state` is NULL or the importer's
+        // writable fmi3FMUState* (checked in deserialize_into).
+        unsafe { deserialize_into(&mut i.core, F, slice(bytes, size), state) }
     })
 }
 
@@ -553,23 +512,55 @@ pub extern "C" fn fmi3DoStep(
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
     guard(c, "fmi3DoStep", &[StepComplete], |i| {
-        // The step always lands on the communication point (no early return: the FMU declares
-        // neither mightReturnEarlyFromDoStep nor providesIntermediateUpdate).
-        let s = i
-            .core
-            .do_step(current_communication_point, communication_step_size);
-        let t = i.core.last_successful_time();
+        let (t, h) = (current_communication_point, communication_step_size);
+        // With an intermediateUpdate callback it is called at every internal step boundary
+        // (intermediateStepFinished); a request for an early return is honoured there when
+        // earlyReturnAllowed. No variable is intermediateUpdate="true", so the importer may
+        // neither get nor set values in the callback. Without a callback, or without a request,
+        // the step lands on t + h as fmi2DoStep does.
+        let end = match i.intermediate_update {
+            None => StepEnd {
+                status: i.core.do_step(t, h),
+                early_return: false,
+            },
+            Some(callback) => {
+                let (env, can_return_early) = (i.environment, i.early_return_allowed);
+                i.core.do_step_with_boundaries(t, h, |boundary| {
+                    let (mut requested, mut when) = (false, boundary);
+                    // SAFETY: `callback` is the importer's fmi3IntermediateUpdateCallback from
+                    // fmi3InstantiateCoSimulation, called with its own environment and two
+                    // out-pointers to locals that live for the call.
+                    unsafe {
+                        callback(
+                            env,
+                            boundary,
+                            false,
+                            false,
+                            true,
+                            can_return_early,
+                            &mut requested,
+                            &mut when,
+                        )
+                    };
+                    (can_return_early && requested).then_some(when)
+                })
+            }
+        };
+        let last = i.core.last_successful_time();
         // SAFETY: each out-pointer is NULL or the importer's writable fmi3Boolean/fmi3Float64.
         unsafe {
-            for p in [event_handling_needed, terminate_simulation, early_return] {
+            for p in [event_handling_needed, terminate_simulation] {
                 if let Some(b) = p.as_mut() {
                     *b = false;
                 }
             }
+            if let Some(b) = early_return.as_mut() {
+                *b = end.early_return;
+            }
             if let Some(x) = last_successful_time.as_mut() {
-                *x = t;
+                *x = last;
             }
         }
-        s
+        end.status
     })
 }

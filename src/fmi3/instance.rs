@@ -4,6 +4,7 @@
 //! arrays into the core's scalars, FMI 3.0 types into the core's, function and state names in
 //! messages. Safe Rust; the C functions in `exports.rs` only convert pointers.
 
+use super::ffi::{fmi3InstanceEnvironment, fmi3IntermediateUpdateCallback};
 use super::variables::{Table3, Type3, TIME};
 use crate::fmi2::boundary::HasCore;
 use crate::fmi2::ffi::*;
@@ -65,6 +66,13 @@ pub struct Fmi3Instance {
     pub view: Table3,
     /// In Configuration Mode (the core is in Instantiated meanwhile).
     pub configuring: bool,
+    /// The importer's intermediateUpdate callback and environment (fmi3InstantiateCoSimulation),
+    /// called at the internal step boundaries of fmi3DoStep.
+    pub intermediate_update: fmi3IntermediateUpdateCallback,
+    pub environment: fmi3InstanceEnvironment,
+    /// `earlyReturnAllowed` of fmi3InstantiateCoSimulation: a request in intermediateUpdate
+    /// ends fmi3DoStep at that boundary.
+    pub early_return_allowed: bool,
     /// The expanded core value references of the current call (reused: no allocation per call).
     vrs: Vec<u32>,
     ints: Vec<i32>,
@@ -103,6 +111,9 @@ impl Fmi3Instance {
             core,
             view,
             configuring: false,
+            intermediate_update: None,
+            environment: std::ptr::null_mut(),
+            early_return_allowed: false,
             vrs: Vec::new(),
             ints: Vec::new(),
             reals: Vec::new(),

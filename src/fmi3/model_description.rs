@@ -1,57 +1,17 @@
 //! The FMI 3.0 modelDescription.xml, instantiation token and documentation page, generated from
 //! the FMI 3.0 view of the one variable table ([`Table3`]). XML is written with serde +
-//! quick-xml, as the FMI 2.0 one: `fmi-schema` 0.8.0 (the `fmi` crate's types) has no `unit`,
-//! `displayUnit` or `quantity` on a `<Float64>` variable and rejects unknown attributes, so it
-//! could not write this file, and it reads it back only because units go through
-//! `<TypeDefinitions>` (one `<Float64Type>` per unit and display unit), which FMI 3.0 allows.
+//! quick-xml, with the parts the FMI 2.0 one shares (`crate::fmi2::description_parts`):
+//! `fmi-schema` 0.8.0 (the `fmi` crate's types) has no `unit`, `displayUnit` or `quantity` on a
+//! `<Float64>` variable and rejects unknown attributes, so it could not write this file, and it
+//! reads it back only because units go through `<TypeDefinitions>` (one `<Float64Type>` per
+//! unit and display unit), which FMI 3.0 allows.
 
 use super::variables::{Dim, Table3, Type3, Var3};
-use crate::fmi2::model_description::{
-    DEFAULT_STEP, DEFAULT_STOP_TIME, LOG_CATEGORIES, MODEL_IDENTIFIER,
+use crate::fmi2::description_parts::{
+    braced_hash, html_escape, ModelDescription, MODEL_IDENTIFIER,
 };
-use crate::fmi2::variables::{Config, Start, VariableTable, UNITS};
+use crate::fmi2::variables::{Config, Start, VariableTable};
 use serde::Serialize;
-use sha2::{Digest, Sha256};
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Md {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: &'static str,
-    #[serde(rename = "@instantiationToken")]
-    token: String,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@version")]
-    version: &'static str,
-    #[serde(rename = "@license")]
-    license: &'static str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(
-        rename = "@generationDateAndTime",
-        skip_serializing_if = "Option::is_none"
-    )]
-    date: Option<String>,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSim,
-    #[serde(rename = "UnitDefinitions")]
-    units: UnitDefinitions,
-    #[serde(rename = "TypeDefinitions")]
-    types: TypeDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperiment,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
 
 #[derive(Serialize)]
 struct CoSim {
@@ -63,46 +23,6 @@ struct CoSim {
     get_set_state: bool,
     #[serde(rename = "@canSerializeFMUState")]
     serialize_state: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<Unit>,
-}
-
-#[derive(Serialize)]
-struct Unit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-    #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty")]
-    display: Vec<DisplayUnit>,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct DisplayUnit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: f64,
 }
 
 #[derive(Serialize)]
@@ -119,30 +39,6 @@ struct Float64Type {
     unit: &'static str,
     #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
     display_unit: Option<&'static str>,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<Category>,
-}
-
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperiment {
-    #[serde(rename = "@startTime")]
-    start: f64,
-    #[serde(rename = "@stopTime")]
-    stop: f64,
-    #[serde(rename = "@stepSize")]
-    step: f64,
 }
 
 #[derive(Serialize)]
@@ -315,130 +211,65 @@ fn render(config: Config, token: String, date: Option<String>) -> String {
             }
         }
     }
-    let md = Md {
-        fmi_version: "3.0",
-        model_name: MODEL_IDENTIFIER,
-        token,
-        description: format!(
-            "Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): {} blades x {} segments{}",
-            config.n_blades,
-            config.n_segments,
-            if config.structural_inputs {
-                ", structural inputs"
-            } else {
-                ""
-            }
-        ),
-        version: env!("CARGO_PKG_VERSION"),
-        license: "MIT",
-        generation_tool: format!("rotor-airloads fmu-pack {}", env!("CARGO_PKG_VERSION")),
-        date,
-        naming: "structured",
-        co_simulation: CoSim {
-            model_identifier: MODEL_IDENTIFIER,
-            variable_step: true,
-            get_set_state: true,
-            serialize_state: true,
-        },
-        units: UnitDefinitions {
-            units: UNITS
-                .iter()
-                .map(|u| Unit {
-                    name: u.name,
-                    base: BaseUnit {
-                        kg: u.kg,
-                        m: u.m,
-                        s: u.s,
-                        rad: u.rad,
-                    },
-                    display: u
-                        .display
-                        .iter()
-                        .map(|(n, f)| DisplayUnit { name: n, factor: *f })
-                        .collect(),
-                })
-                .collect(),
-        },
-        types: TypeDefinitions {
-            types: types
-                .iter()
-                .map(|&(unit, display_unit)| Float64Type {
-                    name: type_name(unit, display_unit),
-                    unit,
-                    display_unit,
-                })
-                .collect(),
-        },
-        log_categories: LogCategories {
-            categories: LOG_CATEGORIES
-                .iter()
-                .map(|(n, d)| Category {
-                    name: n,
-                    description: d,
-                })
-                .collect(),
-        },
-        default_experiment: DefaultExperiment {
-            start: 0.0,
-            stop: DEFAULT_STOP_TIME,
-            step: DEFAULT_STEP,
-        },
-        model_variables: ModelVariables {
-            vars: t3.vars.iter().map(variable).collect(),
-        },
-        model_structure: ModelStructure {
-            outputs: t3
-                .vars
-                .iter()
-                .filter(|v| v.causality == "output")
-                .map(|v| Unknown { vr: v.vr })
-                .collect(),
-            // Outputs with initial="calculated" and all calculated parameters.
-            initial_unknowns: t3
-                .vars
-                .iter()
-                .filter(|v| {
-                    (v.causality == "output" && v.initial == Some("calculated"))
-                        || v.causality == "calculatedParameter"
-                })
-                .map(|v| Unknown { vr: v.vr })
-                .collect(),
-        },
+    let co_simulation = CoSim {
+        model_identifier: MODEL_IDENTIFIER,
+        variable_step: true,
+        get_set_state: true,
+        serialize_state: true,
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    md.serialize(ser)
-        .expect("modelDescription serialisation cannot fail");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    let type_definitions = TypeDefinitions {
+        types: types
+            .iter()
+            .map(|&(unit, display_unit)| Float64Type {
+                name: type_name(unit, display_unit),
+                unit,
+                display_unit,
+            })
+            .collect(),
+    };
+    let model_variables = ModelVariables {
+        vars: t3.vars.iter().map(variable).collect(),
+    };
+    let model_structure = ModelStructure {
+        outputs: t3
+            .vars
+            .iter()
+            .filter(|v| v.causality == "output")
+            .map(|v| Unknown { vr: v.vr })
+            .collect(),
+        // Outputs with initial="calculated" and all calculated parameters.
+        initial_unknowns: t3
+            .vars
+            .iter()
+            .filter(|v| {
+                (v.causality == "output" && v.initial == Some("calculated"))
+                    || v.causality == "calculatedParameter"
+            })
+            .map(|v| Unknown { vr: v.vr })
+            .collect(),
+    };
+    let mut md = ModelDescription::new(
+        "3.0",
+        config,
+        date,
+        co_simulation,
+        model_variables,
+        model_structure,
+    );
+    md.instantiation_token = Some(token);
+    md.types = Some(type_definitions);
+    md.to_xml()
 }
 
 /// The instantiation token of a configuration: a SHA-256 of its FMI 3.0 modelDescription
 /// without token and date, written as a braced UUID (so it differs from the FMI 2.0 GUID).
 pub fn instantiation_token(config: Config) -> String {
-    let xml = render(config, String::new(), None);
-    let h = Sha256::digest(xml.as_bytes());
-    let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &x[0..8],
-        &x[8..12],
-        &x[12..16],
-        &x[16..20],
-        &x[20..32]
-    )
+    braced_hash(&render(config, String::new(), None))
 }
 
 /// The FMI 3.0 modelDescription.xml of a configuration; `date` is the generationDateAndTime.
 pub fn model_description_xml(config: Config, date: &str) -> String {
     render(config, instantiation_token(config), Some(date.to_string()))
-}
-
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// documentation/index.html of the FMI 3.0 FMU: the model in a paragraph and a table of the
