@@ -23,6 +23,13 @@ struct CoSim {
     get_set_state: bool,
     #[serde(rename = "@canSerializeFMUState")]
     serialize_state: bool,
+    /// fmi3DoStep calls the importer's intermediateUpdate at every internal step boundary.
+    #[serde(rename = "@providesIntermediateUpdate")]
+    intermediate_update: bool,
+    /// … and returns there when asked (with earlyReturnAllowed); it never returns early on its
+    /// own (`mightReturnEarlyFromDoStep` stays false).
+    #[serde(rename = "@canReturnEarlyAfterIntermediateUpdate")]
+    early_return: bool,
 }
 
 #[derive(Serialize)]
@@ -216,6 +223,8 @@ fn render(config: Config, token: String, date: Option<String>) -> String {
         variable_step: true,
         get_set_state: true,
         serialize_state: true,
+        intermediate_update: true,
+        early_return: true,
     };
     let type_definitions = TypeDefinitions {
         types: types

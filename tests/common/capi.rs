@@ -9,6 +9,7 @@ use rotor_airloads::fmi2::ffi::*;
 use rotor_airloads::fmi2::model_description::guid;
 use rotor_airloads::fmi2::variables::{Config, VarType, VariableTable};
 use rotor_airloads::fmi3::exports as e3;
+use rotor_airloads::fmi3::ffi::fmi3IntermediateUpdateCallback;
 use rotor_airloads::fmi3::variables::{Table3, Type3};
 use std::cell::Cell;
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -157,6 +158,34 @@ impl Fmu {
 
     /// fmi3InstantiateCoSimulation.
     pub fn with3(name: &str, token: &str, resources: Option<&str>) -> Result<Fmu, Log> {
+        Self::with3_intermediate(name, token, resources, false, None)
+    }
+
+    /// An instance of the default build through FMI 3.0 with `earlyReturnAllowed` and an
+    /// intermediateUpdate callback.
+    pub fn new3_intermediate(
+        name: &str,
+        early_return_allowed: bool,
+        intermediate_update: fmi3IntermediateUpdateCallback,
+    ) -> Fmu {
+        Self::with3_intermediate(
+            name,
+            &rotor_airloads::fmi3::model_description::instantiation_token(Config::built_in()),
+            Some(&resource_path()),
+            early_return_allowed,
+            intermediate_update,
+        )
+        .expect("instantiate")
+    }
+
+    /// fmi3InstantiateCoSimulation with `earlyReturnAllowed` and an intermediateUpdate callback.
+    pub fn with3_intermediate(
+        name: &str,
+        token: &str,
+        resources: Option<&str>,
+        early_return_allowed: bool,
+        intermediate_update: fmi3IntermediateUpdateCallback,
+    ) -> Result<Fmu, Log> {
         let log: Log = Arc::new(Mutex::new(Vec::new()));
         let env = Box::new(log.clone());
         let n = CString::new(name).unwrap();
@@ -169,12 +198,12 @@ impl Fmu {
             false,
             false,
             false,
-            false,
+            early_return_allowed,
             std::ptr::null(),
             0,
             &*env as *const Log as *mut c_void,
             Some(collect3),
-            None,
+            intermediate_update,
         );
         if c.is_null() {
             return Err(log);
@@ -438,6 +467,17 @@ impl Fmu {
                 st
             }
         }
+    }
+
+    /// fmi3DoStep with its out-arguments: (status, earlyReturn, lastSuccessfulTime).
+    pub fn step3(&self, t: f64, h: f64) -> (u32, bool, f64) {
+        assert_eq!(self.abi, Abi::Fmi3);
+        let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+        let st = e3::fmi3DoStep(
+            self.c, t, h, true, &mut event, &mut terminate, &mut early, &mut last,
+        );
+        assert!(!(event || terminate), "event or termination");
+        (st, early, last)
     }
 
     pub fn get_state(&self) -> fmi2FMUstate {
