@@ -173,3 +173,54 @@ def test_fmi3_packaging_is_byte_identical(fmu3_path, tmp_path):
     names = zipfile.ZipFile(fmu3_path).namelist()
     assert "binaries/x86_64-linux/RotorAirloads.so" in names
     assert "documentation/index.html" in names and "resources/naca0012.csv" in names
+
+
+def test_fmi3_early_return_through_fmpy(fmu3_path, tmp_path):
+    """fmpy's FMU3Slave with earlyReturnAllowed and an intermediateUpdate callback (ctypes):
+    the callback is told every internal step boundary of a 1 ms step (n = ceil(Omega h /
+    max_azimuth_step) = 4 at the default 4 deg, boundaries t + k h / 4 to rounding), an early
+    return requested at the second boundary ends the step there (earlyReturn, lastSuccessfulTime),
+    and the step from there to the communication point lands on it. Without a request the run
+    gives the thrust of the run without a callback to the bit."""
+    d = str(tmp_path / "f3")
+    extract(fmu3_path, d)
+    md = read_model_description(fmu3_path)
+    assert md.coSimulation.providesIntermediateUpdate
+    assert md.coSimulation.canReturnEarlyAfterIntermediateUpdate
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    h = 1e-3
+    seen, plan = [], {"request_at": None}
+
+    def update(env, time, set_req, get_allowed, finished, can_return, requested, when):
+        seen.append((time, set_req, get_allowed, finished, can_return))
+        if plan["request_at"] == len(seen):
+            requested[0] = True
+
+    def run(callback, steps=5):
+        f = FMU3Slave(guid=md.guid, unzipDirectory=d,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="er")
+        f.instantiate(earlyReturnAllowed=callback is not None, intermediateUpdate=callback)
+        f.enterInitializationMode(startTime=0.0, stopTime=1.0)
+        f.setFloat64([vr["collective"]], [0.2])
+        f.exitInitializationMode()
+        return f, [(f.doStep(k * h, h), f.getFloat64([vr["thrust"]])[0]) for k in range(steps)]
+
+    _, plain = run(None)
+    _, told = run(update)
+    assert [x[1] for x in told] == [x[1] for x in plain]
+    assert all(x[0] == (False, False, False, (k + 1) * h) for k, x in enumerate(told))
+    n = int(np.ceil(221.27 * h / np.radians(4.0)))
+    assert len(seen) == 5 * (n - 1)
+    for k in range(5):
+        times = [s[0] for s in seen[k * (n - 1):(k + 1) * (n - 1)]]
+        assert np.allclose(times, [k * h + j * h / n for j in range(1, n)], rtol=0, atol=1e-15)
+    assert all(s[1:] == (False, False, True, True) for s in seen)
+
+    seen.clear()
+    plan["request_at"] = 2
+    f, _ = run(update, steps=0)
+    event, terminate, early, last = f.doStep(0.0, h)
+    assert early and not (event or terminate)
+    assert last == seen[1][0] and abs(last - 2 * h / n) < 1e-15
+    assert f.getFloat64([vr["time"]])[0] == last
+    assert f.doStep(last, h - last) == (False, False, False, h)
