@@ -28,19 +28,17 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
-fn fmu(segments: usize) -> PathBuf {
+/// Packages the 4 × `segments` FMU of this build (`fmu-pack`, with `extra` flags first) as
+/// target/fmu/bench/`stem`_4x`segments`.fmu.
+fn pack(stem: &str, extra: &[&str], segments: usize) -> PathBuf {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let out = root.join(format!("target/fmu/bench/RotorAirloads_4x{segments}.fmu"));
+    let out = root.join(format!("target/fmu/bench/{stem}_4x{segments}.fmu"));
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let st = Command::new(cargo)
         .current_dir(&root)
+        .args(["run", "--release", "-q", "-p", "fmu-pack", "--"])
+        .args(extra)
         .args([
-            "run",
-            "--release",
-            "-q",
-            "-p",
-            "fmu-pack",
-            "--",
             "--blades",
             "4",
             "--segments",
@@ -54,37 +52,13 @@ fn fmu(segments: usize) -> PathBuf {
     out
 }
 
+fn fmu(segments: usize) -> PathBuf {
+    pack("RotorAirloads", &[], segments)
+}
+
 /// The FMI 3.0 FMU of the same build (`fmu-pack --fmi-version 3`).
 fn fmu3(segments: usize) -> PathBuf {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let out = root.join(format!(
-        "target/fmu/bench/RotorAirloads-fmi3_4x{segments}.fmu"
-    ));
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let st = Command::new(cargo)
-        .current_dir(&root)
-        .args([
-            "run",
-            "--release",
-            "-q",
-            "-p",
-            "fmu-pack",
-            "--",
-            "--fmi-version",
-            "3",
-        ])
-        .args([
-            "--blades",
-            "4",
-            "--segments",
-            &segments.to_string(),
-            "--out",
-        ])
-        .arg(&out)
-        .status()
-        .expect("fmu-pack");
-    assert!(st.success());
-    out
+    pack("RotorAirloads-fmi3", &["--fmi-version", "3"], segments)
 }
 
 /// As [`run`], through the FMI 3.0 FMU and the `fmi` crate's FMI 3.0 importer: fmi3DoStep, then
@@ -124,12 +98,7 @@ fn run3(
     let n_cl = inst.get_variable_dimensions(md, &[vr("CL")]);
     let mut values = vec![0.0; 3 + n_cl];
     let n = (sim_time / h).round() as usize;
-    let collective = case
-        .reals
-        .iter()
-        .find(|x| x.0 == "collective")
-        .map(|x| x.1)
-        .unwrap_or(0.14);
+    let collective = case.collective();
     let coll_vr = [vr("collective")];
     let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
     let t0 = Instant::now();
@@ -152,7 +121,7 @@ fn run3(
     }
     let wall = t0.elapsed().as_secs_f64();
     std::hint::black_box(&values);
-    let internal = ((case.omega * h / max_step).ceil() as usize).max(1) * n;
+    let internal = case.internal_steps(h, max_step) * n;
     (wall, values[0], internal)
 }
 
@@ -162,6 +131,22 @@ struct Case {
     /// String parameters (a blade file).
     strings: Vec<(&'static str, &'static str)>,
     omega: f64,
+}
+
+impl Case {
+    /// The case's collective (the FMU's start value 0.14 rad if it sets none), about which a
+    /// moving run varies it.
+    fn collective(&self) -> f64 {
+        self.reals
+            .iter()
+            .find(|x| x.0 == "collective")
+            .map_or(0.14, |x| x.1)
+    }
+
+    /// Internal steps of one communication step `h` (the azimuth bound).
+    fn internal_steps(&self, h: f64, max_step: f64) -> usize {
+        ((self.omega * h / max_step).ceil() as usize).max(1)
+    }
 }
 
 /// One timed run; `moving`: the master sets the collective at every communication point (a
@@ -215,12 +200,7 @@ fn run(
     );
     let mut values = vec![0.0; outs.len()];
     let n = (sim_time / h).round() as usize;
-    let collective = case
-        .reals
-        .iter()
-        .find(|x| x.0 == "collective")
-        .map(|x| x.1)
-        .unwrap_or(0.14);
+    let collective = case.collective();
     let coll_vr = [vr("collective")];
     let t0 = Instant::now();
     for k in 0..n {
@@ -235,7 +215,7 @@ fn run(
     std::hint::black_box(&values);
     let mut thrust = [0.0];
     inst.get_real(&[vr("thrust")], &mut thrust).unwrap();
-    let internal = ((case.omega * h / max_step).ceil() as usize).max(1) * n;
+    let internal = case.internal_steps(h, max_step) * n;
     (wall, thrust[0], internal)
 }
 

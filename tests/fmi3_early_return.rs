@@ -140,7 +140,12 @@ fn a_callback_that_never_requests_changes_nothing_and_sees_every_boundary() {
         assert_eq!(times, grid, "step {k}");
         for c in seen {
             assert_eq!(
-                (c.set_requested, c.get_allowed, c.step_finished, c.can_return_early),
+                (
+                    c.set_requested,
+                    c.get_allowed,
+                    c.step_finished,
+                    c.can_return_early
+                ),
                 (false, false, true, true)
             );
         }
@@ -176,7 +181,11 @@ fn an_early_return_stops_at_the_boundary_and_the_rest_of_the_step_continues_bitw
     assert_eq!((st, early), (fmi2OK, true), "{:?}", f.messages());
     assert_eq!(last, boundary);
     assert_eq!(calls().last().unwrap().time, boundary);
-    assert_eq!(calls().len(), n - 1 + k, "no boundary told after the request");
+    assert_eq!(
+        calls().len(),
+        n - 1 + k,
+        "no boundary told after the request"
+    );
     assert_eq!(f.time(), boundary);
     // The state there is that of a plain step to the boundary.
     let direct = Fmu::new3_intermediate("direct", false, None);
@@ -189,7 +198,10 @@ fn an_early_return_stops_at_the_boundary_and_the_rest_of_the_step_continues_bitw
     assert_eq!((st, early, last), (fmi2OK, false, 2.0 * H));
     assert_eq!(bits(&f.all_reals()), want[1], "at the communication point");
     for (j, want) in want.iter().enumerate().skip(2) {
-        assert_eq!(f.step3(j as f64 * H, H), (fmi2OK, false, (j + 1) as f64 * H));
+        assert_eq!(
+            f.step3(j as f64 * H, H),
+            (fmi2OK, false, (j + 1) as f64 * H)
+        );
         assert_eq!(&bits(&f.all_reals()), want, "step {j}");
     }
 }
@@ -232,7 +244,10 @@ fn without_early_return_allowed_a_request_is_not_honoured() {
     let f = Fmu::new3_intermediate("not allowed", false, Some(intermediate_update));
     start(&f);
     for (k, want) in want.iter().enumerate() {
-        assert_eq!(f.step3(k as f64 * H, H), (fmi2OK, false, (k + 1) as f64 * H));
+        assert_eq!(
+            f.step3(k as f64 * H, H),
+            (fmi2OK, false, (k + 1) as f64 * H)
+        );
         assert_eq!(&bits(&f.all_reals()), want);
     }
     assert_eq!(calls().len(), 2 * (n_internal() - 1));

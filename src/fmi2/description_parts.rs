@@ -169,7 +169,10 @@ impl UnitDefinitions {
                     display: u
                         .display
                         .iter()
-                        .map(|(n, f)| DisplayUnit { name: n, factor: *f })
+                        .map(|(n, f)| DisplayUnit {
+                            name: n,
+                            factor: *f,
+                        })
                         .collect(),
                 })
                 .collect(),

@@ -356,10 +356,28 @@ const GET_UINT64: &[FmiState] = &[
     Error,
 ];
 
-access!(fmi3GetFloat64, *mut fmi3Float64, slice_mut, get_float64, GET);
+access!(
+    fmi3GetFloat64,
+    *mut fmi3Float64,
+    slice_mut,
+    get_float64,
+    GET
+);
 access!(fmi3GetInt32, *mut fmi3Int32, slice_mut, get_int32, GET);
-access!(fmi3GetUInt64, *mut fmi3UInt64, slice_mut, get_uint64, GET_UINT64);
-access!(fmi3GetBoolean, *mut fmi3Boolean, slice_mut, get_boolean, GET);
+access!(
+    fmi3GetUInt64,
+    *mut fmi3UInt64,
+    slice_mut,
+    get_uint64,
+    GET_UINT64
+);
+access!(
+    fmi3GetBoolean,
+    *mut fmi3Boolean,
+    slice_mut,
+    get_boolean,
+    GET
+);
 access!(fmi3GetString, *mut fmi3String, slice_mut, get_string, GET);
 access!(fmi3SetFloat64, *const fmi3Float64, slice, set_float64, SET);
 access!(fmi3SetInt32, *const fmi3Int32, slice, set_int32, SET);

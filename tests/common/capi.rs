@@ -474,7 +474,14 @@ impl Fmu {
         assert_eq!(self.abi, Abi::Fmi3);
         let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
         let st = e3::fmi3DoStep(
-            self.c, t, h, true, &mut event, &mut terminate, &mut early, &mut last,
+            self.c,
+            t,
+            h,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
         );
         assert!(!(event || terminate), "event or termination");
         (st, early, last)

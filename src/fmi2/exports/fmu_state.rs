@@ -44,7 +44,9 @@ pub extern "C" fn fmi2SerializedFMUstateSize(
 ) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     // SAFETY: `size` is NULL or the importer's writable out-pointer.
-    guard(c, F, ANY, |i| serialized_size(i, F, state, unsafe { size.as_mut() }))
+    guard(c, F, ANY, |i| {
+        serialized_size(i, F, state, unsafe { size.as_mut() })
+    })
 }
 
 #[no_mangle]

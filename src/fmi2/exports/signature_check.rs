@@ -6,7 +6,6 @@
 use super::*;
 use fmi_sys::fmi2 as s;
 
-
 #[test]
 fn exports_match_the_official_typedefs() {
     let _: s::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);

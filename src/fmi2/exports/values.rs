@@ -31,8 +31,20 @@ macro_rules! access {
 }
 
 access!(fmi2GetReal, *mut fmi2Real, slice_mut, get_real, GET);
-access!(fmi2GetInteger, *mut fmi2Integer, slice_mut, get_integer, GET);
-access!(fmi2GetBoolean, *mut fmi2Boolean, slice_mut, get_boolean, GET);
+access!(
+    fmi2GetInteger,
+    *mut fmi2Integer,
+    slice_mut,
+    get_integer,
+    GET
+);
+access!(
+    fmi2GetBoolean,
+    *mut fmi2Boolean,
+    slice_mut,
+    get_boolean,
+    GET
+);
 access!(fmi2GetString, *mut fmi2String, slice_mut, get_string, GET);
 access!(fmi2SetReal, *const fmi2Real, slice, set_real, SET);
 access!(fmi2SetInteger, *const fmi2Integer, slice, set_integer, SET);

@@ -10,7 +10,6 @@ use crate::fmi2::state_machine::FmiState;
 use crate::fmi2::variables::Slot;
 
 impl Instance {
-
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
             fmi_state: self.state,
@@ -58,7 +57,8 @@ impl Instance {
             )
             .map_err(|e| format!("invalid FMU state: {e}"))?;
         }
-        crate::fmi2::state_format::check_physical(s).map_err(|e| format!("invalid FMU state: {e}"))?;
+        crate::fmi2::state_format::check_physical(s)
+            .map_err(|e| format!("invalid FMU state: {e}"))?;
         let e = &s.elastic;
         let n_el = if c.structural_inputs {
             c.n_blades * c.n_segments
@@ -157,5 +157,4 @@ impl Instance {
     pub fn deserialize_snapshot(&self, b: &[u8]) -> Result<Snapshot, String> {
         crate::fmi2::state_format::decode(self.table.config, b)
     }
-
 }

@@ -200,5 +200,4 @@ impl Instance {
         }
         fmi2OK
     }
-
 }

@@ -19,11 +19,11 @@ use super::model::Model;
 use super::output_check::OutputCheck;
 pub use super::state_format::{Snapshot, MAX_TIME, STATE_VERSION};
 pub use super::state_machine::FmiState;
-pub use step::StepEnd;
 use super::state_registry::StateRegistry;
 use super::variables::{Slot, VariableTable};
 use std::ffi::CString;
 use std::path::PathBuf;
+pub use step::StepEnd;
 
 pub use super::logger::{LogSink, Logger, TextSink};
 

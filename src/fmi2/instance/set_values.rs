@@ -228,5 +228,4 @@ impl Instance {
         self.after_set(slots);
         fmi2OK
     }
-
 }
