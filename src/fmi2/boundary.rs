@@ -1,4 +1,4 @@
-//! What both C APIs (FMI 2.0 in `exports.rs`, FMI 3.0 in `crate::fmi3`) do at the boundary, in
+//! What both C APIs (FMI 2.0 in `exports/`, FMI 3.0 in `crate::fmi3`) do at the boundary, in
 //! one place: the guard every exported function goes through (NULL instance, state check,
 //! `catch_unwind`, the move to the Error state), the pointer-to-slice and string conversions,
 //! the resource location, and handing out and looking up FMU state handles.

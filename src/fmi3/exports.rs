@@ -1,5 +1,5 @@
 //! The FMI 3.0 Co-Simulation C API. Each function is one call into the shared guard
-//! (`crate::fmi2::boundary::guard`: NULL instance, state check, `catch_unwind`, the move to the
+//! (`crate::fmi2::boundary::guarded`: NULL instance, state check, `catch_unwind`, the move to the
 //! Error state) and from there into [`Fmi3Instance`], which translates to the core. The status
 //! codes of FMI 3.0 are FMI 2.0's numbers, so the core's statuses pass through unchanged.
 
