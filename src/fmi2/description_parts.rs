@@ -275,3 +275,20 @@ pub fn html_escape(s: &str) -> String {
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
+
+/// documentation/index.html: `title`, a heading, the `intro` paragraph (HTML) and a table of
+/// `header` cells (`<th>…</th>…`) over `rows` (`<tr>…</tr>` lines).
+pub fn html_page(title: &str, heading: &str, intro: &str, header: &str, rows: &str) -> String {
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{title}</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
+</head><body>
+<h1>{heading}</h1>
+<p>{intro}</p>
+<table><tr>{header}</tr>
+{rows}</table>
+</body></html>
+"#
+    )
+}

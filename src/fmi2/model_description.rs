@@ -2,7 +2,7 @@
 //! table (fmi-conventions.md §4, §7). XML is written with serde + quick-xml; the parts both
 //! versions share are in `description_parts`.
 
-use super::description_parts::{braced_hash, html_escape, ModelDescription};
+use super::description_parts::{braced_hash, html_escape, html_page, ModelDescription};
 use super::variables::{Causality, Config, Initial, Start, VarType, Variable, VariableTable};
 use serde::Serialize;
 
@@ -259,27 +259,24 @@ pub fn documentation_html(config: Config) -> String {
             html_escape(&v.description)
         );
     }
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>{id} FMU</title>
-<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
-</head><body>
-<h1>{id} — rotor airloads with dynamic stall (FMI 2.0 Co-Simulation)</h1>
-<p>A blade-element model of a rotor with {nb} rigid blades of {ns} segments each. Every segment sees its
+    let intro = format!(
+        r#"A blade-element model of a rotor with {nb} rigid blades of {ns} segments each. Every segment sees its
 own tangential, normal and radial velocity (free stream, rotation, cyclic pitch, induced inflow) and
 computes section lift, drag and quarter-chord moment from the section airloads model, using the static
 airfoil table in <code>resources/</code>. The blade loads drive a finite-state inflow model. The FMU
 integrates internally with steps of at most <code>max_azimuth_step</code> of azimuth and lands exactly on
 every communication point; inputs are held constant over a communication step. Angles are in rad
 (display unit deg), per-section outputs are named <code>X[q,j]</code> for blade q and segment j
-(1-based, j = 1 at the root). Sources and licences of the shipped data: <code>resources/README.md</code>.</p>
-<table><tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
-{rows}</table>
-</body></html>
-"#,
-        id = MODEL_IDENTIFIER,
+(1-based, j = 1 at the root). Sources and licences of the shipped data: <code>resources/README.md</code>."#,
         nb = config.n_blades,
         ns = config.n_segments,
+    );
+    html_page(
+        &format!("{MODEL_IDENTIFIER} FMU"),
+        &format!("{MODEL_IDENTIFIER} — rotor airloads with dynamic stall (FMI 2.0 Co-Simulation)"),
+        &intro,
+        "<th>name</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th>",
+        &rows,
     )
 }
 

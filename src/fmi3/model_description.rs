@@ -8,7 +8,7 @@
 
 use super::variables::{Dim, Table3, Type3, Var3};
 use crate::fmi2::description_parts::{
-    braced_hash, html_escape, ModelDescription, MODEL_IDENTIFIER,
+    braced_hash, html_escape, html_page, ModelDescription, MODEL_IDENTIFIER,
 };
 use crate::fmi2::variables::{Config, Start, VariableTable};
 use serde::Serialize;
@@ -323,13 +323,8 @@ pub fn documentation_html(config: Config) -> String {
             html_escape(&v.description)
         );
     }
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>{id} FMU (FMI 3.0)</title>
-<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
-</head><body>
-<h1>{id} — rotor airloads with dynamic stall (FMI 3.0 Co-Simulation)</h1>
-<p>The model of the FMI 2.0 FMU of the same name, with the same results to the bit, through the FMI 3.0
+    let intro = format!(
+        r#"The model of the FMI 2.0 FMU of the same name, with the same results to the bit, through the FMI 3.0
 interface. A blade-element model of a rotor with {nb} rigid blades of {ns} segments each; section lift,
 drag and moment from the section airloads model with dynamic stall, on the static airfoil table in
 <code>resources/</code>, and a finite-state inflow model. Per-section quantities are arrays of shape
@@ -337,14 +332,16 @@ drag and moment from the section airloads model with dynamic stall, on the stati
 root), per-blade quantities of shape <code>n_blades</code>, segment geometry of shape <code>n_segments</code>.
 The structural parameters <code>n_blades</code> and <code>n_segments</code> are fixed when the FMU is
 packaged (<code>fmu-pack --blades N --segments M</code>). Sources and licences of the shipped data:
-<code>resources/README.md</code>.</p>
-<table><tr><th>name</th><th>type</th><th>shape</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th></tr>
-{rows}</table>
-</body></html>
-"#,
-        id = MODEL_IDENTIFIER,
+<code>resources/README.md</code>."#,
         nb = config.n_blades,
         ns = config.n_segments,
+    );
+    html_page(
+        &format!("{MODEL_IDENTIFIER} FMU (FMI 3.0)"),
+        &format!("{MODEL_IDENTIFIER} — rotor airloads with dynamic stall (FMI 3.0 Co-Simulation)"),
+        &intro,
+        "<th>name</th><th>type</th><th>shape</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th>",
+        &rows,
     )
 }
 
