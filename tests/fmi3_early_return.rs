@@ -270,3 +270,53 @@ fn the_model_description_declares_intermediate_update_and_early_return() {
     assert_eq!(cs.can_return_early_after_intermediate_update, Some(true));
     assert_ne!(cs.might_return_early_from_do_step, Some(true));
 }
+
+thread_local! {
+    /// The instance a re-entering callback calls, and the status each call got.
+    static REENTER: RefCell<(usize, Vec<u32>)> = const { RefCell::new((0, Vec::new())) };
+}
+
+/// A callback that ignores `intermediateVariableGetAllowed = false` and calls fmi3GetFloat64
+/// on the instance that is in fmi3DoStep.
+#[allow(clippy::too_many_arguments)]
+unsafe extern "C" fn reentering_update(
+    _env: *mut std::ffi::c_void,
+    _time: f64,
+    _set_requested: bool,
+    _get_allowed: bool,
+    _step_finished: bool,
+    _can_return_early: bool,
+    _early_return_requested: *mut bool,
+    _early_return_time: *mut f64,
+) {
+    REENTER.with(|r| {
+        let mut r = r.borrow_mut();
+        let (vr, mut x) = (0u32, 0.0);
+        let st = rotor_airloads::fmi3::exports::fmi3GetFloat64(
+            r.0 as *mut std::ffi::c_void,
+            &vr,
+            1,
+            &mut x,
+            1,
+        );
+        r.1.push(st);
+    });
+}
+
+/// A call into the FMU from inside intermediateUpdate is refused (the instance is busy in
+/// fmi3DoStep: fmi3Error, no deadlock, nothing read), and the step completes as without a
+/// callback.
+#[test]
+fn a_call_into_the_fmu_from_the_callback_is_refused() {
+    let want = reference(1);
+    let f = Fmu::new3_intermediate("reenter", true, Some(reentering_update));
+    start(&f);
+    REENTER.with(|r| *r.borrow_mut() = (f.c as usize, Vec::new()));
+    assert_eq!(f.step3(0.0, H), (fmi2OK, false, H));
+    assert_eq!(bits(&f.all_reals()), want[0]);
+    let statuses = REENTER.with(|r| r.borrow().1.clone());
+    assert_eq!(statuses.len(), n_internal() - 1);
+    assert!(statuses
+        .iter()
+        .all(|&s| s == rotor_airloads::fmi2::ffi::fmi2Error));
+}
