@@ -320,3 +320,38 @@ fn a_call_into_the_fmu_from_the_callback_is_refused() {
         .iter()
         .all(|&s| s == rotor_airloads::fmi2::ffi::fmi2Error));
 }
+
+/// requiredIntermediateVariables must name variables with intermediateUpdate="true"; this FMU
+/// has none, so a non-empty list is refused at instantiation (NULL).
+#[test]
+fn required_intermediate_variables_are_refused() {
+    use rotor_airloads::fmi2::variables::Config;
+    use std::ffi::CString;
+    let name = CString::new("required").unwrap();
+    let token = CString::new(
+        rotor_airloads::fmi3::model_description::instantiation_token(Config::built_in()),
+    )
+    .unwrap();
+    let res = CString::new(common::capi::resource_path()).unwrap();
+    let vr = [0u32];
+    let make = |vrs: &[u32]| {
+        rotor_airloads::fmi3::exports::fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            res.as_ptr(),
+            false,
+            false,
+            false,
+            true,
+            vrs.as_ptr(),
+            vrs.len(),
+            std::ptr::null_mut(),
+            None,
+            Some(intermediate_update),
+        )
+    };
+    assert!(make(&vr).is_null());
+    let ok = make(&[]);
+    assert!(!ok.is_null());
+    rotor_airloads::fmi3::exports::fmi3FreeInstance(ok);
+}
