@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RotorAirloads" instantiationToken="{6950a84b-0fbe-8e1e-88c9-5b6ccadbd56e}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.4.0-dev" license="MIT" generationTool="rotor-airloads fmu-pack 0.4.0-dev" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAirloads" instantiationToken="{7001b2e4-8f64-f26f-0b0b-1e2cb0202085}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.4.0-dev" license="MIT" generationTool="rotor-airloads fmu-pack 0.4.0-dev" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
