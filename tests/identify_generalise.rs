@@ -32,6 +32,7 @@ fn problem(cases: Vec<Case>, start: StallParams, names: &[&str]) -> Problem {
         prior: None,
         threads: 0,
         tolerance: TOLERANCE,
+        tied_damping: None,
     }
 }
 

@@ -144,6 +144,7 @@ fn multi_case_identification_recovers_known_parameters() {
         prior: None,
         threads: 0,
         tolerance: rotor_airloads::identify::TOLERANCE,
+        tied_damping: None,
     };
     let fit = problem.fit(200, 1).unwrap();
     println!(

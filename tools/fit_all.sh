@@ -41,20 +41,20 @@ fit --cases $FRAMES --start tools/data/start_naca0012_frames.json --fit $NAMES \
 MC="--airfoil resources/naca0012.csv --loop $D/mcalister-10022/frame10022_cl.csv --loop $D/mcalister-10022/frame10022_cm.csv --column CL --column CM --alpha-mean-deg 12 --alpha-amp-deg 9.9 --k 0.098 --mach 0.301"
 # Glasgow 05014061 ('Unit NACA' symmetric section) with its static polar.
 GL="--airfoil $D/glasgow-0501/static_polar.csv --loop $D/glasgow-0501/05014061_measured.csv --column CL --column CM --alpha-mean-deg 20.035 --alpha-amp-deg 9.665 --k 0.077 --mach 0.119"
-fit $GL --out docs/fits/glasgow_05014061.json
+fit $GL --whole-model --out docs/fits/glasgow_05014061.json
 # OSU S809 C10l100AM20 and LS(1)-0417 C10m100AM14 (Re 1.0e6 polars).
 S809="--airfoil $D/osu-s809/S809_AD15_static.csv --loop $D/osu-s809/C10l100AM20_s809_measured.csv --column CL --column CM --alpha-mean-deg 18.812 --alpha-amp-deg 10.686 --k 0.0254 --mach 0.101"
-fit $S809 --out docs/fits/osu_s809_C10l100AM20.json
+fit $S809 --whole-model --out docs/fits/osu_s809_C10l100AM20.json
 LS="--airfoil $D/osu-ls417/L417_C100_AD15_static.csv --loop $D/osu-ls417/C10m100AM14_l417_measured.csv --column CL --column CM --alpha-mean-deg 14.1777 --alpha-amp-deg 10.8836 --k 0.0527 --mach 0.0958"
-fit $LS --out docs/fits/osu_ls417_C10m100AM14.json
+fit $LS --whole-model --out docs/fits/osu_ls417_C10m100AM14.json
 # Glasgow NACA 23012A: fit CN and CM on 02010351 (deep stall, k 0.174), predict 02010151
 # (light stall, k 0.125) and the other way round.
 python3 tools/data/make_naca23012_table.py $D/glasgow-naca23012/02000101_cn.csv > tools/data/naca23012_glasgow_ramp.csv
 T=tools/data/naca23012_glasgow_ramp.csv
 G351="--airfoil $T --loop $D/glasgow-naca23012/02010351_cn.csv --loop $D/glasgow-naca23012/02010351_cm.csv --column CN --column CM --alpha-mean-deg 10.26 --alpha-amp-deg 10.17 --k 0.174 --mach 0.117"
 G151="--airfoil $T --loop $D/glasgow-naca23012/02010151_cn.csv --loop $D/glasgow-naca23012/02010151_cm.csv --column CN --column CM --alpha-mean-deg 10.37 --alpha-amp-deg 5.96 --k 0.125 --mach 0.116"
-fit $G351 --out docs/fits/glasgow_23012_02010351.json
-fit $G151 --out docs/fits/glasgow_23012_02010151.json
+fit $G351 --whole-model --out docs/fits/glasgow_23012_02010351.json
+fit $G151 --whole-model --out docs/fits/glasgow_23012_02010151.json
 {
   echo "# Predictions (identify --evaluate-only with parameters fitted on another loop); tools/fit_all.sh"
   echo "## NACA 23012A 02010151 with the 02010351 fit"
@@ -94,6 +94,25 @@ fit $G151 $P0012 --out docs/fits/glasgow_23012_02010151_toward_default.json
   $ID $G151 --start docs/fits/glasgow_23012_02010351_toward_default.json --evaluate-only
   echo "## NACA 23012A 02010351 with the 02010151 fit toward the default set"
   $ID $G351 --start docs/fits/glasgow_23012_02010151_toward_default.json --evaluate-only
+} >> docs/fits/predictions.txt
+# The default single-loop fits (the contract command without --fit: r0, e2 and lev_gain fitted,
+# a0 at the shipped set's damping ratio, every other constant from the shipped set carried to
+# the loop's table; docs/model.md §4) on every single loop, and the NACA 23012A predictions.
+fit $MC --out docs/fits/mcalister_10022_single_loop.json
+fit $GL --out docs/fits/glasgow_05014061_single_loop.json
+fit $S809 --out docs/fits/osu_s809_C10l100AM20_single_loop.json
+fit $LS --out docs/fits/osu_ls417_C10m100AM14_single_loop.json
+fit $G351 --out docs/fits/glasgow_23012_02010351_single_loop.json
+fit $G151 --out docs/fits/glasgow_23012_02010151_single_loop.json
+{
+  echo "## NACA 23012A 02010151 with the 02010351 default single-loop fit"
+  $ID $G151 --start docs/fits/glasgow_23012_02010351_single_loop.json --evaluate-only
+  echo "## NACA 23012A 02010351 with the 02010151 default single-loop fit"
+  $ID $G351 --start docs/fits/glasgow_23012_02010151_single_loop.json --evaluate-only
+  echo "## NACA 23012A 02010151 with the shipped set as it is (nothing fitted)"
+  $ID $G151 --start resources/naca0012_stall.json --evaluate-only
+  echo "## NACA 23012A 02010351 with the shipped set as it is (nothing fitted)"
+  $ID $G351 --start resources/naca0012_stall.json --evaluate-only
 } >> docs/fits/predictions.txt
 # Figures (measured vs model, every loop).
 tools/setup-venv.sh

@@ -9,6 +9,8 @@ use rotor_airloads::identify::{
     at_bounds, attached_decay_rate, combined, cross, cross_validate, get_param, make_case,
     read_case_file, Fit, Problem, FITTABLE, TOLERANCE,
 };
+use rotor_airloads::airfoil::AirfoilTable;
+use rotor_airloads::identify::transfer;
 use rotor_airloads::section::StallParams;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -50,13 +52,25 @@ struct Cli {
     /// Output parameter file (JSON).
     #[arg(long, required_unless_present = "evaluate_only")]
     out: Option<PathBuf>,
-    /// Parameters to fit (comma-separated). Default: the whole model, staged (primary, then
-    /// the leading-edge vortex, then the secondary pulse, then all together), multi-started.
+    /// Parameters to fit (comma-separated). Default with one loop: the constants one loop
+    /// determines (r0, e2, lev_gain; a0 follows r0), the others from the reference set (--start,
+    /// default the shipped NACA 0012 set) carried to the loop's table; with several loops (or
+    /// --whole-model): the whole model, staged (primary, then the leading-edge vortex, then
+    /// the secondary pulse, then all together), multi-started.
     #[arg(long)]
     fit: Option<String>,
-    /// Start (and fixed) values: a parameter file; default: the literature values.
+    /// Start (and fixed) values: a parameter file; default: the literature values (the
+    /// shipped NACA 0012 set for the default single-loop fit, whose reference set it is).
     #[arg(long)]
     start: Option<PathBuf>,
+    /// Default single-loop fit: the table the reference set (--start) was identified on
+    /// (read at the set's mach_hook_ref); default: the shipped NACA 0012 table.
+    #[arg(long)]
+    reference_airfoil: Option<String>,
+    /// With one loop and no --fit: the staged fit of the whole model (the default of a
+    /// multi-loop fit) instead of the single-loop fit from the reference set.
+    #[arg(long)]
+    whole_model: bool,
     /// Simulated cycles per evaluation (the last one is compared).
     #[arg(long, default_value_t = 4)]
     cycles: usize,
@@ -224,15 +238,31 @@ fn run(c: &Cli) -> Result<(), String> {
         Some(p) => Some((read_params(p)?, c.prior_weight)),
         None => None,
     };
-    let start = match (&c.start, &prior) {
-        (Some(p), _) => read_params(p)?,
-        (None, Some((p, _))) => p.clone(),
-        _ => StallParams::default(),
-    };
     let names: Option<Vec<String>> = c
         .fit
         .as_ref()
         .map(|list| list.split(',').map(|s| s.trim().to_string()).collect());
+    // The default of one loop: the constants it determines, from the reference set.
+    let single_loop =
+        names.is_none() && prior.is_none() && cases.len() == 1 && !c.whole_model && !c.evaluate_only;
+    let (reference, reference_table) = transfer::reference();
+    let reference_table = match &c.reference_airfoil {
+        Some(list) => {
+            let paths: Vec<PathBuf> = list.split(',').map(PathBuf::from).collect();
+            let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
+            AirfoilTable::from_mach_files(&refs).map_err(|e| format!("--reference-airfoil {list}: {e}"))?
+        }
+        None => reference_table,
+    };
+    if c.reference_airfoil.is_some() && !single_loop {
+        return Err("--reference-airfoil is for the default single-loop fit (one loop, no --fit, --prior or --whole-model)".into());
+    }
+    let start = match (&c.start, &prior) {
+        (Some(p), _) => read_params(p)?,
+        (None, Some((p, _))) => p.clone(),
+        _ if single_loop => reference,
+        _ => StallParams::default(),
+    };
     for n in names.iter().flatten() {
         if !FITTABLE.iter().any(|f| f.0 == n) {
             return Err(format!(
@@ -250,6 +280,7 @@ fn run(c: &Cli) -> Result<(), String> {
         prior,
         threads: c.threads,
         tolerance: c.tolerance,
+        tied_damping: None,
     };
     let (cost0, _) = problem.evaluate(&start);
     if c.evaluate_only {
@@ -262,15 +293,20 @@ fn run(c: &Cli) -> Result<(), String> {
     let mut do_fit = |p: &Problem, progress: &mut dyn FnMut(&str)| -> Result<Fit, _> {
         match &names {
             Some(_) => p.fit_from(&start, c.iters, c.restarts, progress),
+            None if single_loop => p
+                .fit_single_loop(&start, &reference_table, c.effort, progress)
+                .map(|f| f.0),
             None if p.prior.is_some() => p.fit_toward_prior(c.effort, progress),
             None => p.fit_staged(c.effort, progress),
         }
     };
     let fit = do_fit(&problem, &mut progress).map_err(|e| format!("optimiser: {e}"))?;
     let fit_seconds = timer.elapsed().as_secs_f64();
-    let fitted = names
-        .clone()
-        .unwrap_or_else(|| problem.staged_names(&fit.params));
+    let fitted = match &names {
+        Some(n) => n.clone(),
+        None if single_loop => problem.single_loop_names(),
+        None => problem.staged_names(&fit.params),
+    };
     println!(
         "identify: start cost {cost0:.4}, fitted cost {:.4} ({} evaluations, {:.1} s)",
         fit.cost, fit.evaluations, fit_seconds
@@ -316,6 +352,11 @@ fn run(c: &Cli) -> Result<(), String> {
             "start_cost": cost0,
             "cost": fit.cost,
             "fit_seconds": fit_seconds,
+            "single_loop_reference": single_loop.then(|| serde_json::json!({
+                "set": c.start.as_ref().map_or("resources/naca0012_stall.json (built in)".to_string(), |p| p.display().to_string()),
+                "table": c.reference_airfoil.clone().unwrap_or("resources/naca0012.csv (built in)".into()),
+                "rule": "docs/model.md §4: the reference set carried to the loop's table (Δ_L² terms / (CL_max ratio)², vortex and pulse gains × lift-slope ratio); only the fitted constants move (a0 at the reference damping ratio)",
+            })),
             "prior": prior_path.as_ref().map(|p| serde_json::json!({"file": p.display().to_string(), "weight": c.prior_weight})),
             "cross_validation": folds.iter().map(|f| serde_json::json!({
                 "left_out": f.label,

@@ -12,8 +12,10 @@ use std::path::Path;
 
 pub mod cases;
 pub mod cross;
+pub mod transfer;
 pub use cases::{make_case, read_case_file, CaseSpec};
 pub use cross::{cross_validate, Fold};
+pub use transfer::{carry_to_table, SINGLE_LOOP_FREE};
 
 /// Measured loops: per column, α (rad) and the coefficient, in loop order.
 #[derive(Debug, Clone)]
@@ -387,6 +389,10 @@ pub struct Problem {
     pub threads: usize,
     /// Nelder–Mead's stopping tolerance on the standard deviation of the simplex's costs.
     pub tolerance: f64,
+    /// With `a0` not among the fitted names: a0 = 2 ζ_0 r0 at this damping ratio, so that a
+    /// fitted r0 keeps the attached-flow damping (the default single-loop fit,
+    /// [`transfer::SINGLE_LOOP_FREE`]); None: a0 as given.
+    pub tied_damping: Option<f64>,
 }
 
 /// Nelder–Mead's default stopping tolerance (simplex cost standard deviation).
@@ -427,7 +433,7 @@ pub const PULSE: &[&str] = &[
 pub const STAGE_GAIN: f64 = 0.05;
 
 /// Parameters that only act on the pitching moment (dropped when no case fits CM).
-const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
+pub(crate) const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
 
 impl Problem {
     /// A one-loop problem (the `identify` contract flags).
@@ -456,6 +462,7 @@ impl Problem {
             prior: None,
             threads: 0,
             tolerance: TOLERANCE,
+            tied_damping: None,
         }
     }
 
@@ -505,6 +512,11 @@ impl Problem {
                 }
                 let (lo, hi) = bounds_in(&p, n);
                 set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+            }
+        }
+        if let Some(zeta) = self.tied_damping {
+            if !self.names.iter().any(|n| n == "a0") {
+                p.a0 = 2.0 * zeta * p.r0;
             }
         }
         p
