@@ -82,18 +82,32 @@ def main():
                     os.path.join(res, "naca0012_stall.json"),
                     {"cl": rel(c["loops"][0]), "cm": rel(c["loops"][1])}, what="shipped set")
     g = os.path.join(D, "glasgow-0501")
-    loop_figure("glasgow_05014061.png", "Glasgow 05014061: 20 + 9.7 sin, k 0.077", 20.035, 9.665, 0.077, 0.119,
-                os.path.join(g, "static_polar.csv"), os.path.join(fits, "glasgow_05014061.json"),
-                {"cl": os.path.join(g, "05014061_measured.csv"), "cm": os.path.join(g, "05014061_measured.csv")})
     s = os.path.join(D, "osu-s809")
-    loop_figure("osu_s809_C10l100AM20.png", "OSU S809 C10l100AM20: 18.8 + 10.7 sin, k 0.025", 18.812, 10.686, 0.0254, 0.101,
-                os.path.join(s, "S809_AD15_static.csv"), os.path.join(fits, "osu_s809_C10l100AM20.json"),
-                {"cl": os.path.join(s, "C10l100AM20_s809_measured.csv"), "cm": os.path.join(s, "C10l100AM20_s809_measured.csv")})
     ls = os.path.join(D, "osu-ls417")
     lsm = os.path.join(ls, "C10m100AM14_l417_measured.csv")
-    loop_figure("osu_ls417_C10m100AM14.png", "OSU LS417 C10m100AM14: 14.2 + 10.9 sin, k 0.053", 14.1777, 10.8836, 0.0527, 0.0958,
-                os.path.join(ls, "L417_C100_AD15_static.csv"), os.path.join(fits, "osu_ls417_C10m100AM14.json"),
-                {"cl": lsm, "cm": lsm})
+    mc = os.path.join(D, "mcalister-10022")
+    # Every single loop twice: the whole-model fit (--whole-model) and the default single-loop
+    # fit (r0, e2, lev_gain from the shipped set carried to the loop's table).
+    singles = [
+        ("glasgow_05014061", "Glasgow 05014061: 20 + 9.7 sin, k 0.077", 20.035, 9.665, 0.077, 0.119,
+         os.path.join(g, "static_polar.csv"),
+         {"cl": os.path.join(g, "05014061_measured.csv"), "cm": os.path.join(g, "05014061_measured.csv")}),
+        ("osu_s809_C10l100AM20", "OSU S809 C10l100AM20: 18.8 + 10.7 sin, k 0.025", 18.812, 10.686, 0.0254, 0.101,
+         os.path.join(s, "S809_AD15_static.csv"),
+         {"cl": os.path.join(s, "C10l100AM20_s809_measured.csv"), "cm": os.path.join(s, "C10l100AM20_s809_measured.csv")}),
+        ("osu_ls417_C10m100AM14", "OSU LS417 C10m100AM14: 14.2 + 10.9 sin, k 0.053", 14.1777, 10.8836, 0.0527, 0.0958,
+         os.path.join(ls, "L417_C100_AD15_static.csv"), {"cl": lsm, "cm": lsm}),
+    ]
+    for name, title, a0, a1, k, mach, airfoil, files in singles:
+        loop_figure(f"{name}.png", title, a0, a1, k, mach, airfoil, os.path.join(fits, f"{name}.json"), files,
+                    what="whole-model fit")
+        loop_figure(f"{name}_single_loop.png", title, a0, a1, k, mach, airfoil,
+                    os.path.join(fits, f"{name}_single_loop.json"), files, what="single-loop fit")
+    loop_figure("mcalister_10022_single_loop.png", "NACA 0012, McAlister 10022: 12 + 9.9 sin, k 0.098, M 0.301",
+                12.0, 9.9, 0.098, 0.301, os.path.join(res, "naca0012.csv"),
+                os.path.join(fits, "mcalister_10022_single_loop.json"),
+                {"cl": os.path.join(mc, "frame10022_cl.csv"), "cm": os.path.join(mc, "frame10022_cm.csv")},
+                what="single-loop fit")
     # The same parameters with the Re 1.5e6 polar (the well-posedness case of docs/model.md;
     # measured points are the Re 1.0e6 loop, for orientation only).
     loop_figure("osu_ls417_C10m100AM14_re15polar.png", "LS417 loop motion, Re 1.5e6 polar", 14.1777, 10.8836, 0.0527, 0.0958,
@@ -108,6 +122,13 @@ def main():
                     os.path.join(fits, f"glasgow_23012_{case}.json"), files, cols=("cn", "cm"))
         loop_figure(f"glasgow_23012_{case}_predicted.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
                     os.path.join(fits, f"glasgow_23012_{other}.json"), files, cols=("cn", "cm"), what=f"prediction from {other}")
+        # The default single-loop fit on the loop, and its prediction of the sibling loop.
+        loop_figure(f"glasgow_23012_{case}_single_loop.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
+                    os.path.join(fits, f"glasgow_23012_{case}_single_loop.json"), files, cols=("cn", "cm"),
+                    what="single-loop fit")
+        loop_figure(f"glasgow_23012_{case}_single_loop_predicted.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k,
+                    mach, t, os.path.join(fits, f"glasgow_23012_{other}_single_loop.json"), files, cols=("cn", "cm"),
+                    what=f"single-loop, from {other}")
         # One parameter set for both loops (identify --cases, tools/fit_all.sh).
         loop_figure(f"glasgow_23012_{case}_multi.png", f"NACA 23012A {case}: {a0} + {a1} sin, k {k}", a0, a1, k, mach, t,
                     os.path.join(fits, "multi_naca23012.json"), files, cols=("cn", "cm"), what="joint fit of both loops")
