@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Re-runs every stall-parameter identification of docs/model.md §4: the shipped NACA 0012 set
 # (one set for the ten McAlister frames of data/mcalister-1982-frames/naca0012_frames.json)
-# with its leave-one-out cross-validation, the single-loop fits of the other airfoils (the
-# unregularised whole-model fits, and the NACA 23012A pair regularised toward
-# the shipped set), the prediction checks, the multi-loop fits and the loop figures. Writes
-# resources/naca0012_stall.json (the defaults of the section CLI and the FMU),
-# docs/fits/naca0012_cross_validation.md, docs/fits/*.json, docs/fits/predictions.txt,
+# refitted with its leave-one-out cross-validation, the single-loop fits of every loop (the
+# default single-loop fits from the shipped set, the whole-model fits, and the NACA 23012A pair
+# regularised toward the shipped set), the prediction checks, the multi-loop fits and the loop
+# figures (one per loop, model against measurement). Writes
+# docs/fits/naca0012_stall_refit.json (compared with the shipped set, which it does not overwrite),
+# docs/fits/naca0012_cross_validation_refit.md, docs/fits/*.json, docs/fits/predictions.txt,
 # docs/figures/*.png. The ten-frame fit and its cross-validation take the most time (11 fits of
 # ten loops; 3 cycles of 240 steps per evaluation, loops in parallel); the wall time and the
 # machine's load of each fit are logged in docs/fits/fit_all.log. Usage: tools/fit_all.sh
@@ -25,18 +26,33 @@ fit() {
   echo "wall $((SECONDS - t0)) s; load after: $(cat /proc/loadavg)" >> $LOG
 }
 
-# The shipped NACA 0012 set, fitted on the ten frames at once with leave-one-out
+# The shipped NACA 0012 set, refitted on the ten frames at once with leave-one-out
 # cross-validation (every frame predicted by the set fitted on the other nine). Nine free
 # constants (docs/model.md §4): the attached-flow filter rate and damping (r0, a0), the lift and
 # moment forcing (e2, e_m2), the vortex strength, delay and centre-of-pressure travel and the
 # two Mach hooks; the rest (r2, a2, lev_length, lev_omega, the pulse) keep the values of the
 # start file (the earlier McAlister 10022 set), where ten loops at one amplitude cannot tell
-# them from the fitted ones.
+# them from the fitted ones. The refit goes to docs/fits/naca0012_stall_refit.json (and its
+# cross-validation table beside it), never over the shipped resources/naca0012_stall.json: the
+# 100-iteration simplex ends at a point of a flat valley (cost 0.0962–0.0964) that depends on
+# the last bits of the evaluation, so a refit after any change of the model's rounding lands
+# elsewhere in the valley; the comparison below prints how far (per frame, both columns).
 FRAMES=$D/mcalister-1982-frames/naca0012_frames.json
 NAMES=r0,a0,e2,e_m2,lev_gain,lev_delay,lev_cp,k_mach_stall,k_mach_delay
 fit --cases $FRAMES --start tools/data/start_naca0012_frames.json --fit $NAMES \
     --iters 100 --restarts 0 --tolerance 1e-5 --cycles 3 --steps-per-cycle 240 \
-    --cross-validate --cv-out docs/fits/naca0012_cross_validation.md --out resources/naca0012_stall.json
+    --cross-validate --cv-out docs/fits/naca0012_cross_validation_refit.md --out docs/fits/naca0012_stall_refit.json
+python3 - <<'PY' | tee -a $LOG
+import json
+a = json.load(open("resources/naca0012_stall.json"))
+b = json.load(open("docs/fits/naca0012_stall_refit.json"))
+print("shipped set against the refit: cost %.5f / %.5f" % (a["provenance"]["cost"], b["provenance"]["cost"]))
+for ca, cb in zip(a["provenance"]["cases"], b["provenance"]["cases"]):
+    e = lambda c: " ".join("%s %.4f" % (x["column"], x["combined"]) for x in c["errors"])
+    print("  %-6s shipped %s | refit %s" % (ca["label"], e(ca), e(cb)))
+bits = [k for k in a if k != "provenance" and a[k] != b.get(k)]
+print("  constants that differ:", ", ".join(bits) or "none (bitwise)")
+PY
 # NACA 0012, McAlister frame 10022 alone (contract flags), for the predictions below.
 MC="--airfoil resources/naca0012.csv --loop $D/mcalister-10022/frame10022_cl.csv --loop $D/mcalister-10022/frame10022_cm.csv --column CL --column CM --alpha-mean-deg 12 --alpha-amp-deg 9.9 --k 0.098 --mach 0.301"
 # Glasgow 05014061 ('Unit NACA' symmetric section) with its static polar.
