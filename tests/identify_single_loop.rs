@@ -131,3 +131,124 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
         );
     }
 }
+
+fn root() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The contract flags of one NACA 23012A loop (as in tools/fit_all.sh).
+fn naca23012_flags(case: &str) -> Vec<String> {
+    let (a0, a1, k, m) = match case {
+        "02010351" => ("10.26", "10.17", "0.174", "0.117"),
+        _ => ("10.37", "5.96", "0.125", "0.116"),
+    };
+    let d = root().join("data/glasgow-naca23012");
+    [
+        "--airfoil".to_string(),
+        root()
+            .join("tools/data/naca23012_glasgow_ramp.csv")
+            .display()
+            .to_string(),
+        "--loop".into(),
+        d.join(format!("{case}_cn.csv")).display().to_string(),
+        "--loop".into(),
+        d.join(format!("{case}_cm.csv")).display().to_string(),
+        "--column".into(),
+        "CN".into(),
+        "--column".into(),
+        "CM".into(),
+        "--alpha-mean-deg".into(),
+        a0.into(),
+        "--alpha-amp-deg".into(),
+        a1.into(),
+        "--k".into(),
+        k.into(),
+        "--mach".into(),
+        m.into(),
+    ]
+    .to_vec()
+}
+
+/// The combined errors `identify --evaluate-only` prints for `params` on a loop.
+fn predicted(case: &str, params: &std::path::Path) -> Vec<f64> {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
+        .args(naca23012_flags(case))
+        .arg("--start")
+        .arg(params)
+        .arg("--evaluate-only")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .filter(|l| l.contains("combined"))
+        .map(|l| l.rsplit(' ').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+/// The contract command without --fit on one loop is the single-loop default: the written set
+/// records r0, e2 and lev_gain as fitted, and every other constant is the shipped set's
+/// carried to the loop's table (the NACA 23012A ramp table: CL_max 1.312 against 1.28, lift
+/// slope 7.11 against 6.30 per rad), i.e. the constants it does not fit are not moved.
+#[test]
+fn contract_command_on_one_loop_is_the_single_loop_default() {
+    let dir = std::env::temp_dir().join(format!("single_loop_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("p.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
+        .args(naca23012_flags("02010151"))
+        .args(["--cycles", "3", "--steps-per-cycle", "240", "--effort", "0.5"])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let p: StallParams = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    let prov = p.provenance.clone().unwrap();
+    let fitted: Vec<&str> = prov["fitted"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert_eq!(fitted, SINGLE_LOOP_FREE);
+    let (shipped, t) = reference();
+    let ramp = AirfoilTable::from_file(&root().join("tools/data/naca23012_glasgow_ramp.csv"))
+        .unwrap();
+    let carried = carry_to_table(&shipped, &t.derived(0.3), &ramp.derived(0.116));
+    assert!(carried.r2 < shipped.r2 && carried.lev_gain > shipped.lev_gain);
+    for (n, _, _) in FITTABLE {
+        if SINGLE_LOOP_FREE.contains(n) || *n == "a0" {
+            continue;
+        }
+        assert_eq!(
+            get_param(&p, n).to_bits(),
+            get_param(&carried, n).to_bits(),
+            "{n}"
+        );
+    }
+    let zeta = shipped.a0 / (2.0 * shipped.r0);
+    assert!((p.a0 - 2.0 * zeta * p.r0).abs() < 1e-12);
+}
+
+/// The stored default single-loop fits of the NACA 23012A pair (tools/fit_all.sh) predict the
+/// sibling loop as docs/model.md §4 reports: 02010151 from the 02010351 fit better than the
+/// whole-model fit's 0.064 (CN) and 0.346 (CM) — the target —, and 02010351 from the
+/// 02010151 fit better than its 0.217 on CM; on CN (0.133 against the whole model's 0.104, the
+/// target this rule misses) no worse than 0.14, so that a regression shows.
+#[test]
+fn stored_single_loop_fits_predict_the_naca23012_siblings() {
+    let fits = root().join("docs/fits");
+    let light = predicted(
+        "02010151",
+        &fits.join("glasgow_23012_02010351_single_loop.json"),
+    );
+    let deep = predicted(
+        "02010351",
+        &fits.join("glasgow_23012_02010151_single_loop.json"),
+    );
+    println!("02010151 from 02010351: {light:?}; 02010351 from 02010151: {deep:?}");
+    assert!(light[0] < 0.064 && light[1] < 0.346, "{light:?}");
+    assert!(deep[1] < 0.217 && deep[0] < 0.14, "{deep:?}");
+}
