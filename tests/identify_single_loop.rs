@@ -252,3 +252,25 @@ fn stored_single_loop_fits_predict_the_naca23012_siblings() {
     assert!(light[0] < 0.064 && light[1] < 0.346, "{light:?}");
     assert!(deep[1] < 0.217 && deep[0] < 0.14, "{deep:?}");
 }
+
+/// The single-loop flags reject what they cannot mean, with a message naming the flag:
+/// `--reference-airfoil` outside the single-loop default (here with `--fit`) and a table file
+/// that does not exist.
+#[test]
+fn single_loop_flags_reject_bad_input() {
+    let run = |extra: &[&str]| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
+            .args(naca23012_flags("02010151"))
+            .args(extra)
+            .args(["--out", "/nonexistent/never_written.json"])
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{extra:?} succeeded");
+        String::from_utf8_lossy(&o.stderr).to_string()
+    };
+    let table = root().join("resources/naca0012.csv").display().to_string();
+    let e = run(&["--reference-airfoil", &table, "--fit", "r0"]);
+    assert!(e.contains("--reference-airfoil is for the default single-loop fit"), "{e}");
+    let e = run(&["--reference-airfoil", "/nonexistent/table.csv"]);
+    assert!(e.contains("--reference-airfoil /nonexistent/table.csv"), "{e}");
+}
