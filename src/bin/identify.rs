@@ -1,7 +1,8 @@
 //! `identify`: fits the stall parameters of the section model to one or several measured
 //! oscillating-airfoil loops (per-stroke RMS error normalised by the measured range, mean over
-//! the loops; Nelder–Mead within physical bounds, staged and multi-started by default) and
-//! writes a parameter file that `section --params` and the FMU read. The flags are a contract
+//! the loops; Nelder–Mead within physical bounds: on one loop by default only the constants one
+//! loop determines, from the shipped NACA 0012 set carried to the loop's table; on several, the
+//! whole model, staged and multi-started) and writes a parameter file that `section --params` and the FMU read. The flags are a contract
 //! (README).
 
 use clap::Parser;
@@ -82,7 +83,7 @@ struct Cli {
     iters: u64,
     #[arg(long, default_value_t = 2)]
     restarts: usize,
-    /// Default (staged) fit: scale of every stage's iterations.
+    /// Default fits (single-loop or staged): scale of their iterations.
     #[arg(long, default_value_t = 1.0)]
     effort: f64,
     /// Only evaluate the --start parameters on the loops (a prediction); write nothing.
