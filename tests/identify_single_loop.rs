@@ -106,13 +106,22 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
         .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
         .unwrap();
     std::fs::remove_dir_all(&dir).ok();
-    println!("cost {:.2e} after {} evaluations", fit.cost, fit.evaluations);
+    println!(
+        "cost {:.2e} after {} evaluations",
+        fit.cost, fit.evaluations
+    );
     assert_eq!(problem.single_loop_names(), SINGLE_LOOP_FREE);
     for n in SINGLE_LOOP_FREE {
         let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
         let (got, want) = (get_param(&fit.params, n), get_param(&truth, n));
-        println!("{n}: fitted {got:.5}, truth {want:.5}, start {:.5}", get_param(&shipped, n));
-        assert!((got - want).abs() < 0.01 * (hi - lo), "{n}: {got} vs {want}");
+        println!(
+            "{n}: fitted {got:.5}, truth {want:.5}, start {:.5}",
+            get_param(&shipped, n)
+        );
+        assert!(
+            (got - want).abs() < 0.01 * (hi - lo),
+            "{n}: {got} vs {want}"
+        );
     }
     assert!((fit.params.a0 - 2.0 * zeta * fit.params.r0).abs() < 1e-12);
     for (n, _, _) in FITTABLE {
@@ -197,7 +206,14 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
     let out = dir.join("p.json");
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
         .args(naca23012_flags("02010151"))
-        .args(["--cycles", "3", "--steps-per-cycle", "240", "--effort", "0.5"])
+        .args([
+            "--cycles",
+            "3",
+            "--steps-per-cycle",
+            "240",
+            "--effort",
+            "0.5",
+        ])
         .arg("--out")
         .arg(&out)
         .output()
@@ -214,8 +230,8 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
         .collect();
     assert_eq!(fitted, SINGLE_LOOP_FREE);
     let (shipped, t) = reference();
-    let ramp = AirfoilTable::from_file(&root().join("tools/data/naca23012_glasgow_ramp.csv"))
-        .unwrap();
+    let ramp =
+        AirfoilTable::from_file(&root().join("tools/data/naca23012_glasgow_ramp.csv")).unwrap();
     let carried = carry_to_table(&shipped, &t.derived(0.3), &ramp.derived(0.116));
     assert!(carried.r2 < shipped.r2 && carried.lev_gain > shipped.lev_gain);
     for (n, _, _) in FITTABLE {
@@ -270,7 +286,13 @@ fn single_loop_flags_reject_bad_input() {
     };
     let table = root().join("resources/naca0012.csv").display().to_string();
     let e = run(&["--reference-airfoil", &table, "--fit", "r0"]);
-    assert!(e.contains("--reference-airfoil is for the default single-loop fit"), "{e}");
+    assert!(
+        e.contains("--reference-airfoil is for the default single-loop fit"),
+        "{e}"
+    );
     let e = run(&["--reference-airfoil", "/nonexistent/table.csv"]);
-    assert!(e.contains("--reference-airfoil /nonexistent/table.csv"), "{e}");
+    assert!(
+        e.contains("--reference-airfoil /nonexistent/table.csv"),
+        "{e}"
+    );
 }

@@ -6,12 +6,12 @@
 //! (README).
 
 use clap::Parser;
+use rotor_airloads::airfoil::AirfoilTable;
+use rotor_airloads::identify::transfer;
 use rotor_airloads::identify::{
     at_bounds, attached_decay_rate, combined, cross, cross_validate, get_param, make_case,
     read_case_file, Fit, Problem, FITTABLE, TOLERANCE,
 };
-use rotor_airloads::airfoil::AirfoilTable;
-use rotor_airloads::identify::transfer;
 use rotor_airloads::section::StallParams;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -244,14 +244,18 @@ fn run(c: &Cli) -> Result<(), String> {
         .as_ref()
         .map(|list| list.split(',').map(|s| s.trim().to_string()).collect());
     // The default of one loop: the constants it determines, from the reference set.
-    let single_loop =
-        names.is_none() && prior.is_none() && cases.len() == 1 && !c.whole_model && !c.evaluate_only;
+    let single_loop = names.is_none()
+        && prior.is_none()
+        && cases.len() == 1
+        && !c.whole_model
+        && !c.evaluate_only;
     let (reference, reference_table) = transfer::reference();
     let reference_table = match &c.reference_airfoil {
         Some(list) => {
             let paths: Vec<PathBuf> = list.split(',').map(PathBuf::from).collect();
             let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
-            AirfoilTable::from_mach_files(&refs).map_err(|e| format!("--reference-airfoil {list}: {e}"))?
+            AirfoilTable::from_mach_files(&refs)
+                .map_err(|e| format!("--reference-airfoil {list}: {e}"))?
         }
         None => reference_table,
     };

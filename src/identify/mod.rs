@@ -246,7 +246,6 @@ pub fn combined(up: f64, down: f64) -> f64 {
     ((up * up + down * down) / 2.0).sqrt()
 }
 
-
 /// Parameters that only act on the pitching moment (dropped when no case fits CM).
 pub(crate) const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
 

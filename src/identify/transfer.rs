@@ -40,11 +40,9 @@ pub fn reference() -> (StallParams, AirfoilTable) {
     let set: StallParams =
         serde_json::from_str(include_str!("../../resources/naca0012_stall.json"))
             .expect("the shipped stall set parses");
-    let table = AirfoilTable::from_str(
-        "naca0012.csv",
-        include_str!("../../resources/naca0012.csv"),
-    )
-    .expect("the shipped table parses");
+    let table =
+        AirfoilTable::from_str("naca0012.csv", include_str!("../../resources/naca0012.csv"))
+            .expect("the shipped table parses");
     (set, table)
 }
 
