@@ -1,4 +1,4 @@
-//! Stall-parameter identification (issue: the `identify` tool): fit the stall constants of the
+//! Stall-parameter identification (the `identify` tool): fit the stall constants of the
 //! section model to a measured oscillating-airfoil loop by minimising the per-stroke RMS error,
 //! each stroke normalised by the measured range, with argmin's Nelder–Mead simplex inside
 //! physical bounds (a sine map keeps every trial point inside its box).
@@ -8,184 +8,17 @@ use crate::section::oscillating::{run, Motion, Row};
 use crate::section::{Section, StallParams};
 use argmin::core::{CostFunction, Error, Executor, State};
 use argmin::solver::neldermead::NelderMead;
-use std::path::Path;
 
 pub mod cases;
 pub mod cross;
+pub mod measured;
+pub mod staged;
+pub mod transfer;
 pub use cases::{make_case, read_case_file, CaseSpec};
 pub use cross::{cross_validate, Fold};
-
-/// Measured loops: per column, α (rad) and the coefficient, in loop order.
-#[derive(Debug, Clone)]
-pub struct MeasuredLoop {
-    /// (column name lower-case, α, values)
-    pub columns: Vec<(String, Vec<f64>, Vec<f64>)>,
-}
-
-/// Reads one or more loop files (`#` comments, a header with `alpha_deg` and coefficient
-/// columns, one point per line in loop order; a blank cell = not measured at that point) and
-/// collects each wanted column from the first file that has it. Errors name file and line.
-pub fn read_loops(paths: &[&Path], want: &[String]) -> Result<MeasuredLoop, String> {
-    let mut out: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
-    for path in paths {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
-        let mut header: Option<Vec<String>> = None;
-        let mut ia = 0;
-        let mut mine: Vec<(usize, String, Vec<f64>, Vec<f64>)> = Vec::new();
-        for (k, raw) in text.lines().enumerate() {
-            let line = raw.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            match &header {
-                None => {
-                    let h: Vec<String> = cells.iter().map(|c| c.to_ascii_lowercase()).collect();
-                    ia = h
-                        .iter()
-                        .position(|c| c == "alpha_deg")
-                        .ok_or_else(|| format!("{file}:{}: no 'alpha_deg' column", k + 1))?;
-                    for w in want {
-                        let w = w.to_ascii_lowercase();
-                        if out.iter().any(|c| c.0 == w) {
-                            continue;
-                        }
-                        if let Some(i) = h.iter().position(|c| *c == w) {
-                            mine.push((i, w, Vec::new(), Vec::new()));
-                        }
-                    }
-                    header = Some(h);
-                }
-                Some(h) => {
-                    if cells.len() != h.len() {
-                        return Err(format!(
-                            "{file}:{}: {} cells where the header has {}",
-                            k + 1,
-                            cells.len(),
-                            h.len()
-                        ));
-                    }
-                    let num = |s: &str| -> Result<f64, String> {
-                        s.parse::<f64>()
-                            .ok()
-                            .filter(|v| v.is_finite())
-                            .ok_or_else(|| {
-                                format!("{file}:{}: '{s}' is not a finite number", k + 1)
-                            })
-                    };
-                    let a = num(cells[ia])?.to_radians();
-                    for (i, _, al, v) in mine.iter_mut() {
-                        if !cells[*i].is_empty() {
-                            al.push(a);
-                            v.push(num(cells[*i])?);
-                        }
-                    }
-                }
-            }
-        }
-        for (_, w, al, v) in mine {
-            if al.len() < 8 {
-                return Err(format!(
-                    "{file}: column '{w}' has too few points ({}; at least 8)",
-                    al.len()
-                ));
-            }
-            out.push((w, al, v));
-        }
-    }
-    for w in want {
-        if !out.iter().any(|c| c.0 == w.to_ascii_lowercase()) {
-            return Err(format!("no loop file has the column '{w}'"));
-        }
-    }
-    // Keep the order of `want`.
-    out.sort_by_key(|c| want.iter().position(|w| w.to_ascii_lowercase() == c.0));
-    Ok(MeasuredLoop { columns: out })
-}
-
-/// The coefficient a column names, from a model row: cl, cm, cd, or cn = CL cos α + CD sin α.
-fn model_value(r: &Row, col: &str) -> f64 {
-    match col {
-        "cm" => r.cm,
-        "cd" => r.cd,
-        "cn" => r.cl * r.alpha.cos() + r.cd * r.alpha.sin(),
-        _ => r.cl,
-    }
-}
-
-/// Per-stroke error of one column: (upstroke, downstroke) RMS, each divided by the measured
-/// range. A measured point's stroke is the sign of α's change between its neighbours; the model
-/// branch of the same stroke over its last cycle is interpolated at the point's α.
-pub fn stroke_errors(
-    rows: &[Row],
-    steps_per_cycle: usize,
-    meas: &MeasuredLoop,
-    col: &str,
-) -> (f64, f64) {
-    let last = &rows[rows.len() - 1 - steps_per_cycle..];
-    let mut up: Vec<(f64, f64)> = Vec::new();
-    let mut down: Vec<(f64, f64)> = Vec::new();
-    for w in last.windows(2) {
-        let p = (w[1].alpha, model_value(&w[1], col));
-        if w[1].alpha >= w[0].alpha {
-            up.push(p);
-        } else {
-            down.push(p);
-        }
-    }
-    up.sort_by(|a, b| a.0.total_cmp(&b.0));
-    down.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let interp = |br: &[(f64, f64)], a: f64| -> f64 {
-        if br.is_empty() {
-            return f64::NAN;
-        }
-        if a <= br[0].0 {
-            return br[0].1;
-        }
-        if a >= br[br.len() - 1].0 {
-            return br[br.len() - 1].1;
-        }
-        let i = br.partition_point(|p| p.0 < a);
-        let (x0, y0) = br[i - 1];
-        let (x1, y1) = br[i];
-        if x1 > x0 {
-            y0 + (a - x0) / (x1 - x0) * (y1 - y0)
-        } else {
-            y0
-        }
-    };
-    let (_, alpha, values) = meas.columns.iter().find(|c| c.0 == col).expect("column");
-    let (lo, hi) = values
-        .iter()
-        .fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
-    let range = (hi - lo).max(1e-12);
-    let n = alpha.len();
-    let (mut su, mut nu, mut sd, mut nd) = (0.0, 0, 0.0, 0);
-    for i in 0..n {
-        let prev = alpha[if i == 0 { 0 } else { i - 1 }];
-        let next = alpha[if i + 1 == n { n - 1 } else { i + 1 }];
-        let a = alpha[i];
-        let rising = next - prev >= 0.0;
-        let m = if rising {
-            interp(&up, a)
-        } else {
-            interp(&down, a)
-        };
-        let e = (m - values[i]) / range;
-        if rising {
-            su += e * e;
-            nu += 1;
-        } else {
-            sd += e * e;
-            nd += 1;
-        }
-    }
-    (
-        (su / nu.max(1) as f64).sqrt(),
-        (sd / nd.max(1) as f64).sqrt(),
-    )
-}
+pub use measured::{model_value, read_loops, stroke_errors, MeasuredLoop};
+pub use staged::{PRIMARY, PULSE, STAGE_GAIN, VORTEX};
+pub use transfer::{carry_to_table, SINGLE_LOOP_FREE};
 
 /// A parameter that can be fitted, with its physical bounds.
 ///
@@ -387,6 +220,10 @@ pub struct Problem {
     pub threads: usize,
     /// Nelder–Mead's stopping tolerance on the standard deviation of the simplex's costs.
     pub tolerance: f64,
+    /// With `a0` not among the fitted names: a0 = 2 ζ_0 r0 at this damping ratio, so that a
+    /// fitted r0 keeps the attached-flow damping (the default single-loop fit,
+    /// [`transfer::SINGLE_LOOP_FREE`]); None: a0 as given.
+    pub tied_damping: Option<f64>,
 }
 
 /// Nelder–Mead's default stopping tolerance (simplex cost standard deviation).
@@ -409,25 +246,8 @@ pub fn combined(up: f64, down: f64) -> f64 {
     ((up * up + down * down) / 2.0).sqrt()
 }
 
-/// The stages of the default fit (see [`Problem::fit_staged`]).
-pub const PRIMARY: &[&str] = &["r0", "r2", "a0", "a2", "e2", "e_m2"];
-pub const VORTEX: &[&str] = &["lev_gain", "lev_delay", "lev_length", "lev_omega", "lev_cp"];
-pub const PULSE: &[&str] = &[
-    "pulse_gain",
-    "pulse_delay",
-    "pulse_length",
-    "pulse_omega",
-    "kappa_ms",
-];
-
-/// Relative cost reduction an optional stage (vortex, pulse) must bring to be kept: each adds
-/// five constants, and a term the data barely need is one that extrapolates badly (measured:
-/// a secondary pulse that lowered the NACA 23012A 02010351 cost by 10 % doubled the error of
-/// the prediction of 02010151).
-pub const STAGE_GAIN: f64 = 0.05;
-
 /// Parameters that only act on the pitching moment (dropped when no case fits CM).
-const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
+pub(crate) const MOMENT_ONLY: &[&str] = &["e_m2", "lev_cp", "kappa_ms"];
 
 impl Problem {
     /// A one-loop problem (the `identify` contract flags).
@@ -456,6 +276,7 @@ impl Problem {
             prior: None,
             threads: 0,
             tolerance: TOLERANCE,
+            tied_damping: None,
         }
     }
 
@@ -505,6 +326,11 @@ impl Problem {
                 }
                 let (lo, hi) = bounds_in(&p, n);
                 set_param(&mut p, n, lo + (hi - lo) * 0.5 * (1.0 + v.sin()));
+            }
+        }
+        if let Some(zeta) = self.tied_damping {
+            if !self.names.iter().any(|n| n == "a0") {
+                p.a0 = 2.0 * zeta * p.r0;
             }
         }
         p
@@ -695,189 +521,6 @@ impl Problem {
             evaluations: evals,
         })
     }
-
-    /// The default fit, the whole model, staged and multi-started inside the bounds:
-    ///
-    /// 1. primary lift and moment constants ([`PRIMARY`]) from three starts (the given start,
-    ///    a slow and a fast filter), the best polished;
-    /// 2. the leading-edge vortex ([`VORTEX`]) with the primary constants, from two vortex
-    ///    starts (a strong short and a weak long vortex); kept if it lowers the cost by
-    ///    [`STAGE_GAIN`];
-    /// 3. the secondary pulse ([`PULSE`]: F_s = K q*, in proportion to the pitch rate) from a
-    ///    lift gain and a lift loss start; kept if it lowers the cost by [`STAGE_GAIN`];
-    /// 4. everything kept, polished together.
-    ///
-    /// `effort` scales every stage's iterations (1 = the default, about 3000 evaluations).
-    /// Progress lines go to `progress`.
-    pub fn fit_staged(&self, effort: f64, progress: &mut dyn FnMut(&str)) -> Result<Fit, Error> {
-        let moment = self.fits_moment();
-        let keep = |list: &[&str]| -> Vec<String> {
-            list.iter()
-                .filter(|n| moment || !MOMENT_ONLY.contains(n))
-                .map(|n| n.to_string())
-                .collect()
-        };
-        let iters = |n: f64| ((n * effort).round() as u64).max(10);
-        let mut evals = 0;
-        let stage = |names: Vec<String>| Problem {
-            names,
-            ..self.clone()
-        };
-        // Stage 1: primary.
-        let primary = stage(keep(PRIMARY));
-        let mut base = self.start.clone();
-        base.lev = false;
-        base.secondary_stall = self.start.secondary_stall;
-        let starts = [
-            base.clone(),
-            StallParams {
-                r0: 0.25,
-                r2: 0.1,
-                a0: 0.3,
-                a2: 0.1,
-                e2: -0.6,
-                e_m2: -0.6,
-                ..base.clone()
-            },
-            StallParams {
-                r0: 0.5,
-                r2: 0.3,
-                a0: 0.8,
-                a2: 0.5,
-                e2: 1.0,
-                e_m2: 1.0,
-                ..base.clone()
-            },
-        ];
-        let mut best: Option<Fit> = None;
-        for (i, s) in starts.iter().enumerate() {
-            let mut rep = |m: &str| progress(&format!("stage 1 primary, start {}: {m}", i + 1));
-            let f = primary.fit_from(s, iters(150.0), 0, &mut rep)?;
-            evals += f.evaluations;
-            if best.as_ref().map_or(true, |b| f.cost < b.cost) {
-                best = Some(f);
-            }
-        }
-        let mut rep = |m: &str| progress(&format!("stage 1 primary, polish: {m}"));
-        let f = primary.fit_from(&best.as_ref().unwrap().params, iters(250.0), 0, &mut rep)?;
-        evals += f.evaluations;
-        let mut best = if f.cost <= best.as_ref().unwrap().cost {
-            f
-        } else {
-            best.unwrap()
-        };
-        progress(&format!("stage 1 primary: cost {:.4}", best.cost));
-        let mut names = keep(PRIMARY);
-        // Stage 2: leading-edge vortex.
-        let mut with_vortex = names.clone();
-        with_vortex.extend(keep(VORTEX));
-        let vortex_starts: Vec<StallParams> =
-            [(25.0, 2.0, 6.0, 1.0, 0.4), (10.0, 5.0, 11.0, 0.5, 0.3)]
-                .into_iter()
-                .map(|(g, d, l, w, cp)| StallParams {
-                    lev: true,
-                    lev_gain: g,
-                    lev_delay: d,
-                    lev_length: l,
-                    lev_omega: w,
-                    lev_cp: cp,
-                    ..best.params.clone()
-                })
-                .collect();
-        if optional_stage(
-            &stage(with_vortex.clone()),
-            &vortex_starts,
-            iters(300.0),
-            &mut best,
-            ("stage 2 vortex", "vortex"),
-            &mut evals,
-            progress,
-            |p| p.lev = false,
-        )? {
-            names = with_vortex;
-        }
-        // Stage 3: secondary pulse.
-        let mut with_pulse = names.clone();
-        with_pulse.extend(keep(PULSE));
-        let pulse_starts: Vec<StallParams> = [(-20.0, 4.0), (15.0, 4.0), (-40.0, 14.0)]
-            .into_iter()
-            .map(|(gain, delay)| StallParams {
-                secondary_stall: true,
-                pulse_height: 0.0,
-                pulse_gain: gain,
-                pulse_delay: delay,
-                pulse_length: 6.0,
-                pulse_omega: 0.5,
-                kappa_ms: 0.0,
-                q_crit: 0.0,
-                ..best.params.clone()
-            })
-            .collect();
-        if optional_stage(
-            &stage(with_pulse.clone()),
-            &pulse_starts,
-            iters(250.0),
-            &mut best,
-            ("stage 3 pulse", "pulse"),
-            &mut evals,
-            progress,
-            |p| {
-                p.pulse_height = 0.0;
-                p.pulse_gain = 0.0;
-            },
-        )? {
-            names = with_pulse;
-        }
-        // Stage 4: polish everything kept.
-        let all = stage(names);
-        let mut rep = |m: &str| progress(&format!("stage 4 polish: {m}"));
-        let f = all.fit_from(&best.params, iters(400.0), 0, &mut rep)?;
-        evals += f.evaluations;
-        if f.cost < best.cost {
-            best = f;
-        }
-        progress(&format!("stage 4 polish: cost {:.4}", best.cost));
-        best.evaluations = evals;
-        Ok(best)
-    }
-
-    /// The default fit toward the prior set ([`Problem::prior`], for a loop of a new airfoil):
-    /// every constant the prior's model uses ([`Self::staged_names`] of the prior: its vortex
-    /// and pulse if it has them), started from the prior and pulled toward it by the penalty,
-    /// so that the constants one loop does not determine stay at the prior's values instead of
-    /// wandering along the directions the loop does not see. `effort` scales the iterations
-    /// (1 = 700 per restart, one restart).
-    pub fn fit_toward_prior(
-        &self,
-        effort: f64,
-        progress: &mut dyn FnMut(&str),
-    ) -> Result<Fit, Error> {
-        let Some((prior, _)) = &self.prior else {
-            return self.fit_staged(effort, progress);
-        };
-        let me = Problem {
-            names: self.staged_names(prior),
-            ..self.clone()
-        };
-        let iters = ((700.0 * effort).round() as u64).max(10);
-        me.fit_from(prior, iters, 1, progress)
-    }
-
-    /// The names a staged fit ended up fitting (for the provenance record).
-    pub fn staged_names(&self, p: &StallParams) -> Vec<String> {
-        let moment = self.fits_moment();
-        let mut v: Vec<&str> = PRIMARY.to_vec();
-        if p.lev {
-            v.extend(VORTEX);
-        }
-        if p.secondary_stall && (p.pulse_height != 0.0 || p.pulse_gain != 0.0) {
-            v.extend(PULSE);
-        }
-        v.into_iter()
-            .filter(|n| moment || !MOMENT_ONLY.contains(n))
-            .map(String::from)
-            .collect()
-    }
 }
 
 /// The cost function handed to argmin: counts evaluations and reports the best cost.
@@ -926,45 +569,4 @@ pub fn alpha_span(meas: &MeasuredLoop) -> (f64, f64) {
         wrap_angle(0.5 * (lo + hi)).to_degrees(),
         (0.5 * (hi - lo)).to_degrees(),
     )
-}
-
-/// An optional stage of [`Problem::fit_staged`]: fits `stage` from each start and keeps the best
-/// fit if it lowers `best`'s cost by [`STAGE_GAIN`]; otherwise `drop` switches the stage's term
-/// off in `best`. Returns whether the stage was kept; `label` = (progress prefix, term name).
-#[allow(clippy::too_many_arguments)]
-fn optional_stage(
-    stage: &Problem,
-    starts: &[StallParams],
-    iters: u64,
-    best: &mut Fit,
-    (label, term): (&str, &str),
-    evals: &mut u64,
-    progress: &mut dyn FnMut(&str),
-    drop: impl FnOnce(&mut StallParams),
-) -> Result<bool, Error> {
-    let mut improved: Option<Fit> = None;
-    for (i, s) in starts.iter().enumerate() {
-        let mut rep = |m: &str| progress(&format!("{label}, start {}: {m}", i + 1));
-        let f = stage.fit_from(s, iters, 0, &mut rep)?;
-        *evals += f.evaluations;
-        if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
-            improved = Some(f);
-        }
-    }
-    let kept = match improved {
-        Some(f) if f.cost < (1.0 - STAGE_GAIN) * best.cost => {
-            *best = f;
-            true
-        }
-        _ => {
-            drop(&mut best.params);
-            false
-        }
-    };
-    progress(&format!(
-        "{label}: cost {:.4} ({term} {})",
-        best.cost,
-        if kept { "kept" } else { "dropped" }
-    ));
-    Ok(kept)
 }
