@@ -288,6 +288,7 @@ fn integrates(c: &Case) -> Result<Flight, String> {
     if let Some(why) = coarse.failure {
         return Err(why);
     }
+
     let fine = fly(c, Some(1.0));
     if let Some(why) = fine.failure {
         return Err(format!("at a 1° step: {why}"));
@@ -303,6 +304,18 @@ fn integrates(c: &Case) -> Result<Flight, String> {
         step_change: change,
         ..coarse
     })
+}
+
+/// The physical bounds on the section loads (module documentation): the worst load of the
+/// flight at the default step at most its bound.
+fn within_bounds(f: &Flight) -> Result<(), String> {
+    if f.worst > 1.0 {
+        return Err(format!(
+            "a section load at {:.3} times its bound: {}",
+            f.worst, f.worst_at
+        ));
+    }
+    Ok(())
 }
 
 fn cases() -> u32 {
@@ -338,7 +351,9 @@ fn runner(cases: u32) -> TestRunner {
 fn the_flight_envelope_flies_without_error_and_step_converged() {
     let mut r = runner(cases());
     r.run(&case(), |c| {
-        integrates(&c).map(|_| ()).map_err(TestCaseError::fail)
+        integrates(&c)
+            .and_then(|f| within_bounds(&f))
+            .map_err(TestCaseError::fail)
     })
     .unwrap();
 }

@@ -54,13 +54,11 @@ pub struct FmuParams {
 
 /// The default airfoil table shipped in `resources/`.
 pub const DEFAULT_AIRFOIL: &str = "naca0012.csv";
-/// The FMU's default stall parameters shipped in `resources/` (McAlister 10022 primary constants
-/// with the Glasgow 05014061 secondary pulse, see resources/README.md). The ten-frame NACA 0012
-/// set `naca0012_stall.json` (the `section` CLI's default) is flown with
-/// `stall_params_file = naca0012_stall.json`; it is not the FMU's default because with its
-/// leading-edge vortex the rotor's 4° step does not converge to the 1° step in every flight
-/// condition of the envelope test (tests/flight_envelope.rs).
-pub const DEFAULT_STALL: &str = "naca0012_rotor_stall.json";
+/// The FMU's default stall parameters shipped in `resources/`: the ten-frame NACA 0012 set
+/// (also the `section` CLI's default; leading-edge vortex, rate-proportional pulse, Mach hooks;
+/// see resources/README.md). The earlier rotor set `naca0012_rotor_stall.json` (McAlister 10022
+/// primary constants with the Glasgow 05014061 pulse) stays shipped for files that name it.
+pub const DEFAULT_STALL: &str = "naca0012_stall.json";
 
 impl FmuParams {
     /// Defaults: the NASA Langley rotor (rotor-inflow.md §6.2).

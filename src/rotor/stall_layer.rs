@@ -202,12 +202,22 @@ fn advance_stall_body(
             continue;
         }
         let (alpha_ss, slow_down) = (alpha_ss_col[i], slow_down_col[i]);
-        let (dsigma, rate) = (h_col[i], rate_col[i]);
+        // The rate of α_eff over the last step; across an input change (a zero-order hold
+        // the master steps) α_eff jumps at the communication point, and that jump over the
+        // step's Δσ is no pitch rate of the motion — it would grow as the step shrinks, and
+        // the vortex and pulse strengths with it — so the events take the rate of the step
+        // before, and a crossing made by the jump is at the communication point itself.
+        let dsigma = h_col[i];
+        let rate = if same_inputs { rate_col[i] } else { ev.last_rate };
         // Events at the start of the step, with an upward crossing of α_ss located inside
         // the last step by linear interpolation (second order in the step, like the rest);
         // the pulse clock counts semichords travelled by this section.
         let clock = ev.pulse_clock;
-        let tau_cross = if rate > 0.0 && alpha_eff >= alpha_ss && ev.last_alpha < alpha_ss {
+        let tau_cross = if same_inputs
+            && rate > 0.0
+            && alpha_eff >= alpha_ss
+            && ev.last_alpha < alpha_ss
+        {
             clock - ((alpha_eff - alpha_ss) / rate).clamp(0.0, dsigma)
         } else {
             clock
@@ -232,8 +242,12 @@ fn advance_stall_body(
         if let Some(xl) = xl {
             // A leading-edge vortex starts at the upward stall crossing (the event that
             // disarms), with the pitch rate recorded there, as in the section model.
+            // It forms from the crossing located inside the last step, not from this step's
+            // start: advanced over the distance since the crossing first, so that its timing
+            // does not depend on the step.
             if armed && !ev.armed {
                 p.lev_onset(xl, ev.q_star);
+                p.lev_advance_exact(xl, clock - tau_cross, slow_down);
             }
             p.lev_advance_exact(xl, dsigma, slow_down);
         }
@@ -458,7 +472,8 @@ pub(super) fn stall_coefficients(
     let (gl, gm, gs) = if reverse {
         fresh
     } else {
-        (held[0], held[1], vortex.unwrap_or(held[2]))
+        let (gl, gm) = p.held_outputs(held[0], held[1], def);
+        (gl, gm, vortex.unwrap_or(held[2]))
     };
     let (loss_l, loss_m) = p.losses_from(gl, gm, gs);
     let c = Coeffs {

@@ -249,7 +249,7 @@ impl Section {
 
     /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
     pub fn outputs(&self, x: &[f64], i: &SectionInputs, ev: &stall::StallEvents) -> SectionOutputs {
-        let (l, _, lambda0) = self.attached_and_deficiency(x, i, ev);
+        let (l, d, lambda0) = self.attached_and_deficiency(x, i, ev);
         if Self::reverse_flow(i) {
             let st = self.table.coeffs(i.alpha, self.mach_ref * i.u);
             return SectionOutputs {
@@ -267,11 +267,11 @@ impl Section {
         let n = self.wake.n;
         let (g_l, g_m) = match &self.stall {
             Some(p) if p.lev => {
-                let (gl, gm) = p.losses(&x[n..]);
+                let (gl, gm) = p.losses_at(&x[n..], d);
                 let (vl, vm) = p.lev_loads(&x[self.lev_offset()..]);
                 (gl - vl, gm - vm)
             }
-            Some(p) => p.losses(&x[n..]),
+            Some(p) => p.losses_at(&x[n..], d),
             None => (0.0, 0.0),
         };
         SectionOutputs {

@@ -113,6 +113,23 @@ pub struct StallParams {
     /// Centre-of-pressure travel of the vortex lift, aft of the quarter chord, as a fraction
     /// of the chord at the end of its passage (Beddoes–Leishman's 0.2(1 − cos) has 0.4).
     pub lev_cp: f64,
+    /// Largest |Δ_L| at which the deficiency-dependent coefficients of the primary filters
+    /// (r₂Δ_L², a₂Δ_L², e₂Δ_L³, e_M2 Δ_L²) are evaluated: beyond it they keep their values at
+    /// ±limit (the filters still track the full deficiency, so the quasi-static loads stay the
+    /// static table). The range the constants were identified on (docs/model.md §3
+    /// "Deficiency range"); None: unlimited (older parameter files keep their meaning).
+    pub deficiency_limit: Option<f64>,
+    /// Largest dynamic overshoot of the primary lift filter in the loads, |Δ_L − Γ_L| (C_L
+    /// above or below the static table at the look-up angle that the delayed separation can
+    /// hold): the loads take Γ_L within this of Δ_L (docs/model.md §3 "Deficiency range").
+    /// None: unlimited.
+    pub overshoot_limit_lift: Option<f64>,
+    /// The same for the moment filter, |Δ_M − Γ_M|. None: unlimited.
+    pub overshoot_limit_moment: Option<f64>,
+    /// Largest pitch rate q* (per semichord) at which the event strengths are evaluated: the
+    /// vortex's F_v = lev_gain · q* and the pulse's K(q* − q_crit) keep their values at this
+    /// rate beyond it (the range of the identified loops). None: unlimited.
+    pub rate_limit: Option<f64>,
     /// How the values were obtained (identification record); not used by the model.
     pub provenance: Option<serde_json::Value>,
 }
@@ -161,6 +178,10 @@ impl Default for StallParams {
             lev_omega: 0.5,
             lev_zeta: 0.7,
             lev_cp: 0.4,
+            deficiency_limit: None,
+            overshoot_limit_lift: None,
+            overshoot_limit_moment: None,
+            rate_limit: None,
             provenance: None,
         }
     }
@@ -289,6 +310,36 @@ impl StallParams {
         (w * w, (self.a0 + self.a2 * d2) / f_d)
     }
 
+    /// The lift deficiency at which the deficiency-dependent coefficients are evaluated: Δ_L
+    /// held inside ±`deficiency_limit` (Δ_L itself without a limit: the same bits).
+    #[inline(always)]
+    pub fn coefficient_deficiency(&self, dl: f64) -> f64 {
+        let lim = self.deficiency_limit.unwrap_or(f64::INFINITY);
+        dl.max(-lim).min(lim)
+    }
+
+    /// The pitch rate at which the event strengths are evaluated: q* held at most
+    /// `rate_limit` (q* itself without a limit: the same bits).
+    #[inline(always)]
+    pub fn strength_rate(&self, q_star: f64) -> f64 {
+        q_star.min(self.rate_limit.unwrap_or(f64::INFINITY))
+    }
+
+    /// The primary filters' outputs (Γ_L, Γ_M) as the loads take them: within
+    /// `overshoot_limit_lift` / `overshoot_limit_moment` of the deficiencies `d` (unchanged
+    /// without limits: the same bits).
+    #[inline(always)]
+    pub fn held_outputs(&self, gamma_l: f64, gamma_m: f64, d: Deficiency) -> (f64, f64) {
+        let held = |gamma: f64, delta: f64, limit: Option<f64>| match limit {
+            Some(l) => delta - (delta - gamma).max(-l).min(l),
+            None => gamma,
+        };
+        (
+            held(gamma_l, d.lift, self.overshoot_limit_lift),
+            held(gamma_m, d.moment, self.overshoot_limit_moment),
+        )
+    }
+
     /// The look-up angle shift of the static hysteresis (rad).
     #[inline]
     pub fn hysteresis_shift(&self, ev: &StallEvents, alpha_rate: f64) -> f64 {
@@ -333,12 +384,14 @@ impl StallParams {
     }
 
     /// The forcing terms (E_L, E_M) of the lift and moment filters for deficiencies `d`:
-    /// E_L = e₂ Δ_L³/3, E_M = e_M2 Δ_L² Δ_M (at rest φ = −E).
+    /// E_L = e₂ Δ̂_L³/3, E_M = e_M2 Δ̂_L² Δ_M (at rest φ = −E), Δ̂_L the deficiency of
+    /// [`Self::coefficient_deficiency`].
     #[inline(always)]
     pub fn equilibrium_offsets(&self, d: Deficiency) -> (f64, f64) {
+        let dl = self.coefficient_deficiency(d.lift);
         (
-            self.e2 * d.lift.powi(3) / 3.0,
-            self.e_m2 * d.lift * d.lift * d.moment,
+            self.e2 * dl.powi(3) / 3.0,
+            self.e_m2 * dl * dl * d.moment,
         )
     }
 
@@ -425,6 +478,14 @@ impl StallParams {
         self.losses_from(x[0], x[2], x[4])
     }
 
+    /// [`Self::losses`] with the primary filters' outputs held within the overshoot limits of
+    /// the deficiencies `d` ([`Self::held_outputs`]), as the loads take them.
+    #[inline]
+    pub fn losses_at(&self, x: &[f64], d: Deficiency) -> (f64, f64) {
+        let (gl, gm) = self.held_outputs(x[0], x[2], d);
+        self.losses_from(gl, gm, x[4])
+    }
+
     /// [`Self::losses`] from the filter outputs Γ_L, Γ_M and the secondary-stall lift Γ_s.
     #[inline(always)]
     pub fn losses_from(&self, gamma_l: f64, gamma_m: f64, gamma_s: f64) -> (f64, f64) {
@@ -487,7 +548,7 @@ impl StallParams {
                 ev.pulse_start = tau_cross + self.pulse_delay;
                 ev.pulse_end = ev.pulse_start + self.pulse_length;
                 ev.pulse_full = self.pulse_onset(alpha_rate) * self.pulse_height
-                    + self.pulse_gain * (alpha_rate - self.q_crit);
+                    + self.pulse_gain * (self.strength_rate(alpha_rate) - self.q_crit);
                 ev.pulse_excess = alpha_eff - alpha_ss;
                 ev.pulse_force = ev.pulse_full * self.pulse_excess_share(ev.pulse_excess);
                 ev.pulses += 1;
@@ -621,7 +682,7 @@ impl StallParams {
     pub fn lev_onset(&self, x: &mut [f64], q_star: f64) {
         if self.lev {
             x[2] = -self.lev_delay;
-            x[3] = self.lev_gain * q_star.max(0.0);
+            x[3] = self.lev_gain * self.strength_rate(q_star).max(0.0);
         }
     }
 
