@@ -114,6 +114,8 @@ struct Flight {
     worst: f64,
     worst_at: String,
     failure: Option<String>,
+    /// The first fmi2Warning's log line (a flight condition the FMU flags as not physical).
+    warning: Option<String>,
     ct_last_rev: f64,
     /// |C_T(4°) − C_T(1°)| over the larger of |C_T(1°)| and 0.005 (CI property only).
     step_change: f64,
@@ -225,8 +227,23 @@ fn fly(case: &Case, step_deg: Option<f64>) -> Flight {
             assert_eq!(set_condition(&f, &vrs, &now, omega0, radius), fmi2OK);
         }
         let t = k as f64 * h;
-        if f.step(t, h) != fmi2OK {
-            out.failure = Some(format!("fmi2DoStep at t = {t:.5}: {}", f.last_error()));
+        let status = f.step(t, h);
+        let last = || {
+            f.messages()
+                .iter()
+                .rev()
+                .find(|m| m.0 >= fmi2Warning)
+                .map(|m| m.1.clone())
+                .unwrap_or_default()
+        };
+        if status == fmi2Warning {
+            // The FMU's one line for a condition without a physical solution of the momentum
+            // closure (vortex ring, near-zero mass flow), naming the inputs; the step is made.
+            if out.warning.is_none() {
+                out.warning = Some(format!("t = {t:.5}: {}", last()));
+            }
+        } else if status != fmi2OK {
+            out.failure = Some(format!("fmi2DoStep at t = {t:.5}: {}", last()));
             return out;
         }
         let reals = get(&f, &all);
@@ -377,7 +394,7 @@ fn envelope_campaign() {
         .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect());
     let mut r = runner(n);
     let strategy = case();
-    let (mut failures, mut outside, mut flown) = (0, 0, 0);
+    let (mut failures, mut outside, mut flown, mut warned) = (0, 0, 0, 0);
     let mut worst = (0.0, String::new());
     let (mut ratios, mut changes) = (Vec::new(), Vec::new());
     for i in 0..n {
@@ -404,6 +421,16 @@ fn envelope_campaign() {
                 continue;
             }
         };
+        if flight.step_change > 0.05 {
+            println!(
+                "case {i}: last revolution C_T {:.1} % off the 1° step's\n    {c:?}",
+                100.0 * flight.step_change
+            );
+        }
+        if let Some(w) = &flight.warning {
+            warned += 1;
+            println!("case {i} warned: {w}");
+        }
         ratios.push(flight.worst);
         changes.push(flight.step_change);
         if flight.worst > 1.0 {
@@ -432,7 +459,8 @@ fn envelope_campaign() {
     let pct = |p: f64| at(&ratios, p).unwrap_or(0.0);
     println!(
         "{flown} cases: {failures} failed (error, non-finite output or C_T off the 1° step's), \
-         {outside} outside the load bounds; worst load against its bound: median {:.3}, \
+         {warned} warned, {outside} outside the load bounds; worst load against its bound: \
+         median {:.3}, \
          90 % {:.3}, 99 % {:.3}, max {:.3} at {}",
         pct(0.5),
         pct(0.9),

@@ -5,7 +5,10 @@
 //! by the rotor before its split into kernel, stall layer, inflow forcing, initial state and time
 //! stepping, and re-blessed once since, for the stall filters' transitions computed
 //! as a vectorised batch (C_T moved by at most 5.8e-16 relative, the section C_L by at
-//! most 1.3e-15): a refactoring must reproduce them exactly.
+//! most 1.3e-15), and for the leading-edge vortex started at the stall crossing located inside
+//! the step and the stall events' rate of α_eff taken without an input change's jump (C_T moved
+//! by at most 1.9e-3 relative at μ 0.35 in stall, 4.4e-4 with the high-thrust law; with changing
+//! inputs only the events' recorded rates): a refactoring must reproduce them exactly.
 //!
 //! The model is driven through the Rust API (`rotor_airloads::rotor`), not through FMI value
 //! references, so that renumbering the FMU variables does not touch it.

@@ -705,9 +705,15 @@ impl Instance {
                         fmi2Warning,
                         "logStatusWarning",
                         &format!(
-                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {} and {} (vortex-ring state or near-zero mass flow); results there are not physical",
+                            "{F}: the momentum closure hit its floor in {clamps} evaluations between t = {} and {} (vortex-ring state or near-zero mass flow) with V_inf {} m/s, shaft_angle {} rad, Omega {} rad/s, collective {} rad, cyclic_cos {} rad, cyclic_sin {} rad; results there are not physical",
                             Num(now),
-                            Num(now + h)
+                            Num(now + h),
+                            Num(self.model.inputs.v_inf),
+                            Num(self.model.inputs.shaft_angle),
+                            Num(self.model.inputs.omega),
+                            Num(self.model.inputs.collective),
+                            Num(self.model.inputs.cyclic_cos),
+                            Num(self.model.inputs.cyclic_sin)
                         ),
                     );
                     return fmi2Warning;

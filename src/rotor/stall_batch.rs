@@ -100,6 +100,10 @@ pub struct StallBatch {
     /// Per section: the events' last α_eff and reverse-flow flag, gathered as columns.
     pub(super) last_alpha: Vec<f64>,
     pub(super) reverse: Vec<bool>,
+    /// Per section: α_eff at the step's start with the inputs before an input change (the
+    /// evaluation the shifted history takes), and whether it holds that of this step's start.
+    pub(super) alpha_before_change: Vec<f64>,
+    pub(super) before_change_valid: bool,
     /// The pulse filters that move this step, compacted: their sections, mean forcings and
     /// requests (the first entries, as many as move).
     pub(super) pulse: Requests,
@@ -130,6 +134,8 @@ impl StallBatch {
             rate: vec![0.0; n],
             last_alpha: vec![0.0; n],
             reverse: vec![false; n],
+            alpha_before_change: vec![0.0; n],
+            before_change_valid: false,
             pulse: Requests::with_len(n),
             pulse_section: vec![0; n],
             pulse_force: vec![0.0; n],

@@ -129,11 +129,21 @@ fn advance_stall_body(
     {
         (*l, *r) = (ev.last_alpha, ev.reverse);
     }
+    // The rate of α_eff over the last step, for the events: across an input change (the
+    // master's zero-order hold) α_eff jumps at the communication point, and that jump over the
+    // step's Δσ is no pitch rate of the motion (it would grow as the step shrinks, and the
+    // vortex and pulse strengths with it): the rate is then that of α_eff with the inputs
+    // before the change, evaluated at this step's start.
+    let motion_alpha = if !same_inputs && batch.before_change_valid {
+        &batch.alpha_before_change[..n]
+    } else {
+        alpha_eff_col
+    };
     let inputs = stall_passes::RequestInputs {
         def_l,
         def_m,
         speed,
-        alpha_eff: alpha_eff_col,
+        alpha_eff: motion_alpha,
         last_alpha,
         slow_down: slow_down_col,
         active,
@@ -202,23 +212,23 @@ fn advance_stall_body(
             continue;
         }
         let (alpha_ss, slow_down) = (alpha_ss_col[i], slow_down_col[i]);
-        // The rate of α_eff over the last step; across an input change (a zero-order hold
-        // the master steps) α_eff jumps at the communication point, and that jump over the
-        // step's Δσ is no pitch rate of the motion — it would grow as the step shrinks, and
-        // the vortex and pulse strengths with it — so the events take the rate of the step
-        // before, and a crossing made by the jump is at the communication point itself.
+        // The rate of the motion over the last step (first pass; across an input change
+        // without the jump). Where no evaluation before the change exists (a first step) the
+        // rate of the step before.
         let dsigma = h_col[i];
-        let rate = if same_inputs { rate_col[i] } else { ev.last_rate };
+        let rate = if same_inputs || batch.before_change_valid {
+            rate_col[i]
+        } else {
+            ev.last_rate
+        };
         // Events at the start of the step, with an upward crossing of α_ss located inside
-        // the last step by linear interpolation (second order in the step, like the rest);
-        // the pulse clock counts semichords travelled by this section.
+        // the last step by linear interpolation of the motion's α_eff (second order in the
+        // step, like the rest; a crossing made by an input jump is at the communication
+        // point itself); the pulse clock counts semichords travelled by this section.
         let clock = ev.pulse_clock;
-        let tau_cross = if same_inputs
-            && rate > 0.0
-            && alpha_eff >= alpha_ss
-            && ev.last_alpha < alpha_ss
-        {
-            clock - ((alpha_eff - alpha_ss) / rate).clamp(0.0, dsigma)
+        let moved = motion_alpha[i];
+        let tau_cross = if rate > 0.0 && alpha_eff >= alpha_ss && ev.last_alpha < alpha_ss {
+            clock - ((moved - alpha_ss).max(0.0) / rate).clamp(0.0, dsigma)
         } else {
             clock
         };

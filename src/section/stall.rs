@@ -330,8 +330,18 @@ impl StallParams {
     /// without limits: the same bits).
     #[inline(always)]
     pub fn held_outputs(&self, gamma_l: f64, gamma_m: f64, d: Deficiency) -> (f64, f64) {
+        // Γ itself inside the limit (Δ − (Δ − Γ) is not Γ in floating point), else Δ ∓ limit.
         let held = |gamma: f64, delta: f64, limit: Option<f64>| match limit {
-            Some(l) => delta - (delta - gamma).max(-l).min(l),
+            Some(l) => {
+                let lag = delta - gamma;
+                if lag > l {
+                    delta - l
+                } else if lag < -l {
+                    delta + l
+                } else {
+                    gamma
+                }
+            }
             None => gamma,
         };
         (
@@ -733,9 +743,14 @@ impl StallParams {
         if !self.lev {
             return;
         }
+        let len = self.lev_length;
+        if x[2] >= len && x[0] == 0.0 && x[1] == 0.0 {
+            // At rest with no vortex over the chord: it stays at rest (the transition of a zero
+            // deviation is zero), so the transcendental functions are skipped.
+            return;
+        }
         let w = self.lev_omega / f_d;
         let (r, a) = (w * w, 2.0 * self.lev_zeta * w);
-        let len = self.lev_length;
         let mut left = dsigma;
         while left > 0.0 {
             let xi = x[2];
@@ -790,8 +805,20 @@ impl StallParams {
         if !self.lev {
             return (0.0, 0.0);
         }
+        if x[0] == 0.0 {
+            // No vortex lift (at rest): nothing to place.
+            return (x[0], -0.0 * x[0]);
+        }
         let s = (x[2] / self.lev_length).clamp(0.0, 1.0);
-        let x_cp = self.lev_cp * 0.5 * (1.0 - (std::f64::consts::PI * s).cos());
+        // At the ends of the passage the cosine is exactly ±1: x_cp = 0 and lev_cp, the same
+        // bits without the call.
+        let x_cp = if s >= 1.0 {
+            self.lev_cp
+        } else if s <= 0.0 {
+            0.0
+        } else {
+            self.lev_cp * 0.5 * (1.0 - (std::f64::consts::PI * s).cos())
+        };
         (x[0], -x_cp * x[0])
     }
 }
