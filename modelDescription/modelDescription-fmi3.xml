@@ -104,7 +104,7 @@
       <Start value="naca0012.csv"/>
     </String>
     <String name="stall_params_file" valueReference="32" description="Stall-parameter file (JSON, as written by the identify tool), relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
-      <Start value="naca0012_rotor_stall.json"/>
+      <Start value="naca0012_stall.json"/>
     </String>
     <String name="blade_file" valueReference="33" description="Blade definition (CSV: r_R, chord, twist_deg, airfoil, stall_params[, sweep_offset, droop_offset] per station), relative to the resources folder; it wins over chord, twist, root_cutout, airfoil_file and stall_params_file. Empty = the rectangular blade of those parameters" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>

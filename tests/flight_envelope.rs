@@ -11,18 +11,20 @@
 //! which in deep stall at the default step used to be a factor of 4
 //! (tools/rotor_sweep/diagnostics/README.md §2).
 //!
-//! The section loads are also measured against physical bounds: |C_L| ≤ 3.5 and |C_M| ≤ 1.0 on
-//! every section whose speed is at least 0.3 of the fastest section's (measured dynamic-stall
-//! extremes are about 2.5 and −0.6: McAlister, Carr and McCroskey, NASA TM 84245); slower
-//! sections (near the reverse-flow boundary, where U → 0 and the coefficients of a finite force
-//! are unbounded) by their force per length against the same coefficients at 0.3 of the fastest
-//! speed. The default stall constants do not meet them over the whole envelope, with the same
-//! loads at 1° as at 4° — the model's, not the integrator's (docs/model.md §6) — so the campaign
-//! reports them rather than the CI test asserting them:
+//! The section loads are held to physical bounds too: |C_L| ≤ 3.5 and |C_M| ≤ 1.0 on every
+//! section whose speed is at least 0.3 of the fastest section's (measured dynamic-stall extremes
+//! are about 2.5 and −0.6: McAlister, Carr and McCroskey, NASA TM 84245); slower sections (near
+//! the reverse-flow boundary, where U → 0 and the coefficients of a finite force are unbounded)
+//! by their force per length against the same coefficients at 0.3 of the fastest speed. The CI
+//! property asserts them (the default stall set's ranges keep the stall layer's loads bounded:
+//! docs/model.md §3 "Deficiency range"; without them 17 of these 64 cases went past, up to 4.6
+//! times the bound). An `fmi2Warning` (the FMU's one line for a condition without a physical
+//! solution of the momentum closure, naming the inputs) is recorded, not a failure.
 //! `cargo test --release --test flight_envelope -- --ignored --nocapture` flies `ENVELOPE_CASES`
-//! (default 3 000) cases and prints every failure, the cases outside the bounds and the worst
-//! load against its bound (`ENVELOPE_STEP_DEG` flies them at another step only, `ENVELOPE_ONLY`
-//! = case numbers flies only those).
+//! (default 3 000) cases and prints every failure, the cases outside the bounds, those whose C_T
+//! is more than 5 % off the 1° step's, the warned ones and the worst load against its bound
+//! (`ENVELOPE_STEP_DEG` flies them at another step only, `ENVELOPE_ONLY` = case numbers flies
+//! only those); tools/rotor_sweep/diagnostics/README.md §4 records a campaign.
 
 mod common;
 
@@ -47,7 +49,9 @@ const SLOW: f64 = 0.3;
 /// (tests/rotor_restart.rs); the cases here step up to every input at once, up to μ 0.5, as late
 /// as a revolution before the compared one, and deep stall's discrete events (pulse crossings)
 /// fall on different samples at the two steps: measured over 200 of them, median 0.06 %, 99 %
-/// 1.3 %, largest 2.8 %, and 6.7 % in one hinged case at μ 0.45, θ_0.75 18.6° stepped to hover.
+/// 1.3 %, largest 2.8 %, and 6.7 % in one hinged case at μ 0.45, θ_0.75 18.6° stepped to hover
+/// (the earlier default set); with the ten-frame default over 3 000 cases median 0.06 %, 99 %
+/// 0.6 %, largest 1.8 %.
 /// 10 % sits above that spread and far below what a failure of the stall step bound gave
 /// (C_T 0.055 against 0.015 in the deep-stall case it fixed: 270 %).
 const STEP_TOLERANCE: f64 = 0.1;
@@ -363,7 +367,8 @@ fn runner(cases: u32) -> TestRunner {
     TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &seed))
 }
 
-/// 64 random flight conditions with input steps: no error, finite outputs, step-converged C_T.
+/// 64 random flight conditions with input steps: no error, finite outputs, step-converged C_T,
+/// section loads inside the physical bounds.
 #[test]
 fn the_flight_envelope_flies_without_error_and_step_converged() {
     let mut r = runner(cases());
