@@ -56,7 +56,7 @@ pub struct FmuParams {
 pub const DEFAULT_AIRFOIL: &str = "naca0012.csv";
 /// The FMU's default stall parameters shipped in `resources/`: the ten-frame NACA 0012 set
 /// (also the `section` CLI's default; leading-edge vortex, rate-proportional pulse, Mach hooks;
-/// see resources/README.md). The earlier rotor set `naca0012_rotor_stall.json` (McAlister 10022
+/// see resources/README.md). The rotor set `naca0012_rotor_stall.json` (McAlister 10022
 /// primary constants with the Glasgow 05014061 pulse) stays shipped for files that name it.
 pub const DEFAULT_STALL: &str = "naca0012_stall.json";
 
