@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RotorAirloads" instantiationToken="{7e5e2913-dfab-8134-526b-aa3548442637}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.4.0-dev" license="MIT" generationTool="rotor-airloads fmu-pack 0.4.0-dev" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAirloads" instantiationToken="{faf03256-d287-c20c-9700-a111e752d64b}" description="Rotor airloads with dynamic stall (Peters / Ahaus / Modarres line of work): 4 blades x 10 segments" version="0.4.0-dev" license="MIT" generationTool="rotor-airloads fmu-pack 0.4.0-dev" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="RotorAirloads" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
     <Unit name="s">
