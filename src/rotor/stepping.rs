@@ -304,7 +304,10 @@ impl Rotor {
                 self.evaluate_at(&old, src, ws, false, vouched);
                 ws.rate2.clone_from(&ws.rate);
                 // Its α_eff too: the stall events' rate is that of the motion, without the jump.
-                let (a, b) = (&ws.lanes.record.alpha_eff, &mut ws.stall_batch.alpha_before_change);
+                let (a, b) = (
+                    &ws.lanes.record.alpha_eff,
+                    &mut ws.stall_batch.alpha_before_change,
+                );
                 let n = a.len().min(b.len());
                 b[..n].copy_from_slice(&a[..n]);
                 ws.stall_batch.before_change_valid = n == a.len();

@@ -399,10 +399,7 @@ impl StallParams {
     #[inline(always)]
     pub fn equilibrium_offsets(&self, d: Deficiency) -> (f64, f64) {
         let dl = self.coefficient_deficiency(d.lift);
-        (
-            self.e2 * dl.powi(3) / 3.0,
-            self.e_m2 * dl * dl * d.moment,
-        )
+        (self.e2 * dl.powi(3) / 3.0, self.e_m2 * dl * dl * d.moment)
     }
 
     /// The quasi-static state for deficiencies `d`: Γ = Δ, dΓ/dσ = 0 ⇒ φ = −E; no pulse.
