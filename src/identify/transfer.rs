@@ -56,6 +56,10 @@ pub fn reference() -> (StallParams, AirfoilTable) {
 /// - the vortex and pulse gains (lift per unit pitch rate) are multiplied by the ratio of the
 ///   lift slopes, as Beddoes–Leishman's vortex lift is a share of the circulatory lift
 ///   C_N^C = C_Nα α_E;
+/// - the ranges in units of CL (`deficiency_limit`, `overshoot_limit_lift`) are multiplied by
+///   CL_max,to/CL_max,from, so that they bound the same share of the airfoil's maximum lift;
+///   the moment's overshoot range and the pitch-rate range stay (the table's moment and the
+///   motion's rate are not scaled by a larger lift);
 /// - rates, delays and passage times stay: they are in semichords, which is what makes them
 ///   transfer across reduced frequency;
 /// - the Mach schedule (k_Ms, k_Md) stays: it is the low-Mach delay of the dynamic-stall
@@ -79,6 +83,8 @@ pub fn carry_to_table(reference: &StallParams, from: &Derived, to: &Derived) -> 
         lev_gain: reference.lev_gain * slope,
         pulse_gain: reference.pulse_gain * slope,
         pulse_height: reference.pulse_height * slope,
+        deficiency_limit: reference.deficiency_limit.map(|l| l * s),
+        overshoot_limit_lift: reference.overshoot_limit_lift.map(|l| l * s),
         provenance: None,
         ..reference.clone()
     }
