@@ -339,6 +339,18 @@ impl AirfoilTable {
         }
     }
 
+    /// CD alone at α and Mach number: the `cd` of [`Self::coeffs`], bit for bit, without the
+    /// CL and CM look-ups.
+    #[inline]
+    pub fn cd(&self, alpha: f64, mach: f64) -> f64 {
+        let (i, j, w) = self.bracket(mach);
+        let a = self.tables[i].cd.eval(alpha);
+        if i == j {
+            return a;
+        }
+        a + w * (self.tables[j].cd.eval(alpha) - a)
+    }
+
     /// Derived quantities interpolated in Mach.
     pub fn derived(&self, mach: f64) -> Derived {
         let (i, j, w) = self.bracket(mach);

@@ -263,7 +263,7 @@ impl Section {
                 l1: l.l1,
             };
         }
-        let cd = self.table.coeffs(l.alpha_eff, self.mach_ref * i.u).cd;
+        let cd = self.table.cd(l.alpha_eff, self.mach_ref * i.u);
         let n = self.wake.n;
         let (g_l, g_m) = match &self.stall {
             Some(p) if p.lev => {

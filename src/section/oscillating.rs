@@ -43,7 +43,12 @@ impl Motion {
 
     /// Streamwise α, α', α'' at τ.
     pub fn alpha(&self, tau: f64) -> (f64, f64, f64) {
-        let (s, c) = (self.k * tau).sin_cos();
+        self.alpha_from((self.k * tau).sin_cos())
+    }
+
+    /// [`Self::alpha`] from (sin kτ, cos kτ).
+    #[inline]
+    fn alpha_from(&self, (s, c): (f64, f64)) -> (f64, f64, f64) {
         let a1 = self.alpha_amp;
         (
             self.alpha_mean + a1 * s,
@@ -54,14 +59,27 @@ impl Motion {
 
     /// Section inputs at τ, in the normal plane.
     pub fn inputs(&self, tau: f64) -> SectionInputs {
+        self.inputs_at(tau, self.sweep.cos())
+    }
+
+    /// [`Self::inputs`] with cos Λ given (the integrator has it once per run). The phase of
+    /// the free stream, kτ + φ_V, is kτ itself when φ_V = 0 (x + 0 = x but for the sign of a
+    /// zero, which u = 1 + λ_V sin and u' = λ_V k cos do not see), so its sine and cosine are
+    /// those of the pitch: one sin_cos a call, with the bits of three (`f64::sin_cos` is
+    /// `(sin, cos)`).
+    #[inline]
+    fn inputs_at(&self, tau: f64, cl: f64) -> SectionInputs {
         let k = self.k;
         let (s, c) = (k * tau).sin_cos();
-        let (a, ad, add) = self.alpha(tau);
-        let cl = self.sweep.cos();
+        let (a, ad, add) = self.alpha_from((s, c));
         let (an, and, andd) = sweep::normal_plane_angle(a, ad, add, cl);
-        let ph = k * tau + self.u_phase;
-        let u = 1.0 + self.u_amp * ph.sin();
-        let ud = self.u_amp * k * ph.cos();
+        let (sp, cp) = if self.u_phase == 0.0 {
+            (s, c)
+        } else {
+            (k * tau + self.u_phase).sin_cos()
+        };
+        let u = 1.0 + self.u_amp * sp;
+        let ud = self.u_amp * k * cp;
         SectionInputs {
             alpha: an,
             alpha_rate: and,
@@ -117,10 +135,11 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     let u_max = 1.0 + m.u_amp.abs();
     // RK4 is stable for |λ|Δτ ≲ 2.8; keep a margin of 5 for accuracy on the fastest wake mode.
     let n = section.n_states();
-    let mut z = section.initial_state(&m.inputs(0.0));
+    let inputs = |tau: f64| m.inputs_at(tau, cl_sweep);
+    let mut z = section.initial_state(&inputs(0.0));
     // The stall filters stiffen with the deficiency: bound their rate over the cycle's angles.
     let rho = (0..=16)
-        .map(|k| section.rate_bound(&z, &m.inputs(period * k as f64 / 16.0)))
+        .map(|k| section.rate_bound(&z, &inputs(period * k as f64 / 16.0)))
         .fold(section.wake.spectral_radius(), f64::max)
         .max(1e-12);
     let sub = ((dtau * cl_sweep * u_max * rho) / 0.5).ceil().max(1.0) as usize;
@@ -130,7 +149,7 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     let mut rows = Vec::with_capacity(cycles * steps_per_cycle + 1);
     let total = cycles * steps_per_cycle;
     let row = |tau: f64, z: &[f64], ev: &StallEvents| {
-        let i = m.inputs(tau);
+        let i = inputs(tau);
         let o = section.outputs(z, &i, ev);
         let (a, _, _) = m.alpha(tau);
         let st = section.table.coeffs(a, section.mach_ref * i.u);
@@ -157,8 +176,8 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
         // suffices are unchanged).
         let tau0 = step as f64 * dtau;
         let rho_here = section
-            .rate_bound(&z, &m.inputs(tau0))
-            .max(section.rate_bound(&z, &m.inputs(tau0 + dtau)));
+            .rate_bound(&z, &inputs(tau0))
+            .max(section.rate_bound(&z, &inputs(tau0 + dtau)));
         let sub_here = ((dtau * cl_sweep * u_max * rho_here) / 0.5).ceil().max(1.0) as usize;
         let (sub, h) = if sub_here > sub {
             (sub_here, dtau / sub_here as f64)
@@ -170,15 +189,22 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
             // The section runs in normal-plane reduced time τ_n = τ cos Λ; the stall events are
             // updated after each accepted sub-step (crossings located to the sub-step).
             let evc = ev;
+            let mut last = SectionInputs::default();
             rk4_step(
                 &mut z,
                 tau * cl_sweep,
                 h * cl_sweep,
                 &mut buf,
-                |tn, zs, dz| section.rhs(zs, &m.inputs(tn / cl_sweep), &evc, tn, dz),
+                |tn, zs, dz| {
+                    last = inputs(tn / cl_sweep);
+                    section.rhs(zs, &last, &evc, tn, dz)
+                },
             );
             let t1 = tau + h;
-            section.update_events(&mut z, &m.inputs(t1), &mut ev, t1 * cl_sweep);
+            // Without sweep the last stage's time, (τ·1 + h·1)/1, is τ + h itself: its inputs
+            // are the ones the events need.
+            let at_end = if cl_sweep == 1.0 { last } else { inputs(t1) };
+            section.update_events(&mut z, &at_end, &mut ev, t1 * cl_sweep);
         }
         rows.push(row((step + 1) as f64 * dtau, &z, &ev));
     }

@@ -11,6 +11,9 @@
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
+/// Largest state count whose right-hand side works in a stack buffer (the sections use 8).
+const MAX_STATES: usize = 16;
+
 /// The constant matrices of the N-state model, precomputed once.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ShedWake {
@@ -120,6 +123,28 @@ impl ShedWake {
     /// z' = −u A⁻¹ (z + A⁻¹c W), written into `dz` (no allocation).
     #[inline]
     pub fn rhs(&self, z: &[f64], w: f64, u: f64, dz: &mut [f64]) {
+        let n = self.n;
+        // λ̄ = z + A⁻¹c W once (the same bits as inside every row's sum), then A⁻¹ λ̄ row by row.
+        let mut lam = [0.0; MAX_STATES];
+        if n > MAX_STATES {
+            return self.rhs_long(z, w, u, dz);
+        }
+        for ((l, zj), cj) in lam[..n].iter_mut().zip(&z[..n]).zip(&self.ainv_c) {
+            *l = zj + cj * w;
+        }
+        let lam = &lam[..n];
+        for (d, row) in dz[..n].iter_mut().zip(self.ainv.chunks_exact(n)) {
+            let mut s = 0.0;
+            for (a, l) in row.iter().zip(lam) {
+                s += a * l;
+            }
+            *d = -u * s;
+        }
+    }
+
+    /// [`Self::rhs`] for more than [`MAX_STATES`] states (no stack buffer of that size).
+    #[cold]
+    fn rhs_long(&self, z: &[f64], w: f64, u: f64, dz: &mut [f64]) {
         let n = self.n;
         for (d, row) in dz[..n].iter_mut().zip(self.ainv.chunks_exact(n)) {
             let mut s = 0.0;
