@@ -135,11 +135,14 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     let u_max = 1.0 + m.u_amp.abs();
     // RK4 is stable for |λ|Δτ ≲ 2.8; keep a margin of 5 for accuracy on the fastest wake mode.
     let n = section.n_states();
-    let inputs = |tau: f64| m.inputs_at(tau, cl_sweep);
-    let mut z = section.initial_state(&inputs(0.0));
+    // The RK4 stages ask for the inputs at repeated times (the two midpoint stages, the end of
+    // a sub-step that starts the next one, the step's end for the row and the next step's rate
+    // bound): the memo computes them once per distinct τ (same argument, same bits).
+    let mut memo = InputsMemo::new(m, cl_sweep);
+    let mut z = section.initial_state(&memo.at(0.0));
     // The stall filters stiffen with the deficiency: bound their rate over the cycle's angles.
     let rho = (0..=16)
-        .map(|k| section.rate_bound(&z, &inputs(period * k as f64 / 16.0)))
+        .map(|k| section.rate_bound(&z, &memo.at(period * k as f64 / 16.0)))
         .fold(section.wake.spectral_radius(), f64::max)
         .max(1e-12);
     let sub = ((dtau * cl_sweep * u_max * rho) / 0.5).ceil().max(1.0) as usize;
@@ -148,9 +151,8 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
     let mut ev = StallEvents::default();
     let mut rows = Vec::with_capacity(cycles * steps_per_cycle + 1);
     let total = cycles * steps_per_cycle;
-    let row = |tau: f64, z: &[f64], ev: &StallEvents| {
-        let i = inputs(tau);
-        let o = section.outputs(z, &i, ev);
+    let row = |tau: f64, i: &SectionInputs, z: &[f64], ev: &StallEvents| {
+        let o = section.outputs(z, i, ev);
         let (a, _, _) = m.alpha(tau);
         let st = section.table.coeffs(a, section.mach_ref * i.u);
         Row {
@@ -167,7 +169,7 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
             l0: o.l0,
         }
     };
-    rows.push(row(0.0, &z, &ev));
+    rows.push(row(0.0, &memo.at(0.0), &z, &ev));
     for step in 0..total {
         // The filters stiffen with the deficiency, and 17 samples of the cycle at the initial
         // state can miss its largest value (a steep post-stall drop crossed between samples):
@@ -176,8 +178,8 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
         // suffices are unchanged).
         let tau0 = step as f64 * dtau;
         let rho_here = section
-            .rate_bound(&z, &inputs(tau0))
-            .max(section.rate_bound(&z, &inputs(tau0 + dtau)));
+            .rate_bound(&z, &memo.at(tau0))
+            .max(section.rate_bound(&z, &memo.at(tau0 + dtau)));
         let sub_here = ((dtau * cl_sweep * u_max * rho_here) / 0.5).ceil().max(1.0) as usize;
         let (sub, h) = if sub_here > sub {
             (sub_here, dtau / sub_here as f64)
@@ -189,26 +191,49 @@ pub fn run(section: &Section, m: &Motion, cycles: usize, steps_per_cycle: usize)
             // The section runs in normal-plane reduced time τ_n = τ cos Λ; the stall events are
             // updated after each accepted sub-step (crossings located to the sub-step).
             let evc = ev;
-            let mut last = SectionInputs::default();
             rk4_step(
                 &mut z,
                 tau * cl_sweep,
                 h * cl_sweep,
                 &mut buf,
-                |tn, zs, dz| {
-                    last = inputs(tn / cl_sweep);
-                    section.rhs(zs, &last, &evc, tn, dz)
-                },
+                |tn, zs, dz| section.rhs(zs, &memo.at(tn / cl_sweep), &evc, tn, dz),
             );
             let t1 = tau + h;
-            // Without sweep the last stage's time, (τ·1 + h·1)/1, is τ + h itself: its inputs
-            // are the ones the events need.
-            let at_end = if cl_sweep == 1.0 { last } else { inputs(t1) };
-            section.update_events(&mut z, &at_end, &mut ev, t1 * cl_sweep);
+            section.update_events(&mut z, &memo.at(t1), &mut ev, t1 * cl_sweep);
         }
-        rows.push(row((step + 1) as f64 * dtau, &z, &ev));
+        let t_end = (step + 1) as f64 * dtau;
+        rows.push(row(t_end, &memo.at(t_end), &z, &ev));
     }
     rows
+}
+
+/// The section inputs of the last τ asked for: [`Motion::inputs`] is a pure function of τ, so
+/// a repeated τ (compared bit for bit) returns the stored value.
+struct InputsMemo<'a> {
+    motion: &'a Motion,
+    cos_sweep: f64,
+    tau_bits: Option<u64>,
+    inputs: SectionInputs,
+}
+
+impl<'a> InputsMemo<'a> {
+    fn new(motion: &'a Motion, cos_sweep: f64) -> Self {
+        InputsMemo {
+            motion,
+            cos_sweep,
+            tau_bits: None,
+            inputs: SectionInputs::default(),
+        }
+    }
+
+    #[inline]
+    fn at(&mut self, tau: f64) -> SectionInputs {
+        if self.tau_bits != Some(tau.to_bits()) {
+            self.inputs = self.motion.inputs_at(tau, self.cos_sweep);
+            self.tau_bits = Some(tau.to_bits());
+        }
+        self.inputs
+    }
 }
 
 /// Complex first-harmonic amplitude (re, im) of `f` over the last full cycle of `rows`, for a
