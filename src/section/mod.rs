@@ -96,6 +96,15 @@ impl Section {
         self.wake.n + stall::N_STALL
     }
 
+    /// The attached loads and λ̄_0 at state `x`: the first and last values of
+    /// [`Self::attached_and_deficiency`] without its table look-up, for the callers that do
+    /// not use the deficiency.
+    #[inline]
+    fn attached_only(&self, x: &[f64], i: &SectionInputs) -> (AttachedLoads, f64) {
+        let lambda0 = self.wake.lambda0(&x[..self.wake.n], self.drive(i));
+        (attached::loads(&self.attached, i, lambda0), lambda0)
+    }
+
     /// Attached loads and the static deficiencies at state `x` (look-up angle with the
     /// hysteresis shift, static table stretched by the sweep hook).
     #[inline]
@@ -233,7 +242,7 @@ impl Section {
         if reverse {
             return;
         }
-        let (l, _, _) = self.attached_and_deficiency(x, i, ev);
+        let (l, _) = self.attached_only(x, i);
         // The stall onset of the events: the sweep and the Mach hooks' stretch.
         let (stretch, _) = p.hook_factors(i.sweep, self.mach_ref * i.u);
         let d = self.table.derived(self.mach_ref * i.u);
@@ -248,8 +257,10 @@ impl Section {
     }
 
     /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
-    pub fn outputs(&self, x: &[f64], i: &SectionInputs, ev: &stall::StallEvents) -> SectionOutputs {
-        let (l, _, lambda0) = self.attached_and_deficiency(x, i, ev);
+    /// The events (`_ev`) act on the stall filters' forcing, not on the loads at a given state:
+    /// the argument is kept for the callers.
+    pub fn outputs(&self, x: &[f64], i: &SectionInputs, _ev: &stall::StallEvents) -> SectionOutputs {
+        let (l, lambda0) = self.attached_only(x, i);
         if Self::reverse_flow(i) {
             let st = self.table.coeffs(i.alpha, self.mach_ref * i.u);
             return SectionOutputs {
