@@ -277,3 +277,22 @@ fn new_flags_reject_bad_input() {
         assert!(err.contains(want), "{extra:?}: {err}");
     }
 }
+
+/// The thread schedule's cost estimate is the integrator's sub-step count on the shed wake's
+/// rate plus one: by hand, Δτ = 2π/(k·360) and ceil(Δτ · 8.652/0.5) (the N = 8 wake's largest
+/// |eigenvalue|, airloads-2d.md §3) is 31 at k 0.010 (Δτ 1.745: 30.2), 13 at k 0.024 (12.6)
+/// and 4 at k 0.098 (3.08). The slowest loop costs the most: it is the one the threads start with.
+#[test]
+fn schedule_estimate_is_the_sub_step_count() {
+    let all =
+        read_case_file(&root().join("data/mcalister-1982-frames/naca0012_frames.json")).unwrap();
+    let steps = |label: &str| {
+        all.iter()
+            .find(|c| c.label == label)
+            .unwrap()
+            .integration_steps(360)
+    };
+    assert_eq!(steps("9210"), 32);
+    assert_eq!(steps("9213"), 14);
+    assert_eq!(steps("10022"), 5);
+}

@@ -11,6 +11,7 @@ use argmin::solver::neldermead::NelderMead;
 
 pub mod cases;
 pub mod cross;
+mod schedule;
 pub mod measured;
 pub mod staged;
 pub mod transfer;
@@ -385,14 +386,16 @@ impl Problem {
 
     /// Per-case errors of a parameter set, in the order of the cases. The loops are
     /// independent simulations: with several, they run on [`Problem::threads`] scoped threads
-    /// (the standard library's; each thread takes the next loop not yet taken), so a fit over
-    /// many loops uses every core. The result does not depend on the thread count.
+    /// (the standard library's; each thread takes the next loop not yet taken, the costliest
+    /// first), so a fit over many loops uses every core. The result does not depend on the
+    /// thread count or the order.
     pub fn evaluate_cases(&self, p: &StallParams) -> Vec<CaseErrors> {
         let n = self.cases.len();
         let t = self.thread_count(n);
         if t <= 1 {
             return self.cases.iter().map(|c| self.case_errors(c, p)).collect();
         }
+        let order = self.longest_first();
         let next = std::sync::atomic::AtomicUsize::new(0);
         let mut out: Vec<Option<CaseErrors>> = vec![None; n];
         let done: Vec<Vec<(usize, CaseErrors)>> = std::thread::scope(|s| {
@@ -401,10 +404,11 @@ impl Problem {
                     s.spawn(|| {
                         let mut mine = Vec::new();
                         loop {
-                            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                            if i >= n {
+                            let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                            if k >= n {
                                 break mine;
                             }
+                            let i = order[k];
                             mine.push((i, self.case_errors(&self.cases[i], p)));
                         }
                     })
