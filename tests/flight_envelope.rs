@@ -11,18 +11,20 @@
 //! which in deep stall at the default step used to be a factor of 4
 //! (tools/rotor_sweep/diagnostics/README.md §2).
 //!
-//! The section loads are also measured against physical bounds: |C_L| ≤ 3.5 and |C_M| ≤ 1.0 on
-//! every section whose speed is at least 0.3 of the fastest section's (measured dynamic-stall
-//! extremes are about 2.5 and −0.6: McAlister, Carr and McCroskey, NASA TM 84245); slower
-//! sections (near the reverse-flow boundary, where U → 0 and the coefficients of a finite force
-//! are unbounded) by their force per length against the same coefficients at 0.3 of the fastest
-//! speed. The default stall constants do not meet them over the whole envelope, with the same
-//! loads at 1° as at 4° — the model's, not the integrator's (docs/model.md §6) — so the campaign
-//! reports them rather than the CI test asserting them:
+//! The section loads are held to physical bounds too: |C_L| ≤ 3.5 and |C_M| ≤ 1.0 on every
+//! section whose speed is at least 0.3 of the fastest section's (measured dynamic-stall extremes
+//! are about 2.5 and −0.6: McAlister, Carr and McCroskey, NASA TM 84245); slower sections (near
+//! the reverse-flow boundary, where U → 0 and the coefficients of a finite force are unbounded)
+//! by their force per length against the same coefficients at 0.3 of the fastest speed. The CI
+//! property asserts them (the default stall set's ranges keep the stall layer's loads bounded:
+//! docs/model.md §3 "Deficiency range"; without them 17 of these 64 cases went past, up to 4.6
+//! times the bound). An `fmi2Warning` (the FMU's one line for a condition without a physical
+//! solution of the momentum closure, naming the inputs) is recorded, not a failure.
 //! `cargo test --release --test flight_envelope -- --ignored --nocapture` flies `ENVELOPE_CASES`
-//! (default 3 000) cases and prints every failure, the cases outside the bounds and the worst
-//! load against its bound (`ENVELOPE_STEP_DEG` flies them at another step only, `ENVELOPE_ONLY`
-//! = case numbers flies only those).
+//! (default 3 000) cases and prints every failure, the cases outside the bounds, those whose C_T
+//! is more than 5 % off the 1° step's, the warned ones and the worst load against its bound
+//! (`ENVELOPE_STEP_DEG` flies them at another step only, `ENVELOPE_ONLY` = case numbers flies
+//! only those); tools/rotor_sweep/diagnostics/README.md §4 records a campaign.
 
 mod common;
 
@@ -47,7 +49,9 @@ const SLOW: f64 = 0.3;
 /// (tests/rotor_restart.rs); the cases here step up to every input at once, up to μ 0.5, as late
 /// as a revolution before the compared one, and deep stall's discrete events (pulse crossings)
 /// fall on different samples at the two steps: measured over 200 of them, median 0.06 %, 99 %
-/// 1.3 %, largest 2.8 %, and 6.7 % in one hinged case at μ 0.45, θ_0.75 18.6° stepped to hover.
+/// 1.3 %, largest 2.8 %, and 6.7 % in one hinged case at μ 0.45, θ_0.75 18.6° stepped to hover
+/// (the earlier default set); with the ten-frame default over 3 000 cases median 0.06 %, 99 %
+/// 0.6 %, largest 1.8 %.
 /// 10 % sits above that spread and far below what a failure of the stall step bound gave
 /// (C_T 0.055 against 0.015 in the deep-stall case it fixed: 270 %).
 const STEP_TOLERANCE: f64 = 0.1;
@@ -114,6 +118,8 @@ struct Flight {
     worst: f64,
     worst_at: String,
     failure: Option<String>,
+    /// The first fmi2Warning's log line (a flight condition the FMU flags as not physical).
+    warning: Option<String>,
     ct_last_rev: f64,
     /// |C_T(4°) − C_T(1°)| over the larger of |C_T(1°)| and 0.005 (CI property only).
     step_change: f64,
@@ -225,8 +231,23 @@ fn fly(case: &Case, step_deg: Option<f64>) -> Flight {
             assert_eq!(set_condition(&f, &vrs, &now, omega0, radius), fmi2OK);
         }
         let t = k as f64 * h;
-        if f.step(t, h) != fmi2OK {
-            out.failure = Some(format!("fmi2DoStep at t = {t:.5}: {}", f.last_error()));
+        let status = f.step(t, h);
+        let last = || {
+            f.messages()
+                .iter()
+                .rev()
+                .find(|m| m.0 >= fmi2Warning)
+                .map(|m| m.1.clone())
+                .unwrap_or_default()
+        };
+        if status == fmi2Warning {
+            // The FMU's one line for a condition without a physical solution of the momentum
+            // closure (vortex ring, near-zero mass flow), naming the inputs; the step is made.
+            if out.warning.is_none() {
+                out.warning = Some(format!("t = {t:.5}: {}", last()));
+            }
+        } else if status != fmi2OK {
+            out.failure = Some(format!("fmi2DoStep at t = {t:.5}: {}", last()));
             return out;
         }
         let reals = get(&f, &all);
@@ -288,6 +309,7 @@ fn integrates(c: &Case) -> Result<Flight, String> {
     if let Some(why) = coarse.failure {
         return Err(why);
     }
+
     let fine = fly(c, Some(1.0));
     if let Some(why) = fine.failure {
         return Err(format!("at a 1° step: {why}"));
@@ -303,6 +325,18 @@ fn integrates(c: &Case) -> Result<Flight, String> {
         step_change: change,
         ..coarse
     })
+}
+
+/// The physical bounds on the section loads (module documentation): the worst load of the
+/// flight at the default step at most its bound.
+fn within_bounds(f: &Flight) -> Result<(), String> {
+    if f.worst > 1.0 {
+        return Err(format!(
+            "a section load at {:.3} times its bound: {}",
+            f.worst, f.worst_at
+        ));
+    }
+    Ok(())
 }
 
 fn cases() -> u32 {
@@ -333,12 +367,15 @@ fn runner(cases: u32) -> TestRunner {
     TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &seed))
 }
 
-/// 64 random flight conditions with input steps: no error, finite outputs, step-converged C_T.
+/// 64 random flight conditions with input steps: no error, finite outputs, step-converged C_T,
+/// section loads inside the physical bounds.
 #[test]
 fn the_flight_envelope_flies_without_error_and_step_converged() {
     let mut r = runner(cases());
     r.run(&case(), |c| {
-        integrates(&c).map(|_| ()).map_err(TestCaseError::fail)
+        integrates(&c)
+            .and_then(|f| within_bounds(&f))
+            .map_err(TestCaseError::fail)
     })
     .unwrap();
 }
@@ -362,7 +399,7 @@ fn envelope_campaign() {
         .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect());
     let mut r = runner(n);
     let strategy = case();
-    let (mut failures, mut outside, mut flown) = (0, 0, 0);
+    let (mut failures, mut outside, mut flown, mut warned) = (0, 0, 0, 0);
     let mut worst = (0.0, String::new());
     let (mut ratios, mut changes) = (Vec::new(), Vec::new());
     for i in 0..n {
@@ -389,6 +426,16 @@ fn envelope_campaign() {
                 continue;
             }
         };
+        if flight.step_change > 0.05 {
+            println!(
+                "case {i}: last revolution C_T {:.1} % off the 1° step's\n    {c:?}",
+                100.0 * flight.step_change
+            );
+        }
+        if let Some(w) = &flight.warning {
+            warned += 1;
+            println!("case {i} warned: {w}");
+        }
         ratios.push(flight.worst);
         changes.push(flight.step_change);
         if flight.worst > 1.0 {
@@ -417,7 +464,8 @@ fn envelope_campaign() {
     let pct = |p: f64| at(&ratios, p).unwrap_or(0.0);
     println!(
         "{flown} cases: {failures} failed (error, non-finite output or C_T off the 1° step's), \
-         {outside} outside the load bounds; worst load against its bound: median {:.3}, \
+         {warned} warned, {outside} outside the load bounds; worst load against its bound: \
+         median {:.3}, \
          90 % {:.3}, 99 % {:.3}, max {:.3} at {}",
         pct(0.5),
         pct(0.9),

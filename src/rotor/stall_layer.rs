@@ -129,11 +129,21 @@ fn advance_stall_body(
     {
         (*l, *r) = (ev.last_alpha, ev.reverse);
     }
+    // The rate of α_eff over the last step, for the events: across an input change (the
+    // master's zero-order hold) α_eff jumps at the communication point, and that jump over the
+    // step's Δσ is no pitch rate of the motion (it would grow as the step shrinks, and the
+    // vortex and pulse strengths with it): the rate is then that of α_eff with the inputs
+    // before the change, evaluated at this step's start.
+    let motion_alpha = if !same_inputs && batch.before_change_valid {
+        &batch.alpha_before_change[..n]
+    } else {
+        alpha_eff_col
+    };
     let inputs = stall_passes::RequestInputs {
         def_l,
         def_m,
         speed,
-        alpha_eff: alpha_eff_col,
+        alpha_eff: motion_alpha,
         last_alpha,
         slow_down: slow_down_col,
         active,
@@ -202,13 +212,23 @@ fn advance_stall_body(
             continue;
         }
         let (alpha_ss, slow_down) = (alpha_ss_col[i], slow_down_col[i]);
-        let (dsigma, rate) = (h_col[i], rate_col[i]);
+        // The rate of the motion over the last step (first pass; across an input change
+        // without the jump). Where no evaluation before the change exists (a first step) the
+        // rate of the step before.
+        let dsigma = h_col[i];
+        let rate = if same_inputs || batch.before_change_valid {
+            rate_col[i]
+        } else {
+            ev.last_rate
+        };
         // Events at the start of the step, with an upward crossing of α_ss located inside
-        // the last step by linear interpolation (second order in the step, like the rest);
-        // the pulse clock counts semichords travelled by this section.
+        // the last step by linear interpolation of the motion's α_eff (second order in the
+        // step, like the rest; a crossing made by an input jump is at the communication
+        // point itself); the pulse clock counts semichords travelled by this section.
         let clock = ev.pulse_clock;
+        let moved = motion_alpha[i];
         let tau_cross = if rate > 0.0 && alpha_eff >= alpha_ss && ev.last_alpha < alpha_ss {
-            clock - ((alpha_eff - alpha_ss) / rate).clamp(0.0, dsigma)
+            clock - ((moved - alpha_ss).max(0.0) / rate).clamp(0.0, dsigma)
         } else {
             clock
         };
@@ -232,8 +252,12 @@ fn advance_stall_body(
         if let Some(xl) = xl {
             // A leading-edge vortex starts at the upward stall crossing (the event that
             // disarms), with the pitch rate recorded there, as in the section model.
+            // It forms from the crossing located inside the last step, not from this step's
+            // start: advanced over the distance since the crossing first, so that its timing
+            // does not depend on the step.
             if armed && !ev.armed {
                 p.lev_onset(xl, ev.q_star);
+                p.lev_advance_exact(xl, clock - tau_cross, slow_down);
             }
             p.lev_advance_exact(xl, dsigma, slow_down);
         }
@@ -458,7 +482,8 @@ pub(super) fn stall_coefficients(
     let (gl, gm, gs) = if reverse {
         fresh
     } else {
-        (held[0], held[1], vortex.unwrap_or(held[2]))
+        let (gl, gm) = p.held_outputs(held[0], held[1], def);
+        (gl, gm, vortex.unwrap_or(held[2]))
     };
     let (loss_l, loss_m) = p.losses_from(gl, gm, gs);
     let c = Coeffs {

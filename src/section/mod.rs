@@ -257,10 +257,8 @@ impl Section {
     }
 
     /// Loads at state x; the drag is the static table at α_eff and the local Mach number.
-    /// The events (`_ev`) act on the stall filters' forcing, not on the loads at a given state:
-    /// the argument is kept for the callers.
-    pub fn outputs(&self, x: &[f64], i: &SectionInputs, _ev: &stall::StallEvents) -> SectionOutputs {
-        let (l, lambda0) = self.attached_only(x, i);
+    pub fn outputs(&self, x: &[f64], i: &SectionInputs, ev: &stall::StallEvents) -> SectionOutputs {
+        let (l, d, lambda0) = self.attached_and_deficiency(x, i, ev);
         if Self::reverse_flow(i) {
             let st = self.table.coeffs(i.alpha, self.mach_ref * i.u);
             return SectionOutputs {
@@ -278,11 +276,11 @@ impl Section {
         let n = self.wake.n;
         let (g_l, g_m) = match &self.stall {
             Some(p) if p.lev => {
-                let (gl, gm) = p.losses(&x[n..]);
+                let (gl, gm) = p.losses_at(&x[n..], d);
                 let (vl, vm) = p.lev_loads(&x[self.lev_offset()..]);
                 (gl - vl, gm - vm)
             }
-            Some(p) => p.losses(&x[n..]),
+            Some(p) => p.losses_at(&x[n..], d),
             None => (0.0, 0.0),
         };
         SectionOutputs {
