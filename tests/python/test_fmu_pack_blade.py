@@ -50,7 +50,7 @@ def test_packed_fmu_carries_the_blade_and_its_tables(packed):
         names = set(z.namelist())
         assert z.read("resources/blades/uh60a_like.csv") == open(BLADE, "rb").read()
         tables = _tables(BLADE)
-        assert tables == {"naca0012.csv", "ls417_osu_re1e6.csv", "naca0012_rotor_stall.json"}
+        assert tables == {"naca0012.csv", "ls417_osu_re1e6.csv", "naca0012_stall.json"}
         for t in tables:
             assert f"resources/{t}" in names, t
             assert z.read(f"resources/{t}") == open(os.path.join(ROOT, "resources", t), "rb").read()
