@@ -11,8 +11,8 @@ use argmin::solver::neldermead::NelderMead;
 
 pub mod cases;
 pub mod cross;
-mod schedule;
 pub mod measured;
+mod schedule;
 pub mod staged;
 pub mod transfer;
 pub use cases::{make_case, read_case_file, CaseSpec};

@@ -12,7 +12,8 @@ impl Case {
     pub fn integration_steps(&self, steps_per_cycle: usize) -> usize {
         let m = &self.motion;
         let dtau = 2.0 * std::f64::consts::PI / (m.k * steps_per_cycle.max(1) as f64);
-        let rate = dtau * m.sweep.cos() * (1.0 + m.u_amp.abs()) * self.section.wake.spectral_radius();
+        let rate =
+            dtau * m.sweep.cos() * (1.0 + m.u_amp.abs()) * self.section.wake.spectral_radius();
         let sub = (rate / 0.5).ceil();
         if sub.is_finite() && sub >= 1.0 {
             sub.min(1e9) as usize + 1
