@@ -254,7 +254,10 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
     std::fs::write(dir.path().join("broken.csv"), "alpha_deg,CL\n0,zero\n").unwrap();
     let head = "# a comment\nr_R,chord,twist_deg,airfoil,stall_params,sweep_offset\n";
     let row = |r: &str, c: &str, a: &str, s: &str, x: &str| format!("{r},{c},0,{a},{s},{x}\n");
-    let ok = |r: &str| row(r, "0.066", "naca0012.csv", "naca0012_rotor_stall.json", "0");
+    // A NACA 0012 row with the given radius, chord and sweep offset.
+    let naca =
+        |r: &str, c: &str, x: &str| row(r, c, "naca0012.csv", "naca0012_rotor_stall.json", x);
+    let ok = |r: &str| naca(r, "0.066", "0");
     let good = format!("{head}{}{}", ok("0.2"), ok("1.0"));
     std::fs::write(dir.path().join("good.csv"), &good).unwrap();
     let cases: Vec<(&str, String, &str)> = vec![
@@ -265,26 +268,12 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
         ),
         (
             "chord",
-            format!(
-                "{head}{}{}",
-                ok("0.2"),
-                row("1.0", "0", "naca0012.csv", "naca0012_rotor_stall.json", "0")
-            ),
+            format!("{head}{}{}", ok("0.2"), naca("1.0", "0", "0")),
             "line 4, column 'chord'",
         ),
         (
             "negative",
-            format!(
-                "{head}{}{}",
-                ok("0.2"),
-                row(
-                    "1.0",
-                    "-0.1",
-                    "naca0012.csv",
-                    "naca0012_rotor_stall.json",
-                    "0"
-                )
-            ),
+            format!("{head}{}{}", ok("0.2"), naca("1.0", "-0.1", "0")),
             "line 4, column 'chord'",
         ),
         (
@@ -347,13 +336,7 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
                 "{head}{}{}{}",
                 ok("0.2"),
                 ok("0.9"),
-                row(
-                    "1.0",
-                    "0.066",
-                    "naca0012.csv",
-                    "naca0012_rotor_stall.json",
-                    "0.5"
-                )
+                naca("1.0", "0.066", "0.5")
             ),
             "line 5, column 'sweep_offset'",
         ),
@@ -364,29 +347,13 @@ fn bad_blade_files_fail_at_set_string_and_change_nothing() {
                 "{head}{}{}{}",
                 ok("0.2"),
                 ok("0.9"),
-                row(
-                    "1.0",
-                    "0.066",
-                    "naca0012.csv",
-                    "naca0012_rotor_stall.json",
-                    "6.0"
-                )
+                naca("1.0", "0.066", "6.0")
             ),
             "line 5, column 'sweep_offset'",
         ),
         (
             "number",
-            format!(
-                "{head}{}{}",
-                ok("0.2"),
-                row(
-                    "1.0",
-                    "wide",
-                    "naca0012.csv",
-                    "naca0012_rotor_stall.json",
-                    "0"
-                )
-            ),
+            format!("{head}{}{}", ok("0.2"), naca("1.0", "wide", "0")),
             "line 4, column 'chord'",
         ),
         (
