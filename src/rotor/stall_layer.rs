@@ -259,7 +259,13 @@ fn advance_stall_body(
                 p.lev_onset(xl, ev.q_star);
                 p.lev_advance_exact(xl, clock - tau_cross, slow_down);
             }
-            p.lev_advance_exact(xl, dsigma, slow_down);
+            // At rest with no vortex over the chord the advance is the identity (it returns at
+            // once): tested here, so that the call is not made for every section and step
+            // (some 30 instructions a section, callgrind).
+            let at_rest = xl[2] >= p.lev_length && xl[0] == 0.0 && xl[1] == 0.0;
+            if !at_rest {
+                p.lev_advance_exact(xl, dsigma, slow_down);
+            }
         }
         ev.pulse_clock += dsigma;
     }

@@ -14,7 +14,7 @@
 use super::kinematics::RotorInputs;
 use super::model::Rotor;
 use super::state::RotorState;
-use crate::section::stall::N_STALL;
+use crate::section::stall::{Deficiency, StallEvents, StallParams, N_STALL};
 use std::f64::consts::PI;
 
 /// The largest filter turn ω·Δσ (rad) of a section's primary stall filters over one internal
@@ -23,6 +23,9 @@ use std::f64::consts::PI;
 /// bound does not act there at the default azimuth step (tip Δσ ≈ 1.1 on the NASA rotor, 2.7 on
 /// a UH-60A-size one at μ 0.23).
 pub const STALL_STEP_LIMIT: f64 = 1.5;
+
+/// Running maxima of [`Rotor::stall_filter_rate`]'s loop over a blade's segments.
+const MAX_LANES: usize = 4;
 
 impl Rotor {
     /// The largest rate ω_i U_i / b (rad/s) at which a section's primary stall filters turn
@@ -79,15 +82,28 @@ impl Rotor {
                 // The advancing side's sin ψ over [ψ, ψ + Ωh] (and its retreating side's,
                 // for V_x < 0 or Ω < 0).
                 let (s_hi, s_lo) = sin_range(psi, psi + inp.omega * h);
-                for k in 0..nk {
-                    let i = q * nk + k;
-                    if state.events[i].reverse {
-                        continue;
-                    }
-                    let ut = inp.omega * self.segments.r[k];
-                    let u = (ut + vx * s_hi).abs().max((ut + vx * s_lo).abs()) + vz;
-                    worst = worst.max(omega(i) * u / b(i));
-                }
+                let at = q * nk..(q + 1) * nk;
+                let blade = if self.section_stall.is_empty() && hist.len() == n {
+                    // One stall set and the history's deficiencies (every step but the
+                    // first): the blade's columns as slices, a branch-free loop.
+                    blade_rate_max(
+                        p,
+                        (inp.omega, vx, vz, s_hi, s_lo),
+                        &self.segments.r[..nk],
+                        &self.semichord[at.clone()],
+                        &hist[at.clone()],
+                        &state.events[at],
+                    )
+                } else {
+                    at.filter(|&i| !state.events[i].reverse)
+                        .map(|i| {
+                            let ut = inp.omega * self.segments.r[i - q * nk];
+                            let u = (ut + vx * s_hi).abs().max((ut + vx * s_lo).abs()) + vz;
+                            omega(i) * u / b(i)
+                        })
+                        .fold(0.0, f64::max)
+                };
+                worst = worst.max(blade);
             }
         }
         if worst.is_finite() {
@@ -96,6 +112,51 @@ impl Rotor {
             0.0
         }
     }
+}
+
+/// The largest rate ω U / b over one blade's sections not in reverse flow (0 if none), with one
+/// stall set `p`, the deficiencies `hist` and, in `flow`, (Ω, V_x, |V_z|, and the largest and
+/// smallest sin ψ over the step): [`Rotor::stall_filter_rate`]'s fold over the blade in
+/// independent running maxima, each a select that ignores a NaN as `f64::max` does. A maximum
+/// does not depend on its order, so this is the fold's value, without its branch and call per
+/// section (some 50 instructions a section, callgrind).
+#[inline]
+fn blade_rate_max(
+    p: &StallParams,
+    (omega, vx, vz, s_hi, s_lo): (f64, f64, f64, f64, f64),
+    r: &[f64],
+    b: &[f64],
+    hist: &[Deficiency],
+    events: &[StallEvents],
+) -> f64 {
+    let nk = r.len();
+    let (b, hist, events) = (&b[..nk], &hist[..nk], &events[..nk]);
+    let rate = |k: usize| {
+        let d = hist[k].lift;
+        let w = (p.r0 + p.r2 * d * d).abs();
+        let ut = omega * r[k];
+        let u = (ut + vx * s_hi).abs().max((ut + vx * s_lo).abs()) + vz;
+        let v = w * u / b[k];
+        if events[k].reverse {
+            0.0
+        } else {
+            v
+        }
+    };
+    let mut acc = [0.0f64; MAX_LANES];
+    let mut k = 0;
+    while k + MAX_LANES <= nk {
+        for (j, a) in acc.iter_mut().enumerate() {
+            let v = rate(k + j);
+            *a = if v > *a { v } else { *a };
+        }
+        k += MAX_LANES;
+    }
+    for k in k..nk {
+        let v = rate(k);
+        acc[0] = if v > acc[0] { v } else { acc[0] };
+    }
+    acc.iter().fold(0.0, |m, &a| m.max(a))
 }
 
 /// The largest and smallest sin ψ over the azimuth interval between `a` and `b`.
@@ -118,8 +179,55 @@ fn sin_range(a: f64, b: f64) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
-    use super::sin_range;
+    use super::{blade_rate_max, sin_range};
+    use crate::section::stall::{Deficiency, StallEvents, StallParams};
     use std::f64::consts::PI;
+
+    /// The blade's running maxima give the one running fold's value bit for bit, for blades
+    /// of every length around the lanes' width, with sections in reverse flow (left out) and a
+    /// NaN deficiency (ignored, as `f64::max` ignores it).
+    #[test]
+    fn blade_maximum_is_the_fold() {
+        let p = StallParams::default();
+        let f = |k: usize, s: f64| (k as f64 * s).fract();
+        for nk in [1, 3, 4, 5, 8, 11, 20] {
+            for nan_at in [None, Some(0), Some(nk - 1)] {
+                let r: Vec<f64> = (0..nk).map(|k| 1.0 + 0.4 * k as f64).collect();
+                let b: Vec<f64> = (0..nk).map(|k| 0.2 + 0.1 * f(k, 0.618)).collect();
+                let hist: Vec<Deficiency> = (0..nk)
+                    .map(|k| Deficiency {
+                        lift: if nan_at == Some(k) {
+                            f64::NAN
+                        } else {
+                            4.0 * (f(k, 0.414) - 0.5)
+                        },
+                        moment: 0.0,
+                    })
+                    .collect();
+                let events: Vec<StallEvents> = (0..nk)
+                    .map(|k| StallEvents {
+                        reverse: k % 3 == 1,
+                        ..StallEvents::default()
+                    })
+                    .collect();
+                let flow = (27.0, 50.0, 3.0, 0.9, -0.2);
+                let (omega, vx, vz, s_hi, s_lo) = flow;
+                let fold = (0..nk)
+                    .filter(|&k| !events[k].reverse)
+                    .map(|k| {
+                        let d = hist[k].lift;
+                        let w = (p.r0 + p.r2 * d * d).abs();
+                        let ut = omega * r[k];
+                        let u = (ut + vx * s_hi).abs().max((ut + vx * s_lo).abs()) + vz;
+                        w * u / b[k]
+                    })
+                    .fold(0.0, f64::max);
+                let lanes = blade_rate_max(&p, flow, &r, &b, &hist, &events);
+                assert_eq!(lanes.to_bits(), fold.to_bits(), "{nk} {nan_at:?}");
+                assert!(lanes > 0.0 || nk == 1);
+            }
+        }
+    }
 
     /// The range of sin over an interval against a dense sampling of it.
     #[test]
