@@ -8,7 +8,12 @@
 //! most 1.3e-15), and for the leading-edge vortex started at the stall crossing located inside
 //! the step and the stall events' rate of α_eff taken without an input change's jump (C_T moved
 //! by at most 1.9e-3 relative at μ 0.35 in stall, 4.4e-4 with the high-thrust law; with changing
-//! inputs only the events' recorded rates): a refactoring must reproduce them exactly.
+//! inputs only the events' recorded rates), and for the flat-plate apparent mass of the sections'
+//! unsteady terms (docs/model.md §5: the rate of the chord-normal velocity U sin α, the lift its
+//! cos α share; C_T moved by at most 1.3e-3 relative at μ 0.35 in stall, 4.3e-4 with the
+//! high-thrust law, 8e-5 or less in the other forward-flight runs, a section C_L by at most
+//! 0.013; hover and the quasi-steady Pitt–Peters run unchanged): a refactoring must reproduce
+//! them exactly.
 //!
 //! The model is driven through the Rust API (`rotor_airloads::rotor`), not through FMI value
 //! references, so that renumbering the FMU variables does not touch it.

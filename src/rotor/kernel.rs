@@ -23,7 +23,9 @@ use super::loads::{self, RotorTotals};
 use super::model::Rotor;
 use super::params::{ElasticInputs, RadialCoupling};
 use super::state::{SectionOutputs, StallView};
-use super::unsteady_terms::{low_speed_blend, unsteady_increments};
+use super::unsteady_terms::{
+    alpha_trig_lanes, low_speed_blend, pitch_sin_cos, unsteady_increments,
+};
 use crate::airfoil::{wrap_angle, Coeffs};
 use crate::rotor::inflow::InflowModel;
 use crate::section;
@@ -58,6 +60,9 @@ struct BladeFrame {
     /// U̇_T = Ω V_x cos ψ and θ̈ = −Ω²(θ_1c cos ψ + θ_1s sin ψ) of the held inputs.
     ut_dot: f64,
     theta_ddot: f64,
+    /// (sin, cos) of the blade pitch θ_0 + θ_1c cos ψ + θ_1s sin ψ (all but the twist and the
+    /// structural twist of a section's θ).
+    pitch_sc: (f64, f64),
 }
 
 /// What every run of sections of one evaluation shares.
@@ -157,6 +162,7 @@ impl Rotor {
                 flap_up: vx * beta * c,
                 ut_dot: inp.omega * vx * c,
                 theta_ddot: -inp.omega * inp.omega * (inp.cyclic_cos * c + inp.cyclic_sin * s),
+                pitch_sc: pitch_sin_cos(inp.collective + inp.cyclic_cos * c + inp.cyclic_sin * s),
             };
             let mut j0 = 0;
             while j0 < nk {
@@ -231,7 +237,7 @@ impl Rotor {
         }
         self.blend_lanes(inp, st, j0, m, lanes);
         self.table_slot_lanes(st, j0, q * nk + j0, m, lanes);
-        self.angle_lanes(frame, q * nk + j0, j0, m, lanes);
+        self.angle_lanes(frame, has_elastic, q * nk + j0, j0, m, lanes);
         self.lookup_lanes(j0, q * nk + j0, m, lanes);
         self.coefficient_lanes(st, q * nk + j0, j0, m, lanes);
         // The totals in segment order (the sum's rounding as before).
@@ -454,9 +460,18 @@ impl Rotor {
     #[inline(always)]
     // The lanes' columns and the segments' columns indexed in lockstep.
     #[allow(clippy::needless_range_loop)]
-    fn angle_lanes(&self, f: &BladeFrame, first: usize, j0: usize, m: usize, l: &mut Lanes) {
+    fn angle_lanes(
+        &self,
+        f: &BladeFrame,
+        elastic: bool,
+        first: usize,
+        j0: usize,
+        m: usize,
+        l: &mut Lanes,
+    ) {
         let chord = &self.segments.chord[j0..j0 + m];
         if self.params.unsteady_sections {
+            alpha_trig_lanes(f.pitch_sc, &self.twist_sc[j0..j0 + m], elastic, m, l);
             for j in 0..m {
                 let w = l.blend[j];
                 let (a, mm) = unsteady_increments(
@@ -465,7 +480,7 @@ impl Rotor {
                     l.inv_speed[j],
                     l.ut[j],
                     l.up[j],
-                    l.alpha[j],
+                    (l.sin_alpha[j], l.cos_alpha[j]),
                     l.theta_dot[j],
                     f.ut_dot,
                     f.theta_ddot,

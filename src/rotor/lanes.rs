@@ -81,6 +81,9 @@ pub struct Lanes {
     pub(super) theta: [f64; LANES],
     pub(super) theta_dot: [f64; LANES],
     pub(super) alpha: [f64; LANES],
+    /// sin α and cos α (the unsteady terms' flat-plate apparent mass).
+    pub(super) sin_alpha: [f64; LANES],
+    pub(super) cos_alpha: [f64; LANES],
     pub(super) mach: [f64; LANES],
     /// atan2's lane form is exact here (else the scalar one recomputes φ).
     pub(super) phi_exact: [bool; LANES],
@@ -148,6 +151,8 @@ impl Default for Lanes {
             theta: Z,
             theta_dot: Z,
             alpha: Z,
+            sin_alpha: Z,
+            cos_alpha: Z,
             mach: Z,
             phi_exact: [true; LANES],
             blend: Z,

@@ -33,6 +33,9 @@ pub struct Rotor {
     /// segment (cos Λ, sin Λ) of the geometric sweep.
     pub(super) swept: bool,
     pub(super) sweep_cs: Vec<(f64, f64)>,
+    /// Per segment (sin θ_tw, cos θ_tw) of its twist: with the blade pitch's the kernel forms
+    /// sin α and cos α without a transcendental call per section (`Rotor::alpha_trig_lanes`).
+    pub(super) twist_sc: Vec<(f64, f64)>,
     /// Per segment, the flap moment arm r_j − e R about the hinge (m; r_j itself for e = 0).
     pub(super) flap_arm: Vec<f64>,
     pub layout: StateLayout,
@@ -175,11 +178,13 @@ impl Rotor {
             .chain(&segments.droop_offset)
             .any(|&x| x != 0.0);
         let sweep_cs = segments.sweep.iter().map(|l| (l.cos(), l.sin())).collect();
+        let twist_sc = segments.twist.iter().map(|t| t.sin_cos()).collect();
         Ok(Rotor {
             section_stall,
             pulse_omega,
             swept,
             sweep_cs,
+            twist_sc,
             flap_arm,
             grids: tables.iter().map(GridTable::new).collect(),
             airfoil: first,

@@ -300,20 +300,27 @@ impl Section {
 /// inflow model carries the wake, rotor-inflow.md §4.1): pitch-rate and apparent-mass terms of
 /// §2.1 relative to the quasi-steady lift at α = θ − φ, dimensional kinematics.
 ///
-/// Returns (ΔC_L, ΔC_M) on the local dynamic pressure. The upwash of §4.1 is
-/// w_0 = U(θ − φ) − a b θ̇, w_1 = b θ̇, with ẇ_0 = U̇(θ − φ) + U(θ̇ − φ̇) − a b θ̈.
-#[inline]
-#[allow(clippy::too_many_arguments)]
+/// Returns (ΔC_L, ΔC_M) on the local dynamic pressure. The circulatory part is that of §2.1 with
+/// the pitch-rate upwash w_0 = −a b θ̇, w_1 = b θ̇ (the α-part of w_0 is the quasi-steady lift,
+/// kept out of the increment). The apparent mass is that of a flat plate at any angle
+/// (docs/model.md §5, "Apparent mass of the rotor's sections"): the force π ρ b² ẇ_n normal to the
+/// chord, with the rate of the chord-normal velocity at midchord w_n = U sin α − a b θ̇,
+/// ẇ_n = U̇ sin α + U cos α (θ̇ − φ̇) − a b θ̈; the lift takes its component cos α, the
+/// moment about the quarter chord the whole normal force. For small α it is the thin-airfoil
+/// form U̇ α + U(θ̇ − φ̇) − a b θ̈ booked as lift.
 ///
 /// `inv_speed` = 1/U, which the caller has (the rotor kernel computes it once per section for
-/// every term that divides by U: the divisions were what its lanes waited for).
+/// every term that divides by U: the divisions were what its lanes waited for);
+/// `(sin_alpha, cos_alpha)` = (sin α, cos α), which the kernel forms from quantities at hand.
+#[inline]
+#[allow(clippy::too_many_arguments)]
 pub fn rotor_unsteady_increments(
     p: &AttachedParams,
     semichord: f64,
     speed: f64,
     inv_speed: f64,
     speed_rate: f64,
-    alpha: f64,
+    (sin_alpha, cos_alpha): (f64, f64),
     theta_dot: f64,
     theta_ddot: f64,
     phi_dot: f64,
@@ -328,11 +335,15 @@ pub fn rotor_unsteady_increments(
     let rate = b_u * theta_dot;
     let acc = b_u * b_u * theta_ddot;
     let u_rate = b_u * speed_rate * inv_speed;
-    let w0 = -a * rate; // the α-part of w̄_0 is the quasi-steady lift, kept out of the increment
+    let w0 = -a * rate;
     let w1 = rate;
-    let w0d = u_rate * alpha + (rate - b_u * phi_dot) - a * acc;
+    // ẇ_n, the rate of the chord-normal velocity at midchord (on U²/b).
+    let w0d = u_rate * sin_alpha + cos_alpha * (rate - b_u * phi_dot) - a * acc;
     let q = w0 + 0.5 * w1;
-    let l0 = 2.0 * PI * p.f_l * q + PI * w0d;
+    let circulatory = 2.0 * PI * p.f_l * q;
+    // L̄_0 with the whole normal force (the moment's), and the lift with its lift component.
+    let l0 = circulatory + PI * w0d;
     let l1 = -PI * (p.f_l * q - 0.5 * w1) + PI / 8.0 * acc;
-    (l0, (-l1 - 0.5 * l0) / 2.0)
+    let cl = circulatory + PI * w0d * cos_alpha;
+    (cl, (-l1 - 0.5 * l0) / 2.0)
 }
