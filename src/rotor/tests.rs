@@ -63,8 +63,10 @@ fn hover_is_an_equilibrium_of_the_dynamics() {
 
 /// The section model's attached-flow increments in the rotor: hover with θ_1s, so that
 /// θ̇ = Ω θ_1s cos ψ and θ̈ = −Ω² θ_1s sin ψ, U̇ = φ̇ = 0. About the quarter chord (a = −½)
-/// airloads-2d.md §2.1 gives ΔC_L = 2π f_L α' + π(α' + ½ α'') and ΔC_M from L̄_1, checked
-/// here against the closed form with α' = b θ̇/U, α'' = (b/U)² θ̈.
+/// airloads-2d.md §2.1 with the flat plate's apparent mass (docs/model.md §5: the normal force's
+/// rate w̄_n' = cos α α' + ½ α'', its lift share cos α) gives ΔC_L = 2π f_L α' + π w̄_n' cos α and
+/// ΔC_M from L̄_1 and L̄_0 = 2π f_L α' + π w̄_n', checked here against the closed form with
+/// α' = b θ̇/U, α'' = (b/U)² θ̈ and libm's cos α (the kernel's agrees with it to 1e-15).
 #[test]
 fn unsteady_increments_follow_the_section_theory() {
     let mut rotor = default_rotor();
@@ -87,10 +89,13 @@ fn unsteady_increments_follow_the_section_theory() {
         let rate = b / u * inp.omega * inp.cyclic_sin * psi.cos();
         let acc = (b / u).powi(2) * (-inp.omega * inp.omega * inp.cyclic_sin * psi.sin());
         let f_l = rotor.airfoil.derived(a.kin.mach).lift_slope / (2.0 * PI);
-        let want_cl = 2.0 * PI * f_l * rate + PI * (rate + 0.5 * acc);
+        let cos_alpha = a.kin.alpha.cos();
+        let normal_rate = cos_alpha * rate + 0.5 * acc;
+        let want_cl = 2.0 * PI * f_l * rate + PI * normal_rate * cos_alpha;
         // C_M,c/4 = (−L̄_1 − ½L̄_0)/2 with L̄_1 = −π(f_L α' − ½α') + (π/8)α''.
+        let l0 = 2.0 * PI * f_l * rate + PI * normal_rate;
         let l1 = -PI * (f_l * rate - 0.5 * rate) + PI / 8.0 * acc;
-        let want_cm = (-l1 - 0.5 * want_cl) / 2.0;
+        let want_cm = (-l1 - 0.5 * l0) / 2.0;
         assert!((a.coeffs.cl - q.coeffs.cl - want_cl).abs() < 1e-12, "{i}");
         assert!((a.coeffs.cm - q.coeffs.cm - want_cm).abs() < 1e-12, "{i}");
         assert!(want_cl.abs() > 1e-4);
