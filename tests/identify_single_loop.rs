@@ -1,8 +1,9 @@
 //! The default single-loop fit (docs/model.md §4, "Single-loop fits that extrapolate"): the
-//! shipped NACA 0012 set carried to the loop's table, with only r0, e2 and lev_gain fitted.
+//! shipped NACA 0012 set carried to the loop's table, with only r0, e2 and lev_gain fitted, and
+//! below the set's reference Mach number the stall onset (k_mach_stall) where the loop needs it.
 
 use rotor_airloads::airfoil::{AirfoilTable, Curve};
-use rotor_airloads::identify::transfer::{reference, SINGLE_LOOP_FREE};
+use rotor_airloads::identify::transfer::{reference, SINGLE_LOOP_FREE, SINGLE_LOOP_ONSET};
 use rotor_airloads::identify::{carry_to_table, get_param, read_loops, Problem, FITTABLE};
 use rotor_airloads::section::oscillating::{run, Motion};
 use rotor_airloads::section::{Section, StallParams};
@@ -102,7 +103,7 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
     sec.stall = None;
     let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
     let problem = Problem::single(sec, motion, meas, shipped.clone(), vec![], 3, 240);
-    let (fit, carried) = problem
+    let (fit, carried, fitted) = problem
         .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
         .unwrap();
     std::fs::remove_dir_all(&dir).ok();
@@ -111,6 +112,8 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
         fit.cost, fit.evaluations
     );
     assert_eq!(problem.single_loop_names(), SINGLE_LOOP_FREE);
+    // At the reference Mach number the Mach schedule does not act: no onset stage.
+    assert_eq!(fitted, SINGLE_LOOP_FREE);
     for n in SINGLE_LOOP_FREE {
         let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
         let (got, want) = (get_param(&fit.params, n), get_param(&truth, n));
@@ -137,6 +140,59 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
             get_param(&carried, n).to_bits(),
             get_param(&shipped, n).to_bits(),
             "{n} carried to its own table"
+        );
+    }
+}
+
+/// Below the reference Mach number the onset stage fits the stall onset: a loop made by the
+/// model at M 0.15 with the shipped set but the onset stretch k_mach_stall at 0.4 of its
+/// value (the vortex and the pulse start at 16.1° instead of 20.8° on the NACA 0012 table; the
+/// loop, 15° ± 10°, reaches both) is fitted with k_mach_stall among the fitted names and
+/// recovered to 1 % of its bounds' range (the loop is exact; the crossing is located to the
+/// step, so the cost is flat only below that), with r0, e2 and lev_gain at the shipped values
+/// (to 1 % likewise) and every other constant bit for bit the carried one.
+#[test]
+fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
+    let (shipped, table) = reference();
+    let mut truth = shipped.clone();
+    truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
+    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
+    let mut sec = Section::from_table(table.clone(), 0.15, 0.25, 8);
+    sec.stall = Some(truth.clone());
+    let rows = run(&sec, &motion, 4, 240);
+    let dir = std::env::temp_dir().join(format!("single_loop_onset_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("loop.csv");
+    let mut text = String::from("alpha_deg,cl,cm\n");
+    for r in rows[3 * 240..].iter().step_by(3) {
+        text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
+    }
+    std::fs::write(&f, text).unwrap();
+    sec.stall = None;
+    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
+    let problem = Problem::single(sec, motion, meas, shipped.clone(), vec![], 3, 240);
+    let (fit, carried, fitted) = problem
+        .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
+        .unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    println!("cost {:.2e} after {} evaluations", fit.cost, fit.evaluations);
+    let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
+    want.push(SINGLE_LOOP_ONSET);
+    assert_eq!(fitted, want);
+    for n in &want {
+        let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
+        let (got, wanted) = (get_param(&fit.params, n), get_param(&truth, n));
+        println!("{n}: fitted {got:.5}, truth {wanted:.5}");
+        assert!((got - wanted).abs() < 0.01 * (hi - lo), "{n}: {got} vs {wanted}");
+    }
+    for (n, _, _) in FITTABLE {
+        if want.contains(n) || *n == "a0" {
+            continue;
+        }
+        assert_eq!(
+            get_param(&fit.params, n).to_bits(),
+            get_param(&carried, n).to_bits(),
+            "{n} moved"
         );
     }
 }

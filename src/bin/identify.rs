@@ -295,12 +295,17 @@ fn run(c: &Cli) -> Result<(), String> {
     }
     let mut progress = |m: &str| eprintln!("identify: {m}");
     let timer = std::time::Instant::now();
+    // The names the default single-loop fit fitted (its onset stage may add one).
+    let single_loop_fitted = std::cell::RefCell::new(Vec::<String>::new());
     let mut do_fit = |p: &Problem, progress: &mut dyn FnMut(&str)| -> Result<Fit, _> {
         match &names {
             Some(_) => p.fit_from(&start, c.iters, c.restarts, progress),
             None if single_loop => p
                 .fit_single_loop(&start, &reference_table, c.effort, progress)
-                .map(|f| f.0),
+                .map(|(fit, _, fitted)| {
+                    *single_loop_fitted.borrow_mut() = fitted;
+                    fit
+                }),
             None if p.prior.is_some() => p.fit_toward_prior(c.effort, progress),
             None => p.fit_staged(c.effort, progress),
         }
@@ -309,7 +314,7 @@ fn run(c: &Cli) -> Result<(), String> {
     let fit_seconds = timer.elapsed().as_secs_f64();
     let fitted = match &names {
         Some(n) => n.clone(),
-        None if single_loop => problem.single_loop_names(),
+        None if single_loop => single_loop_fitted.borrow().clone(),
         None => problem.staged_names(&fit.params),
     };
     println!(

@@ -9,7 +9,7 @@
 //! that generalises, made dimensionless the way the Beddoes–Leishman family makes its
 //! constants transfer between airfoils: through the airfoil's own lift slope and maximum lift.
 
-use super::{Fit, Problem, MOMENT_ONLY};
+use super::{Fit, Problem, MOMENT_ONLY, STAGE_GAIN};
 use crate::airfoil::{AirfoilTable, Derived};
 use crate::section::StallParams;
 use argmin::core::Error;
@@ -90,32 +90,94 @@ pub fn carry_to_table(reference: &StallParams, from: &Derived, to: &Derived) -> 
     }
 }
 
+/// The onset stage of the default single-loop fit ([`Problem::fit_single_loop`]): the stall
+/// onset of the events at the loop's Mach number, through the Mach schedule's stretch
+/// `k_mach_stall`, fitted with [`SINGLE_LOOP_FREE`] where the schedule acts (the loop below the
+/// reference set's `mach_hook_ref`). A loop whose lift and moment stall show fixes the angle
+/// at which its dynamic stall sets in; the reference's onset is its own table's (the NACA 0012
+/// C81 deck's) stall angle stretched for the McAlister frames, which a table measured for
+/// another section at the loop's conditions does not share (docs/model.md §4).
+pub const SINGLE_LOOP_ONSET: &str = "k_mach_stall";
+
+/// Starts of the onset stage, as shares of the reference's stretch k_Ms: the onset is a
+/// threshold, and while the loop never reaches it the cost does not change with it, so the
+/// simplex needs starts on both sides of the loop's peak angle (at M 0.12 on the NACA 23012A
+/// table the three put the onset at 22.7°, 17.9° and 15.5°).
+pub const ONSET_STARTS: [f64; 3] = [1.0, 0.5, 0.25];
+
 impl Problem {
     /// The default fit of one loop: the reference set carried to the loop's table at its Mach
     /// number ([`carry_to_table`], the reference table read at the reference set's
     /// `mach_hook_ref`), then [`SINGLE_LOOP_FREE`] fitted from there with a0 tied to r0 at the
     /// carried damping ratio, Nelder–Mead with one restart; `effort` scales the iterations
-    /// (1 = 400 per round). Returns the fit and the carried start set.
+    /// (1 = 400 per round). Below the reference's `mach_hook_ref`, the onset stage follows:
+    /// the same constants and [`SINGLE_LOOP_ONSET`] from each of [`ONSET_STARTS`], kept if it
+    /// lowers the cost by [`STAGE_GAIN`] (the rule of the staged fit's optional stages: a
+    /// constant the loop barely needs is one it does not determine). Returns the fit, the
+    /// carried start set and the names fitted.
     pub fn fit_single_loop(
         &self,
         reference: &StallParams,
         reference_table: &AirfoilTable,
         effort: f64,
         progress: &mut dyn FnMut(&str),
-    ) -> Result<(Fit, StallParams), Error> {
+    ) -> Result<(Fit, StallParams, Vec<String>), Error> {
         let case = &self.cases[0];
         let from = reference_table.derived(reference.mach_hook_ref);
         let to = case.section.table.derived(case.section.mach_ref);
         let carried = carry_to_table(reference, &from, &to);
+        let names = self.single_loop_names();
         let me = Problem {
-            names: self.single_loop_names(),
+            names: names.clone(),
             tied_damping: Some(carried.a0 / (2.0 * carried.r0)),
             start: carried.clone(),
             ..self.clone()
         };
         let iters = ((400.0 * effort).round() as u64).max(10);
         let fit = me.fit_from(&carried, iters, 1, progress)?;
-        Ok((fit, carried))
+        let below_reference = case.section.mach_ref.abs() < carried.mach_hook_ref;
+        if !below_reference || carried.k_mach_stall <= 0.0 {
+            return Ok((fit, carried, names));
+        }
+        let mut with_onset = names.clone();
+        with_onset.push(SINGLE_LOOP_ONSET.to_string());
+        let onset = Problem {
+            names: with_onset.clone(),
+            ..me
+        };
+        let mut best: Option<Fit> = None;
+        let mut evaluations = fit.evaluations;
+        for share in ONSET_STARTS {
+            let start = StallParams {
+                k_mach_stall: carried.k_mach_stall * share,
+                ..fit.params.clone()
+            };
+            progress(&format!("onset stage from k_mach_stall {:.3}", start.k_mach_stall));
+            let f = onset.fit_from(&start, iters, 1, progress)?;
+            evaluations += f.evaluations;
+            if best.as_ref().map_or(true, |b| f.cost < b.cost) {
+                best = Some(f);
+            }
+        }
+        match best {
+            Some(b) if b.cost < (1.0 - STAGE_GAIN) * fit.cost => {
+                progress(&format!(
+                    "onset stage kept: cost {:.4} against {:.4}",
+                    b.cost, fit.cost
+                ));
+                Ok((Fit { evaluations, ..b }, carried, with_onset))
+            }
+            Some(b) => {
+                progress(&format!(
+                    "onset stage dropped: cost {:.4} against {:.4} (less than {} % lower)",
+                    b.cost,
+                    fit.cost,
+                    STAGE_GAIN * 100.0
+                ));
+                Ok((Fit { evaluations, ..fit }, carried, names))
+            }
+            None => Ok((fit, carried, names)),
+        }
     }
 
     /// The names the default single-loop fit fits (for the provenance record).
