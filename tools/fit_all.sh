@@ -77,7 +77,7 @@ fit $G151 --whole-model --out docs/fits/glasgow_23012_02010151.json
   $ID $G151 --start docs/fits/glasgow_23012_02010351.json --evaluate-only
   echo "## NACA 23012A 02010351 with the 02010151 fit"
   $ID $G351 --start docs/fits/glasgow_23012_02010151.json --evaluate-only
-  echo "## Glasgow 05014061 with the McAlister 10022 fit (NACA 0012 constants on the Glasgow table)"
+  echo "## Glasgow 05014061 with the shipped NACA 0012 set (NACA 0012 constants on the Glasgow table)"
   $ID $GL --start resources/naca0012_stall.json --evaluate-only
   echo "## McAlister 10022 with the Glasgow 05014061 fit (on the NACA 0012 table)"
   $ID $MC --start docs/fits/glasgow_05014061.json --evaluate-only
@@ -113,7 +113,8 @@ fit $G151 $P0012 --out docs/fits/glasgow_23012_02010151_toward_default.json
 } >> docs/fits/predictions.txt
 # The default single-loop fits (the contract command without --fit: r0, e2 and lev_gain fitted,
 # a0 at the shipped set's damping ratio, every other constant from the shipped set carried to
-# the loop's table; docs/model.md §4) on every single loop, and the NACA 23012A predictions.
+# the loop's table, and below M 0.3 the stall onset k_mach_stall where it lowers the cost by
+# 5 %; docs/model.md §4) on every single loop, and the NACA 23012A predictions.
 fit $MC --out docs/fits/mcalister_10022_single_loop.json
 fit $GL --out docs/fits/glasgow_05014061_single_loop.json
 fit $S809 --out docs/fits/osu_s809_C10l100AM20_single_loop.json

@@ -1,6 +1,7 @@
 //! The default fit of a single loop: a reference set (the shipped NACA 0012 set, identified on
 //! ten loops) carried to the loop's airfoil through its static table, and only the constants
-//! one loop determines fitted (docs/model.md §4, "Single-loop fits that extrapolate").
+//! one loop determines fitted — below the reference Mach number the stall onset too, where
+//! the loop shows it (docs/model.md §4, "Single-loop fits that extrapolate").
 //!
 //! One loop at one reduced frequency, amplitude and Mach number cannot tell apart the sixteen
 //! constants of the whole model: fitted all at once they follow the loop's details (the
@@ -31,7 +32,8 @@ use argmin::core::Error;
 /// share), the Δ_L² rate terms (they only show against r0 and a0 over loops of several
 /// amplitudes), the moment constants (a single loop's moment error is dominated by the static
 /// table's C_M, which no stall constant should absorb), the secondary pulse and the Mach
-/// schedule (one loop is at one Mach number).
+/// schedule's shape (one loop is at one Mach number; its onset stretch at the loop's Mach
+/// number is the onset stage's, [`SINGLE_LOOP_ONSET`]).
 pub const SINGLE_LOOP_FREE: &[&str] = &["r0", "e2", "lev_gain"];
 
 /// The reference set of the default single-loop fit (`resources/naca0012_stall.json`, the
@@ -66,7 +68,8 @@ pub fn reference() -> (StallParams, AirfoilTable) {
 ///   onset and of the stall filters relative to the static stall angle of the table at that
 ///   Mach number, identified over M 0.11–0.30, and one loop at one Mach number cannot
 ///   identify a schedule (measured: switched off, the shipped set predicts the NACA 23012A
-///   loops at M 0.12 twice as badly, docs/model.md §4).
+///   loops at M 0.12 twice as badly, docs/model.md §4); the onset stage of
+///   [`Problem::fit_single_loop`] refits its onset stretch at the loop's Mach number.
 ///
 /// With these rules an airfoil whose table is the reference's with every lift coefficient
 /// multiplied by c (slope and CL_max alike) gets the reference's stall lift losses and vortex
