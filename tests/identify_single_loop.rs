@@ -175,7 +175,10 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
         .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
         .unwrap();
     std::fs::remove_dir_all(&dir).ok();
-    println!("cost {:.2e} after {} evaluations", fit.cost, fit.evaluations);
+    println!(
+        "cost {:.2e} after {} evaluations",
+        fit.cost, fit.evaluations
+    );
     let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
     want.push(SINGLE_LOOP_ONSET);
     assert_eq!(fitted, want);
@@ -183,7 +186,10 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
         let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
         let (got, wanted) = (get_param(&fit.params, n), get_param(&truth, n));
         println!("{n}: fitted {got:.5}, truth {wanted:.5}");
-        assert!((got - wanted).abs() < 0.01 * (hi - lo), "{n}: {got} vs {wanted}");
+        assert!(
+            (got - wanted).abs() < 0.01 * (hi - lo),
+            "{n}: {got} vs {wanted}"
+        );
     }
     for (n, _, _) in FITTABLE {
         if want.contains(n) || *n == "a0" {
@@ -302,6 +308,60 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
     }
     let zeta = shipped.a0 / (2.0 * shipped.r0);
     assert!((p.a0 - 2.0 * zeta * p.r0).abs() < 1e-12);
+}
+
+/// The contract command on the deep-stall NACA 23012A loop 02010351 keeps the onset stage: the
+/// carried onset (22.7° at M 0.117) lies above the loop's largest angle (20.4°), so the carried
+/// model has no moment stall where the loop has CM −0.33; the stage lowers the onset
+/// (k_mach_stall below the carried 3.98) and the in-sample errors (CN 0.107 and CM 0.166
+/// without it, tools/fit_all.sh; 0.071 / 0.084 with it at the default effort — here at half
+/// the effort and 3 × 240, bounds 0.08 / 0.10). On the light-stall loop the stage is dropped
+/// (`contract_command_on_one_loop_is_the_single_loop_default`).
+#[test]
+fn contract_command_fits_the_onset_of_the_deep_stall_loop() {
+    let dir = std::env::temp_dir().join(format!("single_loop_onset_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("p.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
+        .args(naca23012_flags("02010351"))
+        .args([
+            "--cycles",
+            "3",
+            "--steps-per-cycle",
+            "240",
+            "--effort",
+            "0.5",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let p: StallParams = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    let prov = p.provenance.clone().unwrap();
+    let fitted: Vec<&str> = prov["fitted"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
+    want.push(SINGLE_LOOP_ONSET);
+    assert_eq!(fitted, want);
+    let (shipped, _) = reference();
+    assert!(p.k_mach_stall < shipped.k_mach_stall, "{}", p.k_mach_stall);
+    let errors: Vec<f64> = prov["cases"][0]["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["combined"].as_f64().unwrap())
+        .collect();
+    println!(
+        "k_mach_stall {:.3}; CN {:.4}, CM {:.4}",
+        p.k_mach_stall, errors[0], errors[1]
+    );
+    assert!(errors[0] < 0.08 && errors[1] < 0.10, "{errors:?}");
 }
 
 /// The stored default single-loop fits of the NACA 23012A pair (tools/fit_all.sh) predict the

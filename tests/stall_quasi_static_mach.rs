@@ -82,6 +82,9 @@ fn slow_loops_follow_the_static_table_at_low_and_reference_mach() {
         );
         assert!(e1 < bound, "M {mach}: {e1} against {bound}");
         assert!((e2 / e1 - 2.0).abs() < 0.4, "M {mach}: {e2} / {e1}");
-        assert!((peak - table_peak).abs() < 0.5, "M {mach}: {peak} vs {table_peak}");
+        assert!(
+            (peak - table_peak).abs() < 0.5,
+            "M {mach}: {peak} vs {table_peak}"
+        );
     }
 }

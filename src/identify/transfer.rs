@@ -155,7 +155,10 @@ impl Problem {
                 k_mach_stall: carried.k_mach_stall * share,
                 ..fit.params.clone()
             };
-            progress(&format!("onset stage from k_mach_stall {:.3}", start.k_mach_stall));
+            progress(&format!(
+                "onset stage from k_mach_stall {:.3}",
+                start.k_mach_stall
+            ));
             let f = onset.fit_from(&start, iters, 1, progress)?;
             evaluations += f.evaluations;
             if best.as_ref().map_or(true, |b| f.cost < b.cost) {
