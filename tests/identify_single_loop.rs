@@ -1,6 +1,7 @@
 //! The default single-loop fit (docs/model.md §4, "Single-loop fits that extrapolate"): the
 //! shipped NACA 0012 set carried to the loop's table, with only r0, e2 and lev_gain fitted, and
-//! below the set's reference Mach number the stall onset (k_mach_stall) where the loop needs it.
+//! half-way down the set's Mach schedule and below (M ≤ 0.2) the stall onset (k_mach_stall) where
+//! the loop needs it.
 
 use rotor_airloads::airfoil::{AirfoilTable, Curve};
 use rotor_airloads::identify::transfer::{reference, SINGLE_LOOP_FREE, SINGLE_LOOP_ONSET};
@@ -144,7 +145,29 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
     }
 }
 
-/// Below the reference Mach number the onset stage fits the stall onset: a loop made by the
+/// The single-loop problem of a loop made by the model with `truth` on the shipped table at
+/// Mach number `mach` (15° ± 10°, k 0.1), and the shipped set (the reference) as its start.
+fn synthetic_loop(truth: &StallParams, mach: f64, tag: &str) -> Problem {
+    let (shipped, table) = reference();
+    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
+    let mut sec = Section::from_table(table, mach, 0.25, 8);
+    sec.stall = Some(truth.clone());
+    let rows = run(&sec, &motion, 4, 240);
+    let dir = std::env::temp_dir().join(format!("single_loop_{tag}_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("loop.csv");
+    let mut text = String::from("alpha_deg,cl,cm\n");
+    for r in rows[3 * 240..].iter().step_by(3) {
+        text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
+    }
+    std::fs::write(&f, text).unwrap();
+    sec.stall = None;
+    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    Problem::single(sec, motion, meas, shipped, vec![], 3, 240)
+}
+
+/// Well below the reference Mach number the onset stage fits the stall onset: a loop made by the
 /// model at M 0.15 with the shipped set but the onset stretch k_mach_stall at 0.4 of its
 /// value (the vortex and the pulse start at 16.1° instead of 20.8° on the NACA 0012 table; the
 /// loop, 15° ± 10°, reaches both) is fitted with k_mach_stall among the fitted names and
@@ -156,25 +179,10 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
     let (shipped, table) = reference();
     let mut truth = shipped.clone();
     truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
-    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
-    let mut sec = Section::from_table(table.clone(), 0.15, 0.25, 8);
-    sec.stall = Some(truth.clone());
-    let rows = run(&sec, &motion, 4, 240);
-    let dir = std::env::temp_dir().join(format!("single_loop_onset_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let f = dir.join("loop.csv");
-    let mut text = String::from("alpha_deg,cl,cm\n");
-    for r in rows[3 * 240..].iter().step_by(3) {
-        text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
-    }
-    std::fs::write(&f, text).unwrap();
-    sec.stall = None;
-    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
-    let problem = Problem::single(sec, motion, meas, shipped.clone(), vec![], 3, 240);
+    let problem = synthetic_loop(&truth, 0.15, "onset");
     let (fit, carried, fitted) = problem
         .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
         .unwrap();
-    std::fs::remove_dir_all(&dir).ok();
     println!(
         "cost {:.2e} after {} evaluations",
         fit.cost, fit.evaluations
@@ -201,6 +209,26 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
             "{n} moved"
         );
     }
+}
+
+/// Less than half-way down the Mach schedule (M 0.25 > 0.2) the onset stage does not run, even
+/// for a loop whose onset differs from the carried one (k_mach_stall at 0.4 of the shipped
+/// value, the onset 14.0° instead of 15.6° there): the fit frees r0, e2 and lev_gain only, and
+/// k_mach_stall keeps its bits.
+#[test]
+fn no_onset_stage_near_the_reference_mach() {
+    let (shipped, table) = reference();
+    let mut truth = shipped.clone();
+    truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
+    let problem = synthetic_loop(&truth, 0.25, "near_ref");
+    let (fit, _, fitted) = problem
+        .fit_single_loop(&shipped, &table, 0.5, &mut |_| {})
+        .unwrap();
+    assert_eq!(fitted, SINGLE_LOOP_FREE);
+    assert_eq!(
+        fit.params.k_mach_stall.to_bits(),
+        shipped.k_mach_stall.to_bits()
+    );
 }
 
 fn root() -> std::path::PathBuf {

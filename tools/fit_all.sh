@@ -113,7 +113,7 @@ fit $G151 $P0012 --out docs/fits/glasgow_23012_02010151_toward_default.json
 } >> docs/fits/predictions.txt
 # The default single-loop fits (the contract command without --fit: r0, e2 and lev_gain fitted,
 # a0 at the shipped set's damping ratio, every other constant from the shipped set carried to
-# the loop's table, and below M 0.3 the stall onset k_mach_stall where it lowers the cost by
+# the loop's table, and at M <= 0.2 the stall onset k_mach_stall where it lowers the cost by
 # 5 %; docs/model.md §4) on every single loop, and the NACA 23012A predictions.
 fit $MC --out docs/fits/mcalister_10022_single_loop.json
 fit $GL --out docs/fits/glasgow_05014061_single_loop.json

@@ -54,7 +54,7 @@ struct Cli {
     #[arg(long, required_unless_present = "evaluate_only")]
     out: Option<PathBuf>,
     /// Parameters to fit (comma-separated). Default with one loop: the constants one loop
-    /// determines (r0, e2, lev_gain; a0 follows r0; below M 0.3 also the stall onset
+    /// determines (r0, e2, lev_gain; a0 follows r0; at M ≤ 0.2 also the stall onset
     /// k_mach_stall where it lowers the cost by 5 %), the others from the reference set (--start,
     /// default the shipped NACA 0012 set) carried to the loop's table; with several loops (or
     /// --whole-model): the whole model, staged (primary, then the leading-edge vortex, then

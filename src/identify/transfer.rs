@@ -1,6 +1,6 @@
 //! The default fit of a single loop: a reference set (the shipped NACA 0012 set, identified on
 //! ten loops) carried to the loop's airfoil through its static table, and only the constants
-//! one loop determines fitted — below the reference Mach number the stall onset too, where
+//! one loop determines fitted — well below the reference Mach number the stall onset too, where
 //! the loop shows it (docs/model.md §4, "Single-loop fits that extrapolate").
 //!
 //! One loop at one reduced frequency, amplitude and Mach number cannot tell apart the sixteen
@@ -95,12 +95,21 @@ pub fn carry_to_table(reference: &StallParams, from: &Derived, to: &Derived) -> 
 
 /// The onset stage of the default single-loop fit ([`Problem::fit_single_loop`]): the stall
 /// onset of the events at the loop's Mach number, through the Mach schedule's stretch
-/// `k_mach_stall`, fitted with [`SINGLE_LOOP_FREE`] where the schedule acts (the loop below the
-/// reference set's `mach_hook_ref`). A loop whose lift and moment stall show fixes the angle
+/// `k_mach_stall`, fitted with [`SINGLE_LOOP_FREE`] where the schedule acts (the loop at least
+/// half-way down from the reference set's `mach_hook_ref` to its `mach_hook_low`,
+/// [`ONSET_STAGE_DEPTH`]). A loop whose lift and moment stall show fixes the angle
 /// at which its dynamic stall sets in; the reference's onset is its own table's (the NACA 0012
 /// C81 deck's) stall angle stretched for the McAlister frames, which a table measured for
 /// another section at the loop's conditions does not share (docs/model.md §4).
 pub const SINGLE_LOOP_ONSET: &str = "k_mach_stall";
+
+/// How far down the reference's Mach schedule a loop must lie for the onset stage, as a share
+/// of its range: M ≤ M_ref − ½(M_ref − M_low) (0.2 for the shipped set). The stage sets the
+/// schedule's slope through the loop's Mach number, so near M_ref a small change of the onset
+/// there rewrites the whole low-Mach schedule (measured: McAlister 9214 at M 0.292 took k_Ms to
+/// its bound 6 — the onset at M 0.1 from 1.80 to 2.20 times the table's stall angle — for a
+/// 1.6 % change at its own Mach number).
+pub const ONSET_STAGE_DEPTH: f64 = 0.5;
 
 /// Starts of the onset stage, as shares of the reference's stretch k_Ms: the onset is a
 /// threshold, and while the loop never reaches it the cost does not change with it, so the
@@ -113,7 +122,8 @@ impl Problem {
     /// number ([`carry_to_table`], the reference table read at the reference set's
     /// `mach_hook_ref`), then [`SINGLE_LOOP_FREE`] fitted from there with a0 tied to r0 at the
     /// carried damping ratio, Nelder–Mead with one restart; `effort` scales the iterations
-    /// (1 = 400 per round). Below the reference's `mach_hook_ref`, the onset stage follows:
+    /// (1 = 400 per round). Half-way down the reference's Mach schedule and below
+    /// ([`ONSET_STAGE_DEPTH`]), the onset stage follows:
     /// the same constants and [`SINGLE_LOOP_ONSET`] from each of [`ONSET_STARTS`], kept if it
     /// lowers the cost by [`STAGE_GAIN`] (the rule of the staged fit's optional stages: a
     /// constant the loop barely needs is one it does not determine). Returns the fit, the
@@ -138,8 +148,10 @@ impl Problem {
         };
         let iters = ((400.0 * effort).round() as u64).max(10);
         let fit = me.fit_from(&carried, iters, 1, progress)?;
-        let below_reference = case.section.mach_ref.abs() < carried.mach_hook_ref;
-        if !below_reference || carried.k_mach_stall <= 0.0 {
+        let depth = carried.mach_hook_ref - case.section.mach_ref.abs();
+        let deep_enough =
+            depth >= ONSET_STAGE_DEPTH * (carried.mach_hook_ref - carried.mach_hook_low);
+        if !deep_enough || carried.k_mach_stall <= 0.0 {
             return Ok((fit, carried, names));
         }
         let mut with_onset = names.clone();
