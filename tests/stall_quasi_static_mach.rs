@@ -63,7 +63,7 @@ fn slow_loops_follow_the_static_table_at_low_and_reference_mach() {
                 (2.0 * std::f64::consts::PI - d_table).abs()
             })
             .fold(0.0, f64::max);
-        let (k, rate) = (0.001, 0.001 * 10f64.to_radians());
+        let (k, rate): (f64, f64) = (0.001, 0.001 * 10f64.to_radians());
         let wake_lag = (2.0 / k).ln() - 0.5772156649;
         let bound = (lag_semichords * steepest + 2.0 * std::f64::consts::PI * wake_lag) * rate;
         let (e1, e2) = (lift_lag(&slow), lift_lag(&faster));
