@@ -54,7 +54,8 @@ struct Cli {
     #[arg(long, required_unless_present = "evaluate_only")]
     out: Option<PathBuf>,
     /// Parameters to fit (comma-separated). Default with one loop: the constants one loop
-    /// determines (r0, e2, lev_gain; a0 follows r0), the others from the reference set (--start,
+    /// determines (r0, e2, lev_gain; a0 follows r0; at M ≤ 0.2 also the stall onset
+    /// k_mach_stall where it lowers the cost by 5 %), the others from the reference set (--start,
     /// default the shipped NACA 0012 set) carried to the loop's table; with several loops (or
     /// --whole-model): the whole model, staged (primary, then the leading-edge vortex, then
     /// the secondary pulse, then all together), multi-started.
@@ -295,12 +296,17 @@ fn run(c: &Cli) -> Result<(), String> {
     }
     let mut progress = |m: &str| eprintln!("identify: {m}");
     let timer = std::time::Instant::now();
+    // The names the default single-loop fit fitted (its onset stage may add one).
+    let single_loop_fitted = std::cell::RefCell::new(Vec::<String>::new());
     let mut do_fit = |p: &Problem, progress: &mut dyn FnMut(&str)| -> Result<Fit, _> {
         match &names {
             Some(_) => p.fit_from(&start, c.iters, c.restarts, progress),
             None if single_loop => p
                 .fit_single_loop(&start, &reference_table, c.effort, progress)
-                .map(|f| f.0),
+                .map(|(fit, _, fitted)| {
+                    *single_loop_fitted.borrow_mut() = fitted;
+                    fit
+                }),
             None if p.prior.is_some() => p.fit_toward_prior(c.effort, progress),
             None => p.fit_staged(c.effort, progress),
         }
@@ -309,7 +315,7 @@ fn run(c: &Cli) -> Result<(), String> {
     let fit_seconds = timer.elapsed().as_secs_f64();
     let fitted = match &names {
         Some(n) => n.clone(),
-        None if single_loop => problem.single_loop_names(),
+        None if single_loop => single_loop_fitted.borrow().clone(),
         None => problem.staged_names(&fit.params),
     };
     println!(
