@@ -208,22 +208,32 @@ fn module_import_graph_has_no_cycles() {
     assert!(siblings["fmi2::instance"].contains("fmi2::variables"));
 }
 
+/// The files under `dir` (at least `min_files` of them), each within 600 lines.
+fn assert_files_within_600_lines(dir: &str, min_files: usize) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let mut files = Vec::new();
+    rust_files(&dir, &mut files);
+    assert!(
+        files.len() >= min_files,
+        "{}: {} files",
+        dir.display(),
+        files.len()
+    );
+    let long: Vec<String> = files
+        .iter()
+        .map(|f| (f, std::fs::read_to_string(f).unwrap().lines().count()))
+        .filter(|(_, n)| *n > 600)
+        .map(|(f, n)| format!("{} ({n} lines)", f.display()))
+        .collect();
+    assert!(long.is_empty(), "over 600 lines: {long:?}");
+}
+
 /// Both shells stay split by responsibility: no source file under src/fmi2/ (the core and the
 /// FMI 2.0 API) or src/fmi3/ grows past 600 lines.
 #[test]
 fn no_shell_source_file_is_over_600_lines() {
     for shell in ["src/fmi2", "src/fmi3"] {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(shell);
-        let mut files = Vec::new();
-        rust_files(&dir, &mut files);
-        assert!(files.len() >= 5, "{shell}: {} files", files.len());
-        let long: Vec<String> = files
-            .iter()
-            .map(|f| (f, std::fs::read_to_string(f).unwrap().lines().count()))
-            .filter(|(_, n)| *n > 600)
-            .map(|(f, n)| format!("{} ({n} lines)", f.display()))
-            .collect();
-        assert!(long.is_empty(), "over 600 lines: {long:?}");
+        assert_files_within_600_lines(shell, 5);
     }
 }
 
@@ -232,15 +242,12 @@ fn no_shell_source_file_is_over_600_lines() {
 /// that holds everything again (src/rotor/mod.rs had reached 1 700 lines).
 #[test]
 fn no_rotor_source_file_is_over_600_lines() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/rotor");
-    let mut files = Vec::new();
-    rust_files(&dir, &mut files);
-    assert!(files.len() > 10, "{} files", files.len());
-    let long: Vec<String> = files
-        .iter()
-        .map(|f| (f, std::fs::read_to_string(f).unwrap().lines().count()))
-        .filter(|(_, n)| *n > 600)
-        .map(|(f, n)| format!("{} ({n} lines)", f.display()))
-        .collect();
-    assert!(long.is_empty(), "over 600 lines: {long:?}");
+    assert_files_within_600_lines("src/rotor", 11);
+}
+
+/// The section model stays split by responsibility: no source file under src/section/ (its
+/// stall layer included, one file a feature) grows past 600 lines.
+#[test]
+fn no_section_source_file_is_over_600_lines() {
+    assert_files_within_600_lines("src/section", 10);
 }
