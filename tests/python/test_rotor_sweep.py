@@ -197,7 +197,7 @@ def test_trim_converges_across_a_secondary_stall_threshold(fmu_path, mu, shaft_d
     side's pitch rate there sits at the secondary-stall pulse's q_crit, and a pulse that started at
     full height made C_T jump by ~1e-5 with the collective (the iterates cycled between theta_75
     8.963 and 8.969 deg with C_T residuals -4.0e-6 / +8.6e-6). The pulse starts in proportion to the
-    rate's and the angle's excess over their thresholds (src/section/stall.rs), so the response is
+    rate's and the angle's excess over their thresholds (src/section/stall/pulse.rs), so the response is
     continuous to well under the trim's 1e-6 and the trim converges at its default tolerances
     (measured: 4 iterations, C_T residual 1.6e-8; tools/rotor_sweep/diagnostics/README.md
     section 3). Likewise mu 0.35, shaft 0 deg, C_T/sigma 0.09 (5 iterations)."""

@@ -14,7 +14,7 @@ from one revolution to the next. Measured (issue-12b FMU): full model -> median 
 revolution-to-revolution spread up to 8.5e-6 (a cycle over about 5 revolutions);
 secondary_stall off or dynamic_stall off -> largest step = the median (continuous), every point
 periodic to 5e-12; radial_coupling 0 -> still a jump (7.3e-6).
-Cause: StallParams::update_events_at (src/section/stall.rs): an upward crossing of alpha_ss with
+Cause: StallParams::update_events_at (src/section/stall/events.rs): an upward crossing of alpha_ss with
 rate >= q_crit starts a pulse of fixed force pulse_height (-0.362, i.e. +0.36 in CL for 6.3
 semichords; pulse_gain 0), a crossing at a rate just below q_crit (0.0099) or a peak just short of
 alpha_ss starts none, and a section re-arms only after dipping rearm_deg (2 deg) below alpha_ss.
