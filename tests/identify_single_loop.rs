@@ -1,8 +1,10 @@
 //! The default single-loop fit (docs/model.md §4, "Single-loop fits that extrapolate"): the
-//! shipped NACA 0012 set carried to the loop's table, with only r0, e2 and lev_gain fitted.
+//! shipped NACA 0012 set carried to the loop's table, with only r0, e2 and lev_gain fitted, and
+//! half-way down the set's Mach schedule and below (M ≤ 0.2) the stall onset (k_mach_stall) where
+//! the loop needs it.
 
 use rotor_airloads::airfoil::{AirfoilTable, Curve};
-use rotor_airloads::identify::transfer::{reference, SINGLE_LOOP_FREE};
+use rotor_airloads::identify::transfer::{reference, SINGLE_LOOP_FREE, SINGLE_LOOP_ONSET};
 use rotor_airloads::identify::{carry_to_table, get_param, read_loops, Problem, FITTABLE};
 use rotor_airloads::section::oscillating::{run, Motion};
 use rotor_airloads::section::{Section, StallParams};
@@ -102,7 +104,7 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
     sec.stall = None;
     let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
     let problem = Problem::single(sec, motion, meas, shipped.clone(), vec![], 3, 240);
-    let (fit, carried) = problem
+    let (fit, carried, fitted) = problem
         .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
         .unwrap();
     std::fs::remove_dir_all(&dir).ok();
@@ -111,6 +113,8 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
         fit.cost, fit.evaluations
     );
     assert_eq!(problem.single_loop_names(), SINGLE_LOOP_FREE);
+    // At the reference Mach number the Mach schedule does not act: no onset stage.
+    assert_eq!(fitted, SINGLE_LOOP_FREE);
     for n in SINGLE_LOOP_FREE {
         let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
         let (got, want) = (get_param(&fit.params, n), get_param(&truth, n));
@@ -139,6 +143,92 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
             "{n} carried to its own table"
         );
     }
+}
+
+/// The single-loop problem of a loop made by the model with `truth` on the shipped table at
+/// Mach number `mach` (15° ± 10°, k 0.1), and the shipped set (the reference) as its start.
+fn synthetic_loop(truth: &StallParams, mach: f64, tag: &str) -> Problem {
+    let (shipped, table) = reference();
+    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
+    let mut sec = Section::from_table(table, mach, 0.25, 8);
+    sec.stall = Some(truth.clone());
+    let rows = run(&sec, &motion, 4, 240);
+    let dir = std::env::temp_dir().join(format!("single_loop_{tag}_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("loop.csv");
+    let mut text = String::from("alpha_deg,cl,cm\n");
+    for r in rows[3 * 240..].iter().step_by(3) {
+        text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
+    }
+    std::fs::write(&f, text).unwrap();
+    sec.stall = None;
+    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    Problem::single(sec, motion, meas, shipped, vec![], 3, 240)
+}
+
+/// Well below the reference Mach number the onset stage fits the stall onset: a loop made by the
+/// model at M 0.15 with the shipped set but the onset stretch k_mach_stall at 0.4 of its
+/// value (the vortex and the pulse start at 16.1° instead of 20.8° on the NACA 0012 table; the
+/// loop, 15° ± 10°, reaches both) is fitted with k_mach_stall among the fitted names and
+/// recovered to 1 % of its bounds' range (the loop is exact; the crossing is located to the
+/// step, so the cost is flat only below that), with r0, e2 and lev_gain at the shipped values
+/// (to 1 % likewise) and every other constant bit for bit the carried one.
+#[test]
+fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
+    let (shipped, table) = reference();
+    let mut truth = shipped.clone();
+    truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
+    let problem = synthetic_loop(&truth, 0.15, "onset");
+    let (fit, carried, fitted) = problem
+        .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
+        .unwrap();
+    println!(
+        "cost {:.2e} after {} evaluations",
+        fit.cost, fit.evaluations
+    );
+    let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
+    want.push(SINGLE_LOOP_ONSET);
+    assert_eq!(fitted, want);
+    for n in &want {
+        let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
+        let (got, wanted) = (get_param(&fit.params, n), get_param(&truth, n));
+        println!("{n}: fitted {got:.5}, truth {wanted:.5}");
+        assert!(
+            (got - wanted).abs() < 0.01 * (hi - lo),
+            "{n}: {got} vs {wanted}"
+        );
+    }
+    for (n, _, _) in FITTABLE {
+        if want.contains(n) || *n == "a0" {
+            continue;
+        }
+        assert_eq!(
+            get_param(&fit.params, n).to_bits(),
+            get_param(&carried, n).to_bits(),
+            "{n} moved"
+        );
+    }
+}
+
+/// Less than half-way down the Mach schedule (M 0.25 > 0.2) the onset stage does not run, even
+/// for a loop whose onset differs from the carried one (k_mach_stall at 0.4 of the shipped
+/// value, the onset 14.0° instead of 15.6° there): the fit frees r0, e2 and lev_gain only, and
+/// k_mach_stall keeps its bits.
+#[test]
+fn no_onset_stage_near_the_reference_mach() {
+    let (shipped, table) = reference();
+    let mut truth = shipped.clone();
+    truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
+    let problem = synthetic_loop(&truth, 0.25, "near_ref");
+    let (fit, _, fitted) = problem
+        .fit_single_loop(&shipped, &table, 0.5, &mut |_| {})
+        .unwrap();
+    assert_eq!(fitted, SINGLE_LOOP_FREE);
+    assert_eq!(
+        fit.params.k_mach_stall.to_bits(),
+        shipped.k_mach_stall.to_bits()
+    );
 }
 
 fn root() -> std::path::PathBuf {
@@ -246,6 +336,60 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
     }
     let zeta = shipped.a0 / (2.0 * shipped.r0);
     assert!((p.a0 - 2.0 * zeta * p.r0).abs() < 1e-12);
+}
+
+/// The contract command on the deep-stall NACA 23012A loop 02010351 keeps the onset stage: the
+/// carried onset (22.7° at M 0.117) lies above the loop's largest angle (20.4°), so the carried
+/// model has no moment stall where the loop has CM −0.33; the stage lowers the onset
+/// (k_mach_stall below the carried 3.98) and the in-sample errors (CN 0.107 and CM 0.166
+/// without it, tools/fit_all.sh; 0.071 / 0.084 with it at the default effort — here at half
+/// the effort and 3 × 240, bounds 0.08 / 0.10). On the light-stall loop the stage is dropped
+/// (`contract_command_on_one_loop_is_the_single_loop_default`).
+#[test]
+fn contract_command_fits_the_onset_of_the_deep_stall_loop() {
+    let dir = std::env::temp_dir().join(format!("single_loop_onset_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("p.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
+        .args(naca23012_flags("02010351"))
+        .args([
+            "--cycles",
+            "3",
+            "--steps-per-cycle",
+            "240",
+            "--effort",
+            "0.5",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let p: StallParams = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    let prov = p.provenance.clone().unwrap();
+    let fitted: Vec<&str> = prov["fitted"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
+    want.push(SINGLE_LOOP_ONSET);
+    assert_eq!(fitted, want);
+    let (shipped, _) = reference();
+    assert!(p.k_mach_stall < shipped.k_mach_stall, "{}", p.k_mach_stall);
+    let errors: Vec<f64> = prov["cases"][0]["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["combined"].as_f64().unwrap())
+        .collect();
+    println!(
+        "k_mach_stall {:.3}; CN {:.4}, CM {:.4}",
+        p.k_mach_stall, errors[0], errors[1]
+    );
+    assert!(errors[0] < 0.08 && errors[1] < 0.10, "{errors:?}");
 }
 
 /// The stored default single-loop fits of the NACA 23012A pair (tools/fit_all.sh) predict the
