@@ -181,13 +181,15 @@ def test_trim_stopped_early_below_the_limit_has_no_stall_note(fmu_path):
 def test_trim_converges_just_below_the_thrust_limit(fmu_path):
     """1.7 % below the measured limit (C_T/sigma 0.096 against 0.0977 with the default stall set,
     diagnostics/thrust_limit.py) the trim from the default start meets the forward-flight
-    targets: the trim is not what limits the thrust. Not at 0.095: the moment-trimmed response
-    at the default step jumps by about 1e-6 in C_T and 6e-7 in C_Mx where the stall layer's step
-    bound (src/rotor/stall_step.rs) changes the number of internal steps of a communication step
-    (measured at theta_75 11.446 deg between collectives 2e-6 rad apart; no jump there at a 1 deg
-    step), and the root at 0.095 lies on one, so the hub moments cannot meet the trim's 1e-7
-    (the Newton iterates cycle at 2e-7 to 7e-7). The trim converges at 0.094, 0.0945, 0.0955,
-    0.096 and 0.0965 in 7 iterations."""
+    targets: the trim is not what limits the thrust. Not at 0.095: the root there lies on a jump
+    of the moment-trimmed response, 8.4e-7 in the revolution's C_T and -6.5e-7 in C_Mx between
+    collectives 2e-6 rad apart at theta_75 11.446 deg (measured), where a stall event appears:
+    an upward crossing of the stall onset by one section near the tip (blade 2, segment 9 of 10,
+    psi about 240 deg) at the higher collective and not at the lower, which starts the secondary
+    pulse and a leading-edge vortex (src/section/stall/; the internal step count is the same,
+    2 per communication step, at both). The hub moments then cannot meet the trim's 1e-7 (the
+    Newton iterates cycle at 2e-7 to 7e-7). The trim converges at 0.094, 0.0945, 0.0955, 0.096
+    and 0.0965 in 7 iterations."""
     with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
         sigma = rotor.reference()["sigma"]
         res = trim(rotor, 0.096 * sigma)
