@@ -255,8 +255,12 @@ fn advance_stall_body(
             // It forms from the crossing located inside the last step, not from this step's
             // start: advanced over the distance since the crossing first, so that its timing
             // does not depend on the step.
+            // Its forcing gathers as the excess of α_eff over α_ss grows (none for a crossing
+            // that only just happens, and the same whichever step sees the crossing first: the
+            // loads are continuous where it appears or moves from one step to the next).
+            let excess = alpha_eff - alpha_ss;
             if armed && !ev.armed {
-                p.lev_onset(xl, ev.q_star);
+                p.lev_start(xl, ev, excess, rate);
                 p.lev_advance_exact(xl, clock - tau_cross, slow_down);
             }
             // At rest with no vortex over the chord the advance is the identity (it returns at
@@ -264,6 +268,7 @@ fn advance_stall_body(
             // (some 30 instructions a section, callgrind).
             let at_rest = xl[2] >= p.lev_length && xl[0] == 0.0 && xl[1] == 0.0;
             if !at_rest {
+                p.lev_grow(xl, ev, excess, rate);
                 p.lev_advance_exact(xl, dsigma, slow_down);
             }
         }

@@ -72,7 +72,7 @@ pub(super) struct EvalKey {
 #[inline]
 fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
     #[inline(always)]
-    fn bits(e: &StallEvents) -> ([u64; 10], u32, [bool; 4]) {
+    fn bits(e: &StallEvents) -> ([u64; 11], u32, [bool; 4]) {
         let StallEvents {
             armed,
             above,
@@ -82,6 +82,7 @@ fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
             pulse_force,
             pulse_full,
             pulse_excess,
+            lev_excess,
             hyst_on,
             hyst_weight,
             pulses,
@@ -98,6 +99,7 @@ fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
                 pulse_force.to_bits(),
                 pulse_full.to_bits(),
                 pulse_excess.to_bits(),
+                lev_excess.to_bits(),
                 hyst_weight.to_bits(),
                 last_rate.to_bits(),
                 last_alpha.to_bits(),
@@ -115,7 +117,7 @@ fn same_events(a: &[StallEvents], b: &[StallEvents]) -> bool {
             for (x, y) in xa.iter().zip(ya) {
                 let ((fx, nx, bx), (fy, ny, by)) = (bits(x), bits(y));
                 diff |= (nx ^ ny) as u64;
-                for k in 0..10 {
+                for k in 0..11 {
                     diff |= fx[k] ^ fy[k];
                 }
                 for k in 0..4 {

@@ -249,10 +249,16 @@ impl Section {
         let alpha_ss = d.alpha0 + (d.alpha_stall - d.alpha0) * stretch;
         let armed = ev.armed;
         p.update_events(ev, tau, l.alpha_eff, i.alpha_rate, alpha_ss);
-        if p.lev && armed && !ev.armed {
-            // The upward stall crossing just happened: a leading-edge vortex starts.
+        if p.lev {
             let o = self.lev_offset();
-            p.lev_onset(&mut x[o..], ev.q_star);
+            let excess = l.alpha_eff - alpha_ss;
+            if armed && !ev.armed {
+                // The upward stall crossing just happened: a leading-edge vortex starts, in
+                // proportion to how far α_eff is past α_ss.
+                p.lev_start(&mut x[o..], ev, excess, i.alpha_rate);
+            } else {
+                p.lev_grow(&mut x[o..], ev, excess, i.alpha_rate);
+            }
         }
     }
 

@@ -65,6 +65,11 @@ pub struct StallParams {
     pub lev: bool,
     /// Vortex lift per unit pitch rate at the stall crossing, F_v = lev_gain · q*.
     pub lev_gain: f64,
+    /// Excess of α_eff over α_ss (degrees) over which the vortex's forcing grows from nothing
+    /// to lev_gain · q*: it follows the largest excess since the crossing, so that a peak of
+    /// α_eff that only just reaches α_ss starts only a weak vortex and the loads are continuous
+    /// where the crossing first appears (0: full at the crossing).
+    pub lev_onset_deg: f64,
     /// Semichords from the stall crossing to the vortex's start over the chord, over which
     /// its forcing builds up smoothly (the vortex gathers vorticity from the crossing on).
     pub lev_delay: f64,
@@ -136,6 +141,7 @@ impl Default for StallParams {
             mach_hook_low: 0.1,
             lev: false,
             lev_gain: 0.0,
+            lev_onset_deg: 0.5,
             lev_delay: 0.0,
             lev_length: 11.0,
             lev_omega: 0.5,

@@ -36,6 +36,9 @@ pub struct StallEvents {
     /// excess's share of `pulse_onset_deg`.
     pub pulse_full: f64,
     pub pulse_excess: f64,
+    /// The largest excess of α_eff over α_ss since the crossing that started the leading-edge
+    /// vortex (rad), which sets the vortex's share of its full forcing.
+    pub lev_excess: f64,
     /// Hysteresis latch H and weight g(q*).
     pub hyst_on: bool,
     pub hyst_weight: f64,
@@ -62,6 +65,7 @@ impl Default for StallEvents {
             pulse_force: 0.0,
             pulse_full: 0.0,
             pulse_excess: 0.0,
+            lev_excess: 0.0,
             hyst_on: false,
             hyst_weight: 0.0,
             pulses: 0,

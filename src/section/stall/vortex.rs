@@ -4,6 +4,7 @@
 
 use super::exact::exact_pair;
 use super::params::StallParams;
+use super::state::StallEvents;
 
 /// Leading-edge-vortex states (section model only): [Γ_v, χ_v, ξ_v, F_v] — the vortex lift,
 /// its distance derivative, the vortex clock (semichords since the vortex started over the
@@ -26,6 +27,52 @@ impl StallParams {
         if self.lev {
             x[2] = -self.lev_delay;
             x[3] = self.lev_gain * self.strength_rate(q_star).max(0.0);
+        }
+    }
+
+    /// The share of its full forcing lev_gain · q* a vortex whose α_eff has exceeded α_ss by
+    /// at most `excess` (rad) gets: linear from 0 to 1 at `lev_onset_deg` (1 for 0).
+    #[inline]
+    pub fn lev_excess_share(&self, excess: f64) -> f64 {
+        let band = self.lev_onset_deg.to_radians();
+        if band > 0.0 {
+            (excess / band).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
+    /// Starts a vortex at the upward stall crossing recorded in `ev` (q*), α_eff being `excess`
+    /// (rad) above α_ss when the crossing is seen and `rate` the pitch rate there (per τ).
+    /// With an onset band (`lev_onset_deg` > 0) the forcing starts from nothing and gathers as
+    /// the excess grows ([`Self::lev_grow`]); without one it is [`Self::lev_onset`]'s full
+    /// lev_gain · q* at once.
+    #[inline]
+    pub fn lev_start(&self, x: &mut [f64], ev: &mut StallEvents, excess: f64, rate: f64) {
+        if !self.lev {
+            return;
+        }
+        self.lev_onset(x, ev.q_star);
+        if self.lev_onset_deg > 0.0 {
+            x[3] = 0.0;
+            ev.lev_excess = 0.0;
+            self.lev_grow(x, ev, excess, rate);
+        }
+    }
+
+    /// A vortex forming or over the chord gathers strength while the excess of α_eff over α_ss
+    /// (rad) grows past its largest value since the crossing: F_v += lev_gain · q ·
+    /// (v(excess) − v(largest before)), v = [`Self::lev_excess_share`], q the pitch rate of
+    /// the step (`rate`, per τ, at most `rate_limit`, not below 0). F_v is then lev_gain
+    /// times the rate averaged over the first `lev_onset_deg` of excess: q* for a steady
+    /// crossing, and a continuous function of the motion, with nothing for a peak of α_eff
+    /// that only just reaches α_ss and the same value whichever step first sees the crossing.
+    #[inline]
+    pub fn lev_grow(&self, x: &mut [f64], ev: &mut StallEvents, excess: f64, rate: f64) {
+        if self.lev && x[2] < self.lev_length && excess > ev.lev_excess {
+            let gained = self.lev_excess_share(excess) - self.lev_excess_share(ev.lev_excess);
+            ev.lev_excess = excess;
+            x[3] += self.lev_gain * self.strength_rate(rate).max(0.0) * gained;
         }
     }
 
