@@ -29,9 +29,9 @@ pub struct Snapshot {
 
 /// Magic, version and layout of serialised FMU states.
 pub const STATE_MAGIC: &[u8; 8] = b"RAFMUST\0";
-/// Version 5: the parameters gained `hinge_offset` and `precone` (version 4: `segment_spacing`
-/// and `blade_file`).
-pub const STATE_VERSION: u32 = 5;
+/// Version 6: the stall events gained `lev_excess` (version 5: the parameters gained
+/// `hinge_offset` and `precone`; version 4: `segment_spacing` and `blade_file`).
+pub const STATE_VERSION: u32 = 6;
 /// Bytes before the payload: magic, version, blades, segments, payload length.
 pub const STATE_HEAD: usize = 8 + 4 + 4 + 4 + 8;
 

@@ -178,26 +178,75 @@ def test_trim_stopped_early_below_the_limit_has_no_stall_note(fmu_path):
     assert "stall" not in str(e.value)
 
 
-def test_trim_converges_just_below_the_thrust_limit(fmu_path):
+@pytest.mark.parametrize("ct_sigma", [0.095, 0.096])
+def test_trim_converges_just_below_the_thrust_limit(fmu_path, ct_sigma):
     """1.7 % below the measured limit (C_T/sigma 0.096 against 0.0977 with the default stall set,
-    diagnostics/thrust_limit.py) the trim from the default start meets the forward-flight
-    targets: the trim is not what limits the thrust. Not at 0.095: the root there lies on a jump
-    of the moment-trimmed response, 8.4e-7 in the revolution's C_T and -6.5e-7 in C_Mx between
-    collectives 2e-6 rad apart at theta_75 11.446 deg (measured), where a stall event appears:
-    an upward crossing of the stall onset by one section near the tip (blade 2, segment 9 of 10,
-    psi about 240 deg) at the higher collective and not at the lower, which starts the secondary
-    pulse and a leading-edge vortex (src/section/stall/; the internal step count is the same,
-    2 per communication step, at both). The hub moments then cannot meet the trim's 1e-7 (the
-    Newton iterates cycle at 2e-7 to 7e-7). The trim converges at 0.094, 0.0945, 0.0955, 0.096
-    and 0.0965 in 7 iterations."""
+    diagnostics/thrust_limit.py) and at 0.095 the trim from the default start meets the
+    forward-flight targets at its default tolerances: the trim is not what limits the thrust.
+    At 0.095 the root lies where one tip section (blade 2, segment 9 of 10, psi about 240 deg)
+    first crosses the stall onset; the leading-edge vortex that starts there gathers its forcing
+    as alpha_eff passes alpha_ss (src/section/stall/vortex.rs), so the response is continuous
+    there (test_loads_continuous_across_a_stall_onset). Measured: 7 iterations at 0.095, 8 at
+    0.096."""
     with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
         sigma = rotor.reference()["sigma"]
-        res = trim(rotor, 0.096 * sigma)
+        res = trim(rotor, ct_sigma * sigma)
     assert res.converged
-    assert abs(res.residuals["CT_error"]) < 1e-5
-    assert abs(res.residuals["CMx"]) < 1e-6 and abs(res.residuals["CMy"]) < 1e-6
+    # the trim's own default tolerances: 1e-6 on C_T, 1e-7 on the hub moments
+    assert abs(res.residuals["CT_error"]) < 1e-6
+    assert abs(res.residuals["CMx"]) < 1e-7 and abs(res.residuals["CMy"]) < 1e-7
     # just below the limit, the collective approaches the limit's 12.25 deg
     assert 11.0 < math.degrees(res.controls["collective"]) < 12.25
+
+
+def test_loads_continuous_across_a_stall_onset(fmu_path):
+    """Every load is a continuous function of the inputs at fixed time, also where a section
+    first crosses the stall onset. mu 0.35, shaft -5.7 deg, cyclics fixed at the C_T/sigma 0.095
+    trim's: from one settled state, the collective is set and 5 revolutions flown; the 5th
+    revolution's mean C_T and blade 2 segment 9's C_L at its last point are scanned over
+    theta_0 +-1e-4 rad around 0.19975 rad, where that section's first stall crossing (and its
+    leading-edge vortex) appears. The window holds the onset: the step of C_T changes there by
+    more than 1e-9 (measured 2.3e-8 against a regular 8.2e-8 per 1e-6 rad, whose neighbours agree
+    to 1e-12). The largest step is bisected to 1e-9 rad: a jump keeps its size there (measured
+    8.3e-7 in C_T and 2.7e-5 in C_L with a vortex started at full strength lev_gain q*), a
+    continuous response shrinks with the step. Bound: 5 times the regular slope, i.e.
+    |dC_T| < 4e-10 and |dC_L| < 2.5e-8 over 1e-9 rad (the slope near the onset changes by
+    less than a factor 2: measured 8.2e-11 and 4.8e-9)."""
+    cyclics = {"cyclic_cos": 0.025125044727393058, "cyclic_sin": -0.14051672070501084}
+    theta0 = 0.1997483817511016
+    with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as r:
+        vr = r.vrs(["CT", "CL[2,9]"])
+        r.set(collective=theta0, **cyclics)
+        r.run(10)
+        settled = r.save()
+
+        def loads(theta):
+            r.restore(settled)
+            r.set(collective=float(theta))
+            r.run(4)
+            x = r.run(1, vr)
+            return x[:, 0].mean(), x[-1, 1]
+
+        thetas = np.linspace(theta0 - 1e-4, theta0 + 1e-4, 201)
+        ct = np.array([loads(t)[0] for t in thetas])
+        step = np.diff(ct)
+        regular = float(np.median(step))
+        k = int(np.argmax(np.abs(step - regular)))
+        assert abs(step[k] - regular) > 1e-9, "the scan window no longer holds the stall onset"
+        lo, hi = thetas[k], thetas[k + 1]
+        for _ in range(3):
+            fine = np.linspace(lo, hi, 11)
+            v = np.array([loads(t) for t in fine])
+            j = int(np.argmax(np.abs(np.diff(v[:, 0]))))
+            lo, hi = fine[j], fine[j + 1]
+        r.release(settled)
+    d_ct, d_cl = np.abs(np.diff(v, axis=0))[j]
+    slope = regular / (thetas[1] - thetas[0])
+    print(f"onset near theta_0 {lo:.9f}: dC_T {d_ct:.2e}, dC_L {d_cl:.2e} over {hi - lo:.0e} rad;"
+          f" regular dC_T {slope * (hi - lo):.2e}")
+    assert hi - lo < 1.5e-9
+    assert d_ct < 5 * abs(slope) * (hi - lo)
+    assert d_cl < 2.5e-8
 
 
 @pytest.mark.parametrize("mu, shaft_deg, ct_sigma", [(0.2, -3.0, 0.1), (0.35, 0.0, 0.09)])
