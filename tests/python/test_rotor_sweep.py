@@ -186,8 +186,7 @@ def test_trim_converges_just_below_the_thrust_limit(fmu_path, ct_sigma):
     At 0.095 the root lies where one tip section (blade 2, segment 9 of 10, psi about 240 deg)
     first crosses the stall onset; the leading-edge vortex that starts there gathers its forcing
     as alpha_eff passes alpha_ss (src/section/stall/vortex.rs), so the response is continuous
-    there (test_loads_continuous_across_a_stall_onset). Measured: 7 iterations at 0.095, 8 at
-    0.096."""
+    there (test_loads_continuous_across_a_stall_onset). Measured: 7 iterations at both."""
     with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
         sigma = rotor.reference()["sigma"]
         res = trim(rotor, ct_sigma * sigma)

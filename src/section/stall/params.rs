@@ -141,7 +141,7 @@ impl Default for StallParams {
             mach_hook_low: 0.1,
             lev: false,
             lev_gain: 0.0,
-            lev_onset_deg: 0.5,
+            lev_onset_deg: 0.25,
             lev_delay: 0.0,
             lev_length: 11.0,
             lev_omega: 0.5,
