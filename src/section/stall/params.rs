@@ -68,7 +68,8 @@ pub struct StallParams {
     /// Excess of α_eff over α_ss (degrees) over which the vortex's forcing grows from nothing
     /// to lev_gain · q*: it follows the largest excess since the crossing, so that a peak of
     /// α_eff that only just reaches α_ss starts only a weak vortex and the loads are continuous
-    /// where the crossing first appears (0: full at the crossing).
+    /// where the crossing first appears (0: full at the crossing, the default so that older
+    /// parameter files keep their meaning; the loads then jump where a crossing appears).
     pub lev_onset_deg: f64,
     /// Semichords from the stall crossing to the vortex's start over the chord, over which
     /// its forcing builds up smoothly (the vortex gathers vorticity from the crossing on).
@@ -141,7 +142,7 @@ impl Default for StallParams {
             mach_hook_low: 0.1,
             lev: false,
             lev_gain: 0.0,
-            lev_onset_deg: 0.25,
+            lev_onset_deg: 0.0,
             lev_delay: 0.0,
             lev_length: 11.0,
             lev_omega: 0.5,
