@@ -101,20 +101,34 @@ fn vortex_moment_is_its_lift_at_the_travelling_centre_of_pressure() {
 /// The vortex strength follows the pitch rate at the crossing, F_v = lev_gain q*: the largest
 /// load change it makes is proportional to k (q* ≈ A1 k at the crossing near the mean angle),
 /// so it vanishes in the quasi-static limit (k = 0.002: F_v ≈ 30 · 0.173 · 0.002 = 0.010).
+/// Checked with the forcing at full strength from the crossing on (`lev_onset_deg` 0), where
+/// the law is exact; gathered over the shipped 0.25° of excess it vanishes faster still at low
+/// k (the excess grows by 0.25° in about 12 semichords at k 0.002, longer than the vortex's
+/// 10-semichord window, so only part of F_v is gathered: measured 0.0061 against 0.0105).
 #[test]
 fn vortex_grows_with_pitch_rate_and_vanishes_quasi_statically() {
-    let dip = |k: f64, spc: usize| {
+    let dip_with = |onset_deg: f64, k: f64, spc: usize| {
         let a = rows(shipped(), k, spc);
-        let b = rows(with_vortex(30.0), k, spc);
+        let vortex = StallParams {
+            lev_onset_deg: onset_deg,
+            ..with_vortex(30.0)
+        };
+        let b = rows(vortex, k, spc);
         a.iter()
             .zip(&b)
             .map(|(x, y)| (y.cm - x.cm).abs().max((y.cl - x.cl).abs()))
             .fold(0.0f64, f64::max)
     };
+    let dip = |k: f64, spc: usize| dip_with(0.0, k, spc);
     let slow = dip(0.002, 1440);
     let mid = dip(0.05, 720);
     let fast = dip(0.1, 720);
-    println!("largest vortex load change: k 0.002 {slow:.4}, 0.05 {mid:.4}, 0.1 {fast:.4}");
+    let slow_gathered = dip_with(0.25, 0.002, 1440);
+    println!(
+        "largest vortex load change: k 0.002 {slow:.4} (gathered {slow_gathered:.4}), \
+         0.05 {mid:.4}, 0.1 {fast:.4}"
+    );
+    assert!(slow_gathered < slow, "{slow_gathered} vs {slow}");
     // Proportional to k within 15 % (the window is the same number of semichords at every k,
     // so the filter reaches the same share of F_v).
     for (k, v) in [(0.002, slow), (0.05, mid)] {

@@ -306,3 +306,55 @@ fn vortex_exact_step_matches_fine_integration() {
     assert_eq!(exact[2], 4.0);
     assert!(exact[0] > 0.1, "{exact:?}");
 }
+
+/// The vortex's forcing is continuous in the motion where a stall crossing appears or moves
+/// from one step to the next (`lev_onset_deg` > 0): a crossing seen with α_eff only 10⁻¹² rad
+/// past α_ss starts nothing measurable, and a crossing first seen one step earlier (a tiny
+/// excess at a rate r₁) ends, after the next step (excess e₂ at rate r₂), with the F_v of the
+/// crossing seen at that next step, lev_gain · r₂ · e₂/Δα_v, up to what the tiny excess gathered. At full strength
+/// from the crossing on (`lev_onset_deg` 0) the two differ by lev_gain (r₁ − r₂): the jump.
+#[test]
+fn vortex_forcing_is_the_same_whichever_step_sees_the_crossing() {
+    let gathered = StallParams {
+        lev: true,
+        lev_gain: 17.0,
+        lev_delay: 4.0,
+        lev_length: 3.0,
+        lev_onset_deg: 0.25,
+        ..StallParams::default()
+    };
+    let (r1, r2, e2) = (0.02, 0.015, 0.002);
+    let forcing = |p: &StallParams, early: bool| {
+        let mut x = [0.0; N_LEV];
+        p.lev_rest(&mut x);
+        let mut ev = StallEvents::default();
+        if early {
+            ev.q_star = r1;
+            p.lev_start(&mut x, &mut ev, 1e-12, r1);
+            p.lev_grow(&mut x, &mut ev, e2, r2);
+        } else {
+            ev.q_star = r2;
+            p.lev_start(&mut x, &mut ev, e2, r2);
+        }
+        x[3]
+    };
+    let full = 17.0 * r2 * e2 / 0.25f64.to_radians();
+    assert!((forcing(&gathered, false) - full).abs() < 1e-15);
+    // The early sighting differs by lev_gain (r₁ − r₂) · 10⁻¹²/Δα_v = 2·10⁻¹¹: what its first,
+    // tiny excess gathered at r₁; it vanishes with that excess.
+    assert!((forcing(&gathered, true) - full).abs() < 3e-11);
+    let mut x = [0.0; N_LEV];
+    gathered.lev_rest(&mut x);
+    let mut ev = StallEvents {
+        q_star: r1,
+        ..StallEvents::default()
+    };
+    gathered.lev_start(&mut x, &mut ev, 1e-12, r1);
+    assert!(x[3] < 1e-9);
+    let at_once = StallParams {
+        lev_onset_deg: 0.0,
+        ..gathered.clone()
+    };
+    let jump = forcing(&at_once, true) - forcing(&at_once, false);
+    assert!((jump - 17.0 * (r1 - r2)).abs() < 1e-12, "{jump}");
+}
