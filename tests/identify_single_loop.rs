@@ -285,17 +285,14 @@ fn predicted(case: &str, params: &std::path::Path) -> Vec<f64> {
         .collect()
 }
 
-/// The contract command without --fit on one loop is the single-loop default: the written set
-/// records r0, e2 and lev_gain as fitted, and every other constant is the shipped set's
-/// carried to the loop's table (the NACA 23012A ramp table: CL_max 1.312 against 1.28, lift
-/// slope 7.11 against 6.30 per rad), i.e. the constants it does not fit are not moved.
-#[test]
-fn contract_command_on_one_loop_is_the_single_loop_default() {
-    let dir = std::env::temp_dir().join(format!("single_loop_cli_{}", std::process::id()));
+/// The contract command without `--fit` on one NACA 23012A loop (half the default effort,
+/// 3 × 240): the written set and the names its provenance records as fitted.
+fn contract_single_loop_fit(label: &str) -> (StallParams, Vec<String>) {
+    let dir = std::env::temp_dir().join(format!("single_loop_cli_{label}_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("p.json");
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
-        .args(naca23012_flags("02010151"))
+        .args(naca23012_flags(label))
         .args([
             "--cycles",
             "3",
@@ -311,13 +308,23 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let p: StallParams = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     std::fs::remove_dir_all(&dir).ok();
-    let prov = p.provenance.clone().unwrap();
-    let fitted: Vec<&str> = prov["fitted"]
+    let fitted = p.provenance.as_ref().unwrap()["fitted"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|v| v.as_str().unwrap())
+        .map(|v| v.as_str().unwrap().to_string())
         .collect();
+    (p, fitted)
+}
+
+/// The contract command without --fit on one loop is the single-loop default: the written set
+/// records r0, e2 and lev_gain as fitted, and every other constant is the shipped set's
+/// carried to the loop's table (the NACA 23012A ramp table: CL_max 1.312 against 1.28, lift
+/// slope 7.11 against 6.30 per rad), i.e. the constants it does not fit are not moved.
+#[test]
+fn contract_command_on_one_loop_is_the_single_loop_default() {
+    let (p, fitted) = contract_single_loop_fit("02010151");
+    let fitted: Vec<&str> = fitted.iter().map(String::as_str).collect();
     assert_eq!(fitted, SINGLE_LOOP_FREE);
     let (shipped, t) = reference();
     let ramp =
@@ -347,39 +354,14 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
 /// (`contract_command_on_one_loop_is_the_single_loop_default`).
 #[test]
 fn contract_command_fits_the_onset_of_the_deep_stall_loop() {
-    let dir = std::env::temp_dir().join(format!("single_loop_onset_cli_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let out = dir.join("p.json");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_identify"))
-        .args(naca23012_flags("02010351"))
-        .args([
-            "--cycles",
-            "3",
-            "--steps-per-cycle",
-            "240",
-            "--effort",
-            "0.5",
-        ])
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let p: StallParams = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    std::fs::remove_dir_all(&dir).ok();
-    let prov = p.provenance.clone().unwrap();
-    let fitted: Vec<&str> = prov["fitted"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_str().unwrap())
-        .collect();
+    let (p, fitted) = contract_single_loop_fit("02010351");
+    let fitted: Vec<&str> = fitted.iter().map(String::as_str).collect();
     let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
     want.push(SINGLE_LOOP_ONSET);
     assert_eq!(fitted, want);
     let (shipped, _) = reference();
     assert!(p.k_mach_stall < shipped.k_mach_stall, "{}", p.k_mach_stall);
-    let errors: Vec<f64> = prov["cases"][0]["errors"]
+    let errors: Vec<f64> = p.provenance.as_ref().unwrap()["cases"][0]["errors"]
         .as_array()
         .unwrap()
         .iter()
