@@ -89,25 +89,10 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
     truth.a0 = 2.0 * zeta * truth.r0;
     truth.e2 = shipped.e2 + 0.4;
     truth.lev_gain = shipped.lev_gain * 1.3;
-    let motion = Motion::pitch(15f64.to_radians(), 10f64.to_radians(), 0.1);
-    let mut sec = Section::from_table(table.clone(), 0.3, 0.25, 8);
-    sec.stall = Some(truth.clone());
-    let rows = run(&sec, &motion, 4, 240);
-    let dir = std::env::temp_dir().join(format!("single_loop_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let f = dir.join("loop.csv");
-    let mut text = String::from("alpha_deg,cl,cm\n");
-    for r in rows[3 * 240..].iter().step_by(3) {
-        text += &format!("{},{},{}\n", r.alpha.to_degrees(), r.cl, r.cm);
-    }
-    std::fs::write(&f, text).unwrap();
-    sec.stall = None;
-    let meas = read_loops(&[&f], &["cl".into(), "cm".into()]).unwrap();
-    let problem = Problem::single(sec, motion, meas, shipped.clone(), vec![], 3, 240);
+    let problem = synthetic_loop(&truth, 0.3, "ref");
     let (fit, carried, fitted) = problem
         .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
         .unwrap();
-    std::fs::remove_dir_all(&dir).ok();
     println!(
         "cost {:.2e} after {} evaluations",
         fit.cost, fit.evaluations
