@@ -115,6 +115,7 @@ impl Problem {
             &stage(with_vortex.clone()),
             &vortex_starts,
             iters(300.0),
+            0,
             &mut best,
             ("stage 2 vortex", "vortex"),
             &mut evals,
@@ -144,6 +145,7 @@ impl Problem {
             &stage(with_pulse.clone()),
             &pulse_starts,
             iters(250.0),
+            0,
             &mut best,
             ("stage 3 pulse", "pulse"),
             &mut evals,
@@ -207,14 +209,16 @@ impl Problem {
     }
 }
 
-/// An optional stage of [`Problem::fit_staged`]: fits `stage` from each start and keeps the best
-/// fit if it lowers `best`'s cost by [`STAGE_GAIN`]; otherwise `drop` switches the stage's term
-/// off in `best`. Returns whether the stage was kept; `label` = (progress prefix, term name).
+/// An optional stage of [`Problem::fit_staged`] and of the single-loop fit's onset stage: fits
+/// `stage` from each start (Nelder–Mead with `restarts`) and keeps the best fit if it lowers
+/// `best`'s cost by [`STAGE_GAIN`]; otherwise `drop` switches the stage's term off in `best`.
+/// Returns whether the stage was kept; `label` = (progress prefix, term name).
 #[allow(clippy::too_many_arguments)]
-fn optional_stage(
+pub(super) fn optional_stage(
     stage: &Problem,
     starts: &[StallParams],
     iters: u64,
+    restarts: usize,
     best: &mut Fit,
     (label, term): (&str, &str),
     evals: &mut u64,
@@ -224,7 +228,7 @@ fn optional_stage(
     let mut improved: Option<Fit> = None;
     for (i, s) in starts.iter().enumerate() {
         let mut rep = |m: &str| progress(&format!("{label}, start {}: {m}", i + 1));
-        let f = stage.fit_from(s, iters, 0, &mut rep)?;
+        let f = stage.fit_from(s, iters, restarts, &mut rep)?;
         *evals += f.evaluations;
         if f.cost < improved.as_ref().map_or(best.cost, |b| b.cost) {
             improved = Some(f);

@@ -10,7 +10,8 @@
 //! that generalises, made dimensionless the way the Beddoes–Leishman family makes its
 //! constants transfer between airfoils: through the airfoil's own lift slope and maximum lift.
 
-use super::{Fit, Problem, MOMENT_ONLY, STAGE_GAIN};
+use super::staged::optional_stage;
+use super::{Fit, Problem, MOMENT_ONLY};
 use crate::airfoil::{AirfoilTable, Derived};
 use crate::section::StallParams;
 use argmin::core::Error;
@@ -125,7 +126,7 @@ impl Problem {
     /// (1 = 400 per round). Half-way down the reference's Mach schedule and below
     /// ([`ONSET_STAGE_DEPTH`]), the onset stage follows:
     /// the same constants and [`SINGLE_LOOP_ONSET`] from each of [`ONSET_STARTS`], kept if it
-    /// lowers the cost by [`STAGE_GAIN`] (the rule of the staged fit's optional stages: a
+    /// lowers the cost by [`super::STAGE_GAIN`] (the rule of the staged fit's optional stages: a
     /// constant the loop barely needs is one it does not determine). Returns the fit, the
     /// carried start set and the names fitted.
     pub fn fit_single_loop(
@@ -160,42 +161,35 @@ impl Problem {
             names: with_onset.clone(),
             ..me
         };
-        let mut best: Option<Fit> = None;
-        let mut evaluations = fit.evaluations;
-        for share in ONSET_STARTS {
-            let start = StallParams {
+        let starts: Vec<StallParams> = ONSET_STARTS
+            .iter()
+            .map(|share| StallParams {
                 k_mach_stall: carried.k_mach_stall * share,
                 ..fit.params.clone()
-            };
-            progress(&format!(
-                "onset stage from k_mach_stall {:.3}",
-                start.k_mach_stall
-            ));
-            let f = onset.fit_from(&start, iters, 1, progress)?;
-            evaluations += f.evaluations;
-            if best.as_ref().map_or(true, |b| f.cost < b.cost) {
-                best = Some(f);
-            }
-        }
-        match best {
-            Some(b) if b.cost < (1.0 - STAGE_GAIN) * fit.cost => {
-                progress(&format!(
-                    "onset stage kept: cost {:.4} against {:.4}",
-                    b.cost, fit.cost
-                ));
-                Ok((Fit { evaluations, ..b }, carried, with_onset))
-            }
-            Some(b) => {
-                progress(&format!(
-                    "onset stage dropped: cost {:.4} against {:.4} (less than {} % lower)",
-                    b.cost,
-                    fit.cost,
-                    STAGE_GAIN * 100.0
-                ));
-                Ok((Fit { evaluations, ..fit }, carried, names))
-            }
-            None => Ok((fit, carried, names)),
-        }
+            })
+            .collect();
+        let mut evaluations = fit.evaluations;
+        let mut best = fit;
+        let kept = optional_stage(
+            &onset,
+            &starts,
+            iters,
+            1,
+            &mut best,
+            ("onset stage", SINGLE_LOOP_ONSET),
+            &mut evaluations,
+            progress,
+            |_| {},
+        )?;
+        let fitted = if kept { with_onset } else { names };
+        Ok((
+            Fit {
+                evaluations,
+                ..best
+            },
+            carried,
+            fitted,
+        ))
     }
 
     /// The names the default single-loop fit fits (for the provenance record).
