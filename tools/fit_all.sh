@@ -69,14 +69,19 @@ python3 tools/data/make_naca23012_table.py $D/glasgow-naca23012/02000101_cn.csv 
 T=tools/data/naca23012_glasgow_ramp.csv
 G351="--airfoil $T --loop $D/glasgow-naca23012/02010351_cn.csv --loop $D/glasgow-naca23012/02010351_cm.csv --column CN --column CM --alpha-mean-deg 10.26 --alpha-amp-deg 10.17 --k 0.174 --mach 0.117"
 G151="--airfoil $T --loop $D/glasgow-naca23012/02010151_cn.csv --loop $D/glasgow-naca23012/02010151_cm.csv --column CN --column CM --alpha-mean-deg 10.37 --alpha-amp-deg 5.96 --k 0.125 --mach 0.116"
+# The NACA 23012A pair predicted crosswise (identify --evaluate-only) by the fits stored as
+# docs/fits/glasgow_23012_<loop>$1.json; $2 names those fits in the headers.
+predict_pair() {
+  echo "## NACA 23012A 02010151 with the 02010351 $2"
+  $ID $G151 --start docs/fits/glasgow_23012_02010351$1.json --evaluate-only
+  echo "## NACA 23012A 02010351 with the 02010151 $2"
+  $ID $G351 --start docs/fits/glasgow_23012_02010151$1.json --evaluate-only
+}
 fit $G351 --whole-model --out docs/fits/glasgow_23012_02010351.json
 fit $G151 --whole-model --out docs/fits/glasgow_23012_02010151.json
 {
   echo "# Predictions (identify --evaluate-only with parameters fitted on another loop); tools/fit_all.sh"
-  echo "## NACA 23012A 02010151 with the 02010351 fit"
-  $ID $G151 --start docs/fits/glasgow_23012_02010351.json --evaluate-only
-  echo "## NACA 23012A 02010351 with the 02010151 fit"
-  $ID $G351 --start docs/fits/glasgow_23012_02010151.json --evaluate-only
+  predict_pair "" "fit"
   echo "## Glasgow 05014061 with the shipped NACA 0012 set (NACA 0012 constants on the Glasgow table)"
   $ID $GL --start resources/naca0012_stall.json --evaluate-only
   echo "## McAlister 10022 with the Glasgow 05014061 fit (on the NACA 0012 table)"
@@ -94,10 +99,7 @@ PV="--start tools/data/start_primary_vortex.json --fit r0,r2,a0,a2,e2,e_m2,lev_g
 fit $G351 $PV --out docs/fits/glasgow_23012_02010351_primary_vortex.json
 fit $G151 $PV --out docs/fits/glasgow_23012_02010151_primary_vortex.json
 {
-  echo "## NACA 23012A 02010151 with the 02010351 primary + vortex fit (no pulse)"
-  $ID $G151 --start docs/fits/glasgow_23012_02010351_primary_vortex.json --evaluate-only
-  echo "## NACA 23012A 02010351 with the 02010151 primary + vortex fit (no pulse)"
-  $ID $G351 --start docs/fits/glasgow_23012_02010151_primary_vortex.json --evaluate-only
+  predict_pair _primary_vortex "primary + vortex fit (no pulse)"
 } >> docs/fits/predictions.txt
 # Single-loop fits regularised toward the shipped NACA 0012 set (--prior, weight 0.1), and
 # their predictions of the sibling loops (docs/model.md §4: on the NACA 23012A pair they predict
@@ -106,10 +108,7 @@ P0012="--prior resources/naca0012_stall.json"
 fit $G351 $P0012 --out docs/fits/glasgow_23012_02010351_toward_default.json
 fit $G151 $P0012 --out docs/fits/glasgow_23012_02010151_toward_default.json
 {
-  echo "## NACA 23012A 02010151 with the 02010351 fit toward the default set"
-  $ID $G151 --start docs/fits/glasgow_23012_02010351_toward_default.json --evaluate-only
-  echo "## NACA 23012A 02010351 with the 02010151 fit toward the default set"
-  $ID $G351 --start docs/fits/glasgow_23012_02010151_toward_default.json --evaluate-only
+  predict_pair _toward_default "fit toward the default set"
 } >> docs/fits/predictions.txt
 # The default single-loop fits (the contract command without --fit: r0, e2 and lev_gain fitted,
 # a0 at the shipped set's damping ratio, every other constant from the shipped set carried to
@@ -122,10 +121,7 @@ fit $LS --out docs/fits/osu_ls417_C10m100AM14_single_loop.json
 fit $G351 --out docs/fits/glasgow_23012_02010351_single_loop.json
 fit $G151 --out docs/fits/glasgow_23012_02010151_single_loop.json
 {
-  echo "## NACA 23012A 02010151 with the 02010351 default single-loop fit"
-  $ID $G151 --start docs/fits/glasgow_23012_02010351_single_loop.json --evaluate-only
-  echo "## NACA 23012A 02010351 with the 02010151 default single-loop fit"
-  $ID $G351 --start docs/fits/glasgow_23012_02010151_single_loop.json --evaluate-only
+  predict_pair _single_loop "default single-loop fit"
   echo "## NACA 23012A 02010151 with the shipped set as it is (nothing fitted)"
   $ID $G151 --start resources/naca0012_stall.json --evaluate-only
   echo "## NACA 23012A 02010351 with the shipped set as it is (nothing fitted)"
