@@ -15,6 +15,7 @@ import pytest
 
 import bem
 from rotor_sweep import RotorFMU, SweepOptions, TrimFailed, run_case, sweep, trim
+from rotor_sweep.onset import THETA0, bisect_step, settled_loads
 from rotor_sweep.sweep import RESULT_COLUMNS
 
 CT = 0.0064
@@ -211,35 +212,14 @@ def test_loads_continuous_across_a_stall_onset(fmu_path):
     continuous response shrinks with the step. Bound: 5 times the regular slope, i.e.
     |dC_T| < 4e-10 and |dC_L| < 2.5e-8 over 1e-9 rad (the slope near the onset changes by
     less than a factor 2: measured 8.2e-11 and 4.8e-9)."""
-    cyclics = {"cyclic_cos": 0.025125044727393058, "cyclic_sin": -0.14051672070501084}
-    theta0 = 0.1997483817511016
-    with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as r:
-        vr = r.vrs(["CT", "CL[2,9]"])
-        r.set(collective=theta0, **cyclics)
-        r.run(10)
-        settled = r.save()
-
-        def loads(theta):
-            r.restore(settled)
-            r.set(collective=float(theta))
-            r.run(4)
-            x = r.run(1, vr)
-            return x[:, 0].mean(), x[-1, 1]
-
-        thetas = np.linspace(theta0 - 1e-4, theta0 + 1e-4, 201)
-        ct = np.array([loads(t)[0] for t in thetas])
-        step = np.diff(ct)
+    with settled_loads(fmu_path) as loads:
+        thetas = np.linspace(THETA0 - 1e-4, THETA0 + 1e-4, 201)
+        step = np.diff([loads(t)[0] for t in thetas])
         regular = float(np.median(step))
         k = int(np.argmax(np.abs(step - regular)))
         assert abs(step[k] - regular) > 1e-9, "the scan window no longer holds the stall onset"
-        lo, hi = thetas[k], thetas[k + 1]
-        for _ in range(3):
-            fine = np.linspace(lo, hi, 11)
-            v = np.array([loads(t) for t in fine])
-            j = int(np.argmax(np.abs(np.diff(v[:, 0]))))
-            lo, hi = fine[j], fine[j + 1]
-        r.release(settled)
-    d_ct, d_cl = np.abs(np.diff(v, axis=0))[j]
+        lo, hi, change = bisect_step(loads, thetas[k], thetas[k + 1])
+    d_ct, d_cl = np.abs(change)
     slope = regular / (thetas[1] - thetas[0])
     print(f"onset near theta_0 {lo:.9f}: dC_T {d_ct:.2e}, dC_L {d_cl:.2e} over {hi - lo:.0e} rad;"
           f" regular dC_T {slope * (hi - lo):.2e}")

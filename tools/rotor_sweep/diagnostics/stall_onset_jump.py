@@ -18,7 +18,6 @@ regular step: continuous).
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 
@@ -26,43 +25,19 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from rotor_sweep.cli import default_fmu  # noqa: E402
-from rotor_sweep.fmu import RotorFMU  # noqa: E402
-
-CYCLICS = {"cyclic_cos": 0.025125044727393058, "cyclic_sin": -0.14051672070501084}
-THETA0 = 0.1997483817511016
-
+from rotor_sweep.onset import THETA0, bisect_step, settled_loads  # noqa: E402
 
 def scan(fmu, params=None):
-    vals = {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}
-    vals.update(params or {})
+    """The regular step of C_T per 1e-6 rad and, for each step off it by more than 1e-9 (at
+    most six), (theta_0, final interval, dC_T, dC_L) bisected to 1e-9 rad."""
     out = []
-    with RotorFMU(fmu, vals) as r:
-        vr = r.vrs(["CT", "CL[2,9]"])
-        r.set(collective=THETA0, **CYCLICS)
-        r.run(10)
-        s = r.save()
-
-        def loads(theta):
-            r.restore(s)
-            r.set(collective=float(theta))
-            r.run(4)
-            x = r.run(1, vr)
-            return x[:, 0].mean(), x[-1, 1]
-
+    with settled_loads(fmu, params) as loads:
         th = np.linspace(THETA0 - 4e-5, THETA0 + 4e-5, 81)
-        ct = np.array([loads(t)[0] for t in th])
-        d = np.diff(ct)
+        d = np.diff([loads(t)[0] for t in th])
         med = float(np.median(d))
         for k in [k for k in np.argsort(-np.abs(d - med)) if abs(d[k] - med) > 1e-9][:6]:
-            lo, hi = th[k], th[k + 1]
-            for _ in range(3):
-                t = np.linspace(lo, hi, 11)
-                w = np.array([loads(x) for x in t])
-                dd = np.diff(w, axis=0)
-                j = int(np.argmax(np.abs(dd[:, 0])))
-                lo, hi = t[j], t[j + 1]
-            out.append((th[k], hi - lo, dd[j, 0], dd[j, 1]))
-        r.release(s)
+            lo, hi, (dct, dcl) = bisect_step(loads, th[k], th[k + 1])
+            out.append((th[k], hi - lo, dct, dcl))
     return med, out
 
 
