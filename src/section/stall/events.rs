@@ -5,6 +5,20 @@
 use super::params::StallParams;
 use super::state::StallEvents;
 
+/// The share of its full strength an event term (secondary pulse, leading-edge vortex) gets
+/// once α_eff has exceeded α_ss by at most `excess` (rad): linear from 0 to 1 over `band_deg`
+/// degrees, 1 without a band (0) — the onset that keeps the loads continuous where a stall
+/// crossing first appears (docs/model.md §3).
+#[inline]
+pub(super) fn onset_share(excess: f64, band_deg: f64) -> f64 {
+    let band = band_deg.to_radians();
+    if band > 0.0 {
+        (excess / band).clamp(0.0, 1.0)
+    } else {
+        1.0
+    }
+}
+
 impl StallParams {
     /// The pitch rate at which the event strengths are evaluated: q* held at most
     /// `rate_limit` (q* itself without a limit: the same bits).

@@ -1,6 +1,7 @@
 //! The secondary-lift pulse (docs/model.md §3 "Secondary lift stall"; airloads-2d.md §5.3): the
 //! onset weights of its force, its window in time and the filter it drives.
 
+use super::events::onset_share;
 use super::exact::Transition;
 use super::params::StallParams;
 use super::state::StallEvents;
@@ -21,12 +22,7 @@ impl StallParams {
     /// `excess` (rad) gets: linear from 0 to 1 at `pulse_onset_deg` (1 for 0).
     #[inline]
     pub fn pulse_excess_share(&self, excess: f64) -> f64 {
-        let band = self.pulse_onset_deg.to_radians();
-        if band > 0.0 {
-            (excess / band).clamp(0.0, 1.0)
-        } else {
-            1.0
-        }
+        onset_share(excess, self.pulse_onset_deg)
     }
 
     /// Secondary-pulse forcing F_s at τ.

@@ -2,6 +2,7 @@
 //! reconstruction after Beddoes–Leishman): its states, forcing window, right-hand side, exact
 //! advance and loads.
 
+use super::events::onset_share;
 use super::exact::exact_pair;
 use super::params::StallParams;
 use super::state::StallEvents;
@@ -34,12 +35,7 @@ impl StallParams {
     /// at most `excess` (rad) gets: linear from 0 to 1 at `lev_onset_deg` (1 for 0).
     #[inline]
     pub fn lev_excess_share(&self, excess: f64) -> f64 {
-        let band = self.lev_onset_deg.to_radians();
-        if band > 0.0 {
-            (excess / band).clamp(0.0, 1.0)
-        } else {
-            1.0
-        }
+        onset_share(excess, self.lev_onset_deg)
     }
 
     /// Starts a vortex at the upward stall crossing recorded in `ev` (q*), α_eff being `excess`
