@@ -113,10 +113,7 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
         );
     }
     assert!((fit.params.a0 - 2.0 * zeta * fit.params.r0).abs() < 1e-12);
-    for (n, _, _) in FITTABLE {
-        if SINGLE_LOOP_FREE.contains(n) || *n == "a0" {
-            continue;
-        }
+    for n in unfitted(SINGLE_LOOP_FREE) {
         assert_eq!(
             get_param(&fit.params, n).to_bits(),
             get_param(&carried, n).to_bits(),
@@ -128,6 +125,15 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
             "{n} carried to its own table"
         );
     }
+}
+
+/// The fittable constants a fit of `free` does not fit (a0 follows r0 and is checked apart):
+/// the ones that must keep the carried value's bits.
+fn unfitted<'a>(free: &'a [&str]) -> impl Iterator<Item = &'static str> + 'a {
+    FITTABLE
+        .iter()
+        .map(|f| f.0)
+        .filter(move |n| !free.contains(n) && *n != "a0")
 }
 
 /// The single-loop problem of a loop made by the model with `truth` on the shipped table at
@@ -184,10 +190,7 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
             "{n}: {got} vs {wanted}"
         );
     }
-    for (n, _, _) in FITTABLE {
-        if want.contains(n) || *n == "a0" {
-            continue;
-        }
+    for n in unfitted(&want) {
         assert_eq!(
             get_param(&fit.params, n).to_bits(),
             get_param(&carried, n).to_bits(),
@@ -316,10 +319,7 @@ fn contract_command_on_one_loop_is_the_single_loop_default() {
         AirfoilTable::from_file(&root().join("tools/data/naca23012_glasgow_ramp.csv")).unwrap();
     let carried = carry_to_table(&shipped, &t.derived(0.3), &ramp.derived(0.116));
     assert!(carried.r2 < shipped.r2 && carried.lev_gain > shipped.lev_gain);
-    for (n, _, _) in FITTABLE {
-        if SINGLE_LOOP_FREE.contains(n) || *n == "a0" {
-            continue;
-        }
+    for n in unfitted(SINGLE_LOOP_FREE) {
         assert_eq!(
             get_param(&p, n).to_bits(),
             get_param(&carried, n).to_bits(),
