@@ -27,7 +27,7 @@ def default_fmu() -> str | None:
 
 #: The example grid: advance ratio x thrust coefficient over solidity on the default rotor.
 #: The top level stays below the model's moment-trimmed thrust limit at mu 0.35, C_T/sigma =
-#: 0.0963 at this shaft angle (0.105 at mu 0.3, 0.115 at mu 0.25; README "Trim and sweeps",
+#: 0.0979 at this shaft angle (0.108 at mu 0.3, 0.119 at mu 0.25; README "Trim and sweeps",
 #: measured by diagnostics/thrust_limit.py), so that every point of the example trims.
 EXAMPLE_MU = (0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35)
 EXAMPLE_CT_SIGMA = (0.05, 0.075, 0.095)
