@@ -146,13 +146,13 @@ def test_hover_power_against_momentum_plus_profile(trimmed, unzipped, starts):
 
 #: The model's moment-trimmed thrust limit at mu 0.35, NASA shaft angle -5.7 deg (measured by
 #: tools/rotor_sweep/diagnostics/thrust_limit.py: the first maximum of C_T over theta_75 with the
-#: cyclics trimmed to zero hub moments, C_T 0.009412 at theta_75 = 12.0 deg).
-CT_SIGMA_LIMIT_MU035 = 0.0964
+#: cyclics trimmed to zero hub moments, C_T 0.009539 at theta_75 = 12.25 deg on a 0.25 deg grid).
+CT_SIGMA_LIMIT_MU035 = 0.0977
 
 
 def test_trim_fails_clearly_beyond_the_thrust_limit(fmu_path):
     """mu 0.35 at C_T/sigma 0.1 with zero hub moments on the rigid rotor is beyond its
-    trimmable thrust in this model (moment-trimmed C_T/sigma tops out at 0.0964 at the NASA shaft
+    trimmable thrust in this model (moment-trimmed C_T/sigma tops out at 0.0977 at the NASA shaft
     angle, retreating-side stall): TrimFailed with the residuals, not a silent best effort."""
     with RotorFMU(fmu_path, {"V_inf": 66.75, "shaft_angle": math.radians(-5.7)}) as rotor:
         sigma = rotor.reference()["sigma"]
@@ -160,10 +160,10 @@ def test_trim_fails_clearly_beyond_the_thrust_limit(fmu_path):
             trim(rotor, 0.1 * sigma, max_iter=6)
     assert "did not converge in 6 iterations" in str(e.value)
     # the stall note: the thrust per collective at held moments fell from 0.065 at the start
-    # to 0.014 near the top of the C_T(theta) curve (measured; the note's rule: below a quarter),
-    # and the shortfall stays at 2.1e-4 over the last iterations
+    # to -0.0035 near the top of the C_T(theta) curve (measured; the note's rule: below a
+    # quarter), and the shortfall stays at 1.2e-4 to 1.4e-4 over the last iterations
     assert "thrust no longer rises with collective" in str(e.value)
-    # the shortfall is the distance to the limit: C_T 0.00977 wanted, at most 0.00941 reachable
+    # the shortfall is the distance to the limit: C_T 0.00977 wanted, at most 0.00954 reachable
     assert not e.value.result.converged and e.value.result.residuals["CT_error"] < -1e-4
 
 
@@ -230,7 +230,7 @@ def test_loads_continuous_across_a_stall_onset(fmu_path):
 
 @pytest.mark.parametrize("mu, shaft_deg, ct_sigma", [(0.2, -3.0, 0.1), (0.35, 0.0, 0.09)])
 def test_trim_converges_across_a_secondary_stall_threshold(fmu_path, mu, shaft_deg, ct_sigma):
-    """mu 0.2, shaft -3 deg, C_T/sigma 0.1 is far below the thrust limit (0.126): the retreating
+    """mu 0.2, shaft -3 deg, C_T/sigma 0.1 is far below the thrust limit (0.131): the retreating
     side's pitch rate there sits at the secondary-stall pulse's q_crit, and a pulse that started at
     full height made C_T jump by ~1e-5 with the collective (the iterates cycled between theta_75
     8.963 and 8.969 deg with C_T residuals -4.0e-6 / +8.6e-6). The pulse starts in proportion to the
