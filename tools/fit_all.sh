@@ -34,7 +34,7 @@ fit() {
 # start file (the earlier McAlister 10022 set), where ten loops at one amplitude cannot tell
 # them from the fitted ones. The refit goes to docs/fits/naca0012_stall_refit.json (and its
 # cross-validation table beside it), never over the shipped resources/naca0012_stall.json: the
-# 100-iteration simplex ends at a point of a flat valley (cost 0.0962–0.0964) that depends on
+# 100-iteration simplex ends at a point of a flat valley (cost 0.0962–0.0967) that depends on
 # the last bits of the evaluation, so a refit after any change of the model's rounding lands
 # elsewhere in the valley; the comparison below prints how far (per frame, both columns).
 FRAMES=$D/mcalister-1982-frames/naca0012_frames.json
