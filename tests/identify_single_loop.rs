@@ -100,25 +100,10 @@ fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
     assert_eq!(problem.single_loop_names(), SINGLE_LOOP_FREE);
     // At the reference Mach number the Mach schedule does not act: no onset stage.
     assert_eq!(fitted, SINGLE_LOOP_FREE);
-    for n in SINGLE_LOOP_FREE {
-        let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
-        let (got, want) = (get_param(&fit.params, n), get_param(&truth, n));
-        println!(
-            "{n}: fitted {got:.5}, truth {want:.5}, start {:.5}",
-            get_param(&shipped, n)
-        );
-        assert!(
-            (got - want).abs() < 0.01 * (hi - lo),
-            "{n}: {got} vs {want}"
-        );
-    }
+    assert_recovered(&fit.params, &truth, SINGLE_LOOP_FREE);
     assert!((fit.params.a0 - 2.0 * zeta * fit.params.r0).abs() < 1e-12);
+    assert_unfitted_kept(&fit.params, &carried, SINGLE_LOOP_FREE);
     for n in unfitted(SINGLE_LOOP_FREE) {
-        assert_eq!(
-            get_param(&fit.params, n).to_bits(),
-            get_param(&carried, n).to_bits(),
-            "{n} moved"
-        );
         assert_eq!(
             get_param(&carried, n).to_bits(),
             get_param(&shipped, n).to_bits(),
@@ -134,6 +119,31 @@ fn unfitted<'a>(free: &'a [&str]) -> impl Iterator<Item = &'static str> + 'a {
         .iter()
         .map(|f| f.0)
         .filter(move |n| !free.contains(n) && *n != "a0")
+}
+
+/// Every name in `free` fitted to within 1 % of its bounds' range of `truth` (the loops are
+/// exact, the optimiser's tolerance leaves less).
+fn assert_recovered(fitted: &StallParams, truth: &StallParams, free: &[&str]) {
+    for n in free {
+        let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
+        let (got, want) = (get_param(fitted, n), get_param(truth, n));
+        println!("{n}: fitted {got:.5}, truth {want:.5}");
+        assert!(
+            (got - want).abs() < 0.01 * (hi - lo),
+            "{n}: {got} vs {want}"
+        );
+    }
+}
+
+/// Every constant a fit of `free` does not fit keeps the carried start's bits.
+fn assert_unfitted_kept(fitted: &StallParams, carried: &StallParams, free: &[&str]) {
+    for n in unfitted(free) {
+        assert_eq!(
+            get_param(fitted, n).to_bits(),
+            get_param(carried, n).to_bits(),
+            "{n} moved"
+        );
+    }
 }
 
 /// The single-loop problem of a loop made by the model with `truth` on the shipped table at
@@ -181,22 +191,8 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
     let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
     want.push(SINGLE_LOOP_ONSET);
     assert_eq!(fitted, want);
-    for n in &want {
-        let (_, lo, hi) = FITTABLE.iter().find(|f| f.0 == *n).unwrap();
-        let (got, wanted) = (get_param(&fit.params, n), get_param(&truth, n));
-        println!("{n}: fitted {got:.5}, truth {wanted:.5}");
-        assert!(
-            (got - wanted).abs() < 0.01 * (hi - lo),
-            "{n}: {got} vs {wanted}"
-        );
-    }
-    for n in unfitted(&want) {
-        assert_eq!(
-            get_param(&fit.params, n).to_bits(),
-            get_param(&carried, n).to_bits(),
-            "{n} moved"
-        );
-    }
+    assert_recovered(&fit.params, &truth, &want);
+    assert_unfitted_kept(&fit.params, &carried, &want);
 }
 
 /// Less than half-way down the Mach schedule (M 0.25 > 0.2) the onset stage does not run, even

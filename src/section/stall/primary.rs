@@ -101,25 +101,18 @@ impl StallParams {
         dx: &mut [f64],
     ) {
         let (r, a) = self.filter_rates(d.lift, f_d);
-        let pair = |gamma: f64, phi: f64, delta: f64, e: f64| {
-            let gs = phi + e;
-            (u * gs, u * (-a * gs - r * (gamma - delta)))
+        // One filter pair (Γ, φ) toward the deficiency δ with offset e; at rest when switched off.
+        let pair = |on: bool, gamma: f64, phi: f64, delta: f64, e: f64| {
+            if on {
+                let gs = phi + e;
+                (u * gs, u * (-a * gs - r * (gamma - delta)))
+            } else {
+                (0.0, 0.0)
+            }
         };
         let (el, em) = self.equilibrium_offsets(d);
-        let (g, p) = if self.lift_stall {
-            pair(x[0], x[1], d.lift, el)
-        } else {
-            (0.0, 0.0)
-        };
-        dx[0] = g;
-        dx[1] = p;
-        let (g, p) = if self.moment_stall {
-            pair(x[2], x[3], d.moment, em)
-        } else {
-            (0.0, 0.0)
-        };
-        dx[2] = g;
-        dx[3] = p;
+        (dx[0], dx[1]) = pair(self.lift_stall, x[0], x[1], d.lift, el);
+        (dx[2], dx[3]) = pair(self.moment_stall, x[2], x[3], d.moment, em);
         if self.secondary_stall {
             let w = self.pulse_omega / f_d;
             dx[4] = u * x[5];

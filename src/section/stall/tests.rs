@@ -1,6 +1,7 @@
 //! Unit tests of the stall layer against analytic solutions and fine integration.
 
 use super::*;
+use crate::integrate::{rk4_step, Rk4Buffers};
 
 /// The exact step agrees with fine RK4 on the same linear system, for damped, oscillatory
 /// and critically damped cases and for a step 100 times the filter time scale.
@@ -30,19 +31,12 @@ fn exact_pair_matches_fine_integration() {
     assert!(g.abs() < 1e-12 && s.abs() < 1e-12, "stiff decay");
 }
 
+/// One RK4 step of the primary and secondary filters at constant inputs (u = 1).
 fn rk4(p: &StallParams, x: &mut [f64; 6], d: Deficiency, f_s: f64, h: f64) {
-    let mut k = [[0.0; 6]; 4];
-    let mut xt = *x;
-    for (s, ks) in k.iter_mut().enumerate() {
-        p.rhs(&xt, d, f_s, 1.0, 0.0, 1.0, ks);
-        let f = if s < 2 { 0.5 } else { 1.0 };
-        for ((t, x), k) in xt.iter_mut().zip(x.iter()).zip(ks.iter()) {
-            *t = x + f * h * k;
-        }
-    }
-    for i in 0..6 {
-        x[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
-    }
+    let mut buf = Rk4Buffers::new(6);
+    rk4_step(x, 0.0, h, &mut buf, |_, x, dx| {
+        p.rhs(x, d, f_s, 1.0, 0.0, 1.0, dx)
+    });
 }
 
 fn step_response(w: f64, z: f64, t: f64) -> f64 {
@@ -181,22 +175,12 @@ fn vortex_step_response_and_centre_of_pressure() {
     p.lev_onset(&mut x, 0.01);
     assert_eq!(x[3], 0.4);
     let h = 1e-3;
+    let mut buf = Rk4Buffers::new(N_LEV);
     for n in 1..=20_000 {
         // RK4 on the vortex states (u = 1).
-        let f = |x: &[f64; N_LEV]| {
-            let mut d = [0.0; N_LEV];
-            p.lev_rhs(x, 1.0, 1.0, &mut d);
-            d
-        };
-        let k1 = f(&x);
-        let mut t = x;
-        (0..N_LEV).for_each(|i| t[i] = x[i] + 0.5 * h * k1[i]);
-        let k2 = f(&t);
-        (0..N_LEV).for_each(|i| t[i] = x[i] + 0.5 * h * k2[i]);
-        let k3 = f(&t);
-        (0..N_LEV).for_each(|i| t[i] = x[i] + h * k3[i]);
-        let k4 = f(&t);
-        (0..N_LEV).for_each(|i| x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        rk4_step(&mut x, 0.0, h, &mut buf, |_, x, d| {
+            p.lev_rhs(x, 1.0, 1.0, d)
+        });
         if n % 5000 == 0 {
             let want = 0.4 * step_response(0.8, 0.6, n as f64 * h);
             assert!((x[0] - want).abs() < 1e-9, "{} vs {want}", x[0]);
@@ -278,22 +262,12 @@ fn vortex_exact_step_matches_fine_integration() {
     p.lev_advance_exact(&mut exact, 9.0, 1.3);
     let n = 900_000;
     let h = 9.0 / n as f64;
+    let mut buf = Rk4Buffers::new(N_LEV);
     for _ in 0..n {
         // RK4 at a fixed step (the forcing switches at the window edges, inside a step).
-        let f = |x: &[f64; N_LEV]| {
-            let mut d = [0.0; N_LEV];
-            p.lev_rhs(x, 1.0, 1.3, &mut d);
-            d
-        };
-        let k1 = f(&fine);
-        let mut t = fine;
-        (0..N_LEV).for_each(|i| t[i] = fine[i] + 0.5 * h * k1[i]);
-        let k2 = f(&t);
-        (0..N_LEV).for_each(|i| t[i] = fine[i] + 0.5 * h * k2[i]);
-        let k3 = f(&t);
-        (0..N_LEV).for_each(|i| t[i] = fine[i] + h * k3[i]);
-        let k4 = f(&t);
-        (0..N_LEV).for_each(|i| fine[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        rk4_step(&mut fine, 0.0, h, &mut buf, |_, x, d| {
+            p.lev_rhs(x, 1.0, 1.3, d)
+        });
     }
     // RK4 with the clock crossing the window edges inside a sub-step: first order there,
     // O(h) = 1e-5.
