@@ -5,7 +5,7 @@
 
 use rotor_airloads::airfoil::{AirfoilTable, Curve};
 use rotor_airloads::identify::transfer::{reference, SINGLE_LOOP_FREE, SINGLE_LOOP_ONSET};
-use rotor_airloads::identify::{carry_to_table, get_param, read_loops, Problem, FITTABLE};
+use rotor_airloads::identify::{carry_to_table, get_param, read_loops, Fit, Problem, FITTABLE};
 use rotor_airloads::section::oscillating::{run, Motion};
 use rotor_airloads::section::{Section, StallParams};
 
@@ -82,21 +82,14 @@ fn carried_set_scales_the_stall_lift_with_the_table() {
 /// one loop cannot determine.
 #[test]
 fn single_loop_default_recovers_its_constants_and_keeps_the_rest() {
-    let (shipped, table) = reference();
+    let (shipped, _) = reference();
     let zeta = shipped.a0 / (2.0 * shipped.r0);
     let mut truth = shipped.clone();
     truth.r0 = shipped.r0 * 1.25;
     truth.a0 = 2.0 * zeta * truth.r0;
     truth.e2 = shipped.e2 + 0.4;
     truth.lev_gain = shipped.lev_gain * 1.3;
-    let problem = synthetic_loop(&truth, 0.3, "ref");
-    let (fit, carried, fitted) = problem
-        .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
-        .unwrap();
-    println!(
-        "cost {:.2e} after {} evaluations",
-        fit.cost, fit.evaluations
-    );
+    let (problem, fit, carried, fitted) = fit_synthetic(&truth, 0.3, "ref", 1.0);
     assert_eq!(problem.single_loop_names(), SINGLE_LOOP_FREE);
     // At the reference Mach number the Mach schedule does not act: no onset stage.
     assert_eq!(fitted, SINGLE_LOOP_FREE);
@@ -119,6 +112,27 @@ fn unfitted<'a>(free: &'a [&str]) -> impl Iterator<Item = &'static str> + 'a {
         .iter()
         .map(|f| f.0)
         .filter(move |n| !free.contains(n) && *n != "a0")
+}
+
+/// The default single-loop fit, from the shipped set, of the loop [`synthetic_loop`] makes with
+/// `truth` at Mach number `mach`: the problem, the fit, the carried start set and the names
+/// fitted.
+fn fit_synthetic(
+    truth: &StallParams,
+    mach: f64,
+    tag: &str,
+    effort: f64,
+) -> (Problem, Fit, StallParams, Vec<String>) {
+    let (shipped, table) = reference();
+    let problem = synthetic_loop(truth, mach, tag);
+    let (fit, carried, fitted) = problem
+        .fit_single_loop(&shipped, &table, effort, &mut |_| {})
+        .unwrap();
+    println!(
+        "cost {:.2e} after {} evaluations",
+        fit.cost, fit.evaluations
+    );
+    (problem, fit, carried, fitted)
 }
 
 /// Every name in `free` fitted to within 1 % of its bounds' range of `truth` (the loops are
@@ -177,17 +191,10 @@ fn synthetic_loop(truth: &StallParams, mach: f64, tag: &str) -> Problem {
 /// (to 1 % likewise) and every other constant bit for bit the carried one.
 #[test]
 fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
-    let (shipped, table) = reference();
+    let (shipped, _) = reference();
     let mut truth = shipped.clone();
     truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
-    let problem = synthetic_loop(&truth, 0.15, "onset");
-    let (fit, carried, fitted) = problem
-        .fit_single_loop(&shipped, &table, 1.0, &mut |_| {})
-        .unwrap();
-    println!(
-        "cost {:.2e} after {} evaluations",
-        fit.cost, fit.evaluations
-    );
+    let (_, fit, carried, fitted) = fit_synthetic(&truth, 0.15, "onset", 1.0);
     let mut want: Vec<&str> = SINGLE_LOOP_FREE.to_vec();
     want.push(SINGLE_LOOP_ONSET);
     assert_eq!(fitted, want);
@@ -201,13 +208,10 @@ fn onset_stage_recovers_the_stall_onset_below_the_reference_mach() {
 /// k_mach_stall keeps its bits.
 #[test]
 fn no_onset_stage_near_the_reference_mach() {
-    let (shipped, table) = reference();
+    let (shipped, _) = reference();
     let mut truth = shipped.clone();
     truth.k_mach_stall = 0.4 * shipped.k_mach_stall;
-    let problem = synthetic_loop(&truth, 0.25, "near_ref");
-    let (fit, _, fitted) = problem
-        .fit_single_loop(&shipped, &table, 0.5, &mut |_| {})
-        .unwrap();
+    let (_, fit, _, fitted) = fit_synthetic(&truth, 0.25, "near_ref", 0.5);
     assert_eq!(fitted, SINGLE_LOOP_FREE);
     assert_eq!(
         fit.params.k_mach_stall.to_bits(),
