@@ -229,7 +229,7 @@ impl BladeDefinition {
                 ("droop_offset", st[i].droop_offset - st[i - 1].droop_offset),
             ] {
                 let radius = d.abs() / span / MAX_OFFSET_SLOPE;
-                if d != 0.0 && worst.is_none_or(|w| radius > w.0) {
+                if d != 0.0 && worst.map_or(true, |w| radius > w.0) {
                     worst = Some((radius, i, col, d));
                 }
             }
